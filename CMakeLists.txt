@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.18)
+project(deform VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+option(DEFORM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(DEFORM_BUILD_BENCH "Build the benchmarks in scripts/bench" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+# OpenMesh ships no version file (DESIGN.md section 6).
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# OpenImageIO's exported target names /usr/include/opencv4, absent without OpenCV.
+foreach(_t OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${_t})
+    get_target_property(_inc ${_t} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_inc)
+      list(FILTER _inc EXCLUDE REGEX "opencv4")
+      set_target_properties(${_t} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_inc}")
+    endif()
+  endif()
+endforeach()
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
+find_package(Threads REQUIRED)
+
+# One static library per module; dependencies run one way:
+#   core <- mesh, skinning, planar, raster <- job, diff <- pipeline <- cli
+function(deform_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/${name}/*.cpp)
+  if(NOT _src)  # a module still without sources builds as an empty library
+    set(_src ${CMAKE_BINARY_DIR}/empty_${name}.cpp)
+    file(WRITE ${_src} "// empty module\n")
+  endif()
+  add_library(deform_${name} STATIC ${_src})
+  target_include_directories(deform_${name} PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+  target_link_libraries(deform_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+deform_module(core DEPS Eigen3::Eigen Threads::Threads)
+target_compile_definitions(deform_core PUBLIC DEFORM_VERSION="${PROJECT_VERSION}")
+deform_module(mesh DEPS deform_core OpenMeshCore OpenMeshTools)
+deform_module(skinning DEPS deform_core deform_mesh)
+target_include_directories(deform_skinning PUBLIC ${SPECTRA_INCLUDE_DIR})
+deform_module(planar DEPS deform_core)
+deform_module(raster DEPS deform_core OpenImageIO::OpenImageIO)
+deform_module(diff DEPS deform_core deform_mesh deform_raster)
+deform_module(job DEPS deform_core nlohmann_json::nlohmann_json)
+deform_module(pipeline DEPS deform_core deform_mesh deform_skinning deform_planar deform_raster deform_job)
+
+file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
+add_executable(deform ${_cli_src})
+target_link_libraries(deform PRIVATE deform_pipeline deform_diff CLI11::CLI11)
+
+if(DEFORM_BUILD_TESTS)
+  find_package(Catch2 2 CONFIG REQUIRED)
+  enable_testing()
+  add_library(deform_test_main STATIC tests/test_main.cpp)
+  target_link_libraries(deform_test_main PUBLIC Catch2::Catch2)
+  target_compile_definitions(deform_test_main PUBLIC
+    DEFORM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    DEFORM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # tests/<module>/*.cpp -> one executable test_<module>, registered with ctest.
+  foreach(m core mesh skinning planar raster diff job pipeline cli)
+    file(GLOB _tsrc CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${m}/*.cpp)
+    if(_tsrc)
+      add_executable(test_${m} ${_tsrc})
+      if(m STREQUAL "cli")
+        target_link_libraries(test_${m} PRIVATE deform_test_main deform_pipeline deform_diff)
+        add_dependencies(test_${m} deform)
+        target_compile_definitions(test_${m} PRIVATE DEFORM_EXE="$<TARGET_FILE:deform>")
+      else()
+        target_link_libraries(test_${m} PRIVATE deform_test_main deform_${m})
+      endif()
+      add_test(NAME ${m} COMMAND test_${m} --order lex WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    endif()
+  endforeach()
+endif()
+
+if(DEFORM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/scripts/bench/CMakeLists.txt)
+  add_subdirectory(scripts/bench)
+endif()

@@ -1,0 +1,33 @@
+#pragma once
+// 64-bit content hashes for the stage cache keys (DESIGN.md section 4) and cache-file checksums.
+// Not cryptographic: it detects changed inputs and truncated or corrupt files.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace deform {
+
+/// Incremental 64-bit hash (a 4-lane multiply-rotate mix over 8-byte words, in the style of xxHash64).
+class ContentHash {
+ public:
+  ContentHash& add(const void* data, size_t bytes);
+  ContentHash& add(std::string_view s);  ///< adds the length too, so ("ab","c") != ("a","bc")
+  ContentHash& add(double v);
+  ContentHash& add(int64_t v);
+  ContentHash& add_file(const std::string& path);  ///< the file's contents; @throws InputError
+  uint64_t value() const;
+  std::string hex() const;  ///< 16 lowercase hex digits
+
+ private:
+  uint64_t lanes_[4] = {0x9E3779B185EBCA87ull, 0xC2B2AE3D27D4EB4Full, 0x165667B19E3779F9ull,
+                        0x85EBCA77C2B2AE63ull};
+  uint64_t total_ = 0;
+  unsigned char tail_[32] = {};
+  size_t tail_len_ = 0;
+  void mix_block(const unsigned char* p);
+};
+
+/// One-shot hash of a byte buffer.
+uint64_t hash_bytes(const void* data, size_t bytes);
+
+}  // namespace deform
