@@ -53,7 +53,7 @@ deform_module(skinning DEPS deform_core deform_mesh)
 target_include_directories(deform_skinning PUBLIC ${SPECTRA_INCLUDE_DIR})
 deform_module(planar DEPS deform_core)
 deform_module(raster DEPS deform_core OpenImageIO::OpenImageIO)
-deform_module(diff DEPS deform_core deform_mesh deform_raster)
+deform_module(diff DEPS deform_core deform_mesh deform_raster nlohmann_json::nlohmann_json)
 deform_module(job DEPS deform_core nlohmann_json::nlohmann_json)
 deform_module(pipeline DEPS deform_core deform_mesh deform_skinning deform_planar deform_raster deform_job)
 

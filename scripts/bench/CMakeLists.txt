@@ -1,0 +1,16 @@
+# Each scripts/bench/bench_<name>.cpp builds one benchmark executable bench_<name>, linked against the
+# whole library. Run them through scripts/bench/run.sh, which records docs/PERFORMANCE.md rows.
+file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(_src ${_bench_src})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE deform_pipeline deform_diff)
+  target_compile_definitions(${_name} PRIVATE DEFORM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+endforeach()
+# Optional baseline: CGAL's ARAP (Surface_mesh_deformation) when libcgal-dev is installed.
+find_path(CGAL_SMD_INCLUDE CGAL/Surface_mesh_deformation.h)
+if(CGAL_SMD_INCLUDE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/baseline_cgal_arap.cpp)
+  add_executable(baseline_cgal_arap ${CMAKE_CURRENT_SOURCE_DIR}/baseline_cgal_arap.cpp)
+  target_link_libraries(baseline_cgal_arap PRIVATE deform_mesh Eigen3::Eigen)
+  target_compile_definitions(baseline_cgal_arap PRIVATE DEFORM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+endif()
