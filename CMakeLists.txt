@@ -31,6 +31,7 @@ foreach(_t OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
 endforeach()
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 find_package(Threads REQUIRED)
+get_filename_component(DEFORM_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 # One static library per module; dependencies run one way:
 #   core <- mesh, skinning, planar, raster <- job, diff <- pipeline <- cli
@@ -67,7 +68,7 @@ if(DEFORM_BUILD_TESTS)
   add_library(deform_test_main STATIC tests/test_main.cpp)
   target_link_libraries(deform_test_main PUBLIC Catch2::Catch2)
   target_compile_definitions(deform_test_main PUBLIC
-    DEFORM_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    DEFORM_SHARED_DATA="${DEFORM_SHARED_DATA_DIR}"
     DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     DEFORM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # tests/<module>/*.cpp -> one executable test_<module>, registered with ctest.

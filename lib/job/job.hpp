@@ -1,0 +1,110 @@
+#pragma once
+// A parsed, validated job file (DESIGN.md section 3; every field documented in configs/README.md and
+// configs/schema.json). Paths are absolute, resolved against the job file's folder.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace deform {
+
+/// Where and what a job writes. Patterns hold a frame token (`#`, `@`, `%04d`).
+struct OutputSpec {
+  std::string mesh;    ///< OBJ (or .ply) pattern; empty = no mesh output
+  std::string image;   ///< EXR pattern (planar jobs); empty = no image output
+  std::string report;  ///< report.json path; empty = no report
+  bool half = true;    ///< EXR pixel type: half (true) or float
+  int width = 0, height = 0;  ///< planar output frame; 0 = the source image's size
+};
+
+/// A geometric handle selector: the vertices inside a sphere or box belong to `bone`'s handle.
+struct HandleSelector {
+  int bone = 0;
+  std::string shape;             ///< "sphere" or "box"
+  Eigen::Vector3d center{0, 0, 0};
+  double radius = 0;
+  Eigen::Vector3d min{0, 0, 0}, max{0, 0, 0};
+  std::string json_path;         ///< for error messages
+};
+
+/// An inline joint of a skeleton given in the job instead of a TGF file.
+struct JointSpec {
+  Eigen::Vector3d position;
+  int parent = -1;  ///< joint index; -1 for a root joint
+};
+
+/// A rotation-vector keyframe: per bone an axis * angle in DEGREES, relative to the parent bone.
+struct PoseKey {
+  int frame = 0;
+  std::vector<int> bones;                   ///< bones named by this key; the others are not rotated
+  std::vector<Eigen::Vector3d> rotations;   ///< per named bone: axis * angle in degrees
+  std::string json_path;                    ///< for error messages (e.g. a bone index out of range)
+};
+
+struct ExampleSpec {
+  std::string mesh, pose;  ///< example mesh (rest connectivity) and its pose (DMAT quaternions)
+};
+
+struct SkeletalJob {
+  std::string rest;                     ///< rest mesh file
+  std::string skeleton;                 ///< TGF file; empty if `joints` is used
+  std::vector<JointSpec> joints;        ///< inline skeleton (bones = joint -> parent edges)
+  std::string handles;                  ///< DMAT per-vertex bone index; empty if selectors are used
+  std::vector<HandleSelector> selectors;
+  std::string method = "poisson";       ///< poisson | lbs | dqs | context
+  std::string pin = "translation";      ///< translation | root-handle
+  int root = -1;                        ///< root bone; -1 = the bone leaving the root joint with a handle
+  double cutoff = 0.95;                 ///< per-face truncation of influences (section 2.5); 1 = off
+  bool repair = false;                  ///< let the mesh loader remove zero-area faces
+  // Poses: either a DMAT of quaternions (K rows per frame) or rotation-vector keys.
+  std::string pose_dmat;
+  int pose_ramp = 0;                    ///< >0: the DMAT holds one target pose, reached by slerp over this many frames
+  int first_frame = 1;                  ///< frame number of the DMAT's first pose
+  std::vector<PoseKey> keys;
+  std::vector<ExampleSpec> examples;    ///< context method (section 2.3.3)
+  double anchor_fraction = 0.02;        ///< compact examples (section 2.4)
+};
+
+/// A keyframe of a planar job: a target cage (cauchy-green, szego) or control-point targets (p2p, mls).
+struct PlanarKey {
+  int frame = 0;
+  Eigen::VectorXcd cage;      ///< target cage vertices, same count and order as the source cage
+  Eigen::VectorXcd controls;  ///< control-point targets
+  std::string json_path;
+};
+
+struct PlanarJob {
+  std::string image;                 ///< source image; empty if only a mesh is deformed
+  std::string mesh;                  ///< optional 2D OBJ (z = 0) mapped vertex by vertex
+  Eigen::VectorXcd cage;             ///< cage vertices in pixel coordinates (as given; oriented later)
+  std::string cage_obj;              ///< cage from an OBJ polyline instead
+  std::string method = "cauchy-green";  ///< cauchy-green | szego | p2p | mls
+  Eigen::VectorXcd controls;         ///< control points (p2p, mls)
+  double lambda = 1e-3;              ///< p2p smoothness weight
+  double alpha = 1.0;                ///< mls weight exponent
+  double density = 8.0;              ///< triangulation: longest edge in pixels
+  int szego_samples = 16;            ///< boundary samples per cage edge for Szegő
+  std::string precision = "double";  ///< coordinate matrix storage: double | float
+  int supersamples = 4;              ///< antialiasing: samples per pixel side
+  std::vector<PlanarKey> keys;
+};
+
+struct Job {
+  std::string file;       ///< the job file as given
+  std::string dir;        ///< its folder (absolute)
+  std::string kind;       ///< skeletal | planar
+  std::string frames;     ///< default frame spec; empty = every frame the poses/keys define
+  std::string cache_dir;  ///< stage cache folder (absolute)
+  OutputSpec output;
+  SkeletalJob skeletal;
+  PlanarJob planar;
+};
+
+/// Read and validate a job file. Every error names the file and the JSON path of the bad field.
+/// @throws JobError (exit 2)
+Job load_job(const std::string& path);
+
+/// Parse a job from JSON text (`file` names it in errors; relative paths resolve against `dir`).
+Job parse_job(const std::string& text, const std::string& file, const std::string& dir);
+
+}  // namespace deform

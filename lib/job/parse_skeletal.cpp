@@ -1,0 +1,150 @@
+// The fields of a `"kind": "skeletal"` job (thesis chapter 2).
+#include "job/job.hpp"
+#include "job/job_parse_common.hpp"
+
+namespace deform {
+namespace {
+
+Eigen::Vector3d vec3(const JsonValue& v) {
+  const auto n = v.as_numbers(3);
+  return Eigen::Vector3d(n[0], n[1], n[2]);
+}
+
+void parse_selectors(const JsonValue& v, SkeletalJob& s) {
+  for (const JsonValue& e : v.elements()) {
+    JsonObject o(e);
+    HandleSelector sel;
+    sel.json_path = e.path();
+    sel.bone = o.get("bone").as_int();
+    if (sel.bone < 0) o.get("bone").fail("expected a bone index >= 0");
+    const auto sphere = o.find("sphere");
+    const auto box = o.find("box");
+    if (bool(sphere) == bool(box)) e.fail("give exactly one of \"sphere\" or \"box\"");
+    if (sphere) {
+      JsonObject so(*sphere);
+      sel.shape = "sphere";
+      sel.center = vec3(so.get("center"));
+      sel.radius = so.get("radius").as_number();
+      if (sel.radius <= 0) so.get("radius").fail("expected a positive radius");
+      so.finish();
+    } else {
+      JsonObject bo(*box);
+      sel.shape = "box";
+      sel.min = vec3(bo.get("min"));
+      sel.max = vec3(bo.get("max"));
+      if ((sel.max.array() < sel.min.array()).any()) bo.get("max").fail("is below \"min\" in some coordinate");
+      bo.finish();
+    }
+    o.finish();
+    s.selectors.push_back(sel);
+  }
+  if (s.selectors.empty()) v.fail("expected at least one handle selector");
+}
+
+void parse_poses(const JsonValue& v, const std::string& dir, SkeletalJob& s) {
+  JsonObject o(v);
+  const auto dmat = o.find("dmat");
+  const auto keys = o.find("keys");
+  if (bool(dmat) == bool(keys)) v.fail("give exactly one of \"dmat\" (quaternions) or \"keys\" (rotation vectors)");
+  if (dmat) {
+    s.pose_dmat = input_path(*dmat, dir);
+    s.pose_ramp = o.get_int("ramp", 0);
+    if (s.pose_ramp < 0) o.get("ramp").fail("expected a frame count >= 0");
+    s.first_frame = o.get_int("first_frame", 1);
+  } else {
+    int last = 0;
+    for (const JsonValue& e : keys->elements()) {
+      JsonObject ko(e);
+      PoseKey k;
+      k.json_path = e.path();
+      k.frame = ko.get("frame").as_int();
+      if (!s.keys.empty() && k.frame <= last) ko.get("frame").fail("key frames must increase");
+      last = k.frame;
+      const auto rot = ko.find("rotations");
+      const auto bones = ko.find("bones");
+      if (rot && bones) e.fail("give \"rotations\" (one per bone) or \"bones\" (by index), not both");
+      if (rot) {
+        int i = 0;
+        for (const JsonValue& r : rot->elements()) {
+          k.bones.push_back(i++);
+          k.rotations.push_back(vec3(r));
+        }
+      } else if (bones) {
+        JsonObject bo(*bones);
+        for (auto it = bones->raw().begin(); it != bones->raw().end(); ++it) {
+          const JsonValue r = *bo.find(it.key());
+          size_t used = 0;
+          int idx = -1;
+          try {
+            idx = std::stoi(it.key(), &used);
+          } catch (...) {
+          }
+          if (idx < 0 || used != it.key().size()) r.fail("bone keys are 0-based bone indices");
+          k.bones.push_back(idx);
+          k.rotations.push_back(vec3(r));
+        }
+        bo.finish();
+      }
+      ko.finish();
+      s.keys.push_back(std::move(k));
+    }
+    if (s.keys.empty()) keys->fail("expected at least one key");
+  }
+  o.finish();
+}
+
+}  // namespace
+
+void parse_skeletal(const JsonObject& top, Job& job) {
+  SkeletalJob& s = job.skeletal;
+  s.rest = input_path(top.get("rest"), job.dir);
+  s.repair = top.get_bool("repair", false);
+  const JsonValue sk = top.get("skeleton");
+  if (sk.is_string()) {
+    s.skeleton = input_path(sk, job.dir);
+  } else {
+    JsonObject so(sk);
+    const JsonValue joints = so.get("joints");
+    for (const JsonValue& e : joints.elements()) {
+      JsonObject jo(e);
+      JointSpec js;
+      js.position = vec3(jo.get("position"));
+      js.parent = jo.get_int("parent", -1);
+      if (js.parent < -1 || js.parent >= static_cast<int>(joints.size()) || js.parent == static_cast<int>(s.joints.size()))
+        jo.get("parent").fail("expected -1 or the index of another joint");
+      jo.finish();
+      s.joints.push_back(js);
+    }
+    if (s.joints.size() < 2) joints.fail("expected at least two joints (one bone)");
+    so.finish();
+  }
+  const JsonValue h = top.get("handles");
+  if (h.is_string()) s.handles = input_path(h, job.dir);
+  else parse_selectors(h, s);
+  parse_poses(top.get("poses"), job.dir, s);
+  s.method = top.get_choice("method", {"poisson", "lbs", "dqs", "context"}, "poisson");
+  s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");
+  s.root = top.get_int("root", -1);
+  if (s.root < -1) top.get("root").fail("expected a bone index >= 0");
+  s.cutoff = top.get_number("cutoff", 0.95);
+  if (!(s.cutoff > 0 && s.cutoff <= 1)) top.get("cutoff").fail("expected a cut-off in (0, 1]");
+  if (auto ex = top.find("examples")) {
+    for (const JsonValue& e : ex->elements()) {
+      JsonObject eo(e);
+      s.examples.push_back({input_path(eo.get("mesh"), job.dir), input_path(eo.get("pose"), job.dir)});
+      eo.finish();
+    }
+  }
+  if (auto an = top.find("anchors")) {
+    JsonObject ao(*an);
+    s.anchor_fraction = ao.get_number("fraction", 0.02);
+    if (!(s.anchor_fraction > 0 && s.anchor_fraction <= 1)) ao.get("fraction").fail("expected a fraction in (0, 1]");
+    ao.finish();
+  }
+  if (s.method == "context") {
+    if (s.examples.empty()) top.get("method").fail("the context method needs \"examples\"");
+    top.get("method").fail("the context method (examples and anchors, thesis 2.3.3-2.4) is not available in this version");
+  }
+}
+
+}  // namespace deform

@@ -1,0 +1,169 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.hpp"
+#include <nlohmann/json.hpp>
+
+#include "job/job.hpp"
+
+using namespace deform;
+using nlohmann::json;
+
+namespace {
+const std::string kData = DEFORM_SHARED_DATA "/skinning/context-aware";
+
+json skeletal_job() {
+  return json{{"kind", "skeletal"},
+              {"rest", "rest.obj"},
+              {"skeleton", "skeleton.tgf"},
+              {"handles", "handles.dmat"},
+              {"poses", {{"dmat", "pose.dmat"}}},
+              {"method", "poisson"},
+              {"output", {{"mesh", "out/human.####.obj"}, {"report", "out/report.json"}}}};
+}
+json planar_job() {
+  return json{{"kind", "planar"},
+              {"cage", {{"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}}},
+              {"method", "cauchy-green"},
+              {"keys", {{{"frame", 1}, {"cage", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}},
+                        {{"frame", 10}, {"cage", {{0, 0}, {120, 0}, {100, 100}, {0, 100}}}}}},
+              {"output", {{"mesh", "out/p.####.obj"}}}};
+}
+
+// Parses `j` and returns the error message (empty if it parsed).
+std::string error_of(const json& j) {
+  try {
+    parse_job(j.dump(), "job.json", kData);
+  } catch (const JobError& e) {
+    CHECK(e.exit_code() == kExitBadJob);
+    return e.what();
+  }
+  return "";
+}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("a valid skeletal job parses into typed fields with resolved paths") {
+  const Job job = parse_job(skeletal_job().dump(), "job.json", kData);
+  CHECK(job.kind == "skeletal");
+  CHECK(job.skeletal.rest == kData + "/rest.obj");
+  CHECK(job.skeletal.pose_dmat == kData + "/pose.dmat");
+  CHECK(job.skeletal.method == "poisson");
+  CHECK(job.skeletal.pin == "translation");
+  CHECK(job.skeletal.cutoff == 0.95);
+  CHECK(job.output.mesh == kData + "/out/human.####.obj");
+  CHECK(job.cache_dir == kData + "/out/cache");
+}
+
+TEST_CASE("a valid planar job parses keys as complex points") {
+  const Job job = parse_job(planar_job().dump(), "job.json", kData);
+  REQUIRE(job.planar.keys.size() == 2);
+  CHECK(job.planar.keys[1].cage[1] == std::complex<double>(120, 0));
+  CHECK(job.planar.cage.size() == 4);
+}
+
+TEST_CASE("each kind of job mistake names the file, the JSON path and what was expected") {
+  SECTION("malformed JSON") {
+    std::string msg;
+    try {
+      parse_job("{\"kind\": \"planar\",", "job.json", kData);
+    } catch (const JobError& e) {
+      msg = e.what();
+    }
+    CHECK(contains(msg, "job.json: malformed JSON"));
+  }
+  SECTION("unknown field, a typo") {
+    json j = skeletal_job();
+    j["metod"] = "lbs";
+    CHECK(contains(error_of(j), "job.json: /metod: unknown field"));
+  }
+  SECTION("unknown nested field") {
+    json j = skeletal_job();
+    j["output"]["mesh_pattern"] = "x.obj";
+    CHECK(contains(error_of(j), "/output/mesh_pattern: unknown field"));
+  }
+  SECTION("missing required field") {
+    json j = skeletal_job();
+    j.erase("rest");
+    CHECK(contains(error_of(j), "job.json: /rest: required field is missing"));
+  }
+  SECTION("wrong type") {
+    json j = skeletal_job();
+    j["cutoff"] = "high";
+    CHECK(contains(error_of(j), "/cutoff: expected a number, found string"));
+  }
+  SECTION("value out of range") {
+    json j = skeletal_job();
+    j["cutoff"] = 1.5;
+    CHECK(contains(error_of(j), "/cutoff: expected a cut-off in (0, 1]"));
+  }
+  SECTION("not one of the choices") {
+    json j = skeletal_job();
+    j["method"] = "arap";
+    CHECK(contains(error_of(j), "/method: 'arap' is not one of: poisson, lbs, dqs, context"));
+  }
+  SECTION("missing input file") {
+    json j = skeletal_job();
+    j["handles"] = "nothere.dmat";
+    CHECK(contains(error_of(j), "/handles: file not found: " + kData + "/nothere.dmat"));
+  }
+  SECTION("bad frame spec") {
+    json j = skeletal_job();
+    j["frames"] = "10-1";
+    CHECK(contains(error_of(j), "/frames: frame spec '10-1'"));
+  }
+  SECTION("bad output extension") {
+    json j = skeletal_job();
+    j["output"]["mesh"] = "out/a.####.stl";
+    CHECK(contains(error_of(j), "/output/mesh: expected a file ending in .obj or .ply"));
+  }
+  SECTION("a point of the wrong length, deep in an array") {
+    json j = planar_job();
+    j["keys"][1]["cage"][2] = {100, 100, 3};
+    CHECK(contains(error_of(j), "/keys/1/cage/2: expected 2 numbers, found 3"));
+  }
+  SECTION("a target cage with a different vertex count") {
+    json j = planar_job();
+    j["keys"][1]["cage"].erase(3);
+    CHECK(contains(error_of(j), "/keys/1/cage: has 3 vertices; the cage has 4"));
+  }
+  SECTION("key frames out of order") {
+    json j = planar_job();
+    j["keys"][1]["frame"] = 1;
+    CHECK(contains(error_of(j), "/keys/1/frame: key frames must increase"));
+  }
+  SECTION("NaN cannot be written in JSON, and null is not a number") {
+    json j = planar_job();
+    j["keys"][0]["cage"][0][0] = nullptr;
+    CHECK(contains(error_of(j), "/keys/0/cage/0/0: expected a number, found null"));
+  }
+  SECTION("p2p without control points") {
+    json j = planar_job();
+    j["method"] = "p2p";
+    CHECK(contains(error_of(j), "/controls: required field is missing"));
+  }
+  SECTION("a selector with both shapes") {
+    json j = skeletal_job();
+    j["handles"] = json::array({{{"bone", 0}, {"sphere", {{"center", {0, 0, 0}}, {"radius", 1}}}, {"box", {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}}}}});
+    CHECK(contains(error_of(j), "/handles/0: give exactly one of \"sphere\" or \"box\""));
+  }
+  SECTION("a pose key bone that is not an index") {
+    json j = skeletal_job();
+    j["poses"] = {{"keys", {{{"frame", 1}, {"bones", {{"elbow", {0, 0, 90}}}}}}}};
+    CHECK(contains(error_of(j), "/poses/keys/0/bones/elbow: bone keys are 0-based bone indices"));
+  }
+  SECTION("a wrong kind") {
+    json j = skeletal_job();
+    j["kind"] = "volumetric";
+    CHECK(contains(error_of(j), "/kind: 'volumetric' is not one of: skeletal, planar"));
+  }
+}
+
+TEST_CASE("rotation-vector keys accept bones by index and full rotation lists") {
+  json j = skeletal_job();
+  j["poses"] = {{"keys", {{{"frame", 1}, {"bones", {{"1", {0, 0, 0}}}}}, {{"frame", 48}, {"rotations", {{0, 0, 0}, {0, 0, 360}}}}}}};
+  const Job job = parse_job(j.dump(), "job.json", kData);
+  REQUIRE(job.skeletal.keys.size() == 2);
+  CHECK(job.skeletal.keys[0].bones == std::vector<int>{1});
+  CHECK(job.skeletal.keys[1].bones == std::vector<int>{0, 1});
+  CHECK(job.skeletal.keys[1].rotations[1].z() == 360.0);
+}
