@@ -1,0 +1,138 @@
+#include "planar/cage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace deform {
+namespace {
+
+double cross(std::complex<double> a, std::complex<double> b) { return a.real() * b.imag() - a.imag() * b.real(); }
+double dot(std::complex<double> a, std::complex<double> b) { return a.real() * b.real() + a.imag() * b.imag(); }
+
+/// Distance from p to the closed segment [a, b].
+double point_segment_distance(std::complex<double> p, std::complex<double> a, std::complex<double> b) {
+  const std::complex<double> d = b - a;
+  const double len2 = std::norm(d);
+  double t = len2 > 0 ? dot(p - a, d) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::abs(p - (a + t * d));
+}
+
+/// True if the closed segments [a, b] and [c, d] cross or come within tol of each other.
+bool segments_meet(std::complex<double> a, std::complex<double> b, std::complex<double> c,
+                   std::complex<double> d, double tol) {
+  const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a);
+  const double o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+    return true;  // proper crossing
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)}) <= tol;
+}
+
+std::string fmt_point(std::complex<double> p) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "(" << p.real() << ", " << p.imag() << ")";
+  return s.str();
+}
+
+double bbox_diagonal(const Eigen::VectorXcd& z) {
+  const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff();
+  const double y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
+  return std::hypot(x1 - x0, y1 - y0);
+}
+
+}  // namespace
+
+double signed_area(const Eigen::VectorXcd& z) {
+  const long n = z.size();
+  double a = 0;
+  for (long j = 0; j < n; ++j) a += cross(z[j], z[(j + 1) % n]);
+  return 0.5 * a;
+}
+
+double cage_scale(const Cage& cage) { return bbox_diagonal(cage.z); }
+
+Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
+  const long n = points.size();
+  auto fail = [&](const std::string& msg) { throw InputError(source_name, "cage: " + msg); };
+  if (n < 3) fail("has " + std::to_string(n) + " vertices; a cage needs at least 3");
+  for (long j = 0; j < n; ++j)
+    if (!std::isfinite(points[j].real()) || !std::isfinite(points[j].imag()))
+      fail("vertex " + std::to_string(j) + " is not a finite number (NaN or infinite)");
+  const double tol = 1e-12 * bbox_diagonal(points);
+  // Zero-length edges first: they are the common case of a repeated vertex and name the edge.
+  for (long j = 0; j < n; ++j) {
+    const long k = (j + 1) % n;
+    if (std::abs(points[k] - points[j]) <= tol)
+      fail("edge " + std::to_string(j) + "-" + std::to_string(k) + " has zero length (vertices " +
+           std::to_string(j) + " and " + std::to_string(k) + " coincide at " + fmt_point(points[j]) + ")");
+  }
+  for (long i = 0; i < n; ++i)
+    for (long j = i + 2; j < n; ++j)
+      if (std::abs(points[i] - points[j]) <= tol)
+        fail("vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated at " +
+             fmt_point(points[i]));
+  const double area = signed_area(points);
+  const double diag = tol / 1e-12;
+  if (std::abs(area) <= 1e-12 * diag * diag)
+    fail("has zero area (its vertices are collinear)");
+  // Adjacent edges meet at their shared vertex; they are bad only if the second folds back onto the
+  // first (collinear, opposite directions), which makes the polygon overlap itself.
+  for (long j = 0; j < n; ++j) {
+    const long p = (j + n - 1) % n, q = (j + 1) % n;
+    const auto u = points[j] - points[p], v = points[q] - points[j];
+    if (std::abs(cross(u, v)) <= 1e-12 * std::abs(u) * std::abs(v) && dot(u, v) < 0)
+      fail("edges " + std::to_string(p) + "-" + std::to_string(j) + " and " + std::to_string(j) + "-" +
+           std::to_string(q) + " fold back onto each other at vertex " + std::to_string(j));
+  }
+  for (long i = 0; i < n; ++i)
+    for (long j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      const long i1 = (i + 1) % n, j1 = (j + 1) % n;
+      if (segments_meet(points[i], points[i1], points[j], points[j1], tol))
+        fail("is self-intersecting: edge " + std::to_string(i) + "-" + std::to_string(i1) + " meets edge " +
+             std::to_string(j) + "-" + std::to_string(j1));
+    }
+  Cage cage;
+  cage.was_clockwise = area < 0;
+  cage.z = cage.was_clockwise ? Eigen::VectorXcd(points.reverse()) : points;
+  return cage;
+}
+
+Eigen::VectorXcd orient_like(const Cage& cage, const Eigen::VectorXcd& values) {
+  if (values.size() != cage.z.size())
+    throw InputError("", "cage: has " + std::to_string(values.size()) + " vertices; the source cage has " +
+                             std::to_string(cage.z.size()));
+  return cage.was_clockwise ? Eigen::VectorXcd(values.reverse()) : values;
+}
+
+int cage_index(const Cage& cage, int input_index) {
+  return cage.was_clockwise ? static_cast<int>(cage.z.size()) - 1 - input_index : input_index;
+}
+
+Eigen::Array<bool, Eigen::Dynamic, 1> inside_cage(const Cage& cage, const Eigen::VectorXcd& points) {
+  const long n = cage.z.size();
+  const double tol = 1e-12 * cage_scale(cage);
+  Eigen::Array<bool, Eigen::Dynamic, 1> in(points.size());
+  for (long i = 0; i < points.size(); ++i) {
+    const auto p = points[i];
+    bool inside = false, on_boundary = false;
+    for (long j = 0; j < n && !on_boundary; ++j) {
+      const auto a = cage.z[j], b = cage.z[(j + 1) % n];
+      if (point_segment_distance(p, a, b) <= tol) on_boundary = true;
+      // crossing number: edges straddling the horizontal line through p, crossed right of p
+      if ((a.imag() > p.imag()) != (b.imag() > p.imag())) {
+        const double x = a.real() + (p.imag() - a.imag()) * (b.real() - a.real()) / (b.imag() - a.imag());
+        if (x > p.real()) inside = !inside;
+      }
+    }
+    in[i] = inside || on_boundary;
+  }
+  return in;
+}
+
+}  // namespace deform
