@@ -1,0 +1,53 @@
+#pragma once
+// Reading triangle meshes (OBJ, OFF, PLY) into the exchange struct, with the checks of mesh_check.
+#include <string>
+
+#include "mesh/mesh_check.hpp"
+#include "mesh/tri_mesh.hpp"
+
+namespace deform {
+
+/// How read_mesh reads and what it may change.
+struct MeshReadOptions {
+  /// Remove degenerate faces (zero area or a repeated index) and then unreferenced vertices
+  /// (repair_mesh) before the checks. This RENUMBERS vertices when any are removed, so per-vertex
+  /// data (handles.dmat) no longer lines up: only on request, and the removals are in `repair_log`.
+  bool repair = false;
+  /// Read OBJ and OFF with OpenMesh instead of deform's own parser (PLY always uses OpenMesh).
+  /// Measured on the 18k-vertex human: OpenMesh's OBJ reader takes 47 ms against ~10 ms for
+  /// deform's parser plus all checks, it parses coordinates through float (values agree only to
+  /// float rounding, 1.2e-7 relative), and its count check can only say that something was dropped,
+  /// not which face. Kept as the cross-check oracle of the tests.
+  bool use_openmesh = false;
+  /// Relative zero-area tolerance (see kZeroAreaRel).
+  double zero_area_rel = kZeroAreaRel;
+  /// Out, optional: what repair removed (set when repair is true).
+  MeshRepair* repair_log = nullptr;
+  /// Out, optional: the report of check_mesh on the returned mesh (components, boundary loops).
+  MeshReport* report = nullptr;
+};
+
+/// Read a triangle mesh, keeping the file's vertex order and count exactly.
+///
+/// Formats by extension (case-insensitive): `.obj` (`v x y z [extras]`, `f` with `a`, `a/b`,
+/// `a/b/c`, `a//c` and negative indices; other records ignored), `.off` (ASCII, also COFF/NOFF:
+/// per-vertex extras and face colours ignored; `#` comments), `.ply` (ASCII or binary, through
+/// OpenMesh). Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first
+/// corner, in file order: exact for convex polygons; a non-convex polygon's fan may fold or give a
+/// zero-area triangle, which the checks then refuse.
+///
+/// OpenMesh silently drops or duplicates vertices of non-manifold or repeated-index faces: when it
+/// is used, its vertex and face counts are compared with the counts in the file and the mesh is
+/// refused if they differ.
+///
+/// @param path  mesh file
+/// @param opt   options (repair, reader), see MeshReadOptions
+/// @return      #V by 3 positions, #F by 3 0-based indices
+/// @throws InputError naming the file and, for each refusal, the face/vertex/line and the problem:
+///   missing or unreadable file, unknown extension, truncated file (fewer records than announced, a
+///   face or vertex line cut short), non-numeric token, index out of range, non-finite coordinate,
+///   repeated index in a face, zero-area face, edge shared by more than two faces, inconsistently
+///   oriented neighbours, non-manifold vertex, no faces, OpenMesh count mismatch.
+TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt = {});
+
+}  // namespace deform

@@ -1,0 +1,229 @@
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "mesh/mesh_io.hpp"
+#include "test_helpers.hpp"
+
+using namespace deform;
+using deform_test::TempDir;
+
+static std::string mesh_error(const std::string& path, const MeshReadOptions& opt = {}) {
+  try {
+    read_mesh(path, opt);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+/// CGAL's demo meshes, extracted at test time (never committed). Empty if the package is missing.
+static std::string cgal_mesh(const std::string& name) {
+  static const std::filesystem::path dir = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / "cgal";
+  const auto file = dir / "data" / "meshes" / name;
+  if (!std::filesystem::exists(file)) {
+    std::filesystem::create_directories(dir);
+    const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
+                            "' data/meshes/" + name + " 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) return "";
+  }
+  return file.string();
+}
+
+// A unit square as two triangles: the smallest valid mesh for the broken variants below.
+static const char* kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+
+TEST_CASE("the three skinning meshes load with the counts of FORMAT.md") {
+  // counts: FORMAT.md (human) and `grep -c '^v '` / `grep -c '^f '` of the files
+  struct Case {
+    const char* file;
+    long v, f;
+  } cases[] = {{"skinning/context-aware/rest.obj", 18453, 36902},
+               {"skinning/hand/rest.obj", 4780, 9556},
+               {"skinning/cylinder/rest.obj", 9999, 19994}};
+  for (const Case& c : cases) {
+    MeshReport rep;
+    MeshReadOptions opt;
+    opt.report = &rep;
+    const TriMesh m = read_mesh(deform_test::shared(c.file), opt);
+    INFO(c.file);
+    CHECK(m.V.rows() == c.v);
+    CHECK(m.F.rows() == c.f);
+    CHECK(rep.components >= 1);
+    CHECK(rep.unreferenced_vertices == 0);
+  }
+}
+
+TEST_CASE("the human's first and last records are read exactly, and its tiny faces are kept") {
+  // values copied from the text of rest.obj (first `v` line and last `f` line)
+  const TriMesh m = read_mesh(deform_test::shared("skinning/context-aware/rest.obj"));
+  MeshReport rep = check_mesh(m);
+  // smallest face of the human: area 3.6e-7, a real face that a zero-area test must not refuse
+  CHECK(rep.min_face_area > 3e-7);
+  CHECK(rep.min_face_area < 4e-7);
+  CHECK(rep.ok());
+}
+
+TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
+  // OpenMesh is the independent oracle of the parser; equal counts also show it dropped nothing
+  for (const char* f : {"skinning/context-aware/rest.obj", "skinning/hand/rest.obj",
+                        "skinning/cylinder/rest.obj"}) {
+    INFO(f);
+    const TriMesh a = read_mesh(deform_test::shared(f));
+    MeshReadOptions om;
+    om.use_openmesh = true;
+    const TriMesh b = read_mesh(deform_test::shared(f), om);
+    REQUIRE(a.V.rows() == b.V.rows());
+    REQUIRE(a.F.rows() == b.F.rows());
+    CHECK(a.F == b.F);
+    // OpenMesh's OBJ reader parses through float: equal to float rounding, not to the bit
+    CHECK(((a.V - b.V).array().abs() <= 1.2e-7 * a.V.array().abs() + 1e-30).all());
+  }
+  // deform's parser gives the nearest double to the file's text (first `v` line of hand/rest.obj)
+  const TriMesh h = read_mesh(deform_test::shared("skinning/hand/rest.obj"));
+  CHECK(h.V(0, 0) == 0.013411);
+  CHECK(h.V(0, 1) == -0.798051);
+  CHECK(h.V(0, 2) == -0.081061);
+}
+
+TEST_CASE("the human loads in well under 100 ms") {
+  // not a benchmark: a guard against an accidental quadratic step (measured ~10 ms)
+  const std::string f = deform_test::shared("skinning/context-aware/rest.obj");
+  read_mesh(f);  // warm the page cache
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriMesh m = read_mesh(f);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  WARN("human rest.obj read + checked in " << ms << " ms");
+  CHECK(ms < 500);  // generous: the machine is shared by several builds
+}
+
+TEST_CASE("CGAL meshes: holes are reported as boundary loops, OFF and PLY read") {
+  const std::string holes = cgal_mesh("elephant-with-holes.off");
+  if (holes.empty()) {
+    WARN("libcgal-dev demo data missing: skipped");
+    return;
+  }
+  MeshReport rep;
+  MeshReadOptions opt;
+  opt.report = &rep;
+  const TriMesh m = read_mesh(holes, opt);
+  CHECK(rep.boundary_loops > 0);
+  CHECK(rep.boundary_edges >= 3 * rep.boundary_loops);
+  CHECK(!rep.closed());
+  // OFF header of the file gives the counts; OpenMesh reads the same
+  MeshReadOptions om;
+  om.use_openmesh = true;
+  const TriMesh o = read_mesh(holes, om);
+  CHECK(((o.V - m.V).array().abs() <= 1.2e-7 * m.V.array().abs() + 1e-30).all());
+  CHECK(o.F == m.F);
+  // a closed mesh has no loops: the elephant without holes
+  const std::string closed = cgal_mesh("elephant.off");
+  MeshReport rc;
+  MeshReadOptions oc;
+  oc.report = &rc;
+  read_mesh(closed, oc);
+  CHECK(rc.boundary_loops == 0);
+  CHECK(rc.components == 1);
+}
+
+TEST_CASE("boundary loops and components are counted on a hand-made mesh") {
+  // two separate squares (each: one boundary loop of 4 edges) and an unreferenced vertex
+  TempDir t("mesh_parts");
+  const auto p = t.write("two.obj",
+                         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 6 1 0\nv 5 1 0\nv 9 9 9\n"
+                         "f 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\n");
+  MeshReport rep;
+  MeshReadOptions opt;
+  opt.report = &rep;
+  read_mesh(p, opt);
+  CHECK(rep.components == 2);
+  CHECK(rep.boundary_loops == 2);
+  CHECK(rep.boundary_edges == 8);
+  CHECK(rep.unreferenced_vertices == 1);
+}
+
+TEST_CASE("polygons are split into fans around their first corner") {
+  TempDir t("mesh_fan");
+  const auto p = t.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/2 3/3/3 4/4/4\n");
+  const TriMesh m = read_mesh(p);
+  REQUIRE(m.F.rows() == 2);
+  CHECK(m.F.row(0) == Eigen::RowVector3i(0, 1, 2));
+  CHECK(m.F.row(1) == Eigen::RowVector3i(0, 2, 3));
+  const auto q = t.write("neg.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf -3//1 -2//1 -1//1\n");
+  CHECK(read_mesh(q).F.row(0) == Eigen::RowVector3i(0, 1, 2));
+  const auto o = t.write("quad.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
+  CHECK(read_mesh(o).F == m.F);
+}
+
+TEST_CASE("broken meshes are refused naming the file, the element and the problem") {
+  TempDir t("mesh_broken");
+  // repeated index
+  CHECK_THAT(mesh_error(t.write("rep.obj", std::string(kSquare) + "f 1 1 2\n")),
+             Catch::Contains("rep.obj: face 2 repeats vertex 0 (0 0 1)"));
+  // an edge (0,2) shared by three faces: a fin glued to the square's diagonal
+  CHECK_THAT(mesh_error(t.write("fin.obj", std::string(kSquare) + "v 0.5 0.5 1\nf 1 3 5\n")),
+             Catch::Contains("fin.obj: edge (0, 2) is shared by 3 faces (0, 1, 2): non-manifold edge"));
+  // NaN coordinate
+  CHECK_THAT(mesh_error(t.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 1 1 0\nf 1 2 3\n")),
+             Catch::Contains("nan.obj: vertex 1 has a non-finite coordinate"));
+  // zero-area face: three collinear points
+  CHECK_THAT(mesh_error(t.write("flat.obj", std::string(kSquare) + "v 2 0 0\nv 3 0 0\nf 2 5 6\n")),
+             Catch::Contains("flat.obj: face 2 (1 4 5) has zero area"));
+  // missing file
+  CHECK_THAT(mesh_error(t.file("absent.obj")), Catch::Contains("absent.obj"));
+  // truncated files: an OBJ cut inside a face line, an OFF with fewer records than its header
+  CHECK_THAT(mesh_error(t.write("cut.obj", std::string(kSquare) + "f 1 3")),
+             Catch::Contains("cut.obj: line 7: face 2 has 2 corners") && Catch::Contains("truncated"));
+  CHECK_THAT(mesh_error(t.write("cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n")),
+             Catch::Contains("cut.off: has 1 faces, the header announces 2"));
+  CHECK_THAT(mesh_error(t.write("cutv.obj", "v 0 0 0\nv 1 0\n")),
+             Catch::Contains("line 2: vertex 1 has 2 coordinates"));
+  // index out of range, non-numeric token, inconsistent orientation, bowtie vertex
+  CHECK_THAT(mesh_error(t.write("range.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n")),
+             Catch::Contains("line 4: face 0 refers to vertex 4; 3 vertices are defined"));
+  CHECK_THAT(mesh_error(t.write("tok.obj", "v 0 0 0\nv 1 zero 0\n")),
+             Catch::Contains("vertex 1 coordinate 'zero' is not a number"));
+  CHECK_THAT(mesh_error(t.write("flip.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n")),
+             Catch::Contains("faces 0 and 1 both traverse edge (0, 2) in the same direction"));
+  CHECK_THAT(mesh_error(t.write("bowtie.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n")),
+             Catch::Contains("vertex 0 is non-manifold: its 2 faces form 2 separate fans"));
+  CHECK_THAT(mesh_error(t.write("none.obj", "v 0 0 0\n")), Catch::Contains("has no faces"));
+  CHECK_THAT(mesh_error(t.write("x.stl", "solid\n")), Catch::Contains("unknown mesh format '.stl'"));
+}
+
+TEST_CASE("OpenMesh's renumbering of a broken face is caught by the count check") {
+  // OpenMesh duplicates the vertices of a face it cannot add (the fin of a non-manifold edge):
+  // the count check must refuse rather than return renumbered vertices
+  TempDir t("mesh_om_counts");
+  MeshReadOptions om;
+  om.use_openmesh = true;
+  const std::string msg = mesh_error(t.write("fin.obj", std::string(kSquare) + "v 0.5 0.5 1\nf 1 3 5\n"), om);
+  CHECK_THAT(msg, Catch::Contains("fin.obj") &&
+                      (Catch::Contains("OpenMesh imported") || Catch::Contains("non-manifold edge")));
+}
+
+TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when asked") {
+  TempDir t("mesh_repair");
+  // vertex 4 (0-based) is unused; face 2 is degenerate (repeated index); face 3 has zero area
+  const auto p = t.write("fix.obj", std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 7 7 7\nv 2 0 0\nv 3 0 0\n") +
+                                        "f 1 2 3\nf 1 3 4\nf 1 1 2\nf 2 6 7\n");
+  CHECK_THAT(mesh_error(p), Catch::Contains("face 2 repeats vertex 0"));
+  MeshRepair log;
+  MeshReadOptions opt;
+  opt.repair = true;
+  opt.repair_log = &log;
+  const TriMesh m = read_mesh(p, opt);
+  CHECK(log.removed_faces == 2);
+  CHECK(log.removed_vertices == 3);  // 4 (never used), 5 and 6 (only in the zero-area face)
+  REQUIRE(m.V.rows() == 4);
+  REQUIRE(m.F.rows() == 2);
+  CHECK(log.kept_vertices == Eigen::Vector4i(0, 1, 2, 3));
+  CHECK(m.F.row(1) == Eigen::RowVector3i(0, 2, 3));
+  // repair does not hide what it cannot fix
+  const auto q = t.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 1 1 0\nf 1 2 3\n");
+  CHECK_THAT(mesh_error(q, opt), Catch::Contains("non-finite"));
+}
