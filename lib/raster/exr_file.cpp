@@ -1,0 +1,45 @@
+#include "raster/exr_file.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace deform {
+
+void write_exr_channels(const std::string& path, const ExrLayout& layout, const float* first,
+                        long xstride, long ystride) {
+  if (layout.width <= 0 || layout.height <= 0 || layout.channels.empty())
+    throw RuntimeFailure("cannot write " + path + ": empty image");
+  OIIO::ImageSpec spec(layout.width, layout.height, static_cast<int>(layout.channels.size()),
+                       layout.half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  spec.x = layout.x;
+  spec.y = layout.y;
+  spec.full_x = 0;
+  spec.full_y = 0;
+  spec.full_width = layout.display_width;
+  spec.full_height = layout.display_height;
+  spec.channelnames = layout.channels;
+  spec.alpha_channel = layout.alpha_channel;
+  spec.attribute("compression", layout.compression);
+  // Reproducible bytes (DESIGN.md section 5): a fixed DateTime, nothing naming the host or the version.
+  spec.attribute("DateTime", "1970:01:01 00:00:00");
+  spec.erase_attribute("Software");
+  spec.erase_attribute("HostComputer");
+  spec.erase_attribute("Artist");
+
+  write_file_atomic(path, [&](const std::string& tmp) {
+    // The temporary name ends in .tmp-PID-N: name the format, OIIO would otherwise guess it from there.
+    auto out = OIIO::ImageOutput::create("openexr");
+    if (!out) throw RuntimeFailure("cannot write " + path + ": no OpenEXR writer: " + OIIO::geterror());
+    if (!out->open(tmp, spec))
+      throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
+    const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, first, xstride, ystride);
+    const std::string why = ok ? std::string() : out->geterror();
+    const bool closed = out->close();
+    if (!ok || !closed)
+      throw RuntimeFailure("cannot write " + path + ": " + (why.empty() ? out->geterror() : why));
+  });
+}
+
+}  // namespace deform

@@ -1,0 +1,60 @@
+#include "raster/image.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace deform {
+
+Image read_image(const std::string& path) {
+  // Ask for the stored (unassociated) values so that the premultiply below is the only one applied.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    std::string why = OIIO::geterror();
+    throw InputError(path, "cannot read image" + (why.empty() ? std::string() : ": " + why));
+  }
+  const OIIO::ImageSpec spec = in->spec();
+  if (spec.deep) throw InputError(path, "deep images are not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.full_width <= 0 ||
+      spec.full_height <= 0)
+    throw InputError(path, "image has no pixels");
+  const int nc = spec.nchannels, w = spec.width, h = spec.height;
+  std::vector<float> data(static_cast<size_t>(w) * h * nc);
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data())) {
+    std::string why = in->geterror();
+    throw InputError(path, "cannot decode image" + (why.empty() ? std::string() : ": " + why));
+  }
+  for (float v : data)
+    if (!std::isfinite(v)) throw InputError(path, "image holds NaN or infinite values");
+
+  int alpha = spec.alpha_channel;
+  if (alpha < 0 && nc == 2) alpha = 1;  // grey + alpha without a channel name
+  if (alpha >= 0 && nc >= 3 && alpha < 3) alpha = -1;  // an alpha among the first three: treat as colour
+  const bool grey = nc < 3;
+  const bool unassociated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+
+  // The image covers the display window; the data window is placed inside it (EXR allows both to differ).
+  Image img(spec.full_width, spec.full_height);
+  for (int y = 0; y < h; ++y) {
+    const int oy = spec.y - spec.full_y + y;
+    if (oy < 0 || oy >= img.height) continue;
+    for (int x = 0; x < w; ++x) {
+      const int ox = spec.x - spec.full_x + x;
+      if (ox < 0 || ox >= img.width) continue;
+      const float* s = data.data() + (static_cast<size_t>(y) * w + x) * nc;
+      float* d = img.pixel(ox, oy);
+      const float a = alpha >= 0 ? s[alpha] : 1.0f;
+      const float k = unassociated ? a : 1.0f;
+      for (int c = 0; c < 3; ++c) d[c] = (grey ? s[0] : s[c]) * k;
+      d[3] = a;
+    }
+  }
+  return img;
+}
+
+}  // namespace deform

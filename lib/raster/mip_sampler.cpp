@@ -1,0 +1,113 @@
+#include "raster/mip_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.hpp"
+
+namespace deform {
+
+MipPyramid build_mip_pyramid(const Image& img) {
+  MipPyramid mip;
+  mip.levels.push_back(img);
+  while (mip.levels.back().width > 1 || mip.levels.back().height > 1) {
+    const Image& a = mip.levels.back();
+    Image b((a.width + 1) / 2, (a.height + 1) / 2);
+    parallel_for(b.height, 16, [&](long y0, long y1) {
+      for (long y = y0; y < y1; ++y) {
+        const int ya = static_cast<int>(2 * y), yb = std::min(ya + 1, a.height - 1);
+        for (int x = 0; x < b.width; ++x) {
+          const int xa = 2 * x, xb = std::min(xa + 1, a.width - 1);
+          const float *p = a.pixel(xa, ya), *q = a.pixel(xb, ya), *r = a.pixel(xa, yb),
+                      *s = a.pixel(xb, yb);
+          float* d = b.pixel(x, static_cast<int>(y));
+          for (int c = 0; c < 4; ++c) d[c] = 0.25f * ((p[c] + q[c]) + (r[c] + s[c]));
+        }
+      }
+    });
+    mip.levels.push_back(std::move(b));
+  }
+  return mip;
+}
+
+Footprint make_footprint(const double J[4], int levels, Filter filter, int max_anisotropy) {
+  Footprint fp;
+  if (filter == Filter::kBilinear || levels <= 1) return fp;
+  // Eigen-decomposition of J J^T (2x2 symmetric): its eigenvalues are s1^2 >= s2^2, and the first
+  // eigenvector is the major axis of the footprint ellipse in source space.
+  const double a = J[0] * J[0] + J[1] * J[1], b = J[0] * J[2] + J[1] * J[3],
+               c = J[2] * J[2] + J[3] * J[3];
+  const double mean = 0.5 * (a + c), diff = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  const double s1 = std::sqrt(std::max(0.0, mean + diff)), s2 = std::sqrt(std::max(0.0, mean - diff));
+  if (!(s1 > 1.0)) return fp;  // magnification or identity: bilinear on level 0
+  double ax = 1, ay = 0;       // major-axis direction
+  if (diff > 0) {
+    ax = b, ay = (mean + diff) - a;
+    if (std::abs(ax) + std::abs(ay) < 1e-12 * (a + c)) ax = (mean + diff) - c, ay = b;
+    const double len = std::hypot(ax, ay);
+    ax /= len, ay /= len;
+  }
+  int n = 1;
+  if (filter == Filter::kAnisotropic && max_anisotropy > 1) {
+    const double ratio = s2 > 0 ? s1 / s2 : max_anisotropy;
+    n = static_cast<int>(std::min<double>(max_anisotropy, std::ceil(ratio - 1e-9)));
+    n = std::max(1, n);
+  }
+  const double lod = std::clamp(std::log2(s1 / n), 0.0, static_cast<double>(levels - 1));
+  fp.level = std::min(static_cast<int>(lod), levels - 1);
+  fp.blend = static_cast<float>(lod - fp.level);
+  if (fp.level == levels - 1) fp.blend = 0;
+  fp.probes = n;
+  // n probes spread evenly over the major axis (length 2 * s1 / 2 = s1 per output pixel).
+  fp.step_x = static_cast<float>(ax * s1 / n);
+  fp.step_y = static_cast<float>(ay * s1 / n);
+  return fp;
+}
+
+void sample_bilinear(const Image& level, double x, double y, float out[4]) {
+  const double fxs = x - 0.5, fys = y - 0.5;
+  const double x0f = std::floor(fxs), y0f = std::floor(fys);
+  const float fx = static_cast<float>(fxs - x0f), fy = static_cast<float>(fys - y0f);
+  const int w = level.width, h = level.height;
+  // Clamp in double before converting: far-away coordinates must not overflow int.
+  const int x0 = static_cast<int>(std::clamp(x0f, 0.0, w - 1.0)),
+            x1 = static_cast<int>(std::clamp(x0f + 1, 0.0, w - 1.0)),
+            y0 = static_cast<int>(std::clamp(y0f, 0.0, h - 1.0)),
+            y1 = static_cast<int>(std::clamp(y0f + 1, 0.0, h - 1.0));
+  const float *p = level.pixel(x0, y0), *q = level.pixel(x1, y0), *r = level.pixel(x0, y1),
+              *s = level.pixel(x1, y1);
+  for (int c = 0; c < 4; ++c) {
+    const float top = p[c] + fx * (q[c] - p[c]), bottom = r[c] + fx * (s[c] - r[c]);
+    out[c] = top + fy * (bottom - top);
+  }
+}
+
+namespace {
+void sample_trilinear(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]) {
+  const double k = 1.0 / static_cast<double>(1 << fp.level);
+  sample_bilinear(mip.levels[fp.level], x * k, y * k, out);
+  if (fp.blend > 0) {
+    float o2[4];
+    sample_bilinear(mip.levels[fp.level + 1], x * k * 0.5, y * k * 0.5, o2);
+    for (int c = 0; c < 4; ++c) out[c] += fp.blend * (o2[c] - out[c]);
+  }
+}
+}  // namespace
+
+void sample_footprint(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]) {
+  if (fp.probes <= 1) {
+    sample_trilinear(mip, fp, x, y, out);
+    return;
+  }
+  float acc[4] = {0, 0, 0, 0}, o[4];
+  const double first = -0.5 * (fp.probes - 1);
+  for (int i = 0; i < fp.probes; ++i) {
+    const double t = first + i;
+    sample_trilinear(mip, fp, x + t * fp.step_x, y + t * fp.step_y, o);
+    for (int c = 0; c < 4; ++c) acc[c] += o[c];
+  }
+  const float inv = 1.0f / fp.probes;
+  for (int c = 0; c < 4; ++c) out[c] = acc[c] * inv;
+}
+
+}  // namespace deform

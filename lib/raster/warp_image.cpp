@@ -1,0 +1,231 @@
+#include "raster/warp_image.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace deform {
+namespace {
+
+using i64 = std::int64_t;
+
+// Sample (k, l) of the supersampling grid sits at (32 k + 16, 32 l + 16) in units of 1/(32 N) pixel:
+// the grid is uniform across pixel borders (so edge functions step by a constant) and every sample and
+// every snapped vertex is an integer, which makes ownership exact: E_ab = -E_ba bit for bit.
+constexpr int kStep = 32, kHalf = 16;
+constexpr int kTile = 32;  // pixels per tile side: a 32x32x16 owner buffer stays in L2
+constexpr double kMaxCoord = 1 << 20;  // pixels; keeps every edge-function product inside int64
+
+i64 floor_div(i64 a, i64 b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+struct Tri {
+  i64 A[3], B[3], C[3];     // E_i(X, Y) = A X + B Y + C, >= 0 inside (bias folded into C)
+  int kx0, kx1, ky0, ky1;   // owned sample index box, clipped to the frame; empty if kx0 > kx1
+  double J[4], ox, oy;      // source = (ox, oy) + J * output
+  Footprint fp;
+};
+
+void check_inputs(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, const Eigen::MatrixXi& F,
+                  const WarpOptions& opt) {
+  if (opt.width <= 0 || opt.height <= 0 || opt.width > (1 << 16) || opt.height > (1 << 16))
+    throw RuntimeFailure("warp_image: output size " + std::to_string(opt.width) + "x" +
+                         std::to_string(opt.height) + " is not in 1..65536");
+  if (opt.supersamples < 1 || opt.supersamples > 16)
+    throw RuntimeFailure("warp_image: supersamples must be in 1..16, not " +
+                         std::to_string(opt.supersamples));
+  if (src_uv.cols() != 2 || dst_xy.cols() != 2 || src_uv.rows() != dst_xy.rows())
+    throw RuntimeFailure("warp_image: src_uv and dst_xy must both be #V by 2");
+  if (F.size() > 0 && F.cols() != 3) throw RuntimeFailure("warp_image: F must be #F by 3");
+  const long nv = dst_xy.rows();
+  for (long i = 0; i < F.size(); ++i)
+    if (F.data()[i] < 0 || F.data()[i] >= nv)
+      throw RuntimeFailure("warp_image: face index " + std::to_string(F.data()[i]) +
+                           " out of range (#V = " + std::to_string(nv) + ")");
+  for (long v = 0; v < nv; ++v)
+    for (int c = 0; c < 2; ++c) {
+      const double d = dst_xy(v, c), s = src_uv(v, c);
+      if (!std::isfinite(d) || !std::isfinite(s) || std::abs(d) > kMaxCoord)
+        throw RuntimeFailure("warp_image: vertex " + std::to_string(v) +
+                             " has a non-finite or out-of-range coordinate");
+    }
+}
+
+// Snap, orient and bound one triangle; returns false if it covers no sample.
+bool setup_tri(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, const int f[3], int N,
+               int W, int H, int levels, const WarpOptions& opt, Tri& t) {
+  const double q = kStep * N;
+  i64 X[3], Y[3];
+  int v[3] = {f[0], f[1], f[2]};
+  for (int i = 0; i < 3; ++i) {
+    X[i] = std::llround(dst_xy(v[i], 0) * q);
+    Y[i] = std::llround(dst_xy(v[i], 1) * q);
+  }
+  const i64 area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+  if (area2 == 0) return false;
+  if (area2 < 0) {  // a flipped (folded) triangle is drawn too: orient it so that inside is E >= 0
+    std::swap(X[1], X[2]);
+    std::swap(Y[1], Y[2]);
+    std::swap(v[1], v[2]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const i64 dx = X[j] - X[i], dy = Y[j] - Y[i];
+    t.A[i] = -dy;
+    t.B[i] = dx;
+    // Top-left rule: a sample exactly on an edge belongs to the triangle for which the edge runs
+    // downward (or leftward if horizontal). The neighbour across the edge sees it reversed, so exactly
+    // one of the two owns the sample: no double coverage, no crack.
+    const bool owns_ties = dy > 0 || (dy == 0 && dx < 0);
+    t.C[i] = dy * X[i] - dx * Y[i] - (owns_ties ? 0 : 1);
+  }
+  const i64 xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
+  const i64 ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
+  t.kx0 = static_cast<int>(std::max<i64>(0, -floor_div(-(xmin - kHalf), kStep)));
+  t.ky0 = static_cast<int>(std::max<i64>(0, -floor_div(-(ymin - kHalf), kStep)));
+  t.kx1 = static_cast<int>(std::min<i64>(static_cast<i64>(W) * N - 1, floor_div(xmax - kHalf, kStep)));
+  t.ky1 = static_cast<int>(std::min<i64>(static_cast<i64>(H) * N - 1, floor_div(ymax - kHalf, kStep)));
+  if (t.kx0 > t.kx1 || t.ky0 > t.ky1) return false;
+
+  // Affine map output -> source from the unsnapped coordinates: J = S D^-1.
+  const double d1x = dst_xy(v[1], 0) - dst_xy(v[0], 0), d1y = dst_xy(v[1], 1) - dst_xy(v[0], 1);
+  const double d2x = dst_xy(v[2], 0) - dst_xy(v[0], 0), d2y = dst_xy(v[2], 1) - dst_xy(v[0], 1);
+  const double s1x = src_uv(v[1], 0) - src_uv(v[0], 0), s1y = src_uv(v[1], 1) - src_uv(v[0], 1);
+  const double s2x = src_uv(v[2], 0) - src_uv(v[0], 0), s2y = src_uv(v[2], 1) - src_uv(v[0], 1);
+  const double det = d1x * d2y - d2x * d1y;
+  if (det == 0) return false;
+  const double i00 = d2y / det, i01 = -d2x / det, i10 = -d1y / det, i11 = d1x / det;
+  t.J[0] = s1x * i00 + s2x * i10;
+  t.J[1] = s1x * i01 + s2x * i11;
+  t.J[2] = s1y * i00 + s2y * i10;
+  t.J[3] = s1y * i01 + s2y * i11;
+  const double px = dst_xy(v[0], 0), py = dst_xy(v[0], 1);
+  t.ox = src_uv(v[0], 0) - (t.J[0] * px + t.J[1] * py);
+  t.oy = src_uv(v[0], 1) - (t.J[2] * px + t.J[3] * py);
+  t.fp = make_footprint(t.J, levels, opt.filter, opt.max_anisotropy);
+  return true;
+}
+
+}  // namespace
+
+Image warp_image(const Image& src, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
+                 const Eigen::MatrixXi& F, const WarpOptions& opt) {
+  check_inputs(src_uv, dst_xy, F, opt);
+  if (opt.filter == Filter::kBilinear) {  // no pyramid needed
+    MipPyramid mip;
+    mip.levels.push_back(src);
+    return warp_image(mip, src_uv, dst_xy, F, opt);
+  }
+  return warp_image(build_mip_pyramid(src), src_uv, dst_xy, F, opt);
+}
+
+Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
+                 const Eigen::MatrixXi& F, const WarpOptions& opt) {
+  check_inputs(src_uv, dst_xy, F, opt);
+  if (mip.levels.empty() || mip.levels[0].width <= 0 || mip.levels[0].height <= 0)
+    throw RuntimeFailure("warp_image: empty source image");
+  const int W = opt.width, H = opt.height, N = opt.supersamples;
+  const int levels = static_cast<int>(mip.levels.size());
+  const long nf = F.rows();
+
+  std::vector<Tri> tris(nf);
+  std::vector<unsigned char> live(nf, 0);
+  parallel_for(nf, 1024, [&](long b, long e) {
+    for (long f = b; f < e; ++f) {
+      const int idx[3] = {F(f, 0), F(f, 1), F(f, 2)};
+      live[f] = setup_tri(src_uv, dst_xy, idx, N, W, H, levels, opt, tris[f]);
+    }
+  });
+
+  // Bin faces into tiles in face order (CSR), so each tile draws its faces in painter's order.
+  const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
+  const long ntiles = static_cast<long>(tiles_x) * tiles_y;
+  const int ts = kTile * N;  // samples per tile side
+  std::vector<long> start(ntiles + 1, 0);
+  auto for_tiles = [&](const Tri& t, auto&& fn) {
+    for (int ty = t.ky0 / ts; ty <= t.ky1 / ts; ++ty)
+      for (int tx = t.kx0 / ts; tx <= t.kx1 / ts; ++tx) fn(static_cast<long>(ty) * tiles_x + tx);
+  };
+  for (long f = 0; f < nf; ++f)
+    if (live[f]) for_tiles(tris[f], [&](long tile) { ++start[tile + 1]; });
+  for (long i = 0; i < ntiles; ++i) start[i + 1] += start[i];
+  std::vector<int> bin(start[ntiles]);
+  {
+    std::vector<long> fill(start.begin(), start.end() - 1);
+    for (long f = 0; f < nf; ++f)
+      if (live[f]) for_tiles(tris[f], [&](long tile) { bin[fill[tile]++] = static_cast<int>(f); });
+  }
+
+  Image out(W, H);
+  const float inv_samples = 1.0f / static_cast<float>(N * N);
+  auto draw_tile = [&](long tile, std::vector<int>& owner) {
+    if (start[tile] == start[tile + 1]) return;
+    const int tx = static_cast<int>(tile % tiles_x), ty = static_cast<int>(tile / tiles_x);
+    const int px0 = tx * kTile, py0 = ty * kTile;
+    const int pw = std::min(kTile, W - px0), ph = std::min(kTile, H - py0);
+    const int kx0 = px0 * N, ky0 = py0 * N, kx1 = kx0 + pw * N - 1, ky1 = ky0 + ph * N - 1;
+    std::fill(owner.begin(), owner.end(), -1);
+    for (long i = start[tile]; i < start[tile + 1]; ++i) {
+      const int f = bin[i];
+      const Tri& t = tris[f];
+      const int ax = std::max(t.kx0, kx0), bx = std::min(t.kx1, kx1);
+      const int ay = std::max(t.ky0, ky0), by = std::min(t.ky1, ky1);
+      const i64 X0 = static_cast<i64>(ax) * kStep + kHalf;
+      const i64 s0 = t.A[0] * kStep, s1 = t.A[1] * kStep, s2 = t.A[2] * kStep;
+      for (int ky = ay; ky <= by; ++ky) {
+        const i64 Y = static_cast<i64>(ky) * kStep + kHalf;
+        i64 e0 = t.A[0] * X0 + t.B[0] * Y + t.C[0];
+        i64 e1 = t.A[1] * X0 + t.B[1] * Y + t.C[1];
+        i64 e2 = t.A[2] * X0 + t.B[2] * Y + t.C[2];
+        int* row = owner.data() + static_cast<long>(ky - ky0) * ts - kx0;
+        for (int kx = ax; kx <= bx; ++kx) {
+          if ((e0 | e1 | e2) >= 0) row[kx] = f;  // later faces overwrite: higher index wins
+          e0 += s0, e1 += s1, e2 += s2;
+        }
+      }
+    }
+    // Resolve: shade each owning face once per pixel, weighted by its share of the samples.
+    int ids[256], counts[256];
+    for (int y = 0; y < ph; ++y)
+      for (int x = 0; x < pw; ++x) {
+        int n = 0;
+        for (int sy = 0; sy < N; ++sy) {
+          const int* row = owner.data() + static_cast<long>(y * N + sy) * ts + x * N;
+          for (int sx = 0; sx < N; ++sx) {
+            const int f = row[sx];
+            if (f < 0) continue;
+            int k = 0;
+            while (k < n && ids[k] != f) ++k;
+            if (k == n) ids[n] = f, counts[n++] = 0;
+            ++counts[k];
+          }
+        }
+        if (n == 0) continue;
+        const double cx = px0 + x + 0.5, cy = py0 + y + 0.5;
+        float* d = out.pixel(px0 + x, py0 + y);
+        for (int k = 0; k < n; ++k) {
+          const Tri& t = tris[ids[k]];
+          float c[4];
+          sample_footprint(mip, t.fp, t.ox + t.J[0] * cx + t.J[1] * cy, t.oy + t.J[2] * cx + t.J[3] * cy,
+                           c);
+          const float w = counts[k] == N * N ? 1.0f : counts[k] * inv_samples;
+          for (int ch = 0; ch < 4; ++ch) d[ch] += w * c[ch];
+        }
+      }
+  };
+  // Tiles are dealt round-robin to the workers (a shape often fills only part of the frame); every tile
+  // writes only its own pixels, so the image does not depend on the thread count.
+  const long workers = std::max<long>(1, std::min<long>(thread_count(), ntiles));
+  parallel_for(workers, 1, [&](long b, long e) {
+    std::vector<int> owner(static_cast<size_t>(ts) * ts);
+    for (long w = b; w < e; ++w)
+      for (long tile = w; tile < ntiles; tile += workers) draw_tile(tile, owner);
+  });
+  return out;
+}
+
+}  // namespace deform
