@@ -1,0 +1,30 @@
+#pragma once
+// Point-to-point Cauchy-Green coordinates (thesis section 3.3.2): p control points inside the cage,
+// a smoothness term on the second derivative along the boundary; g(z) = sum_k C_k(z) (N q)_k.
+#include <Eigen/Core>
+
+#include "planar/cage.hpp"
+
+namespace deform {
+
+/// The n by p matrix N mapping control targets q to Cauchy-Green coefficients c = N q (the first p
+/// columns of A^+, A = [C(r); lambda' W D]), minimizing
+///     sum_i |g(r_i) - q_i|^2 + lambda^2 L^3 \oint |g''(w)|^2 ds,        L = cage_scale(cage).
+/// The L^3 makes lambda scale-free: the same lambda bends a cage of 100 or of 2000 pixels alike (the
+/// thesis's lambda is lambda L^{3/2}; its energy mixes px^2 with 1/px). D holds the second-derivative
+/// coordinates (eq. 3.13, their own limits on open edges) at sample_boundary's midpoints, W the
+/// sqrt(arc length) quadrature weights. Solved by a complete orthogonal decomposition of A.
+///
+/// Per frame only q changes: c = N q (n by p times p), or directly g = (K N) q with K the
+/// Cauchy-Green coordinates of the shape points (p2p_coordinates).
+///
+/// @param cage      n vertices
+/// @param controls  p >= 1 control points r_i inside the cage or on it
+/// @param lambda    smoothness weight >= 0 (small: controls met closely; 0 needs p >= n)
+/// @param per_edge  mean boundary samples per edge
+/// @return          n by p; N 1 = 1 and N r = z (Theorem A4): constant and linear precision
+/// @throws InputError("", ...) for a control point outside the cage
+Eigen::MatrixXcd p2p_matrix(const Cage& cage, const Eigen::VectorXcd& controls, double lambda,
+                            double per_edge = 16);
+
+}  // namespace deform
