@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "mesh/ply_reader.hpp"
 #include "mesh/text_scan.hpp"
 
 namespace deform {
@@ -282,10 +283,24 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
     throw InputError(path, "unknown mesh format '" + ext + "' (expected .obj, .off or .ply)");
   const std::string bytes = read_file_bytes(path);
   RawMesh raw;
-  if (ext == ".ply") {
-    raw = read_openmesh(path, count_ply(path, bytes));
-  } else if (opt.use_openmesh) {
-    raw = read_openmesh(path, ext == ".obj" ? count_obj(bytes) : count_off(path, bytes));
+  if (opt.use_openmesh) {
+    raw = read_openmesh(path, ext == ".obj"   ? count_obj(bytes)
+                              : ext == ".off" ? count_off(path, bytes)
+                                              : count_ply(path, bytes));
+  } else if (ext == ".ply") {
+    PlyData d = parse_ply(path, bytes);
+    raw.xyz = std::move(d.xyz);
+    std::vector<int> poly;
+    size_t c = 0;
+    for (size_t f = 0; f < d.face_sizes.size(); ++f) {
+      const int n = d.face_sizes[f];
+      if (n < 3)
+        throw InputError(path, "face " + std::to_string(f) + " has " + std::to_string(n) +
+                                   " corners, at least 3 needed");
+      poly.assign(d.corners.begin() + c, d.corners.begin() + c + n);
+      c += n;
+      add_polygon(raw, poly);
+    }
   } else {
     raw = ext == ".obj" ? parse_obj(path, bytes) : parse_off(path, bytes);
   }

@@ -13,11 +13,12 @@ struct MeshReadOptions {
   /// (repair_mesh) before the checks. This RENUMBERS vertices when any are removed, so per-vertex
   /// data (handles.dmat) no longer lines up: only on request, and the removals are in `repair_log`.
   bool repair = false;
-  /// Read OBJ and OFF with OpenMesh instead of deform's own parser (PLY always uses OpenMesh).
+  /// Read with OpenMesh instead of deform's own parsers.
   /// Measured on the 18k-vertex human: OpenMesh's OBJ reader takes 47 ms against ~10 ms for
   /// deform's parser plus all checks, it parses coordinates through float (values agree only to
   /// float rounding, 1.2e-7 relative), and its count check can only say that something was dropped,
-  /// not which face. Kept as the cross-check oracle of the tests.
+  /// not which face. Its PLY reader also rounds double coordinates to float, so write_ply's files
+  /// would not read back exactly. Kept as the cross-check oracle of the tests.
   bool use_openmesh = false;
   /// Relative zero-area tolerance (see kZeroAreaRel).
   double zero_area_rel = kZeroAreaRel;
@@ -31,13 +32,13 @@ struct MeshReadOptions {
 ///
 /// Formats by extension (case-insensitive): `.obj` (`v x y z [extras]`, `f` with `a`, `a/b`,
 /// `a/b/c`, `a//c` and negative indices; other records ignored), `.off` (ASCII, also COFF/NOFF:
-/// per-vertex extras and face colours ignored; `#` comments), `.ply` (ASCII or binary, through
-/// OpenMesh). Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first
+/// per-vertex extras and face colours ignored; `#` comments), `.ply` (ASCII or binary of
+/// either byte order; vertex x y z of any scalar type, face vertex_indices; other data skipped). Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first
 /// corner, in file order: exact for convex polygons; a non-convex polygon's fan may fold or give a
 /// zero-area triangle, which the checks then refuse.
 ///
-/// OpenMesh silently drops or duplicates vertices of non-manifold or repeated-index faces: when it
-/// is used, its vertex and face counts are compared with the counts in the file and the mesh is
+/// All formats are parsed by deform itself by default. OpenMesh silently drops or duplicates
+/// vertices of non-manifold or repeated-index faces: when it is used (use_openmesh), its vertex and face counts are compared with the counts in the file and the mesh is
 /// refused if they differ.
 ///
 /// @param path  mesh file

@@ -1,0 +1,200 @@
+#include "mesh/ply_reader.hpp"
+
+#include <cstdint>
+#include <cstring>
+
+#include "core/error.hpp"
+#include "mesh/text_scan.hpp"
+
+namespace deform {
+
+namespace {
+
+enum class Type { i8, u8, i16, u16, i32, u32, f32, f64 };
+
+bool type_of(std::string_view s, Type& t) {
+  struct {
+    const char* a;
+    const char* b;
+    Type t;
+  } names[] = {{"char", "int8", Type::i8},     {"uchar", "uint8", Type::u8},
+               {"short", "int16", Type::i16},  {"ushort", "uint16", Type::u16},
+               {"int", "int32", Type::i32},    {"uint", "uint32", Type::u32},
+               {"float", "float32", Type::f32}, {"double", "float64", Type::f64}};
+  for (const auto& n : names)
+    if (s == n.a || s == n.b) {
+      t = n.t;
+      return true;
+    }
+  return false;
+}
+
+size_t size_of(Type t) {
+  switch (t) {
+    case Type::i8: case Type::u8: return 1;
+    case Type::i16: case Type::u16: return 2;
+    case Type::i32: case Type::u32: case Type::f32: return 4;
+    default: return 8;
+  }
+}
+
+struct Property {
+  std::string name;
+  bool list = false;
+  Type count_type = Type::u8, type = Type::f32;
+};
+
+struct Element {
+  std::string name;
+  long count = 0;
+  std::vector<Property> props;
+};
+
+/// Reads values from the body in the file's encoding.
+class Body {
+ public:
+  Body(const std::string& path, const std::string& bytes, size_t begin, int format)
+      : path_(path), b_(bytes), pos_(begin), format_(format), scan_(bytes) {
+    scan_.set_pos(begin);
+  }
+  double value(Type t, const char* what) {
+    if (format_ == 0) {
+      const std::string_view tok = scan_.token();
+      double v;
+      if (tok.empty()) throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
+      if (!parse_double(tok, v))
+        throw InputError(path_, "line " + std::to_string(scan_.line()) + ": " + quote_token(tok) +
+                                    " is not a number (" + what + ")");
+      return v;
+    }
+    const size_t n = size_of(t);
+    if (pos_ + n > b_.size()) throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
+    unsigned char raw[8];
+    std::memcpy(raw, b_.data() + pos_, n);
+    pos_ += n;
+    if (format_ != host_order()) {
+      for (size_t i = 0; i < n / 2; ++i) std::swap(raw[i], raw[n - 1 - i]);
+    }
+    switch (t) {
+      case Type::i8: { int8_t v; std::memcpy(&v, raw, 1); return v; }
+      case Type::u8: { uint8_t v; std::memcpy(&v, raw, 1); return v; }
+      case Type::i16: { int16_t v; std::memcpy(&v, raw, 2); return v; }
+      case Type::u16: { uint16_t v; std::memcpy(&v, raw, 2); return v; }
+      case Type::i32: { int32_t v; std::memcpy(&v, raw, 4); return v; }
+      case Type::u32: { uint32_t v; std::memcpy(&v, raw, 4); return v; }
+      case Type::f32: { float v; std::memcpy(&v, raw, 4); return v; }
+      default: { double v; std::memcpy(&v, raw, 8); return v; }
+    }
+  }
+
+ private:
+  static int host_order() {
+    const uint16_t probe = 1;
+    return *reinterpret_cast<const unsigned char*>(&probe) == 1 ? 1 : 2;
+  }
+  const std::string& path_;
+  const std::string& b_;
+  size_t pos_;
+  int format_;  // 0 ascii, 1 little endian, 2 big endian
+  TextScan scan_;
+};
+
+}  // namespace
+
+PlyData parse_ply(const std::string& path, const std::string& bytes) {
+  TextScan sc(bytes);
+  if (sc.line_token() != "ply") throw InputError(path, "not a PLY file (no `ply` first line)");
+  sc.next_line();
+  int format = -1;
+  std::vector<Element> elements;
+  bool ended = false;
+  while (!sc.at_end() && !ended) {
+    const long line = sc.line();
+    const std::string_view kw = sc.line_token();
+    if (kw == "format") {
+      const std::string_view f = sc.line_token();
+      format = f == "ascii" ? 0 : f == "binary_little_endian" ? 1 : f == "binary_big_endian" ? 2 : -1;
+      if (format < 0) throw InputError(path, "line " + std::to_string(line) + ": unknown PLY format " + quote_token(f));
+    } else if (kw == "element") {
+      Element e;
+      e.name = std::string(sc.line_token());
+      const std::string_view n = sc.line_token();
+      if (!parse_long(n, e.count) || e.count < 0)
+        throw InputError(path, "line " + std::to_string(line) + ": element " + e.name + " count " +
+                                   quote_token(n) + " is not a non-negative integer");
+      elements.push_back(e);
+    } else if (kw == "property") {
+      if (elements.empty()) throw InputError(path, "line " + std::to_string(line) + ": property before any element");
+      Property p;
+      std::string_view t = sc.line_token();
+      if (t == "list") {
+        p.list = true;
+        const std::string_view ct = sc.line_token();
+        if (!type_of(ct, p.count_type))
+          throw InputError(path, "line " + std::to_string(line) + ": unknown PLY type " + quote_token(ct));
+        t = sc.line_token();
+      }
+      if (!type_of(t, p.type))
+        throw InputError(path, "line " + std::to_string(line) + ": unknown PLY type " + quote_token(t));
+      p.name = std::string(sc.line_token());
+      elements.back().props.push_back(p);
+    } else if (kw == "end_header") {
+      ended = true;
+    }
+    sc.next_line();  // comment, obj_info
+  }
+  if (!ended) throw InputError(path, "PLY header has no end_header line (truncated file?)");
+  if (format < 0) throw InputError(path, "PLY header has no format line");
+
+  PlyData d;
+  Body body(path, bytes, sc.pos(), format);
+  long nv = -1;
+  for (const Element& e : elements) {
+    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    int xyz_of[3] = {-1, -1, -1}, list_of = -1;
+    for (size_t i = 0; i < e.props.size(); ++i) {
+      const Property& p = e.props[i];
+      if (is_vertex && !p.list && (p.name == "x" || p.name == "y" || p.name == "z")) xyz_of[p.name[0] - 'x'] = int(i);
+      if (is_face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) list_of = int(i);
+    }
+    if (is_vertex && (xyz_of[0] < 0 || xyz_of[1] < 0 || xyz_of[2] < 0))
+      throw InputError(path, "PLY element vertex lacks one of the properties x, y, z");
+    if (is_face && list_of < 0)
+      throw InputError(path, "PLY element face has no list property vertex_indices");
+    if (is_face && nv < 0) throw InputError(path, "PLY element face comes before element vertex");
+    if (is_vertex) {
+      nv = e.count;
+      d.xyz.resize(3 * e.count);
+    }
+    for (long item = 0; item < e.count; ++item) {
+      for (size_t i = 0; i < e.props.size(); ++i) {
+        const Property& p = e.props[i];
+        if (!p.list) {
+          const double v = body.value(p.type, is_vertex ? "a vertex" : "an element");
+          if (is_vertex)
+            for (int k = 0; k < 3; ++k)
+              if (xyz_of[k] == int(i)) d.xyz[3 * item + k] = v;
+          continue;
+        }
+        const double cnt = body.value(p.count_type, is_face ? "a face" : "a list");
+        if (!(cnt >= 0)) throw InputError(path, "PLY list of " + e.name + " " + std::to_string(item) + " has a negative length");
+        const long n = static_cast<long>(cnt);
+        for (long k = 0; k < n; ++k) {
+          const double v = body.value(p.type, is_face ? "a face" : "a list");
+          if (is_face && int(i) == list_of) {
+            if (!(v >= 0 && v < nv) || v != static_cast<double>(static_cast<long>(v)))
+              throw InputError(path, "face " + std::to_string(item) + " refers to vertex " +
+                                         std::to_string(v) + "; the file has " + std::to_string(nv) +
+                                         " vertices (0-based)");
+            d.corners.push_back(static_cast<int>(v));
+          }
+        }
+        if (is_face && int(i) == list_of) d.face_sizes.push_back(static_cast<int>(n));
+      }
+    }
+  }
+  if (nv < 0) throw InputError(path, "PLY file has no element vertex");
+  return d;
+}
+
+}  // namespace deform
