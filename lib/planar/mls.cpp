@@ -1,0 +1,192 @@
+#include "planar/mls.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace deform {
+namespace {
+
+using cd = std::complex<double>;
+
+double controls_scale(const Eigen::VectorXcd& c) {
+  return std::hypot(c.real().maxCoeff() - c.real().minCoeff(), c.imag().maxCoeff() - c.imag().minCoeff());
+}
+
+void check_controls(const Eigen::VectorXcd& controls, double alpha) {
+  if (!(alpha > 0)) throw InputError("", "MLS: alpha must be positive");
+  if (controls.size() < 2 || !(controls_scale(controls) > 0))
+    throw InputError("", "MLS: needs at least 2 distinct control points (a similarity has 2 complex unknowns)");
+  if (!controls.allFinite()) throw InputError("", "MLS: a control point is not a finite number");
+}
+
+constexpr int kBlock = 64;  // points per vectorized block
+
+/// Accumulate the MLS sums for a block of kBlock points against all controls, then finish.
+/// d = p_i - z; weights w = 1/max(|d|^2, eps2)^alpha (the clamp turns an exact hit into a weight so
+/// large that the other controls vanish below rounding: the limit g = q_k, never inf/inf).
+template <bool kAlphaOne>
+inline __attribute__((always_inline)) void mls_block(const double* px, const double* py, const double* qx,
+                                                     const double* qy, long p, double alpha, double eps2,
+                                                     const double* zx, const double* zy, double* gx, double* gy) {
+  alignas(64) double W[kBlock] = {}, WX[kBlock] = {}, WY[kBlock] = {}, QX[kBlock] = {}, QY[kBlock] = {},
+                     SX[kBlock] = {}, SY[kBlock] = {}, R[kBlock] = {};
+  for (long i = 0; i < p; ++i) {
+    const double cx = px[i], cy = py[i], ux = qx[i], uy = qy[i];
+    for (int b = 0; b < kBlock; ++b) {
+      const double dx = cx - zx[b], dy = cy - zy[b];
+      const double r2 = std::max(dx * dx + dy * dy, eps2);
+      const double w = kAlphaOne ? 1.0 / r2 : std::exp(-alpha * std::log(r2));
+      const double wdx = w * dx, wdy = w * dy;
+      W[b] += w;
+      WX[b] += wdx;
+      WY[b] += wdy;
+      QX[b] += w * ux;
+      QY[b] += w * uy;
+      SX[b] += ux * wdx + uy * wdy;  // w q conj(d)
+      SY[b] += uy * wdx - ux * wdy;
+      R[b] += w * r2;
+    }
+  }
+  for (int b = 0; b < kBlock; ++b) {
+    const double iw = 1.0 / W[b];
+    const double dsx = WX[b] * iw, dsy = WY[b] * iw;  // d* = p* - z
+    const double qsx = QX[b] * iw, qsy = QY[b] * iw;  // q*
+    const double mu = R[b] - W[b] * (dsx * dsx + dsy * dsy);
+    // sum w q^ conj(p^) = sum w q conj(d) - w* q* conj(d*)
+    const double nx = SX[b] - W[b] * (qsx * dsx + qsy * dsy);
+    const double ny = SY[b] - W[b] * (qsy * dsx - qsx * dsy);
+    // g = q* - d* (n / mu); mu = 0 only at an exact hit of a lone heavy control, where d* = 0 too
+    const double tx = mu > 0 ? nx / mu : 0.0, ty = mu > 0 ? ny / mu : 0.0;
+    gx[b] = qsx - (dsx * tx - dsy * ty);
+    gy[b] = qsy - (dsx * ty + dsy * tx);
+  }
+}
+
+template <bool kAlphaOne>
+void mls_block_default(const double* px, const double* py, const double* qx, const double* qy, long p, double alpha,
+                       double eps2, const double* zx, const double* zy, double* gx, double* gy) {
+  mls_block<kAlphaOne>(px, py, qx, qy, p, alpha, eps2, zx, zy, gx, gy);
+}
+
+// The same loop compiled for AVX2+FMA: 4 doubles per instruction instead of SSE2's 2 (the project
+// builds for baseline x86-64). Picked at run time by the CPU's flags.
+template <bool kAlphaOne>
+__attribute__((target("avx2,fma"))) void mls_block_avx2(const double* px, const double* py, const double* qx,
+                                                         const double* qy, long p, double alpha, double eps2,
+                                                         const double* zx, const double* zy, double* gx,
+                                                         double* gy) {
+  mls_block<kAlphaOne>(px, py, qx, qy, p, alpha, eps2, zx, zy, gx, gy);
+}
+
+using BlockFn = void (*)(const double*, const double*, const double*, const double*, long, double, double,
+                         const double*, const double*, double*, double*);
+
+BlockFn pick_block(bool alpha_one) {
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (alpha_one) return avx2 ? &mls_block_avx2<true> : &mls_block_default<true>;
+  return avx2 ? &mls_block_avx2<false> : &mls_block_default<false>;
+}
+
+/// Shared driver: `point(i)` gives point i; results to out[i].
+template <class PointFn>
+void warp_driver(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targets, long m, double alpha,
+                 PointFn point, cd* out) {
+  check_controls(controls, alpha);
+  if (targets.size() != controls.size())
+    throw InputError("", "MLS: " + std::to_string(targets.size()) + " targets for " +
+                             std::to_string(controls.size()) + " control points");
+  const long p = controls.size();
+  const Eigen::VectorXd px = controls.real(), py = controls.imag(), qx = targets.real(), qy = targets.imag();
+  const double eps = 1e-12 * controls_scale(controls);
+  const BlockFn block = pick_block(alpha == 1.0);
+  const long blocks = (m + kBlock - 1) / kBlock;
+  parallel_for(blocks, 16, [&](long b0, long b1) {
+    alignas(64) double zx[kBlock], zy[kBlock], gx[kBlock], gy[kBlock];
+    for (long blk = b0; blk < b1; ++blk) {
+      const long i0 = blk * kBlock, cnt = std::min<long>(kBlock, m - i0);
+      for (long b = 0; b < kBlock; ++b) {
+        const cd z = point(i0 + std::min(b, cnt - 1));  // pad the last block with a real point
+        zx[b] = z.real();
+        zy[b] = z.imag();
+      }
+      block(px.data(), py.data(), qx.data(), qy.data(), p, alpha, eps * eps, zx, zy, gx, gy);
+      for (long b = 0; b < cnt; ++b) out[i0 + b] = cd(gx[b], gy[b]);
+    }
+  });
+}
+
+}  // namespace
+
+Eigen::MatrixXcd mls_coordinates(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& points, double alpha) {
+  check_controls(controls, alpha);
+  const long p = controls.size(), m = points.size();
+  const double eps = 1e-12 * controls_scale(controls);
+  Eigen::MatrixXcd M(m, p);
+  parallel_for(m, 256, [&](long b, long e) {
+    Eigen::VectorXd w(p);
+    for (long r = b; r < e; ++r) {
+      const cd z = points[r];
+      long hit = -1;
+      for (long i = 0; i < p; ++i) {
+        const double d = std::abs(controls[i] - z);
+        if (d <= eps) {
+          hit = i;
+          break;
+        }
+        w[i] = std::log(d);
+      }
+      if (hit >= 0) {  // the limit at a control: interpolation, M_i = delta_ik
+        M.row(r).setZero();
+        M(r, hit) = 1;
+        continue;
+      }
+      // only ratios w_i / w* enter: weights relative to the nearest control, in the log domain, stay
+      // finite next to a control and never underflow all together far away
+      const double dmin = w.minCoeff();
+      for (long i = 0; i < p; ++i) w[i] = std::exp(-2 * alpha * (w[i] - dmin));
+      const double ws = w.sum();
+      cd ps = 0;
+      for (long i = 0; i < p; ++i) ps += w[i] * controls[i];
+      ps /= ws;
+      double mu = 0;  // mu / w*, with w normalized: sum w |p^|^2
+      for (long i = 0; i < p; ++i) mu += w[i] * std::norm(controls[i] - ps);
+      for (long i = 0; i < p; ++i)
+        M(r, i) = w[i] / ws + w[i] * std::conj(controls[i] - ps) * (z - ps) / mu;
+    }
+  });
+  return M;
+}
+
+Eigen::VectorXcd mls_warp(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targets,
+                          const Eigen::VectorXcd& points, double alpha) {
+  Eigen::VectorXcd out(points.size());
+  warp_driver(controls, targets, points.size(), alpha, [&](long i) { return points[i]; }, out.data());
+  return out;
+}
+
+Eigen::VectorXcd mls_warp_grid(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targets, cd origin,
+                               double spacing, int width, int height, double alpha) {
+  const long m = static_cast<long>(width) * height;
+  Eigen::VectorXcd out(m);
+  warp_driver(controls, targets, m, alpha,
+              [&](long i) { return origin + spacing * cd(static_cast<double>(i % width), static_cast<double>(i / width)); },
+              out.data());
+  return out;
+}
+
+void mls_wirtinger(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targets, const Eigen::VectorXcd& points,
+                   double alpha, Eigen::VectorXcd& fz, Eigen::VectorXcd& fzbar) {
+  const double h = 1e-6 * controls_scale(controls);
+  const Eigen::VectorXcd fxp = mls_warp(controls, targets, (points.array() + h).matrix(), alpha);
+  const Eigen::VectorXcd fxm = mls_warp(controls, targets, (points.array() - h).matrix(), alpha);
+  const Eigen::VectorXcd fyp = mls_warp(controls, targets, (points.array() + cd(0, h)).matrix(), alpha);
+  const Eigen::VectorXcd fym = mls_warp(controls, targets, (points.array() - cd(0, h)).matrix(), alpha);
+  const Eigen::VectorXcd fx = (fxp - fxm) / (2 * h), fy = (fyp - fym) / (2 * h);
+  fz = 0.5 * (fx - cd(0, 1) * fy);
+  fzbar = 0.5 * (fx + cd(0, 1) * fy);
+}
+
+}  // namespace deform
