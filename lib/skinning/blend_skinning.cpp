@@ -1,0 +1,73 @@
+#include "skinning/blend_skinning.hpp"
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace deform {
+namespace {
+void check(const Eigen::MatrixXd& V, const SparseWeights& w, const BoneTransforms& T) {
+  if (w.rows() != V.rows())
+    throw InputError("", "skinning got weights for " + std::to_string(w.rows()) + " vertices; the mesh has " +
+                             std::to_string(V.rows()));
+  for (int b : w.bone)
+    if (b < 0 || b >= static_cast<int>(T.size()))
+      throw InputError("", "a vertex weight names bone " + std::to_string(b) + "; the pose has " +
+                               std::to_string(T.size()) + " transforms");
+}
+}  // namespace
+
+Eigen::MatrixXd linear_blend_skinning(const Eigen::MatrixXd& V, const SparseWeights& weights,
+                                      const BoneTransforms& transforms) {
+  check(V, weights, transforms);
+  Eigen::MatrixXd out(V.rows(), 3);
+  parallel_for(V.rows(), 4096, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      Eigen::Matrix<double, 3, 4> M = Eigen::Matrix<double, 3, 4>::Zero();
+      for (int e = weights.offset[i]; e < weights.offset[i + 1]; ++e)
+        M += weights.weight[e] * transforms[weights.bone[e]].matrix().topRows<3>();
+      out.row(i) = (M.leftCols<3>() * V.row(i).transpose() + M.col(3)).transpose();
+    }
+  });
+  return out;
+}
+
+Eigen::MatrixXd dual_quaternion_skinning(const Eigen::MatrixXd& V, const SparseWeights& weights,
+                                         const BoneTransforms& transforms) {
+  check(V, weights, transforms);
+  // Bone dual quaternions q0 + eps qe with qe = 0.5 t q0 (t as a pure quaternion).
+  const size_t nb = transforms.size();
+  std::vector<Eigen::Quaterniond> q0(nb), qe(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    q0[b] = Eigen::Quaterniond(transforms[b].linear()).normalized();
+    const Eigen::Vector3d t = transforms[b].translation();
+    const Eigen::Quaterniond tq(0, t.x(), t.y(), t.z());
+    qe[b].coeffs() = 0.5 * (tq * q0[b]).coeffs();
+  }
+  Eigen::MatrixXd out(V.rows(), 3);
+  parallel_for(V.rows(), 4096, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      Eigen::Vector4d a = Eigen::Vector4d::Zero(), d = Eigen::Vector4d::Zero();
+      const int e0 = weights.offset[i];
+      for (int e = e0; e < weights.offset[i + 1]; ++e) {
+        const int b = weights.bone[e];
+        const double s = q0[b].coeffs().dot(q0[weights.bone[e0]].coeffs()) < 0 ? -1.0 : 1.0;
+        a += s * weights.weight[e] * q0[b].coeffs();
+        d += s * weights.weight[e] * qe[b].coeffs();
+      }
+      const double n = a.norm();
+      if (n == 0) {
+        out.row(i) = V.row(i);
+        continue;
+      }
+      Eigen::Quaterniond r, de;
+      r.coeffs() = a / n;
+      de.coeffs() = d / n;
+      // translation = 2 * de * conj(r), vector part
+      const Eigen::Vector3d t = 2.0 * (de * r.conjugate()).vec();
+      out.row(i) = (r * Eigen::Vector3d(V.row(i)) + t).transpose();
+    }
+  });
+  return out;
+}
+
+}  // namespace deform

@@ -1,0 +1,229 @@
+#include "skinning/poisson_stitch.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "mesh/cotangent_laplacian.hpp"
+#include "skinning/mesh_components.hpp"
+
+namespace deform {
+
+PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L,
+                                 const std::vector<int>& pins, PinMode mode, const std::string& source)
+    : rest_V_(rest.V), F_(rest.F), pins_(pins), mode_(mode) {
+  check_faces(rest, source);
+  nv_ = static_cast<int>(rest.V.rows());
+  const long nf = rest.F.rows();
+  if (L.rows() != nv_ || L.cols() != nv_) throw InputError(source, "the Laplacian does not match the mesh");
+  if (pins.empty()) throw InputError(source, "the Poisson stitching needs at least one pinned vertex");
+  std::vector<char> is_pin(nv_, 0);
+  for (int p : pins) {
+    if (p < 0 || p >= nv_)
+      throw InputError(source, "pinned vertex " + std::to_string(p) + " is outside 0.." + std::to_string(nv_ - 1));
+    if (is_pin[p]) throw InputError(source, "vertex " + std::to_string(p) + " is pinned twice");
+    is_pin[p] = 1;
+  }
+  // Each component has its own constant in the null space of L: without a pin it floats.
+  comp_ = vertex_components(rest.F, nv_);
+  const int ncomp = nv_ ? comp_.maxCoeff() + 1 : 0;
+  comp_pins_.assign(ncomp, {});
+  for (size_t k = 0; k < pins.size(); ++k) comp_pins_[comp_(pins[k])].push_back(static_cast<int>(k));
+  for (int c = 0; c < ncomp; ++c)
+    if (comp_pins_[c].empty()) {
+      int v = 0;
+      while (comp_(v) != c) ++v;
+      throw InputError(source, "connected component " + std::to_string(c) + " of the mesh (first vertex " +
+                                   std::to_string(v) + ") holds no pinned vertex: its position is undetermined");
+    }
+  if (mode == PinMode::kRootHandle) {
+    fixed_ = pins;
+  } else {
+    for (int c = 0; c < ncomp; ++c) fixed_.push_back(pins[comp_pins_[c].front()]);
+  }
+  std::vector<char> fixed(nv_, 0);
+  for (int v : fixed_) fixed[v] = 1;
+  free_index_.assign(nv_, -1);
+  for (int v = 0; v < nv_; ++v)
+    if (!fixed[v]) {
+      free_index_[v] = nfree_++;
+      free_vertex_.push_back(v);
+    }
+  std::vector<int> fixed_index(nv_, -1);
+  for (size_t k = 0; k < fixed_.size(); ++k) fixed_index[fixed_[k]] = static_cast<int>(k);
+
+  // Area-weighted corner gradients: A_f grad(phi_c) = (n x e_c) / 2 with e_c the edge opposite c
+  // (counter-clockwise), n the unit normal. The sum over c of A_f grad(phi_c) (S row) is the
+  // divergence contribution of eq. 2.3 and G^T A G = L is the same cotangent matrix (eq. 2.1).
+  grad_.resize(3 * nf);
+  std::vector<int> count(nv_ + 1, 0);
+  for (long f = 0; f < nf; ++f) {
+    const Eigen::Vector3d p[3] = {rest.V.row(rest.F(f, 0)), rest.V.row(rest.F(f, 1)), rest.V.row(rest.F(f, 2))};
+    const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    for (int c = 0; c < 3; ++c) {
+      grad_[3 * f + c] = 0.5 * n.cross(p[(c + 2) % 3] - p[(c + 1) % 3]);
+      ++count[rest.F(f, c) + 1];
+    }
+  }
+  corner_offset_.assign(nv_ + 1, 0);
+  for (int v = 0; v < nv_; ++v) corner_offset_[v + 1] = corner_offset_[v] + count[v + 1];
+  corner_.resize(3 * nf);
+  std::vector<int> fill(corner_offset_.begin(), corner_offset_.end() - 1);
+  for (long f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c) corner_[fill[rest.F(f, c)]++] = static_cast<int>(3 * f + c);
+
+  // Reduced blocks.
+  std::vector<Eigen::Triplet<double>> tff, tfp;
+  tff.reserve(L.nonZeros());
+  for (int j = 0; j < nv_; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      if (free_index_[i] < 0) continue;
+      if (free_index_[j] >= 0)
+        tff.emplace_back(free_index_[i], free_index_[j], it.value());
+      else
+        tfp.emplace_back(free_index_[i], fixed_index[j], it.value());
+    }
+  Lff_.resize(nfree_, nfree_);
+  Lff_.setFromTriplets(tff.begin(), tff.end());
+  Lfp_.resize(nfree_, static_cast<int>(fixed_.size()));
+  Lfp_.setFromTriplets(tfp.begin(), tfp.end());
+
+  if (nfree_ > 0) {
+    Eigen::SparseMatrix<double> A = Lff_;  // column-major copy for the factorization
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    if (ldlt.info() != Eigen::Success)
+      throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored");
+    const auto& Lm = ldlt.matrixL().nestedExpression();
+    lcol_.assign(nfree_ + 1, 0);
+    for (int j = 0; j < nfree_; ++j) {
+      for (std::remove_reference_t<decltype(Lm)>::InnerIterator it(Lm, j); it; ++it)
+        if (it.row() > j) {
+          lrow_.push_back(static_cast<int>(it.row()));
+          lval_.push_back(it.value());
+        }
+      lcol_[j + 1] = static_cast<int>(lrow_.size());
+    }
+    dinv_.resize(nfree_);
+    for (int j = 0; j < nfree_; ++j) dinv_[j] = 1.0 / ldlt.vectorD()(j);
+    perm_.resize(nfree_);
+    if (ldlt.permutationP().size() == nfree_)
+      for (int i = 0; i < nfree_; ++i) perm_[i] = ldlt.permutationP().indices()(i);
+    else
+      for (int i = 0; i < nfree_; ++i) perm_[i] = i;
+  }
+}
+
+Eigen::MatrixXd PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S) const {
+  if (static_cast<long>(S.size()) != F_.rows())
+    throw InputError("", "Poisson stitching got " + std::to_string(S.size()) + " face gradients; the mesh has " +
+                             std::to_string(F_.rows()) + " faces");
+  Eigen::MatrixXd b(nv_, 3);
+  // Gather per vertex (not scatter per face): each row is written by one thread, so the sums are
+  // deterministic for any thread count.
+  parallel_for(nv_, 4096, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      Eigen::Vector3d s = Eigen::Vector3d::Zero();
+      for (int k = corner_offset_[i]; k < corner_offset_[i + 1]; ++k) {
+        const int corner = corner_[k];
+        s.noalias() += S[corner / 3] * grad_[corner];
+      }
+      b.row(i) = s.transpose();
+    }
+  });
+  return b;
+}
+
+Eigen::MatrixXd PoissonStitcher::rigid_pin_targets(const Eigen::Isometry3d& transform) const {
+  Eigen::MatrixXd T(pins_.size(), 3);
+  for (size_t k = 0; k < pins_.size(); ++k)
+    T.row(k) = (transform * Eigen::Vector3d(rest_V_.row(pins_[k]))).transpose();
+  return T;
+}
+
+void PoissonStitcher::back_substitute(RowMatrix3& y) const {
+  // y <- L^{-T} D^{-1} L^{-1} y, three columns per pass over the factor.
+  double* Y = y.data();
+  const int n = nfree_;
+  for (int j = 0; j < n; ++j) {
+    const double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
+    for (int p = lcol_[j]; p < lcol_[j + 1]; ++p) {
+      double* r = Y + 3 * lrow_[p];
+      const double l = lval_[p];
+      r[0] -= l * a;
+      r[1] -= l * b;
+      r[2] -= l * c;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    Y[3 * j] *= dinv_[j];
+    Y[3 * j + 1] *= dinv_[j];
+    Y[3 * j + 2] *= dinv_[j];
+  }
+  for (int j = n - 1; j >= 0; --j) {
+    double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
+    for (int p = lcol_[j]; p < lcol_[j + 1]; ++p) {
+      const double* r = Y + 3 * lrow_[p];
+      const double l = lval_[p];
+      a -= l * r[0];
+      b -= l * r[1];
+      c -= l * r[2];
+    }
+    Y[3 * j] = a;
+    Y[3 * j + 1] = b;
+    Y[3 * j + 2] = c;
+  }
+}
+
+Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, const Eigen::MatrixXd& pin_targets,
+                                       PoissonStats* stats) const {
+  if (pin_targets.rows() != static_cast<long>(pins_.size()) || pin_targets.cols() != 3)
+    throw InputError("", "Poisson stitching got " + std::to_string(pin_targets.rows()) + " by " +
+                             std::to_string(pin_targets.cols()) + " pin targets; it has " +
+                             std::to_string(pins_.size()) + " pins (by 3)");
+  const Eigen::MatrixXd b = divergence(S);
+  // Fixed values: the pins' targets (root-handle), or 0 for the one vertex per component whose
+  // translation is corrected afterwards (translation mode).
+  RowMatrix3 xp(fixed_.size(), 3);
+  if (mode_ == PinMode::kRootHandle)
+    xp = pin_targets;
+  else
+    xp.setZero();
+  RowMatrix3 rhs(nfree_, 3);
+  for (int k = 0; k < nfree_; ++k) rhs.row(k) = b.row(free_vertex_[k]);
+  if (mode_ == PinMode::kRootHandle) rhs.noalias() -= Lfp_ * xp;
+
+  RowMatrix3 y(nfree_, 3);
+  for (int i = 0; i < nfree_; ++i) y.row(perm_[i]) = rhs.row(i);
+  back_substitute(y);
+  Eigen::MatrixXd X(nv_, 3);
+  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = y.row(perm_[i]);
+  for (size_t k = 0; k < fixed_.size(); ++k) X.row(fixed_[k]) = xp.row(k);
+
+  if (stats) {
+    RowMatrix3 xf(nfree_, 3);
+    for (int i = 0; i < nfree_; ++i) xf.row(i) = X.row(free_vertex_[i]);
+    const double nb = rhs.norm();
+    stats->relative_residual = nb > 0 ? (Lff_ * xf - rhs).norm() / nb : (Lff_ * xf - rhs).norm();
+  }
+
+  if (mode_ == PinMode::kTranslation) {
+    // Gradients fix the shape up to one translation per component: move each component so its pins'
+    // centroid lands on their targets' centroid.
+    const int ncomp = static_cast<int>(comp_pins_.size());
+    std::vector<Eigen::RowVector3d> shift(ncomp, Eigen::RowVector3d::Zero());
+    for (int c = 0; c < ncomp; ++c) {
+      Eigen::RowVector3d have = Eigen::RowVector3d::Zero(), want = Eigen::RowVector3d::Zero();
+      for (int k : comp_pins_[c]) {
+        have += X.row(pins_[k]);
+        want += pin_targets.row(k);
+      }
+      shift[c] = (want - have) / static_cast<double>(comp_pins_[c].size());
+    }
+    for (int v = 0; v < nv_; ++v) X.row(v) += shift[comp_(v)];
+  }
+  return X;
+}
+
+}  // namespace deform

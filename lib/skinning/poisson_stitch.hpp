@@ -1,0 +1,101 @@
+#pragma once
+// Poisson stitching (thesis eq. 2.3): L [x y z] = div S. L depends only on the rest mesh, so it is
+// factored once; each frame is a divergence gather and one back-substitution with 3 columns.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SparseCore>
+#include <string>
+#include <vector>
+
+#include "mesh/tri_mesh.hpp"
+
+namespace deform {
+
+/// How the translation left free by the gradients (eq. 2.3) is fixed.
+enum class PinMode {
+  /// Every pin vertex is Dirichlet, placed at its target (the thesis: the root bone's handle moves
+  /// rigidly with the root transform).
+  kRootHandle,
+  /// All vertices follow the gradients; afterwards each connected component is translated so the
+  /// centroid of its pin vertices lands on the centroid of their targets. Lets the root region follow
+  /// gradients too (examples reproduce exactly).
+  kTranslation,
+};
+
+/// Per-solve figures for the report.
+struct PoissonStats {
+  double relative_residual = 0;  ///< |L_ff x_f - b_f| / |b_f| (Frobenius over 3 columns); 0 if b_f = 0
+};
+
+/// The factored Poisson system of one rest mesh and pin set.
+class PoissonStitcher {
+ public:
+  /// Precompute: cotangent Laplacian blocks, their LDLT factor (AMD ordering) and per-corner area
+  /// weighted gradients A_f grad(phi_c) that turn per-face 3x3 matrices into the divergence.
+  ///
+  /// @param rest    rest mesh, #V by 3 vertices, #F by 3 faces
+  /// @param L       #V by #V cotangent Laplacian of `rest` (cotangent_laplacian)
+  /// @param pins    #P distinct vertex indices (the root bone's handle); every connected component
+  ///                must hold one
+  /// @param mode    PinMode
+  /// @param source  name used in error messages, may be empty
+  /// @throws InputError for no pins, a pin out of range or repeated, a component without a pin
+  /// @throws RuntimeFailure if the factorization fails
+  PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L, const std::vector<int>& pins,
+                  PinMode mode, const std::string& source = {});
+
+  /// Solve eq. 2.3 for one frame.
+  ///
+  /// @param S            #F deformation gradients (3x3 each; rotations R(f) for pure skinning,
+  ///                     R(f) A_f with examples); face f's edges e map to S_f e
+  /// @param pin_targets  #P by 3 target positions of the pins, in `pins` order
+  /// @param stats        out (optional): relative residual; costs one sparse product when given
+  /// @return             #V by 3 deformed vertex positions
+  Eigen::MatrixXd solve(const std::vector<Eigen::Matrix3d>& S, const Eigen::MatrixXd& pin_targets,
+                        PoissonStats* stats = nullptr) const;
+
+  /// The right-hand side div S (eq. 2.3) in the sign convention of cotangent_laplacian:
+  /// b_i = sum over faces f at i of A_f * S_f * grad(phi_i on f).
+  ///
+  /// @param S  #F 3x3 matrices
+  /// @return   #V by 3
+  Eigen::MatrixXd divergence(const std::vector<Eigen::Matrix3d>& S) const;
+
+  /// Pin targets of a rigid motion: `transform` applied to the rest positions of the pins.
+  ///
+  /// @param transform  e.g. the root bone's absolute transform
+  /// @return           #P by 3
+  Eigen::MatrixXd rigid_pin_targets(const Eigen::Isometry3d& transform) const;
+
+  const std::vector<int>& pins() const { return pins_; }
+  PinMode mode() const { return mode_; }
+  long factor_nonzeros() const { return static_cast<long>(lval_.size()); }
+
+ private:
+  using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  void back_substitute(RowMatrix3& y) const;
+
+  Eigen::MatrixXd rest_V_;
+  Eigen::MatrixXi F_;
+  std::vector<int> pins_;
+  PinMode mode_;
+  int nv_ = 0, nfree_ = 0;
+  std::vector<int> free_index_;  // #V: index among free unknowns, -1 if fixed
+  std::vector<int> free_vertex_; // nfree: the vertex of each unknown
+  // Divergence gather: vertex i's corners are corner_[corner_offset_[i] .. corner_offset_[i+1]),
+  // each corner 3f+c with its area-weighted gradient grad_[3f+c].
+  std::vector<int> corner_offset_, corner_;
+  std::vector<Eigen::Vector3d> grad_;
+  // Reduced system: L_ff (for the residual), L_fp coupling to Dirichlet pins (root-handle mode).
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Lff_, Lfp_;
+  std::vector<int> fixed_;  // vertices held fixed: all pins, or one per component
+  // LDLT factor P L_ff P^T = L D L^T copied into plain CSC arrays so one pass over L serves all
+  // 3 columns (Eigen's sparse triangular solve walks the factor once per column).
+  std::vector<int> perm_, lcol_, lrow_;
+  std::vector<double> lval_, dinv_;
+  // Translation mode: component of each vertex, pins per component.
+  Eigen::VectorXi comp_;
+  std::vector<std::vector<int>> comp_pins_;  // indices into pins_
+};
+
+}  // namespace deform

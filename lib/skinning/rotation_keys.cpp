@@ -1,0 +1,52 @@
+#include "skinning/rotation_keys.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace deform {
+
+Eigen::MatrixXd interpolate_rotation_keys(const std::vector<RotationKey>& keys, double frame) {
+  if (keys.empty()) throw InputError("", "a keyframed pose needs at least one key");
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i].rotvec.cols() != 3 || keys[i].rotvec.rows() != keys[0].rotvec.rows())
+      throw InputError("", "key " + std::to_string(i) + " has " + std::to_string(keys[i].rotvec.rows()) + " by " +
+                               std::to_string(keys[i].rotvec.cols()) + " rotation vectors; key 0 has " +
+                               std::to_string(keys[0].rotvec.rows()) + " by 3");
+    if (i > 0 && !(keys[i].frame > keys[i - 1].frame))
+      throw InputError("", "key " + std::to_string(i) + " (frame " + std::to_string(keys[i].frame) +
+                               ") does not come after key " + std::to_string(i - 1) + " (frame " +
+                               std::to_string(keys[i - 1].frame) + ")");
+  }
+  if (frame <= keys.front().frame) return keys.front().rotvec;
+  if (frame >= keys.back().frame) return keys.back().rotvec;
+  size_t i = 1;
+  while (keys[i].frame < frame) ++i;
+  const double t = (frame - keys[i - 1].frame) / (keys[i].frame - keys[i - 1].frame);
+  return (1 - t) * keys[i - 1].rotvec + t * keys[i].rotvec;
+}
+
+Eigen::Quaterniond quaternion_from_rotation_vector(const Eigen::Vector3d& rotvec) {
+  const double angle = rotvec.norm();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  // AngleAxis keeps angles beyond pi: q(2*pi) = -1, the same rotation as +1 (double cover).
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotvec / angle));
+}
+
+Eigen::Vector3d rotation_vector_from_quaternion(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in;
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // shortest branch: angle <= pi
+  const double s = q.vec().norm();
+  if (s < 1e-300) return Eigen::Vector3d::Zero();
+  // atan2 is accurate at both small and near-pi angles, unlike acos(w).
+  const double angle = 2 * std::atan2(s, q.w());
+  return q.vec() * (angle / s);
+}
+
+std::vector<Eigen::Quaterniond> quaternions_from_rotation_vectors(const Eigen::MatrixXd& rotvecs) {
+  std::vector<Eigen::Quaterniond> q(rotvecs.rows());
+  for (long b = 0; b < rotvecs.rows(); ++b) q[b] = quaternion_from_rotation_vector(rotvecs.row(b).transpose());
+  return q;
+}
+
+}  // namespace deform

@@ -1,0 +1,31 @@
+#pragma once
+// Per-element weight lists (face fields h_k, vertex weights w_k, later anchor bases u_i), stored
+// compressed by row: most faces feel one to three bones (thesis section 2.5).
+#include <Eigen/Core>
+#include <vector>
+
+namespace deform {
+
+/// Compressed rows of (bone, weight) pairs, each row sorted by DECREASING weight, so entry 0 of a
+/// row is its dominant bone (the R_1 of section 2.3.2). Ties keep increasing bone order.
+struct SparseWeights {
+  std::vector<int> offset{0};  ///< #rows+1 start of each row in `bone` / `weight`
+  std::vector<int> bone;       ///< bone index per entry
+  std::vector<double> weight;  ///< weight per entry
+  int rows() const { return static_cast<int>(offset.size()) - 1; }
+  int count(int row) const { return offset[row + 1] - offset[row]; }
+  /// Dense #rows by `bones` copy (for tests and export).
+  Eigen::MatrixXd dense(int bones) const;
+};
+
+/// Per-row truncation of section 2.5: sort a row's weights in decreasing order, keep the largest
+/// until their sum reaches `cutoff`, rescale the kept ones to sum to 1. A face at 0.97/0.03 with
+/// cutoff 0.95 becomes 1/0. A cutoff >= 1 disables truncation: every nonzero weight is kept
+/// unchanged (no rescaling), so rounding in the sum can never drop a weight.
+///
+/// @param W       #rows by #B dense weights (rows summing to 1 where a handle reaches)
+/// @param cutoff  in (0, 1]; values above 1 act as 1
+/// @return        the truncated rows
+SparseWeights truncate_weights(const Eigen::MatrixXd& W, double cutoff);
+
+}  // namespace deform

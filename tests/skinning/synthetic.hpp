@@ -1,0 +1,77 @@
+#pragma once
+// Synthetic meshes with known answers for the skinning tests.
+#include <Eigen/Core>
+#include <cmath>
+
+#include "mesh/tri_mesh.hpp"
+
+namespace deform {
+namespace test {
+
+/// Regular grid on [0,w] x [0,h] in the z=0 plane, (nx+1)(ny+1) vertices, right triangles (every
+/// cotangent weight >= 0, so the discrete maximum principle holds).
+inline TriMesh grid(int nx, int ny, double w = 1, double h = 1) {
+  TriMesh m;
+  m.V.resize((nx + 1) * (ny + 1), 3);
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.V.row(j * (nx + 1) + i) << w * i / nx, h * j / ny, 0;
+  m.F.resize(2 * nx * ny, 3);
+  int f = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
+      m.F.row(f++) << a, b, d;
+      m.F.row(f++) << a, d, c;
+    }
+  return m;
+}
+
+/// Closed capped tube along z from 0 to `length`, radius r, nr vertices per ring, nz+1 rings, plus
+/// two cap centres (last two vertices). Outward counter-clockwise faces.
+inline TriMesh tube(int nr, int nz, double r, double length) {
+  TriMesh m;
+  const int rings = nz + 1, n = nr * rings;
+  m.V.resize(n + 2, 3);
+  for (int k = 0; k < rings; ++k)
+    for (int i = 0; i < nr; ++i) {
+      const double t = 2 * M_PI * i / nr;
+      m.V.row(k * nr + i) << r * std::cos(t), r * std::sin(t), length * k / nz;
+    }
+  m.V.row(n) << 0, 0, 0;
+  m.V.row(n + 1) << 0, 0, length;
+  m.F.resize(2 * nr * nz + 2 * nr, 3);
+  int f = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int i = 0; i < nr; ++i) {
+      const int a = k * nr + i, b = k * nr + (i + 1) % nr, c = a + nr, d = b + nr;
+      m.F.row(f++) << a, b, d;
+      m.F.row(f++) << a, d, c;
+    }
+  for (int i = 0; i < nr; ++i) {
+    m.F.row(f++) << n, (i + 1) % nr, i;
+    m.F.row(f++) << n + 1, nz * nr + i, nz * nr + (i + 1) % nr;
+  }
+  return m;
+}
+
+/// A grid with every interior vertex moved pseudo-randomly (fixed seed) so faces are skewed and some
+/// are obtuse: cotangent weights of both signs.
+inline TriMesh jittered_grid(int nx, int ny, double amount) {
+  TriMesh m = grid(nx, ny);
+  unsigned s = 12345;
+  auto rnd = [&]() {
+    s = s * 1103515245u + 12345u;
+    return ((s >> 8) & 0xffff) / 65535.0 - 0.5;
+  };
+  for (int j = 1; j < ny; ++j)
+    for (int i = 1; i < nx; ++i) {
+      const int v = j * (nx + 1) + i;
+      m.V(v, 0) += amount * rnd() / nx;
+      m.V(v, 1) += amount * rnd() / ny;
+      m.V(v, 2) = 0.3 * rnd() / nx;
+    }
+  return m;
+}
+
+}  // namespace test
+}  // namespace deform
