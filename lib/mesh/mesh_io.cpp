@@ -312,9 +312,11 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
     MeshRepair rep = repair_mesh(mesh, opt.zero_area_rel);
     if (opt.repair_log) *opt.repair_log = std::move(rep);
   }
-  MeshReport report = check_mesh(mesh, opt.zero_area_rel);
-  throw_if_invalid(report, path);
-  if (opt.report) *opt.report = std::move(report);
+  if (opt.check || opt.report) {
+    MeshReport report = check_mesh(mesh, opt.zero_area_rel);
+    if (opt.check) throw_if_invalid(report, path);
+    if (opt.report) *opt.report = std::move(report);
+  }
   return mesh;
 }
 

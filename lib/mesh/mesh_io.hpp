@@ -20,6 +20,9 @@ struct MeshReadOptions {
   /// not which face. Its PLY reader also rounds double coordinates to float, so write_ply's files
   /// would not read back exactly. Kept as the cross-check oracle of the tests.
   bool use_openmesh = false;
+  /// Run check_mesh and refuse invalid meshes. `deform diff` turns this off: an output holding a
+  /// NaN vertex or a degenerate face must still be compared and reported, not refused.
+  bool check = true;
   /// Relative zero-area tolerance (see kZeroAreaRel).
   double zero_area_rel = kZeroAreaRel;
   /// Out, optional: what repair removed (set when repair is true).

@@ -1,0 +1,108 @@
+#include "diff/image_diff.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace deform {
+
+ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, int width, int height,
+                      int channels, double warn, double fail, int x0, int y0) {
+  ImageDiff d;
+  d.width_a = d.width_b = width;
+  d.height_a = d.height_b = height;
+  d.channels_a = d.channels_b = channels;
+  d.size_equal = d.channels_equal = true;
+  d.pixels = static_cast<long>(width) * height;
+  // Serial sums in pixel order: the figures do not depend on any thread count.
+  double sum = 0, sum2 = 0;
+  long n = 0;
+  for (long p = 0; p < d.pixels; ++p) {
+    bool warned = false, failed = false;
+    for (int c = 0; c < channels; ++c) {
+      const size_t i = static_cast<size_t>(p) * channels + c;
+      const double va = a[i], vb = b[i];
+      double e;
+      if (!std::isfinite(va) || !std::isfinite(vb)) {
+        // identical non-finite values (both +inf, both NaN) are equal, as in idiff
+        const bool same = (std::isnan(va) && std::isnan(vb)) || va == vb;
+        if (same) continue;
+        ++d.nan_count;
+        e = INFINITY;
+      } else {
+        e = std::abs(vb - va);
+        sum += e;
+        sum2 += e * e;
+        ++n;
+        if (e > d.max) {
+          d.max = e;
+          d.max_x = x0 + static_cast<int>(p % width);
+          d.max_y = y0 + static_cast<int>(p / width);
+          d.max_channel = c;
+        }
+      }
+      if (e > warn) warned = true;
+      if (e > fail) failed = true;
+    }
+    d.warn_count += warned;
+    d.fail_count += failed;
+  }
+  const long values = d.pixels * channels;
+  d.mean = values ? sum / values : 0.0;
+  d.rms = values ? std::sqrt(sum2 / values) : 0.0;
+  d.psnr = d.rms > 0 ? 20.0 * std::log10(1.0 / d.rms) : std::numeric_limits<double>::infinity();
+  (void)n;
+  return d;
+}
+
+namespace {
+
+struct Pixels {
+  int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;
+  std::vector<float> data;
+};
+
+Pixels read_pixels(const std::string& path) {
+  OIIO::ImageBuf buf(path);
+  if (!buf.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
+    std::string why = buf.geterror();
+    if (why.empty()) why = "cannot be read";
+    throw InputError(path, "cannot read image: " + why);
+  }
+  const OIIO::ImageSpec& s = buf.spec();
+  Pixels p;
+  p.width = s.width;
+  p.height = s.height;
+  p.channels = s.nchannels;
+  p.x0 = s.x;
+  p.y0 = s.y;
+  p.data.resize(static_cast<size_t>(s.width) * s.height * s.nchannels);
+  if (!buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, p.data.data()))
+    throw InputError(path, "cannot read pixels: " + buf.geterror());
+  return p;
+}
+
+}  // namespace
+
+ImageDiff diff_images(const std::string& path_a, const std::string& path_b, double warn, double fail) {
+  const Pixels a = read_pixels(path_a);
+  const Pixels b = read_pixels(path_b);
+  ImageDiff d;
+  if (a.width == b.width && a.height == b.height && a.channels == b.channels) {
+    d = diff_pixels(a.data, b.data, a.width, a.height, a.channels, warn, fail, a.x0, a.y0);
+  }
+  d.width_a = a.width;
+  d.height_a = a.height;
+  d.channels_a = a.channels;
+  d.width_b = b.width;
+  d.height_b = b.height;
+  d.channels_b = b.channels;
+  d.size_equal = a.width == b.width && a.height == b.height;
+  d.channels_equal = a.channels == b.channels;
+  return d;
+}
+
+}  // namespace deform

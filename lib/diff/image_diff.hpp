@@ -1,0 +1,49 @@
+#pragma once
+// Image comparison figures of `deform diff`, the same as OpenImageIO's idiff reports.
+#include <string>
+#include <vector>
+
+namespace deform {
+
+/// How image B differs from image A, per channel value: error e = |b - a|.
+struct ImageDiff {
+  int width_a = 0, height_a = 0, channels_a = 0;
+  int width_b = 0, height_b = 0, channels_b = 0;
+  bool size_equal = false;      ///< same width and height
+  bool channels_equal = false;  ///< same channel count
+  long pixels = 0;              ///< width * height (0 if the sizes differ)
+  double mean = 0;              ///< mean of e over all pixels and channels
+  double rms = 0;               ///< sqrt of the mean of e^2
+  double psnr = 0;              ///< 20 log10(1 / rms), +inf for identical images (values taken as 0..1)
+  double max = 0;               ///< largest e
+  int max_x = -1, max_y = -1, max_channel = -1;  ///< where it is (image coordinates, channel index)
+  long warn_count = 0;          ///< pixels with any channel's e > warn threshold
+  long fail_count = 0;          ///< pixels with any channel's e > fail threshold
+  long nan_count = 0;           ///< values that are NaN/inf in one image but not identically in the other
+};
+
+/// Compare two pixel arrays of the same shape (interleaved channels, rows top to bottom).
+///
+/// A value non-finite in one image and not identical in the other counts as a failing value (in
+/// warn_count, fail_count and nan_count) and is left out of mean, RMS and max.
+///
+/// @param a, b      width * height * channels floats
+/// @param width, height, channels  shape of both
+/// @param warn      warning threshold on e
+/// @param fail      failure threshold on e
+/// @param x0, y0    image coordinates of the first pixel (the data window's origin)
+ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, int width, int height,
+                      int channels, double warn, double fail, int x0 = 0, int y0 = 0);
+
+/// Read two images with OpenImageIO (all channels as float; the data window of subimage 0, mip 0)
+/// and compare them. Images of different size or channel count are not compared pixel by pixel:
+/// size_equal/channels_equal say so, and the figures stay 0.
+///
+/// @param path_a  reference image
+/// @param path_b  image to compare
+/// @param warn    warning threshold on e
+/// @param fail    failure threshold on e
+/// @throws InputError naming the file if either cannot be read
+ImageDiff diff_images(const std::string& path_a, const std::string& path_b, double warn, double fail);
+
+}  // namespace deform
