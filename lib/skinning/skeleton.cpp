@@ -53,6 +53,10 @@ Skeleton make_skeleton(const Eigen::MatrixXd& joints, const Eigen::MatrixXi& bon
   return s;
 }
 
+Skeleton make_skeleton(const TgfSkeleton& tgf, const std::string& source) {
+  return make_skeleton(tgf.joints, tgf.bones, source);
+}
+
 BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
                                   const Eigen::Vector3d& root_translation) {
   const int nb = skeleton.bone_count();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/tgf_io.hpp"
+
 namespace deform {
 
 /// A skeleton: joints at rest and bones between them, as read from TGF.
@@ -26,6 +28,12 @@ struct Skeleton {
 ///         two bones end at, or a cycle
 Skeleton make_skeleton(const Eigen::MatrixXd& joints, const Eigen::MatrixXi& bones,
                        const std::string& source = {});
+
+/// Build a skeleton from a TGF file's contents (read_tgf).
+///
+/// @param tgf     #J joints and #B (parent joint, child joint) bones
+/// @param source  the TGF file, for error messages
+Skeleton make_skeleton(const TgfSkeleton& tgf, const std::string& source = {});
 
 /// Absolute rigid transform of every bone: x -> rotation * x + translation.
 using BoneTransforms = std::vector<Eigen::Isometry3d>;

@@ -1,0 +1,56 @@
+#include "skinning/skeletal_deformer.hpp"
+
+#include "core/error.hpp"
+#include "mesh/cotangent_laplacian.hpp"
+#include "skinning/blend_skinning.hpp"
+#include "skinning/rotation_blend.hpp"
+
+namespace deform {
+namespace {
+int pick_root(const Skeleton& s, const Eigen::VectorXi& handles, int requested, const std::string& source) {
+  if (requested < 0) return default_root_bone(s.bone_parent, handles);
+  if (requested >= s.bone_count())
+    throw InputError(source, "root bone " + std::to_string(requested) + " does not exist; the skeleton has " +
+                                 std::to_string(s.bone_count()) + " bones");
+  if (!(handles.array() == requested).any())
+    throw InputError(source, "root bone " + std::to_string(requested) + " has no handle vertex to pin");
+  return requested;
+}
+}  // namespace
+
+SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                                   const SkinningOptions& options, const std::string& source)
+    : rest_(rest),
+      skeleton_(skeleton),
+      L_(cotangent_laplacian(rest, source)),
+      fields_(influence_fields(rest, L_, handles, skeleton.bone_count(), source)),
+      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      vertex_weights_(truncate_weights(fields_.W, 1.0)),
+      root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
+      stitcher_(rest, L_, handle_vertices(handles, root_bone_), options.pin, source) {}
+
+std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms) const {
+  if (static_cast<int>(transforms.size()) != skeleton_.bone_count())
+    throw InputError("", "the pose has " + std::to_string(transforms.size()) + " transforms; the skeleton has " +
+                             std::to_string(skeleton_.bone_count()) + " bones");
+  return blend_rotations(face_weights_, bone_rotations(transforms));
+}
+
+Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
+                                         PoissonStats* stats) const {
+  return stitcher_.solve(S, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
+}
+
+Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats) const {
+  return stitch(face_rotations(transforms), transforms, stats);
+}
+
+Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms) const {
+  return linear_blend_skinning(rest_.V, vertex_weights_, transforms);
+}
+
+Eigen::MatrixXd SkeletalDeformer::dual_quaternion(const BoneTransforms& transforms) const {
+  return dual_quaternion_skinning(rest_.V, vertex_weights_, transforms);
+}
+
+}  // namespace deform

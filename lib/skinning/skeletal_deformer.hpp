@@ -1,0 +1,82 @@
+#pragma once
+// The whole skeletal pipeline of thesis section 2.3.2 behind one object: precompute once per rest
+// mesh (Laplacian, harmonic fields, truncation, Poisson factor), then pose per frame.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mesh/tri_mesh.hpp"
+#include "skinning/influence_fields.hpp"
+#include "skinning/poisson_stitch.hpp"
+#include "skinning/skeleton.hpp"
+#include "skinning/sparse_weights.hpp"
+
+namespace deform {
+
+/// Precompute parameters.
+struct SkinningOptions {
+  double cutoff = 0.95;               ///< face-field truncation (section 2.5); 1.0 disables
+  PinMode pin = PinMode::kRootHandle; ///< the thesis pins the root handle rigidly
+  int root_bone = -1;                 ///< bone whose handle is pinned; -1 = default_root_bone
+};
+
+/// Precomputed rig: build once, pose many frames (const, thread-safe to call concurrently).
+class SkeletalDeformer {
+ public:
+  /// @param rest      rest mesh, #V by 3, #F by 3
+  /// @param skeleton  #B bones (make_skeleton)
+  /// @param handles   #V bone indices, -1 free
+  /// @param options   SkinningOptions
+  /// @param source    name used in error messages (e.g. the job file), may be empty
+  /// @throws InputError for degenerate faces, bad handles, a component without handle/pin, a root
+  ///         bone without a handle
+  SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                   const SkinningOptions& options = {}, const std::string& source = {});
+
+  /// Per-face blended rotations R(f) of a pose (section 2.3.2), the S of eq. 2.3 without examples.
+  ///
+  /// @param transforms  #B absolute bone transforms (forward_kinematics)
+  /// @return            #F rotations
+  std::vector<Eigen::Matrix3d> face_rotations(const BoneTransforms& transforms) const;
+
+  /// Poisson-stitched pose: blend, divergence, back-substitute (eq. 2.3), pins following the root
+  /// bone's transform.
+  ///
+  /// @param transforms  #B absolute bone transforms
+  /// @param stats       out (optional): relative residual
+  /// @return            #V by 3
+  Eigen::MatrixXd pose(const BoneTransforms& transforms, PoissonStats* stats = nullptr) const;
+
+  /// Poisson stitching of arbitrary per-face gradients (examples: R(f) A_f), same pins.
+  ///
+  /// @param S           #F 3x3 deformation gradients
+  /// @param transforms  #B absolute bone transforms (the root bone's moves the pins)
+  /// @param stats       out (optional)
+  /// @return            #V by 3
+  Eigen::MatrixXd stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
+                         PoissonStats* stats = nullptr) const;
+
+  /// Baselines with the same harmonic (untruncated) vertex weights.
+  Eigen::MatrixXd linear_blend(const BoneTransforms& transforms) const;
+  Eigen::MatrixXd dual_quaternion(const BoneTransforms& transforms) const;
+
+  const TriMesh& rest() const { return rest_; }
+  const Skeleton& skeleton() const { return skeleton_; }
+  const Eigen::SparseMatrix<double>& laplacian() const { return L_; }
+  const InfluenceFields& fields() const { return fields_; }  ///< W: #V by #B, bones without handle
+  const SparseWeights& face_weights() const { return face_weights_; }
+  const SparseWeights& vertex_weights() const { return vertex_weights_; }
+  const PoissonStitcher& stitcher() const { return stitcher_; }
+  int root_bone() const { return root_bone_; }
+
+ private:
+  TriMesh rest_;
+  Skeleton skeleton_;
+  Eigen::SparseMatrix<double> L_;
+  InfluenceFields fields_;
+  SparseWeights face_weights_, vertex_weights_;
+  int root_bone_;
+  PoissonStitcher stitcher_;
+};
+
+}  // namespace deform

@@ -1,0 +1,136 @@
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "mesh/dmat_io.hpp"
+#include "mesh/mesh_io.hpp"
+#include "mesh/tgf_io.hpp"
+#include "skinning/deformation_quality.hpp"
+#include "skinning/handles.hpp"
+#include "skinning/skeletal_deformer.hpp"
+
+using namespace deform;
+
+namespace {
+const std::string kData = std::string(DEFORM_SHARED_DATA) + "/skinning/";
+
+struct Set {
+  TriMesh mesh;
+  Skeleton skel;
+  Eigen::VectorXi handles;
+};
+Set load(const std::string& name) {
+  Set s;
+  const std::string dir = kData + name + "/";
+  s.mesh = read_mesh(dir + "rest.obj");
+  s.skel = make_skeleton(read_tgf(dir + "skeleton.tgf"), dir + "skeleton.tgf");
+  s.handles = handles_from_values(read_dmat(dir + "handles.dmat"), static_cast<int>(s.mesh.V.rows()),
+                                  s.skel.bone_count(), dir + "handles.dmat");
+  return s;
+}
+double diag(const Eigen::MatrixXd& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+double mean_dist(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) { return (A - B).rowwise().norm().mean(); }
+}  // namespace
+
+TEST_CASE("human: fields are a partition of unity, bones without handles are reported") {
+  const Set s = load("context-aware");
+  REQUIRE(s.mesh.V.rows() == 18453);
+  REQUIRE(s.skel.bone_count() == 28);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  // handles.dmat holds no vertex of bones 1, 2, 12, 13 (counted from the file)
+  REQUIRE(d.fields().bones_without_handle == std::vector<int>{1, 2, 12, 13});
+  REQUIRE((d.fields().W.rowwise().sum().array() - 1).abs().maxCoeff() < 1e-10);
+  WARN("human field range [" << d.fields().min_value << ", " << d.fields().max_value << "]");
+  REQUIRE(d.fields().min_value > -1e-3);
+  REQUIRE(d.fields().max_value < 1 + 1e-3);
+  REQUIRE(d.root_bone() == 0);
+  // every face keeps at least one weight and rows sum to 1 after truncation
+  const Eigen::MatrixXd H = d.face_weights().dense(28);
+  REQUIRE((H.rowwise().sum().array() - 1).abs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("human: the FK convention poses the rest mesh onto the given examples") {
+  // Oracle: the data set's examples egN.obj are the rest mesh in pose egN.dmat plus small context
+  // changes. LBS with the right convention lands close; the conjugated quaternions (rotations read
+  // in the opposite sense) land far, which tells the conventions apart by numbers.
+  const Set s = load("context-aware");
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const double dg = diag(s.mesh.V);
+  for (int e = 0; e < 4; ++e) {
+    const TriMesh ex = read_mesh(kData + "context-aware/eg" + std::to_string(e) + ".obj");
+    const Eigen::MatrixXd Q = read_dmat(kData + "context-aware/eg" + std::to_string(e) + ".dmat");
+    std::vector<Eigen::Quaterniond> q = pose_frame(Q, 28, 0);
+    const BoneTransforms T = forward_kinematics(s.skel, q);
+    for (auto& x : q) x = x.conjugate();
+    const BoneTransforms Tw = forward_kinematics(s.skel, q);
+    const double right = mean_dist(d.linear_blend(T), ex.V) / dg, wrong = mean_dist(d.linear_blend(Tw), ex.V) / dg;
+    PoissonStats st;
+    const double poisson = mean_dist(d.pose(T, &st), ex.V) / dg;
+    WARN("example " << e << ": mean distance / diagonal: lbs " << right << " poisson " << poisson
+                    << " (conjugated lbs " << wrong << ", rest " << mean_dist(s.mesh.V, ex.V) / dg << ")");
+    REQUIRE(right < 0.02);
+    REQUIRE(poisson < 0.02);
+    REQUIRE(wrong > 3 * right);
+    REQUIRE(st.relative_residual < 1e-10);
+  }
+}
+
+TEST_CASE("human: all 394 frames of pose.dmat run with small residuals and no collapse") {
+  const Set s = load("context-aware");
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const Eigen::MatrixXd Q = read_dmat(kData + "context-aware/pose.dmat");
+  const int frames = pose_frame_count(Q, 28);
+  REQUIRE(frames == 394);
+  double worst_residual = 0, worst_edge = 1e300, worst_joint_gap = 0;
+  for (int f = 0; f < frames; ++f) {
+    const BoneTransforms T = forward_kinematics(s.skel, pose_frame(Q, 28, f));
+    // joint connectivity: a child's posed source joint is its parent's posed target joint
+    const Eigen::MatrixXd P = posed_bone_endpoints(s.skel, T);
+    for (int b = 0; b < 28; ++b)
+      if (s.skel.bone_parent(b) >= 0)
+        worst_joint_gap = std::max(worst_joint_gap, (P.row(2 * b) - P.row(2 * s.skel.bone_parent(b) + 1)).norm());
+    PoissonStats st;
+    const Eigen::MatrixXd X = d.pose(T, &st);
+    REQUIRE(X.allFinite());
+    worst_residual = std::max(worst_residual, st.relative_residual);
+    worst_edge = std::min(worst_edge, min_edge_length_ratio(s.mesh.V, X, s.mesh.F));
+  }
+  WARN("394 frames: worst residual " << worst_residual << ", smallest edge ratio " << worst_edge);
+  REQUIRE(worst_joint_gap < 1e-12);
+  REQUIRE(worst_residual < 1e-10);
+  REQUIRE(worst_edge > 0.2);
+}
+
+TEST_CASE("hand: the target pose keeps bone lengths and the skin close to LBS") {
+  const Set s = load("hand");
+  REQUIRE(s.skel.bone_count() == 20);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const Eigen::MatrixXd Q = read_dmat(kData + "hand/pose_target.dmat");
+  const BoneTransforms T = forward_kinematics(s.skel, pose_frame(Q, 20, 0));
+  const Eigen::MatrixXd P = posed_bone_endpoints(s.skel, T);
+  for (int b = 0; b < 20; ++b) {
+    const double rest = (s.skel.joints.row(s.skel.bones(b, 0)) - s.skel.joints.row(s.skel.bones(b, 1))).norm();
+    REQUIRE(std::abs((P.row(2 * b) - P.row(2 * b + 1)).norm() - rest) < 1e-12);
+    if (s.skel.bone_parent(b) >= 0) REQUIRE((P.row(2 * b) - P.row(2 * s.skel.bone_parent(b) + 1)).norm() < 1e-12);
+  }
+  PoissonStats st;
+  const Eigen::MatrixXd X = d.pose(T, &st), B = d.linear_blend(T), Dq = d.dual_quaternion(T);
+  const double dg = diag(s.mesh.V);
+  WARN("hand target: poisson-lbs " << mean_dist(X, B) / dg << " dqs-lbs " << mean_dist(Dq, B) / dg
+                                   << " rest-lbs " << mean_dist(s.mesh.V, B) / dg << " residual " << st.relative_residual);
+  // the pose moves the skin a lot; Poisson and the baselines agree far better than rest vs posed
+  REQUIRE(mean_dist(X, B) < 0.25 * mean_dist(s.mesh.V, B));
+  REQUIRE(diag(X) < 1.5 * dg);  // no explosion
+  REQUIRE(st.relative_residual < 1e-10);
+  const Eigen::MatrixXd seq = read_dmat(kData + "hand/pose.dmat");
+  REQUIRE(pose_frame_count(seq, 20) == 34);
+}
+
+TEST_CASE("real-data input errors name the counts") {
+  const Set s = load("hand");
+  const Eigen::MatrixXd Q = read_dmat(kData + "context-aware/pose.dmat");  // a 28-bone pose
+  CHECK_THROWS_WITH(pose_frame(Q, 20, 0, nullptr, "pose.dmat"), Catch::Contains("20 bones"));
+  CHECK_THROWS_WITH(handles_from_values(read_dmat(kData + "hand/handles.dmat"), 18453, 20, "handles.dmat"),
+                    Catch::Contains("18453 vertices"));
+}
