@@ -1,5 +1,7 @@
 #include "skinning/rotation_blend.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "skinning/rotation_keys.hpp"
@@ -12,9 +14,45 @@ std::vector<Eigen::Quaterniond> bone_rotations(const BoneTransforms& transforms)
   return q;
 }
 
+Eigen::Vector3d rotation_vector_near(const Eigen::Quaterniond& q, const Eigen::Vector3d& hint) {
+  const Eigen::Vector3d v = rotation_vector_from_quaternion(q);
+  const double theta = v.norm();
+  Eigen::Vector3d u;
+  if (theta > 1e-12)
+    u = v / theta;
+  else if (hint.norm() > 1e-12)
+    u = hint.normalized();  // identity rotation: any axis; the hint's gives whole turns about it
+  else
+    return v;
+  // |u phi - hint|^2 is smallest at phi = u.hint; phi must be theta + 2 pi n.
+  const double n = std::round((u.dot(hint) - theta) / (2 * M_PI));
+  return u * (theta + 2 * M_PI * n);
+}
+
+std::vector<Eigen::Vector3d> unwrapped_rotation_vectors(const Skeleton& skeleton, const Eigen::MatrixXd& rotvecs) {
+  const int nb = skeleton.bone_count();
+  if (rotvecs.rows() != nb || rotvecs.cols() != 3)
+    throw InputError("", "the pose has " + std::to_string(rotvecs.rows()) + " rotation vectors; the skeleton has " +
+                             std::to_string(nb) + " bones");
+  std::vector<Eigen::Vector3d> a(nb);
+  for (int i = 0; i < nb; ++i) {
+    const int b = skeleton.order(i), p = skeleton.bone_parent(b);
+    a[b] = rotvecs.row(b).transpose() + (p < 0 ? Eigen::Vector3d::Zero() : a[p]);
+  }
+  return a;
+}
+
 std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
-                                             const std::vector<Eigen::Quaterniond>& rotations) {
+                                             const std::vector<Eigen::Quaterniond>& rotations,
+                                             const std::vector<Eigen::Vector3d>* unwrapped) {
   const int nb = static_cast<int>(rotations.size());
+  if (unwrapped && static_cast<int>(unwrapped->size()) != nb)
+    throw InputError("", "blend_rotations got " + std::to_string(unwrapped->size()) + " unwrapping hints for " +
+                             std::to_string(nb) + " bones");
+  auto relative = [&](int a, int b) -> Eigen::Vector3d {
+    const Eigen::Quaterniond r = rotations[a].conjugate() * rotations[b];
+    return unwrapped ? rotation_vector_near(r, (*unwrapped)[b] - (*unwrapped)[a]) : rotation_vector_from_quaternion(r);
+  };
   for (int b : weights.bone)
     if (b < 0 || b >= nb)
       throw InputError("", "a face weight names bone " + std::to_string(b) + "; the pose has " + std::to_string(nb) +
@@ -27,7 +65,7 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
     rel.resize(static_cast<size_t>(nb) * nb);
     for (int a = 0; a < nb; ++a)
       for (int b = 0; b < nb; ++b)
-        rel[static_cast<size_t>(a) * nb + b] = rotation_vector_from_quaternion(rotations[a].conjugate() * rotations[b]);
+        rel[static_cast<size_t>(a) * nb + b] = relative(a, b);
   }
   const int nf = weights.rows();
   std::vector<Eigen::Matrix3d> R(nf);
@@ -44,8 +82,7 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
       for (int e = e0; e < e1; ++e) total += weights.weight[e];
       for (int e = e0 + 1; e < e1; ++e) {
         const int b = weights.bone[e];
-        const Eigen::Vector3d r = table ? rel[static_cast<size_t>(d) * nb + b]
-                                        : rotation_vector_from_quaternion(rotations[d].conjugate() * rotations[b]);
+        const Eigen::Vector3d r = table ? rel[static_cast<size_t>(d) * nb + b] : relative(d, b);
         sum += weights.weight[e] * r;
       }
       // Weights sum to 1 after truncation; dividing by the total keeps untruncated fields (whose

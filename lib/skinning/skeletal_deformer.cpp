@@ -29,11 +29,12 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, L_, handle_vertices(handles, root_bone_), options.pin, source) {}
 
-std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms) const {
+std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
+                                                              const std::vector<Eigen::Vector3d>* unwrapped) const {
   if (static_cast<int>(transforms.size()) != skeleton_.bone_count())
     throw InputError("", "the pose has " + std::to_string(transforms.size()) + " transforms; the skeleton has " +
                              std::to_string(skeleton_.bone_count()) + " bones");
-  return blend_rotations(face_weights_, bone_rotations(transforms));
+  return blend_rotations(face_weights_, bone_rotations(transforms), unwrapped);
 }
 
 Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
@@ -41,8 +42,9 @@ Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, 
   return stitcher_.solve(S, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
 }
 
-Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats) const {
-  return stitch(face_rotations(transforms), transforms, stats);
+Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats,
+                                       const std::vector<Eigen::Vector3d>* unwrapped) const {
+  return stitch(face_rotations(transforms, unwrapped), transforms, stats);
 }
 
 Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms) const {

@@ -36,16 +36,20 @@ class SkeletalDeformer {
   /// Per-face blended rotations R(f) of a pose (section 2.3.2), the S of eq. 2.3 without examples.
   ///
   /// @param transforms  #B absolute bone transforms (forward_kinematics)
+  /// @param unwrapped   optional #B branch hints for turns beyond 180 deg (unwrapped_rotation_vectors)
   /// @return            #F rotations
-  std::vector<Eigen::Matrix3d> face_rotations(const BoneTransforms& transforms) const;
+  std::vector<Eigen::Matrix3d> face_rotations(const BoneTransforms& transforms,
+                                              const std::vector<Eigen::Vector3d>* unwrapped = nullptr) const;
 
   /// Poisson-stitched pose: blend, divergence, back-substitute (eq. 2.3), pins following the root
   /// bone's transform.
   ///
   /// @param transforms  #B absolute bone transforms
   /// @param stats       out (optional): relative residual
+  /// @param unwrapped   optional #B branch hints (rotation-vector poses), see blend_rotations
   /// @return            #V by 3
-  Eigen::MatrixXd pose(const BoneTransforms& transforms, PoissonStats* stats = nullptr) const;
+  Eigen::MatrixXd pose(const BoneTransforms& transforms, PoissonStats* stats = nullptr,
+                       const std::vector<Eigen::Vector3d>* unwrapped = nullptr) const;
 
   /// Poisson stitching of arbitrary per-face gradients (examples: R(f) A_f), same pins.
   ///

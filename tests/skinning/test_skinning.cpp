@@ -222,3 +222,31 @@ TEST_CASE("conditioning of the reduced Laplacian matches dense eigenvalues") {
   REQUIRE(std::abs(c.ratio - lmax / lmin) < 1e-6 * lmax / lmin);
   REQUIRE(c.ratio < kConditionWarning);
 }
+
+TEST_CASE("with unwrapping hints a 360-degree relative twist blends through a full turn") {
+  // Oracle: weights (0.75, 0.25) of bones at 0 and 360 deg about z give a quarter of the turn.
+  SparseWeights w;
+  w.offset = {0, 2, 4};
+  w.bone = {0, 1, 0, 1};
+  w.weight = {0.75, 0.25, 0.5, 0.5};
+  const Eigen::Vector3d full(0, 0, 2 * M_PI);
+  const std::vector<Eigen::Quaterniond> q = {Eigen::Quaterniond::Identity(), quaternion_from_rotation_vector(full)};
+  const std::vector<Eigen::Vector3d> hint = {Eigen::Vector3d::Zero(), full};
+  const auto R = blend_rotations(w, q, &hint);
+  REQUIRE(angle_between(R[0], Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix()) < 1e-12);
+  REQUIRE(angle_between(R[1], Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix()) < 1e-7);
+  // quaternions alone cannot tell 360 from 0
+  const auto R0 = blend_rotations(w, q);
+  REQUIRE(angle_between(R0[0], Eigen::Matrix3d::Identity()) < 1e-12);
+  // hints from a rotation-vector pose down a chain: child adds to parent
+  Rig r = tube_rig(8, 6);
+  Eigen::MatrixXd rv = Eigen::MatrixXd::Zero(3, 3);
+  rv.row(1) << 0, 0, M_PI;
+  rv.row(2) << 0, 0, M_PI;
+  const auto a = unwrapped_rotation_vectors(r.skel, rv);
+  REQUIRE((a[2] - full).norm() < 1e-15);
+  // 200 deg about z vs hint of 200 deg picks the long branch, not -160
+  const Eigen::Vector3d v = rotation_vector_near(quaternion_from_rotation_vector(Eigen::Vector3d(0, 0, 3.49)),
+                                                 Eigen::Vector3d(0, 0, 3.49));
+  REQUIRE((v - Eigen::Vector3d(0, 0, 3.49)).norm() < 1e-12);
+}
