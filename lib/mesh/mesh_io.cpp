@@ -1,8 +1,5 @@
 #include "mesh/mesh_io.hpp"
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -10,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "mesh/openmesh_reader.hpp"
 #include "mesh/ply_reader.hpp"
 #include "mesh/text_scan.hpp"
 
@@ -233,48 +231,6 @@ FileCounts count_off(const std::string& path, const std::string& bytes) {
   return c;
 }
 
-struct OmTraits : OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;  // doubles: the file's digits are kept, not rounded to float
-};
-typedef OpenMesh::PolyMesh_ArrayKernelT<OmTraits> OmMesh;
-
-RawMesh read_openmesh(const std::string& path, const FileCounts& expected) {
-  OmMesh om;
-  OpenMesh::IO::Options o;
-  // OpenMesh writes its complaints ("complex edge", missing .mtl) to stderr; our own message
-  // replaces them.
-  const bool err_on = omerr().is_enabled(), log_on = omlog().is_enabled();
-  omerr().disable();
-  omlog().disable();
-  const bool ok = OpenMesh::IO::read_mesh(om, path, o);
-  if (err_on) omerr().enable();
-  if (log_on) omlog().enable();
-  if (!ok) throw InputError(path, "OpenMesh cannot read this file (corrupt or truncated?)");
-  const long nv = static_cast<long>(om.n_vertices()), nf = static_cast<long>(om.n_faces());
-  if ((expected.vertices >= 0 && nv != expected.vertices) || (expected.faces >= 0 && nf != expected.faces))
-    throw InputError(path, "OpenMesh imported " + std::to_string(nv) + " vertices and " +
-                               std::to_string(nf) + " faces; the file has " +
-                               std::to_string(expected.vertices) + " and " +
-                               std::to_string(expected.faces) +
-                               ": it dropped or duplicated vertices of non-manifold or "
-                               "repeated-index faces, which would renumber per-vertex data. "
-                               "Fix the mesh (an OBJ or OFF copy read without OpenMesh names the "
-                               "offending face)");
-  RawMesh m;
-  m.xyz.resize(3 * nv);
-  for (long v = 0; v < nv; ++v) {
-    const auto& p = om.point(OmMesh::VertexHandle(static_cast<int>(v)));
-    for (int k = 0; k < 3; ++k) m.xyz[3 * v + k] = p[k];
-  }
-  std::vector<int> poly;
-  for (long f = 0; f < nf; ++f) {
-    poly.clear();
-    for (auto fv : om.fv_range(OmMesh::FaceHandle(static_cast<int>(f)))) poly.push_back(fv.idx());
-    add_polygon(m, poly);
-  }
-  return m;
-}
-
 }  // namespace
 
 TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
@@ -283,22 +239,22 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
     throw InputError(path, "unknown mesh format '" + ext + "' (expected .obj, .off or .ply)");
   const std::string bytes = read_file_bytes(path);
   RawMesh raw;
-  if (opt.use_openmesh) {
-    raw = read_openmesh(path, ext == ".obj"   ? count_obj(bytes)
-                              : ext == ".off" ? count_off(path, bytes)
-                                              : count_ply(path, bytes));
-  } else if (ext == ".ply") {
-    PlyData d = parse_ply(path, bytes);
+  if (opt.use_openmesh || ext == ".ply") {
+    const FileCounts c = !opt.use_openmesh ? FileCounts{-1, -1}
+                         : ext == ".obj"    ? count_obj(bytes)
+                         : ext == ".off"    ? count_off(path, bytes)
+                                            : count_ply(path, bytes);
+    PolygonSoup d = opt.use_openmesh ? read_with_openmesh(path, c.vertices, c.faces) : parse_ply(path, bytes);
     raw.xyz = std::move(d.xyz);
     std::vector<int> poly;
-    size_t c = 0;
+    size_t at = 0;
     for (size_t f = 0; f < d.face_sizes.size(); ++f) {
       const int n = d.face_sizes[f];
       if (n < 3)
         throw InputError(path, "face " + std::to_string(f) + " has " + std::to_string(n) +
                                    " corners, at least 3 needed");
-      poly.assign(d.corners.begin() + c, d.corners.begin() + c + n);
-      c += n;
+      poly.assign(d.corners.begin() + at, d.corners.begin() + at + n);
+      at += n;
       add_polygon(raw, poly);
     }
   } else {

@@ -101,7 +101,7 @@ class Body {
 
 }  // namespace
 
-PlyData parse_ply(const std::string& path, const std::string& bytes) {
+PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
   TextScan sc(bytes);
   if (sc.line_token() != "ply") throw InputError(path, "not a PLY file (no `ply` first line)");
   sc.next_line();
@@ -146,7 +146,7 @@ PlyData parse_ply(const std::string& path, const std::string& bytes) {
   if (!ended) throw InputError(path, "PLY header has no end_header line (truncated file?)");
   if (format < 0) throw InputError(path, "PLY header has no format line");
 
-  PlyData d;
+  PolygonSoup d;
   Body body(path, bytes, sc.pos(), format);
   long nv = -1;
   for (const Element& e : elements) {

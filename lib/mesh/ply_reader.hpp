@@ -2,16 +2,10 @@
 // PLY reading (ASCII and binary, either byte order) without OpenMesh: OpenMesh's PLY reader rounds
 // double coordinates through float, so a mesh written by write_ply would not read back to the bit.
 #include <string>
-#include <vector>
+
+#include "mesh/polygon_soup.hpp"
 
 namespace deform {
-
-/// Vertices and polygons of a PLY file, as stored.
-struct PlyData {
-  std::vector<double> xyz;      ///< 3 #V: x y z of each vertex, in file order
-  std::vector<int> face_sizes;  ///< #F: corner count of each face
-  std::vector<int> corners;     ///< sum of face_sizes: 0-based vertex indices, face after face
-};
 
 /// Parse a PLY file already read into memory.
 ///
@@ -23,6 +17,6 @@ struct PlyData {
 /// @return       vertices and faces
 /// @throws InputError naming the file: not a PLY header, unknown type, missing x/y/z or face list,
 ///         truncated body, non-numeric ASCII token, face index out of range
-PlyData parse_ply(const std::string& path, const std::string& bytes);
+PolygonSoup parse_ply(const std::string& path, const std::string& bytes);
 
 }  // namespace deform

@@ -227,3 +227,35 @@ TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when a
   const auto q = t.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 1 1 0\nf 1 2 3\n");
   CHECK_THAT(mesh_error(q, opt), Catch::Contains("non-finite"));
 }
+
+TEST_CASE("CGAL's broken meshes: zero-area faces refused and repaired, shuffled orientation refused") {
+  const std::string deg = cgal_mesh("degtri_sliding.off");
+  if (deg.empty()) {
+    WARN("libcgal-dev demo data missing: skipped");
+    return;
+  }
+  // degtri_sliding.off: faces 2..5 lie on the line y = 0 (read from the file's 8 vertices)
+  CHECK_THAT(mesh_error(deg), Catch::Contains("degtri_sliding.off: face 2 (3 2 4) has zero area") &&
+                                  Catch::Contains("and 3 more problems"));
+  MeshRepair log;
+  MeshReport rep;
+  MeshReadOptions opt;
+  opt.repair = true;
+  opt.repair_log = &log;
+  opt.report = &rep;
+  const TriMesh m = read_mesh(deg, opt);
+  CHECK(log.removed_faces == 4);
+  CHECK(log.removed_vertices == 0);
+  CHECK(m.F.rows() == 4);
+  CHECK(rep.components == 2);  // faces 0,1 and 6,7 share no vertex once the sliver strip is gone
+  // the shuffled cube has faces flipped at random: neighbours traverse shared edges the same way
+  CHECK_THAT(mesh_error(cgal_mesh("cube-shuffled.off")), Catch::Contains("inconsistent orientation"));
+  // quads are split into fans: 6 quads -> 12 triangles, a closed manifold
+  MeshReport q;
+  MeshReadOptions qo;
+  qo.report = &q;
+  CHECK(read_mesh(cgal_mesh("cube_quad.off"), qo).F.rows() == 12);
+  CHECK(q.closed());
+  // a point cloud is not a mesh
+  CHECK_THAT(mesh_error(cgal_mesh("b9.ply")), Catch::Contains("b9.ply: has no faces"));
+}
