@@ -196,14 +196,15 @@ TEST_CASE("broken meshes are refused naming the file, the element and the proble
 }
 
 TEST_CASE("OpenMesh's renumbering of a broken face is caught by the count check") {
-  // OpenMesh duplicates the vertices of a face it cannot add (the fin of a non-manifold edge):
-  // the count check must refuse rather than return renumbered vertices
+  // measured: OpenMesh 9 imports the fin (5 vertices, 3 faces) as 8 vertices, duplicating the
+  // fin's corners, and drops the repeated-index face of rep.obj (4 vertices, 3 faces -> 2 faces)
   TempDir t("mesh_om_counts");
   MeshReadOptions om;
   om.use_openmesh = true;
-  const std::string msg = mesh_error(t.write("fin.obj", std::string(kSquare) + "v 0.5 0.5 1\nf 1 3 5\n"), om);
-  CHECK_THAT(msg, Catch::Contains("fin.obj") &&
-                      (Catch::Contains("OpenMesh imported") || Catch::Contains("non-manifold edge")));
+  CHECK_THAT(mesh_error(t.write("fin.obj", std::string(kSquare) + "v 0.5 0.5 1\nf 1 3 5\n"), om),
+             Catch::Contains("fin.obj: OpenMesh imported 8 vertices and 3 faces; the file has 5 and 3"));
+  CHECK_THAT(mesh_error(t.write("rep.obj", std::string(kSquare) + "f 1 1 2\n"), om),
+             Catch::Contains("rep.obj: OpenMesh imported 4 vertices and 2 faces; the file has 4 and 3"));
 }
 
 TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when asked") {
