@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -34,7 +36,16 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
     if (!out) throw RuntimeFailure("cannot write " + path + ": no OpenEXR writer: " + OIIO::geterror());
     if (!out->open(tmp, spec))
       throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
-    const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, first, xstride, ystride);
+    // Hand OIIO 64 rows at a time (four 16-row ZIP blocks): its conversion buffers then stay small enough
+    // for malloc to reuse them, instead of a fresh page-faulted 32 MB buffer per frame (measured: the
+    // faults cost more than the compression here).
+    bool ok = true;
+    for (int r = 0; r < layout.height && ok; r += 64) {
+      const int e = std::min(layout.height, r + 64);
+      ok = out->write_scanlines(layout.y + r, layout.y + e, 0, OIIO::TypeDesc::FLOAT,
+                                reinterpret_cast<const char*>(first) + static_cast<long>(r) * ystride,
+                                xstride, ystride);
+    }
     const std::string why = ok ? std::string() : out->geterror();
     const bool closed = out->close();
     if (!ok || !closed)

@@ -4,10 +4,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace deform {
+
+Image::Image(int w, int h) : width(w), height(h) {
+  const size_t n = static_cast<size_t>(std::max(0, w)) * std::max(0, h) * 4;
+  rgba.reserve(n);  // allocated, not yet touched
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t kHuge = size_t(2) << 20;
+  if (n * sizeof(float) >= 2 * kHuge) {
+    const auto begin = reinterpret_cast<uintptr_t>(rgba.data());
+    const uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+    const uintptr_t last = (begin + n * sizeof(float)) & ~(kHuge - 1);
+    if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint only
+  }
+#endif
+  rgba.resize(n, 0.0f);
+}
 
 Image read_image(const std::string& path) {
   // Ask for the stored (unassociated) values so that the premultiply below is the only one applied.

@@ -14,8 +14,10 @@ struct Image {
   std::vector<float> rgba;  ///< width*height*4 floats, row-major, top row first, premultiplied alpha
 
   Image() = default;
-  /// A transparent black (0,0,0,0) image of the given size.
-  Image(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, 0.0f) {}
+  /// A transparent black (0,0,0,0) image of the given size. Large buffers are backed by transparent huge
+  /// pages where Linux offers them: a 2048^2 frame is 64 MB, and faulting it in 4 KB pages cost more
+  /// than rasterizing it in our VM (16k page faults per frame).
+  Image(int w, int h);
   float* pixel(int x, int y) { return rgba.data() + (static_cast<size_t>(y) * width + x) * 4; }
   const float* pixel(int x, int y) const { return rgba.data() + (static_cast<size_t>(y) * width + x) * 4; }
 };

@@ -9,7 +9,8 @@ namespace deform {
 
 MipPyramid build_mip_pyramid(const Image& img) {
   MipPyramid mip;
-  mip.levels.push_back(img);
+  mip.levels.emplace_back(img.width, img.height);  // through Image(w, h): huge pages for big sources
+  std::copy(img.rgba.begin(), img.rgba.end(), mip.levels[0].rgba.begin());
   while (mip.levels.back().width > 1 || mip.levels.back().height > 1) {
     const Image& a = mip.levels.back();
     Image b((a.width + 1) / 2, (a.height + 1) / 2);

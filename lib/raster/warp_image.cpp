@@ -174,18 +174,23 @@ Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eig
       const Tri& t = tris[f];
       const int ax = std::max(t.kx0, kx0), bx = std::min(t.kx1, kx1);
       const int ay = std::max(t.ky0, ky0), by = std::min(t.ky1, ky1);
-      const i64 X0 = static_cast<i64>(ax) * kStep + kHalf;
-      const i64 s0 = t.A[0] * kStep, s1 = t.A[1] * kStep, s2 = t.A[2] * kStep;
       for (int ky = ay; ky <= by; ++ky) {
+        // The owned samples of a row form one span: intersect the three half-lines A k' + r >= 0
+        // (k' = 32 k + 16) in exact integer arithmetic instead of testing every sample of the box.
         const i64 Y = static_cast<i64>(ky) * kStep + kHalf;
-        i64 e0 = t.A[0] * X0 + t.B[0] * Y + t.C[0];
-        i64 e1 = t.A[1] * X0 + t.B[1] * Y + t.C[1];
-        i64 e2 = t.A[2] * X0 + t.B[2] * Y + t.C[2];
-        int* row = owner.data() + static_cast<long>(ky - ky0) * ts - kx0;
-        for (int kx = ax; kx <= bx; ++kx) {
-          if ((e0 | e1 | e2) >= 0) row[kx] = f;  // later faces overwrite: higher index wins
-          e0 += s0, e1 += s1, e2 += s2;
+        i64 lo = ax, hi = bx;
+        for (int e = 0; e < 3; ++e) {
+          const i64 A = t.A[e], r = t.B[e] * Y + t.C[e] + A * kHalf;  // E = 32 A k + r
+          if (A > 0)
+            lo = std::max(lo, -floor_div(r, kStep * A));  // k >= ceil(-r / 32A)
+          else if (A < 0)
+            hi = std::min(hi, floor_div(r, -kStep * A));  // k <= floor(r / -32A)
+          else if (r < 0)
+            hi = lo - 1;
         }
+        if (lo > hi) continue;
+        int* row = owner.data() + static_cast<long>(ky - ky0) * ts - kx0;
+        std::fill(row + lo, row + hi + 1, f);  // later faces overwrite: higher index wins
       }
     }
     // Resolve: shade each owning face once per pixel, weighted by its share of the samples.
@@ -193,7 +198,15 @@ Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eig
     for (int y = 0; y < ph; ++y)
       for (int x = 0; x < pw; ++x) {
         int n = 0;
-        for (int sy = 0; sy < N; ++sy) {
+        const int* first = owner.data() + static_cast<long>(y * N) * ts + x * N;
+        bool uniform = true;  // the common case inside a triangle: one owner for all samples
+        for (int sy = 0; sy < N && uniform; ++sy)
+          for (int sx = 0; sx < N; ++sx) uniform &= first[static_cast<long>(sy) * ts + sx] == first[0];
+        if (uniform) {
+          if (first[0] < 0) continue;
+          ids[0] = first[0], counts[0] = N * N, n = 1;
+        }
+        for (int sy = 0; sy < N && !uniform; ++sy) {
           const int* row = owner.data() + static_cast<long>(y * N + sy) * ts + x * N;
           for (int sx = 0; sx < N; ++sx) {
             const int f = row[sx];
