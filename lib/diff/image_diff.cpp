@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,7 +62,8 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
 namespace {
 
 struct Pixels {
-  int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;
+  int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;  // data window
+  int full_width = 0, full_height = 0, full_x = 0, full_y = 0;  // display window
   std::vector<float> data;
 };
 
@@ -79,10 +81,26 @@ Pixels read_pixels(const std::string& path) {
   p.channels = s.nchannels;
   p.x0 = s.x;
   p.y0 = s.y;
+  p.full_width = s.full_width;
+  p.full_height = s.full_height;
+  p.full_x = s.full_x;
+  p.full_y = s.full_y;
   p.data.resize(static_cast<size_t>(s.width) * s.height * s.nchannels);
   if (!buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, p.data.data()))
     throw InputError(path, "cannot read pixels: " + buf.geterror());
   return p;
+}
+
+/// The pixels of `p` placed in the window (x0, y0, w, h), zero outside p's data window: an EXR
+/// data window holds the pixels written, everything else in the frame is transparent black.
+std::vector<float> place(const Pixels& p, int x0, int y0, int w, int h) {
+  std::vector<float> out(static_cast<size_t>(w) * h * p.channels, 0.0f);
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x)
+      for (int c = 0; c < p.channels; ++c)
+        out[((static_cast<size_t>(y + p.y0 - y0) * w) + (x + p.x0 - x0)) * p.channels + c] =
+            p.data[((static_cast<size_t>(y) * p.width) + x) * p.channels + c];
+  return out;
 }
 
 }  // namespace
@@ -91,16 +109,26 @@ ImageDiff diff_images(const std::string& path_a, const std::string& path_b, doub
   const Pixels a = read_pixels(path_a);
   const Pixels b = read_pixels(path_b);
   ImageDiff d;
-  if (a.width == b.width && a.height == b.height && a.channels == b.channels) {
-    d = diff_pixels(a.data, b.data, a.width, a.height, a.channels, warn, fail, a.x0, a.y0);
+  const bool same_frame = a.full_width == b.full_width && a.full_height == b.full_height &&
+                          a.full_x == b.full_x && a.full_y == b.full_y;
+  if (same_frame && a.channels == b.channels) {
+    if (a.x0 == b.x0 && a.y0 == b.y0 && a.width == b.width && a.height == b.height) {
+      d = diff_pixels(a.data, b.data, a.width, a.height, a.channels, warn, fail, a.x0, a.y0);
+    } else {
+      // different data windows in one frame: compare over their union
+      const int x0 = std::min(a.x0, b.x0), y0 = std::min(a.y0, b.y0);
+      const int w = std::max(a.x0 + a.width, b.x0 + b.width) - x0;
+      const int h = std::max(a.y0 + a.height, b.y0 + b.height) - y0;
+      d = diff_pixels(place(a, x0, y0, w, h), place(b, x0, y0, w, h), w, h, a.channels, warn, fail, x0, y0);
+    }
   }
-  d.width_a = a.width;
-  d.height_a = a.height;
+  d.width_a = a.full_width;
+  d.height_a = a.full_height;
   d.channels_a = a.channels;
-  d.width_b = b.width;
-  d.height_b = b.height;
+  d.width_b = b.full_width;
+  d.height_b = b.full_height;
   d.channels_b = b.channels;
-  d.size_equal = a.width == b.width && a.height == b.height;
+  d.size_equal = same_frame;
   d.channels_equal = a.channels == b.channels;
   return d;
 }

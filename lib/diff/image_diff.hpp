@@ -9,7 +9,7 @@ namespace deform {
 struct ImageDiff {
   int width_a = 0, height_a = 0, channels_a = 0;
   int width_b = 0, height_b = 0, channels_b = 0;
-  bool size_equal = false;      ///< same width and height
+  bool size_equal = false;      ///< same display window
   bool channels_equal = false;  ///< same channel count
   long pixels = 0;              ///< width * height (0 if the sizes differ)
   double mean = 0;              ///< mean of e over all pixels and channels
@@ -35,9 +35,12 @@ struct ImageDiff {
 ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, int width, int height,
                       int channels, double warn, double fail, int x0 = 0, int y0 = 0);
 
-/// Read two images with OpenImageIO (all channels as float; the data window of subimage 0, mip 0)
-/// and compare them. Images of different size or channel count are not compared pixel by pixel:
-/// size_equal/channels_equal say so, and the figures stay 0.
+/// Read two images with OpenImageIO (all channels as float; subimage 0, mip 0) and compare them.
+/// Images with the same display window but different data windows (EXR) are compared over the
+/// union of the data windows, a pixel outside an image's data window being 0 there. Images of
+/// different display window (size) or channel count are not compared pixel by pixel:
+/// size_equal/channels_equal say so, and the figures stay 0. Reported widths and heights are those
+/// of the display windows; `pixels` counts the compared window.
 ///
 /// @param path_a  reference image
 /// @param path_b  image to compare

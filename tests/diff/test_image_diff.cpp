@@ -118,3 +118,55 @@ TEST_CASE("image report JSON has idiff's figures") {
   const std::string text = to_text(diff_paths(t.file("a.exr"), t.file("b.exr")));
   CHECK_THAT(text, Catch::Contains("max error 0.125") && Catch::Contains("FAIL"));
 }
+
+TEST_CASE("EXR data windows: a cropped copy of the written pixels equals the full frame") {
+  // A: full 40 x 30 frame, zero except the block x 10..19, y 5..14. B: only that block stored, as a
+  // 10 x 10 data window at (10, 5) of the same 40 x 30 display window. Outside a data window the
+  // frame is 0, so the two are the same picture.
+  TempDir t("image_window");
+  std::vector<float> full(W * H * C, 0.f), crop(10 * 10 * C);
+  for (int y = 5; y < 15; ++y)
+    for (int x = 10; x < 20; ++x)
+      for (int c = 0; c < C; ++c) {
+        const float v = 0.25f + 0.0625f * c + 0.001953125f * (x + y);
+        full[(y * W + x) * C + c] = v;
+        crop[((y - 5) * 10 + (x - 10)) * C + c] = v;
+      }
+  deform_test::write_image(t.file("full.exr"), W, H, C, full);
+  {
+    auto out = OIIO::ImageOutput::create(t.file("crop.exr"));
+    OIIO::ImageSpec spec(10, 10, C, OIIO::TypeDesc::FLOAT);
+    spec.x = 10;
+    spec.y = 5;
+    spec.full_x = spec.full_y = 0;
+    spec.full_width = W;
+    spec.full_height = H;
+    out->open(t.file("crop.exr"), spec);
+    out->write_image(OIIO::TypeDesc::FLOAT, crop.data());
+    out->close();
+  }
+  const ImageDiff d = diff_images(t.file("full.exr"), t.file("crop.exr"), 1e-6, 1e-6);
+  CHECK(d.size_equal);
+  CHECK(d.width_b == W);
+  CHECK(d.max == 0);
+  CHECK(d.pixels == W * H);
+  // one changed value inside the crop is found at its frame coordinates
+  crop[((12 - 5) * 10 + (17 - 10)) * C + 2] += 0.5f;
+  {
+    auto out = OIIO::ImageOutput::create(t.file("crop2.exr"));
+    OIIO::ImageSpec spec(10, 10, C, OIIO::TypeDesc::FLOAT);
+    spec.x = 10;
+    spec.y = 5;
+    spec.full_width = W;
+    spec.full_height = H;
+    out->open(t.file("crop2.exr"), spec);
+    out->write_image(OIIO::TypeDesc::FLOAT, crop.data());
+    out->close();
+  }
+  const ImageDiff e = diff_images(t.file("full.exr"), t.file("crop2.exr"), 1e-6, 1e-6);
+  CHECK(e.max == 0.5);
+  CHECK(e.max_x == 17);
+  CHECK(e.max_y == 12);
+  CHECK(e.max_channel == 2);
+  CHECK(e.fail_count == 1);
+}
