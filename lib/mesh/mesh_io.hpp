@@ -40,6 +40,9 @@ struct MeshReadOptions {
 /// corner, in file order: exact for convex polygons; a non-convex polygon's fan may fold or give a
 /// zero-area triangle, which the checks then refuse.
 ///
+/// Face indices in messages are those of the returned triangles (0-based): for a file of triangles
+/// they are the file's face order; line numbers are given where the parser finds the problem.
+///
 /// All formats are parsed by deform itself by default. OpenMesh silently drops or duplicates
 /// vertices of non-manifold or repeated-index faces: when it is used (use_openmesh), its vertex and face counts are compared with the counts in the file and the mesh is
 /// refused if they differ.

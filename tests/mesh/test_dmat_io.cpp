@@ -65,7 +65,8 @@ TEST_CASE("the shared skinning DMAT files read with the documented shapes") {
 }
 
 TEST_CASE("libigl's binary DMAT variant is read") {
-  // written by hand the way libigl's writeDMAT(ascii=false) does: "0 0\n", "cols rows\n", raw doubles
+  // written by hand the way libigl's writeDMAT.cpp does with ascii=false: "0 0\n", "cols rows\n",
+  // then fwrite of the column-major doubles
   TempDir t("dmat_binary");
   const double v[6] = {1.5, -2, 3, 4, 5, 6.25};
   {

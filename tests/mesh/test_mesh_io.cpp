@@ -158,6 +158,18 @@ TEST_CASE("polygons are split into fans around their first corner") {
   CHECK(read_mesh(o).F == m.F);
 }
 
+TEST_CASE("CRLF line ends, comments and extra vertex columns do not disturb the OBJ parser") {
+  TempDir t("mesh_crlf");
+  const auto p = t.write("crlf.obj",
+                         "# exported\r\nmtllib x.mtl\r\nv 0 0 0 1 0 0\r\nv 1 0 0 0 1 0\r\nv 0 1 0 0 0 1\r\n"
+                         "vn 0 0 1\r\nusemtl m\r\ns off\r\nf 1//1 2//1 3//1 # one face\r\n");
+  const TriMesh m = read_mesh(p);
+  REQUIRE(m.V.rows() == 3);
+  REQUIRE(m.F.rows() == 1);
+  CHECK(m.V(2, 1) == 1);
+  CHECK(m.F.row(0) == Eigen::RowVector3i(0, 1, 2));
+}
+
 TEST_CASE("broken meshes are refused naming the file, the element and the problem") {
   TempDir t("mesh_broken");
   // repeated index
