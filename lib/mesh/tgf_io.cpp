@@ -75,6 +75,13 @@ TgfSkeleton read_tgf(const std::string& path) {
       if (a == b)
         throw InputError(path, at_line(line) + "bone " + std::to_string(edges.size() / 2) +
                                    " joins joint " + std::to_string(a) + " to itself");
+      // forward kinematics needs a tree: one parent bone per joint
+      for (size_t k = 0; k < edges.size(); k += 2)
+        if (edges[k + 1] == b - 1)
+          throw InputError(path, at_line(line) + "joint " + std::to_string(b) + " is the child of bone " +
+                                     std::to_string(k / 2) + " and of bone " +
+                                     std::to_string(edges.size() / 2) +
+                                     ": each joint can have only one parent bone");
       edges.push_back(static_cast<int>(a - 1));
       edges.push_back(static_cast<int>(b - 1));
     }
@@ -82,6 +89,22 @@ TgfSkeleton read_tgf(const std::string& path) {
   }
   if (!in_bones) throw InputError(path, "no `#` line separating joints from bones: not a TGF file?");
   if (xyz.empty()) throw InputError(path, "no joints");
+  {
+    // with one parent per joint, a cycle is the only way left to not be a forest
+    const long n = static_cast<long>(xyz.size() / 3);
+    std::vector<int> parent(n, -1);
+    for (size_t k = 0; k < edges.size(); k += 2) parent[edges[k + 1]] = edges[k];
+    for (long j = 0; j < n; ++j) {
+      long p = j, steps = 0;
+      while (parent[p] >= 0 && steps <= n) {
+        p = parent[p];
+        ++steps;
+      }
+      if (steps > n)
+        throw InputError(path, "the bones form a cycle through joint " + std::to_string(j + 1) +
+                                   " (1-based): a skeleton must be a tree");
+    }
+  }
   TgfSkeleton s;
   const long nj = static_cast<long>(xyz.size() / 3), nb = static_cast<long>(edges.size() / 2);
   s.joints.resize(nj, 3);

@@ -22,7 +22,8 @@ struct TgfSkeleton {
 /// @return      skeleton with 0-based bone indices
 /// @throws InputError naming the file and line: missing file, no `#` separator, non-numeric or
 ///         non-finite coordinate, joint indices not 1..#J in order, bone naming a joint that does
-///         not exist, a bone from a joint to itself, no joints.
+///         not exist, a bone from a joint to itself, a joint with two parent bones, a cycle of
+///         bones (forward kinematics needs a forest), no joints.
 TgfSkeleton read_tgf(const std::string& path);
 
 /// Write a TGF skeleton atomically (write_file_atomic), coordinates in shortest round-trip form,

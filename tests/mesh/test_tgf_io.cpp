@@ -66,4 +66,8 @@ TEST_CASE("bad TGF files are refused with file, line and problem") {
   CHECK_THAT(tgf_error(t.write("self.tgf", "1 0 0 0\n2 0 0 1\n#\n2 2\n")),
              Catch::Contains("to itself"));
   CHECK_THAT(tgf_error(t.file("missing.tgf")), Catch::Contains("missing.tgf"));
+  CHECK_THAT(tgf_error(t.write("twoparents.tgf", "1 0 0 0\n2 0 0 1\n3 0 1 0\n#\n1 3\n2 3\n")),
+             Catch::Contains("line 6: joint 3 is the child of bone 0 and of bone 1"));
+  CHECK_THAT(tgf_error(t.write("cycle.tgf", "1 0 0 0\n2 0 0 1\n3 0 1 0\n#\n1 2\n2 3\n3 1\n")),
+             Catch::Contains("cycle through joint 1"));
 }
