@@ -301,11 +301,19 @@ std::string to_text(const DiffReport& r) {
       o << "  " << f.message << "\n";
     }
   }
-  if (!r.skipped.empty()) o << r.skipped.size() << " other files not compared\n";
+  if (!r.skipped.empty()) {
+    o << "not compared (other file types):";
+    for (size_t i = 0; i < r.skipped.size() && i < 5; ++i) o << " " << r.skipped[i];
+    if (r.skipped.size() > 5) o << " ... (" << r.skipped.size() << " in all)";
+    o << "\n";
+  }
+  long compared = 0;
+  for (const FileDiff& f : r.files)
+    compared += f.kind == FileDiff::Kind::mesh || f.kind == FileDiff::Kind::image;
   std::string up = verdict_name(r.verdict);
   for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  o << up << ": " << r.files.size() << " file" << (r.files.size() == 1 ? "" : "s") << " compared (exit "
-    << r.exit_code() << ")\n";
+  o << up << ": " << compared << " of " << r.files.size() << " file" << (r.files.size() == 1 ? "" : "s")
+    << " compared (exit " << r.exit_code() << ")\n";
   return o.str();
 }
 
