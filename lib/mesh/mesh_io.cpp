@@ -58,6 +58,10 @@ RawMesh parse_obj(const std::string& path, const std::string& bytes) {
   m.tri.reserve(bytes.size() / 8);
   TextScan sc(bytes);
   std::vector<int> poly;
+  struct ForwardRef {
+    long line, face, index;
+  };
+  std::vector<ForwardRef> forward;  // references to vertices not yet defined, resolved at the end
   while (!sc.at_end()) {
     const long line = sc.line();
     const std::string_view kw = sc.line_token();
@@ -77,10 +81,12 @@ RawMesh parse_obj(const std::string& path, const std::string& bytes) {
           throw InputError(path, at(line) + "face " + std::to_string(m.polygons) + ": index " +
                                      quote_token(tok) + " is not an integer");
         const long zero_based = i > 0 ? i - 1 : nv + i;  // negative: relative to the last vertex
-        if (i == 0 || zero_based < 0 || zero_based >= nv)
+        if (i == 0 || zero_based < 0)
           throw InputError(path, at(line) + "face " + std::to_string(m.polygons) + " refers to vertex " +
                                      std::to_string(i) + "; " + std::to_string(nv) +
                                      " vertices are defined before it (1-based)");
+        // a vertex defined later in the file: accepted by most OBJ readers, so checked at the end
+        if (zero_based >= nv) forward.push_back({line, m.polygons, i});
         poly.push_back(static_cast<int>(zero_based));
       }
       if (poly.size() < 3)
@@ -92,6 +98,12 @@ RawMesh parse_obj(const std::string& path, const std::string& bytes) {
     // vt, vn, g, o, s, usemtl, mtllib, l, comments: not geometry we use
     sc.next_line();
   }
+  const long nv = static_cast<long>(m.xyz.size() / 3);
+  for (const ForwardRef& r : forward)
+    if (r.index > nv)
+      throw InputError(path, at(r.line) + "face " + std::to_string(r.face) + " refers to vertex " +
+                                 std::to_string(r.index) + "; the file has " + std::to_string(nv) +
+                                 " vertices (1-based)");
   return m;
 }
 

@@ -18,7 +18,8 @@ struct MeshReadOptions {
   /// deform's parser plus all checks, it parses coordinates through float (values agree only to
   /// float rounding, 1.2e-7 relative), and its count check can only say that something was dropped,
   /// not which face. Its PLY reader also rounds double coordinates to float, so write_ply's files
-  /// would not read back exactly. Kept as the cross-check oracle of the tests.
+  /// would not read back exactly. Kept as the cross-check oracle of the tests. Not thread-safe:
+  /// OpenMesh's global error stream is muted while it reads.
   bool use_openmesh = false;
   /// Run check_mesh and refuse invalid meshes. `deform diff` turns this off: an output holding a
   /// NaN vertex or a degenerate face must still be compared and reported, not refused.
@@ -34,7 +35,8 @@ struct MeshReadOptions {
 /// Read a triangle mesh, keeping the file's vertex order and count exactly.
 ///
 /// Formats by extension (case-insensitive): `.obj` (`v x y z [extras]`, `f` with `a`, `a/b`,
-/// `a/b/c`, `a//c` and negative indices; other records ignored), `.off` (ASCII, also COFF/NOFF:
+/// `a/b/c`, `a//c`, negative (relative) indices and references to vertices defined later; other records
+/// ignored), `.off` (ASCII, also COFF/NOFF:
 /// per-vertex extras and face colours ignored; `#` comments), `.ply` (ASCII or binary of
 /// either byte order; vertex x y z of any scalar type, face vertex_indices; other data skipped). Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first
 /// corner, in file order: exact for convex polygons; a non-convex polygon's fan may fold or give a

@@ -154,6 +154,9 @@ TEST_CASE("polygons are split into fans around their first corner") {
   CHECK(m.F.row(1) == Eigen::RowVector3i(0, 2, 3));
   const auto q = t.write("neg.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf -3//1 -2//1 -1//1\n");
   CHECK(read_mesh(q).F.row(0) == Eigen::RowVector3i(0, 1, 2));
+  // a face before the vertices it uses: accepted, as most OBJ readers do
+  const auto fwd = t.write("fwd.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 1 1 0\n");
+  CHECK(read_mesh(fwd).F.row(0) == Eigen::RowVector3i(0, 1, 2));
   const auto o = t.write("quad.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
   CHECK(read_mesh(o).F == m.F);
 }
@@ -195,7 +198,11 @@ TEST_CASE("broken meshes are refused naming the file, the element and the proble
              Catch::Contains("line 2: vertex 1 has 2 coordinates"));
   // index out of range, non-numeric token, inconsistent orientation, bowtie vertex
   CHECK_THAT(mesh_error(t.write("range.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n")),
-             Catch::Contains("line 4: face 0 refers to vertex 4; 3 vertices are defined"));
+             Catch::Contains("line 4: face 0 refers to vertex 4; the file has 3 vertices"));
+  CHECK_THAT(mesh_error(t.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n")),
+             Catch::Contains("line 4: face 0 refers to vertex 0"));
+  CHECK_THAT(mesh_error(t.write("negr.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf -4 1 2\n")),
+             Catch::Contains("line 4: face 0 refers to vertex -4; 3 vertices are defined before it"));
   CHECK_THAT(mesh_error(t.write("tok.obj", "v 0 0 0\nv 1 zero 0\n")),
              Catch::Contains("vertex 1 coordinate 'zero' is not a number"));
   CHECK_THAT(mesh_error(t.write("flip.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n")),
