@@ -1,5 +1,6 @@
 #include "planar/cauchy_green.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -20,44 +21,52 @@ constexpr double kPi = 3.14159265358979323846;
   throw InputError("", s.str());
 }
 
+/// Per-cage constants: A[j] = z_j - z_{j-1} (the edge arriving at z_j), its inverse and length.
+struct EdgeData {
+  Eigen::VectorXcd A, invA;
+  Eigen::VectorXd lenA;
+};
+
 /// One row of the coordinates (order 0) or of derivative `order` (1..3) at point z.
-/// `B` is scratch of size n. Writes n values to `row` (contiguous).
-void cauchy_green_row(const Eigen::VectorXcd& zc, const Eigen::VectorXcd& A, double tol, int order, long index,
-                      cd z, std::vector<cd>& B, cd* row) {
+/// `B`, `lb` are scratch of size n. Writes n values to `row` (contiguous).
+void cauchy_green_row(const Eigen::VectorXcd& zc, const EdgeData& ed, double tol, int order, long index, cd z,
+                      std::vector<cd>& B, std::vector<double>& lb, cd* row) {
   const long n = zc.size();
   long vertex = -1;
   for (long j = 0; j < n; ++j) {
     B[j] = zc[j] - z;
-    if (vertex < 0 && std::abs(B[j]) <= tol) vertex = j;
+    const double nb = std::norm(B[j]);
+    if (vertex < 0 && nb <= tol * tol) vertex = j;
+    // ln|B_j|^2 once per vertex: each edge's ln|B_{j+1}/B_j| is a difference of two of them
+    if (order <= 1) lb[j] = std::log(nb);
   }
   for (long j = 0; j < n; ++j) row[j] = 0;
-  const cd inv2pii = 1.0 / cd(0, 2 * kPi);
-  if (vertex >= 0) {
-    if (order > 0) refuse_point(index, z, "lies at a cage vertex, where the derivative coordinates are singular");
-  }
+  if (vertex >= 0 && order > 0)
+    refuse_point(index, z, "lies at a cage vertex, where the derivative coordinates are singular");
   double winding = 0;  // sum of the angles the edges subtend: 2*pi inside, 0 outside
   for (long j = 0; j < n; ++j) {
-    const long k = (j + 1) % n;  // edge j runs z_j -> z_k, A[k] = z_k - z_j
+    const long k = (j + 1) % n;  // edge j runs z_j -> z_k; A[k] = z_k - z_j
     if (j == vertex || k == vertex) continue;  // the singular edges of a vertex, combined below
-    const cd r = B[k] / B[j];
+    // arg(B_k / B_j) = arg(conj(B_j) B_k): no complex division.
     // On the open edge the ratio is a negative real: take the interior-side limit, angle +pi (the
     // interior lies left of a counter-clockwise edge). "On" means within tol of the edge's line. A
     // point rounded just outside keeps its own arg continued past -pi (arg + 2 pi) rather than a
     // snapped pi, so that all edges' angles come from the same B and still sum to 2 pi: snapping
     // alone costs 1e-9 near a vertex, where a 1e-14 offset is a large angle for the other edge.
     // Elsewhere the principal branch: the signed angle the edge subtends, in (-pi, pi).
-    const bool on_edge = r.real() < 0 && std::abs((std::conj(B[j]) * A[k]).imag()) <= tol * std::abs(A[k]);
-    double angle = std::arg(r);
-    if (on_edge && angle < 0) angle += 2 * kPi;
+    const cd P = std::conj(B[j]) * B[k];
+    double angle = std::atan2(P.imag(), P.real());
+    if (angle < 0 && P.real() < 0 && std::abs((std::conj(B[j]) * ed.A[k]).imag()) <= tol * ed.lenA[k])
+      angle += 2 * kPi;
     winding += angle;
     if (order <= 1) {
-      const cd L(std::log(std::abs(r)), angle);
+      const cd LA = cd(0.5 * (lb[k] - lb[j]), angle) * ed.invA[k];  // log(B_k/B_j) / A_k
       if (order == 0) {  // eq. 3.8, edge j's two terms
-        row[j] += B[k] / A[k] * L;
-        row[k] -= B[j] / A[k] * L;
+        row[j] += B[k] * LA;
+        row[k] -= B[j] * LA;
       } else {  // Appendix C: C'_j = (-L_{j,j+1}/A_{j+1} + L_{j-1,j}/A_j) / (2 pi i)
-        row[j] -= L / A[k];
-        row[k] += L / A[k];
+        row[j] -= LA;
+        row[k] += LA;
       }
     } else {
       const cd p = B[j] * B[k];
@@ -74,7 +83,8 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const Eigen::VectorXcd& A, dou
   }
   if (vertex >= 0) {
     // Limit at z_v (Appendix B): B_v log B_v -> 0 kills the neighbours' singular terms; for C_v the
-    // coefficients of the two adjacent logs are both 1 and their ln|B_v| parts cancel.
+    // coefficients of the two adjacent logs are both 1 and their ln|B_v| parts cancel, leaving
+    // ln(|A_{v+1}|/|A_v|) + i (2 pi - interior angle): the angle the two edges subtend from inside.
     const long v = vertex, p = (v + n - 1) % n, q = (v + 1) % n;
     const cd out = zc[q] - zc[v], back = zc[p] - zc[v];
     double interior = std::arg(back / out);  // angle from the outgoing to the incoming edge, CCW
@@ -83,21 +93,31 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const Eigen::VectorXcd& A, dou
   } else if (winding < kPi) {
     refuse_point(index, z, "lies outside the cage; Cauchy-Green coordinates are defined inside it and on it");
   }
+  const cd inv2pii = 1.0 / cd(0, 2 * kPi);
   for (long j = 0; j < n; ++j) row[j] *= inv2pii;
 }
 
 Eigen::MatrixXcd evaluate(const Cage& cage, const Eigen::VectorXcd& points, int order) {
   const long n = cage.z.size(), m = points.size();
-  Eigen::VectorXcd A(n);  // A[j] = z_j - z_{j-1}, the edge arriving at z_j
-  for (long j = 0; j < n; ++j) A[j] = cage.z[j] - cage.z[(j + n - 1) % n];
+  EdgeData ed;
+  ed.A.resize(n);
+  for (long j = 0; j < n; ++j) ed.A[j] = cage.z[j] - cage.z[(j + n - 1) % n];
+  ed.invA = ed.A.cwiseInverse();
+  ed.lenA = ed.A.cwiseAbs();
   const double tol = 1e-12 * cage_scale(cage);
   Eigen::MatrixXcd K(m, n);
-  parallel_for(m, 64, [&](long b, long e) {
+  // Rows are computed 64 at a time into a row-major buffer and copied as a block: writing one row of
+  // the column-major K touches n far-apart cache lines.
+  const long group = 64;
+  parallel_for((m + group - 1) / group, 4, [&](long b, long e) {
     std::vector<cd> B(n);
-    Eigen::RowVectorXcd row(n);
-    for (long i = b; i < e; ++i) {
-      cauchy_green_row(cage.z, A, tol, order, i, points[i], B, row.data());
-      K.row(i) = row;
+    std::vector<double> lb(n);
+    Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> buf(group, n);
+    for (long g = b; g < e; ++g) {
+      const long i0 = g * group, len = std::min(group, m - i0);
+      for (long r = 0; r < len; ++r)
+        cauchy_green_row(cage.z, ed, tol, order, i0 + r, points[i0 + r], B, lb, buf.row(r).data());
+      K.middleRows(i0, len) = buf.topRows(len);
     }
   });
   return K;

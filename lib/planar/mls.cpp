@@ -22,70 +22,88 @@ void check_controls(const Eigen::VectorXcd& controls, double alpha) {
   if (!controls.allFinite()) throw InputError("", "MLS: a control point is not a finite number");
 }
 
-constexpr int kBlock = 64;  // points per vectorized block
+constexpr int kBlock = 64;  // points per block handed to a kernel
 
-/// Accumulate the MLS sums for a block of kBlock points against all controls, then finish.
-/// d = p_i - z; weights w = 1/max(|d|^2, eps2)^alpha (the clamp turns an exact hit into a weight so
-/// large that the other controls vanish below rounding: the limit g = q_k, never inf/inf).
+// Four points per SIMD vector (GCC/Clang vector extension: ymm in the AVX2 clone, pairs of xmm in
+// the baseline build). The eight sums stay in registers for the whole pass over the controls.
+typedef double v4d __attribute__((vector_size(32)));
+
+/// The MLS sums for kBlock points against all controls, then the closed form. d = p_i - z; weights
+/// w = 1/max(|d|^2, eps2)^alpha (the clamp turns an exact hit into a weight so large that the other
+/// controls vanish below rounding: the limit g = q_k, never inf/inf).
 template <bool kAlphaOne>
 inline __attribute__((always_inline)) void mls_block(const double* px, const double* py, const double* qx,
-                                                     const double* qy, long p, double alpha, double eps2,
-                                                     const double* zx, const double* zy, double* gx, double* gy) {
-  alignas(64) double W[kBlock] = {}, WX[kBlock] = {}, WY[kBlock] = {}, QX[kBlock] = {}, QY[kBlock] = {},
-                     SX[kBlock] = {}, SY[kBlock] = {}, R[kBlock] = {};
-  for (long i = 0; i < p; ++i) {
-    const double cx = px[i], cy = py[i], ux = qx[i], uy = qy[i];
-    for (int b = 0; b < kBlock; ++b) {
-      const double dx = cx - zx[b], dy = cy - zy[b];
-      const double r2 = std::max(dx * dx + dy * dy, eps2);
-      const double w = kAlphaOne ? 1.0 / r2 : std::exp(-alpha * std::log(r2));
-      const double wdx = w * dx, wdy = w * dy;
-      W[b] += w;
-      WX[b] += wdx;
-      WY[b] += wdy;
-      QX[b] += w * ux;
-      QY[b] += w * uy;
-      SX[b] += ux * wdx + uy * wdy;  // w q conj(d)
-      SY[b] += uy * wdx - ux * wdy;
-      R[b] += w * r2;
+                                                     const double* qy, const double* cx, const double* cy, long p,
+                                                     double alpha, double eps2, const double* zx, const double* zy,
+                                                     double* gx, double* gy) {
+  for (int b = 0; b < kBlock; b += 4) {
+    v4d x, y;
+    __builtin_memcpy(&x, zx + b, sizeof x);
+    __builtin_memcpy(&y, zy + b, sizeof y);
+    const v4d zero = {0, 0, 0, 0}, e2 = zero + eps2;
+    v4d W = zero, WX = zero, WY = zero, QX = zero, QY = zero, SX = zero, SY = zero, R = zero;
+    for (long i = 0; i < p; ++i) {
+      const v4d dx = px[i] - x, dy = py[i] - y;
+      v4d r2 = dx * dx + dy * dy;
+      r2 = r2 > e2 ? r2 : e2;
+      v4d w;
+      if (kAlphaOne) {
+        w = 1.0 / r2;
+      } else {
+        for (int l = 0; l < 4; ++l) w[l] = std::exp(-alpha * std::log(r2[l]));
+        R += w * r2;  // for alpha = 1 every w |d|^2 is 1: R = p
+      }
+      W += w;
+      WX += w * dx;
+      WY += w * dy;
+      QX += w * qx[i];
+      QY += w * qy[i];
+      SX += w * cx[i];  // w q conj(p), p relative to the controls' centre (see warp_driver)
+      SY += w * cy[i];
     }
-  }
-  for (int b = 0; b < kBlock; ++b) {
-    const double iw = 1.0 / W[b];
-    const double dsx = WX[b] * iw, dsy = WY[b] * iw;  // d* = p* - z
-    const double qsx = QX[b] * iw, qsy = QY[b] * iw;  // q*
-    const double mu = R[b] - W[b] * (dsx * dsx + dsy * dsy);
+    if (kAlphaOne) R = zero + static_cast<double>(p);
+    // sum w q conj(d) = sum w q conj(p) - conj(z) sum w q
+    SX -= x * QX + y * QY;
+    SY -= x * QY - y * QX;
+    const v4d iw = 1.0 / W;
+    const v4d dsx = WX * iw, dsy = WY * iw;  // d* = p* - z
+    const v4d qsx = QX * iw, qsy = QY * iw;  // q*
+    const v4d mu = R - W * (dsx * dsx + dsy * dsy);
     // sum w q^ conj(p^) = sum w q conj(d) - w* q* conj(d*)
-    const double nx = SX[b] - W[b] * (qsx * dsx + qsy * dsy);
-    const double ny = SY[b] - W[b] * (qsy * dsx - qsx * dsy);
+    const v4d nx = SX - W * (qsx * dsx + qsy * dsy);
+    const v4d ny = SY - W * (qsy * dsx - qsx * dsy);
     // g = q* - d* (n / mu); mu = 0 only at an exact hit of a lone heavy control, where d* = 0 too
-    const double tx = mu > 0 ? nx / mu : 0.0, ty = mu > 0 ? ny / mu : 0.0;
-    gx[b] = qsx - (dsx * tx - dsy * ty);
-    gy[b] = qsy - (dsx * ty + dsy * tx);
+    const v4d pos = mu > zero ? mu : zero + 1.0;
+    const v4d tx = mu > zero ? nx / pos : zero, ty = mu > zero ? ny / pos : zero;
+    const v4d ox = qsx - (dsx * tx - dsy * ty), oy = qsy - (dsx * ty + dsy * tx);
+    __builtin_memcpy(gx + b, &ox, sizeof ox);
+    __builtin_memcpy(gy + b, &oy, sizeof oy);
   }
 }
 
 template <bool kAlphaOne>
-void mls_block_default(const double* px, const double* py, const double* qx, const double* qy, long p, double alpha,
-                       double eps2, const double* zx, const double* zy, double* gx, double* gy) {
-  mls_block<kAlphaOne>(px, py, qx, qy, p, alpha, eps2, zx, zy, gx, gy);
+void mls_block_default(const double* px, const double* py, const double* qx, const double* qy, const double* cx,
+                       const double* cy, long p, double alpha, double eps2, const double* zx, const double* zy,
+                       double* gx, double* gy) {
+  mls_block<kAlphaOne>(px, py, qx, qy, cx, cy, p, alpha, eps2, zx, zy, gx, gy);
 }
 
-// The same loop compiled for AVX2+FMA: 4 doubles per instruction instead of SSE2's 2 (the project
-// builds for baseline x86-64). Picked at run time by the CPU's flags.
+// The same code compiled for AVX2: 4 doubles per instruction instead of SSE2's 2 (the project
+// builds for baseline x86-64). Picked at run time by the CPU's flags. Deliberately without FMA, so
+// that a*b+c rounds as in the baseline path and results do not depend on the CPU.
 template <bool kAlphaOne>
-__attribute__((target("avx2,fma"))) void mls_block_avx2(const double* px, const double* py, const double* qx,
-                                                         const double* qy, long p, double alpha, double eps2,
-                                                         const double* zx, const double* zy, double* gx,
-                                                         double* gy) {
-  mls_block<kAlphaOne>(px, py, qx, qy, p, alpha, eps2, zx, zy, gx, gy);
+__attribute__((target("avx2"))) void mls_block_avx2(const double* px, const double* py, const double* qx,
+                                                    const double* qy, const double* cx, const double* cy, long p,
+                                                    double alpha, double eps2, const double* zx, const double* zy,
+                                                    double* gx, double* gy) {
+  mls_block<kAlphaOne>(px, py, qx, qy, cx, cy, p, alpha, eps2, zx, zy, gx, gy);
 }
 
-using BlockFn = void (*)(const double*, const double*, const double*, const double*, long, double, double,
-                         const double*, const double*, double*, double*);
+using BlockFn = void (*)(const double*, const double*, const double*, const double*, const double*, const double*,
+                         long, double, double, const double*, const double*, double*, double*);
 
 BlockFn pick_block(bool alpha_one) {
-  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const bool avx2 = __builtin_cpu_supports("avx2");
   if (alpha_one) return avx2 ? &mls_block_avx2<true> : &mls_block_default<true>;
   return avx2 ? &mls_block_avx2<false> : &mls_block_default<false>;
 }
@@ -99,7 +117,14 @@ void warp_driver(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targe
     throw InputError("", "MLS: " + std::to_string(targets.size()) + " targets for " +
                              std::to_string(controls.size()) + " control points");
   const long p = controls.size();
-  const Eigen::VectorXd px = controls.real(), py = controls.imag(), qx = targets.real(), qy = targets.imag();
+  // Work relative to the controls' bounding-box centre o: the sums then hold magnitudes of the
+  // image size, not of its absolute position, so sum w q conj(p) - conj(z) sum w q cancels less.
+  const cd o(0.5 * (controls.real().minCoeff() + controls.real().maxCoeff()),
+             0.5 * (controls.imag().minCoeff() + controls.imag().maxCoeff()));
+  const Eigen::VectorXcd pc = (controls.array() - o).matrix();
+  const Eigen::VectorXcd qpc = (targets.array() * pc.array().conjugate()).matrix();
+  const Eigen::VectorXd px = pc.real(), py = pc.imag(), qx = targets.real(), qy = targets.imag();
+  const Eigen::VectorXd cx = qpc.real(), cy = qpc.imag();
   const double eps = 1e-12 * controls_scale(controls);
   const BlockFn block = pick_block(alpha == 1.0);
   const long blocks = (m + kBlock - 1) / kBlock;
@@ -108,11 +133,11 @@ void warp_driver(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targe
     for (long blk = b0; blk < b1; ++blk) {
       const long i0 = blk * kBlock, cnt = std::min<long>(kBlock, m - i0);
       for (long b = 0; b < kBlock; ++b) {
-        const cd z = point(i0 + std::min(b, cnt - 1));  // pad the last block with a real point
+        const cd z = point(i0 + std::min(b, cnt - 1)) - o;  // pad the last block with a real point
         zx[b] = z.real();
         zy[b] = z.imag();
       }
-      block(px.data(), py.data(), qx.data(), qy.data(), p, alpha, eps * eps, zx, zy, gx, gy);
+      block(px.data(), py.data(), qx.data(), qy.data(), cx.data(), cy.data(), p, alpha, eps * eps, zx, zy, gx, gy);
       for (long b = 0; b < cnt; ++b) out[i0 + b] = cd(gx[b], gy[b]);
     }
   });

@@ -23,9 +23,10 @@ Eigen::MatrixXcd mls_coordinates(const Eigen::VectorXcd& controls, const Eigen::
                                  double alpha = 1);
 
 /// Direct MLS similarity warp g(z) (no coordinate matrix: O(p) per point, nothing stored), the fast
-/// path for images. One pass over the controls accumulates w*, sum w d, sum w q, sum w q conj(d) and
-/// sum w |d|^2 with d = p_i - z, then
-///   g = q* - d* (sum w q^ conj(p^)) / mu,   mu = sum w |d|^2 - w* |d*|^2.
+/// path for images. One pass over the controls accumulates w*, sum w d, sum w q and sum w q conj(p)
+/// (and sum w |d|^2 unless alpha = 1, where it is p) with d = p_i - z, then
+///   g = q* - d* (sum w q^ conj(p^)) / mu,   mu = sum w |d|^2 - w* |d*|^2,
+///   sum w q^ conj(p^) = sum w q conj(p) - conj(z) sum w q - w* q* conj(d*).
 /// Vectorized over blocks of points (AVX2 when the CPU has it), parallel over blocks; the result
 /// does not depend on the thread count.
 ///
