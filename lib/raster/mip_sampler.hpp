@@ -1,6 +1,8 @@
 #pragma once
 // Filtered lookups in an image: a box-filtered mip pyramid, sampled bilinearly, trilinearly, or
 // anisotropically along the major axis of a pixel's source footprint (the way GPUs filter textures).
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "raster/image.hpp"
@@ -41,9 +43,68 @@ Footprint make_footprint(const double J[4], int levels, Filter filter, int max_a
 
 /// Bilinear lookup at continuous coordinates (x, y) of one level (pixel centres at +0.5), clamped to the
 /// edge. At a pixel centre it returns that pixel exactly.
-void sample_bilinear(const Image& level, double x, double y, float out[4]);
+inline void sample_bilinear(const Image& level, double x, double y, float out[4]);
 
 /// Filtered lookup at level-0 coordinates (x, y) with a footprint from make_footprint.
-void sample_footprint(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]);
+inline void sample_footprint(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]);
+
+#if defined(__GNUC__)
+#define DEFORM_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define DEFORM_HOT_INLINE inline
+#endif
+
+// ---- inline definitions: these run once per output pixel and per probe, so they must inline into the
+// rasterizer's resolve loop (measured 25% of a frame as out-of-line calls).
+
+DEFORM_HOT_INLINE void sample_bilinear(const Image& level, double x, double y, float out[4]) {
+  const double fxs = x - 0.5, fys = y - 0.5;
+  const double x0f = std::floor(fxs), y0f = std::floor(fys);
+  const float fx = static_cast<float>(fxs - x0f), fy = static_cast<float>(fys - y0f);
+  const int w = level.width, h = level.height;
+  const float *p, *q, *r, *s;
+  if (x0f >= 0 && y0f >= 0 && x0f < w - 1 && y0f < h - 1) {  // interior: the four texels are adjacent
+    p = level.pixel(static_cast<int>(x0f), static_cast<int>(y0f));
+    q = p + 4, r = p + 4 * static_cast<long>(w), s = r + 4;
+  } else {
+    // Clamp in double before converting: far-away coordinates must not overflow int.
+    const int x0 = static_cast<int>(std::clamp(x0f, 0.0, w - 1.0)),
+              x1 = static_cast<int>(std::clamp(x0f + 1, 0.0, w - 1.0)),
+              y0 = static_cast<int>(std::clamp(y0f, 0.0, h - 1.0)),
+              y1 = static_cast<int>(std::clamp(y0f + 1, 0.0, h - 1.0));
+    p = level.pixel(x0, y0), q = level.pixel(x1, y0), r = level.pixel(x0, y1), s = level.pixel(x1, y1);
+  }
+  for (int c = 0; c < 4; ++c) {
+    const float top = p[c] + fx * (q[c] - p[c]), bottom = r[c] + fx * (s[c] - r[c]);
+    out[c] = top + fy * (bottom - top);
+  }
+}
+
+DEFORM_HOT_INLINE void sample_trilinear(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]) {
+  const double k = 1.0 / static_cast<double>(1 << fp.level);
+  sample_bilinear(mip.levels[fp.level], x * k, y * k, out);
+  if (fp.blend > 0) {
+    float o2[4];
+    sample_bilinear(mip.levels[fp.level + 1], x * k * 0.5, y * k * 0.5, o2);
+    for (int c = 0; c < 4; ++c) out[c] += fp.blend * (o2[c] - out[c]);
+  }
+}
+
+DEFORM_HOT_INLINE void sample_footprint(const MipPyramid& mip, const Footprint& fp, double x, double y,
+                                        float out[4]) {
+  if (fp.probes <= 1) {
+    sample_trilinear(mip, fp, x, y, out);
+    return;
+  }
+  float acc[4] = {0, 0, 0, 0}, o[4];
+  const double first = -0.5 * (fp.probes - 1);
+  for (int i = 0; i < fp.probes; ++i) {
+    const double t = first + i;
+    sample_trilinear(mip, fp, x + t * fp.step_x, y + t * fp.step_y, o);
+    for (int c = 0; c < 4; ++c) acc[c] += o[c];
+  }
+  const float inv = 1.0f / fp.probes;
+  for (int c = 0; c < 4; ++c) out[c] = acc[c] * inv;
+}
 
 }  // namespace deform

@@ -125,6 +125,13 @@ Image warp_image(const Image& src, const Eigen::MatrixXd& src_uv, const Eigen::M
 
 Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
                  const Eigen::MatrixXi& F, const WarpOptions& opt) {
+  Image out;
+  warp_image_into(mip, src_uv, dst_xy, F, opt, out);
+  return out;
+}
+
+void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
+                     const Eigen::MatrixXi& F, const WarpOptions& opt, Image& out) {
   check_inputs(src_uv, dst_xy, F, opt);
   if (mip.levels.empty() || mip.levels[0].width <= 0 || mip.levels[0].height <= 0)
     throw RuntimeFailure("warp_image: empty source image");
@@ -160,13 +167,15 @@ Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eig
       if (live[f]) for_tiles(tris[f], [&](long tile) { bin[fill[tile]++] = static_cast<int>(f); });
   }
 
-  Image out(W, H);
+  if (out.width != W || out.height != H || out.rgba.size() != static_cast<size_t>(W) * H * 4)
+    out = Image(W, H);
   const float inv_samples = 1.0f / static_cast<float>(N * N);
   auto draw_tile = [&](long tile, std::vector<int>& owner) {
-    if (start[tile] == start[tile + 1]) return;
     const int tx = static_cast<int>(tile % tiles_x), ty = static_cast<int>(tile / tiles_x);
     const int px0 = tx * kTile, py0 = ty * kTile;
     const int pw = std::min(kTile, W - px0), ph = std::min(kTile, H - py0);
+    for (int y = 0; y < ph; ++y) std::fill_n(out.pixel(px0, py0 + y), 4 * pw, 0.0f);
+    if (start[tile] == start[tile + 1]) return;
     const int kx0 = px0 * N, ky0 = py0 * N, kx1 = kx0 + pw * N - 1, ky1 = ky0 + ph * N - 1;
     std::fill(owner.begin(), owner.end(), -1);
     for (long i = start[tile]; i < start[tile + 1]; ++i) {
@@ -174,19 +183,51 @@ Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eig
       const Tri& t = tris[f];
       const int ax = std::max(t.kx0, kx0), bx = std::min(t.kx1, kx1);
       const int ay = std::max(t.ky0, ky0), by = std::min(t.ky1, ky1);
+      if (ax > bx || ay > by) continue;
+      // The owned samples of a row form one span: intersect the three half-lines E_e(k) >= 0, with
+      // E_e(k) = 32 A k + r exact in integers. The crossing k* = -r / 32A moves by -B/A per sample row:
+      // track it in floating point (an int64 division per edge and row cost ~40 cycles), and make the
+      // span exact by testing E in integers at its ends (rarely more than one step).
+      i64 r[3], a32[3];
+      double kd[3], dkd[3];
+      for (int e = 0; e < 3; ++e) {
+        const i64 Y0 = static_cast<i64>(ay) * kStep + kHalf;
+        r[e] = t.B[e] * Y0 + t.C[e] + t.A[e] * kHalf;
+        a32[e] = kStep * t.A[e];
+        kd[e] = t.A[e] != 0 ? -static_cast<double>(r[e]) / static_cast<double>(a32[e]) : 0.0;
+        dkd[e] = t.A[e] != 0 ? -static_cast<double>(t.B[e]) / static_cast<double>(t.A[e]) : 0.0;
+      }
       for (int ky = ay; ky <= by; ++ky) {
-        // The owned samples of a row form one span: intersect the three half-lines A k' + r >= 0
-        // (k' = 32 k + 16) in exact integer arithmetic instead of testing every sample of the box.
-        const i64 Y = static_cast<i64>(ky) * kStep + kHalf;
         i64 lo = ax, hi = bx;
         for (int e = 0; e < 3; ++e) {
-          const i64 A = t.A[e], r = t.B[e] * Y + t.C[e] + A * kHalf;  // E = 32 A k + r
-          if (A > 0)
-            lo = std::max(lo, -floor_div(r, kStep * A));  // k >= ceil(-r / 32A)
-          else if (A < 0)
-            hi = std::min(hi, floor_div(r, -kStep * A));  // k <= floor(r / -32A)
-          else if (r < 0)
-            hi = lo - 1;
+          const i64 A = a32[e], re = r[e];
+          const double ke = kd[e];
+          r[e] += kStep * t.B[e];
+          kd[e] += dkd[e];
+          if (lo > hi) continue;
+          if (A == 0) {
+            if (re < 0) hi = lo - 1;
+          } else if (A > 0) {  // inside for k >= k*
+            if (ke <= lo - 1) continue;
+            if (ke > hi + 1) {
+              hi = lo - 1;
+              continue;
+            }
+            i64 k = static_cast<i64>(std::ceil(ke));
+            while (A * k + re < 0) ++k;
+            while (A * (k - 1) + re >= 0) --k;
+            lo = std::max(lo, k);
+          } else {  // inside for k <= k*
+            if (ke >= hi + 1) continue;
+            if (ke < lo - 1) {
+              hi = lo - 1;
+              continue;
+            }
+            i64 k = static_cast<i64>(std::floor(ke));
+            while (A * k + re < 0) --k;
+            while (A * (k + 1) + re >= 0) ++k;
+            hi = std::min(hi, k);
+          }
         }
         if (lo > hi) continue;
         int* row = owner.data() + static_cast<long>(ky - ky0) * ts - kx0;
@@ -238,7 +279,6 @@ Image warp_image(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const Eig
     for (long w = b; w < e; ++w)
       for (long tile = w; tile < ntiles; tile += workers) draw_tile(tile, owner);
   });
-  return out;
 }
 
 }  // namespace deform

@@ -43,4 +43,9 @@ Image warp_image(const Image& src, const Eigen::MatrixXd& src_uv, const Eigen::M
 Image warp_image(const MipPyramid& src, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
                  const Eigen::MatrixXi& F, const WarpOptions& opt);
 
+/// warp_image into `out`, reusing its buffer when it already has the frame's size (a frame sequence then
+/// allocates, page-faults and zeroes 64 MB once instead of per 2048^2 frame). Same result bit for bit.
+void warp_image_into(const MipPyramid& src, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
+                     const Eigen::MatrixXi& F, const WarpOptions& opt, Image& out);
+
 }  // namespace deform

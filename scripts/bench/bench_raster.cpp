@@ -104,11 +104,12 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       set_thread_count(threads);
       std::vector<double> tp, tw, te, tt, cw, ce;
+      Image out;  // reused across frames, as a frame sequence does (warp_image_into)
       for (int r = 0; r < repeats; ++r) {
         double t0 = now();
         const MipPyramid mip = build_mip_pyramid(c.src);
         double t1 = now(), c1 = cpu();
-        const Image out = warp_image(mip, V, D, F, opt);
+        warp_image_into(mip, V, D, F, opt, out);
         double t2 = now(), c2 = cpu();
         ExrOptions eo;
         eo.crop_transparent = true;

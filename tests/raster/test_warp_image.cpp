@@ -265,6 +265,10 @@ TEST_CASE("warp_image gives byte-identical frames for 1, 2 and 3 threads") {
   set_thread_count(3);
   const Image c = warp_image(src, V, D, F, o);
   set_thread_count(0);
+  // reusing a dirty frame buffer gives the same bits
+  Image reused = constant_image(o.width, o.height, 0.3f, 0.1f, 0.2f, 0.9f);
+  warp_image_into(build_mip_pyramid(src), V, D, F, o, reused);
+  CHECK(std::memcmp(a.rgba.data(), reused.rgba.data(), a.rgba.size() * sizeof(float)) == 0);
   double covered = 0;
   for (int i = 0; i < o.width * o.height; ++i) covered += a.rgba[4 * i + 3];
   CHECK(covered > 1000);
