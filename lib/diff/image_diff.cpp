@@ -21,6 +21,7 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
   // Serial sums in pixel order: the figures do not depend on any thread count.
   double sum = 0, sum2 = 0;
   long n = 0;
+  double peak = 1.0;  // as OIIO's compare: the larger of 1 and the brightest value of either image
   for (long p = 0; p < d.pixels; ++p) {
     bool warned = false, failed = false;
     for (int c = 0; c < channels; ++c) {
@@ -35,6 +36,7 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
         e = INFINITY;
       } else {
         e = std::abs(vb - va);
+        peak = std::max(peak, std::max(va, vb));
         sum += e;
         sum2 += e * e;
         ++n;
@@ -54,7 +56,7 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
   const long values = d.pixels * channels;
   d.mean = values ? sum / values : 0.0;
   d.rms = values ? std::sqrt(sum2 / values) : 0.0;
-  d.psnr = d.rms > 0 ? 20.0 * std::log10(1.0 / d.rms) : std::numeric_limits<double>::infinity();
+  d.psnr = d.rms > 0 ? 20.0 * std::log10(peak / d.rms) : std::numeric_limits<double>::infinity();
   (void)n;
   return d;
 }

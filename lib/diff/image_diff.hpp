@@ -14,7 +14,9 @@ struct ImageDiff {
   long pixels = 0;              ///< width * height (0 if the sizes differ)
   double mean = 0;              ///< mean of e over all pixels and channels
   double rms = 0;               ///< sqrt of the mean of e^2
-  double psnr = 0;              ///< 20 log10(1 / rms), +inf for identical images (values taken as 0..1)
+  /// 20 log10(peak / rms) with peak = max(1, largest value of A or B), as OIIO's compare (so HDR
+  /// images are measured against their own range); +inf for identical images
+  double psnr = 0;
   double max = 0;               ///< largest e
   int max_x = -1, max_y = -1, max_channel = -1;  ///< where it is (image coordinates, channel index)
   long warn_count = 0;          ///< pixels with any channel's e > warn threshold

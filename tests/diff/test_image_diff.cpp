@@ -170,3 +170,12 @@ TEST_CASE("EXR data windows: a cropped copy of the written pixels equals the ful
   CHECK(e.max_channel == 2);
   CHECK(e.fail_count == 1);
 }
+
+TEST_CASE("PSNR of HDR values is measured against the peak value, as OIIO's compare") {
+  // 2 x 1 pixels, 1 channel: A = (4, 0), B = (4, 0.5): rms = 0.5 / sqrt 2, peak = 4
+  const ImageDiff d = diff_pixels({4.f, 0.f}, {4.f, 0.5f}, 2, 1, 1, 1e-6, 1e-6);
+  CHECK(d.rms == Approx(0.5 / std::sqrt(2.0)));
+  CHECK(d.psnr == Approx(20 * std::log10(4.0 / (0.5 / std::sqrt(2.0)))));
+  CHECK(d.max_x == 1);
+  CHECK(d.warn_count == 1);
+}
