@@ -205,28 +205,30 @@ void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const
           r[e] += kStep * t.B[e];
           kd[e] += dkd[e];
           if (lo > hi) continue;
+          // The early-outs test E exactly at the span ends, so an inexact k* (near-horizontal edges
+          // make it huge) costs at most extra steps, never a wrong sample.
           if (A == 0) {
             if (re < 0) hi = lo - 1;
-          } else if (A > 0) {  // inside for k >= k*
-            if (ke <= lo - 1) continue;
-            if (ke > hi + 1) {
+          } else if (A > 0) {  // E grows with k: inside for k >= k*
+            if (A * lo + re >= 0) continue;
+            if (A * hi + re < 0) {
               hi = lo - 1;
               continue;
             }
-            i64 k = static_cast<i64>(std::ceil(ke));
-            while (A * k + re < 0) ++k;
-            while (A * (k - 1) + re >= 0) --k;
-            lo = std::max(lo, k);
-          } else {  // inside for k <= k*
-            if (ke >= hi + 1) continue;
-            if (ke < lo - 1) {
+            i64 k = static_cast<i64>(std::ceil(std::clamp(ke, lo + 1.0, static_cast<double>(hi))));
+            while (A * k + re < 0) ++k;        // stops at hi: E(hi) >= 0
+            while (A * (k - 1) + re >= 0) --k;  // stops above lo: E(lo) < 0
+            lo = k;
+          } else {  // E falls with k: inside for k <= k*
+            if (A * hi + re >= 0) continue;
+            if (A * lo + re < 0) {
               hi = lo - 1;
               continue;
             }
-            i64 k = static_cast<i64>(std::floor(ke));
-            while (A * k + re < 0) --k;
-            while (A * (k + 1) + re >= 0) ++k;
-            hi = std::min(hi, k);
+            i64 k = static_cast<i64>(std::floor(std::clamp(ke, static_cast<double>(lo), hi - 1.0)));
+            while (A * k + re < 0) --k;        // stops at lo: E(lo) >= 0
+            while (A * (k + 1) + re >= 0) ++k;  // stops below hi: E(hi) < 0
+            hi = k;
           }
         }
         if (lo > hi) continue;

@@ -294,3 +294,47 @@ TEST_CASE("warp_image refuses bad meshes and options") {
   CHECK_THROWS_AS(warp_image(src, V, bad, F, frame(8, 8)), RuntimeFailure);
   CHECK_THROWS_AS(warp_image(src, V, Eigen::MatrixXd(2, 2), F, frame(8, 8)), RuntimeFailure);
 }
+
+TEST_CASE("span rasterization owns exactly the samples a per-sample top-left test selects") {
+  // Oracle: brute force over every sample with the edge functions in double, exact here because the
+  // vertices lie on the 1/128-pixel grid (N = 4), and the top-left rule written out directly.
+  const int N = 4, W = 70, H = 50;
+  const Image white = constant_image(4, 4, 1, 1, 1, 1);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> cx(-10 * 128, (W + 10) * 128), cy(-10 * 128, (H + 10) * 128);
+  std::uniform_int_distribution<int> small(-3, 3);
+  Eigen::MatrixXd S(3, 2);
+  S << 0, 0, 4, 0, 0, 4;
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::MatrixXd D(3, 2);
+    for (int v = 0; v < 3; ++v) D.row(v) << cx(rng) / 128.0, cy(rng) / 128.0;
+    if (trial % 3 == 1) D(1, 1) = D(0, 1) + small(rng) / 128.0;  // near-horizontal sliver edge
+    if (trial % 3 == 2) D(2, 0) = D(0, 0) + small(rng) / 128.0;  // near-vertical sliver edge
+    const Image out = warp_image(white, S, D, F, frame(W, H, N));
+    // orient counter-clockwise in y-down screen terms, as warp_image does
+    double X[3] = {D(0, 0), D(1, 0), D(2, 0)}, Y[3] = {D(0, 1), D(1, 1), D(2, 1)};
+    const double area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+    if (area2 < 0) std::swap(X[1], X[2]), std::swap(Y[1], Y[2]);
+    for (int py = 0; py < H; ++py)
+      for (int px = 0; px < W; ++px) {
+        int count = 0;
+        for (int sy = 0; sy < N; ++sy)
+          for (int sx = 0; sx < N; ++sx) {
+            const double x = px + (sx + 0.5) / N, y = py + (sy + 0.5) / N;
+            bool in = area2 != 0;
+            for (int e = 0; e < 3 && in; ++e) {
+              const int j = (e + 1) % 3;
+              const double dx = X[j] - X[e], dy = Y[j] - Y[e];
+              const double E = dx * (y - Y[e]) - dy * (x - X[e]);
+              const bool top_left = dy > 0 || (dy == 0 && dx < 0);
+              in = E > 0 || (E == 0 && top_left);
+            }
+            count += in;
+          }
+        INFO("trial " << trial << " pixel " << px << "," << py);
+        REQUIRE(out.pixel(px, py)[3] == Approx(count / 16.0).margin(1e-7));
+      }
+  }
+}
