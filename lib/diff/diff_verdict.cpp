@@ -116,14 +116,14 @@ std::map<std::string, std::string> list_folder(const fs::path& root, std::vector
 Verdict mesh_verdict(const MeshDiff& d, const DiffThresholds& t) {
   if (!d.counts_equal || !d.topology_equal || d.nan_count > 0) return Verdict::fail;
   if (over_percent(d.over_fail, d.vertices_a, t.failpercent) || d.max > t.hardfail) return Verdict::fail;
-  if (over_percent(d.over_warn, d.vertices_a, t.warnpercent)) return Verdict::warn;
+  if (over_percent(d.over_warn, d.vertices_a, t.warnpercent) || d.max > t.hardwarn) return Verdict::warn;
   return Verdict::pass;
 }
 
 Verdict image_verdict(const ImageDiff& d, const DiffThresholds& t) {
   if (!d.size_equal || !d.channels_equal || d.nan_count > 0) return Verdict::fail;
   if (over_percent(d.fail_count, d.pixels, t.failpercent) || d.max > t.hardfail) return Verdict::fail;
-  if (over_percent(d.warn_count, d.pixels, t.warnpercent)) return Verdict::warn;
+  if (over_percent(d.warn_count, d.pixels, t.warnpercent) || d.max > t.hardwarn) return Verdict::warn;
   return Verdict::pass;
 }
 
@@ -219,7 +219,8 @@ nlohmann::json to_json(const DiffReport& r) {
                      {"warn", r.thresholds.warn},
                      {"failpercent", r.thresholds.failpercent},
                      {"warnpercent", r.thresholds.warnpercent},
-                     {"hardfail", number(r.thresholds.hardfail)}};
+                     {"hardfail", number(r.thresholds.hardfail)},
+                     {"hardwarn", number(r.thresholds.hardwarn)}};
   j["skipped"] = r.skipped;
   j["files"] = nlohmann::json::array();
   for (const FileDiff& f : r.files) {

@@ -19,6 +19,7 @@ struct DiffThresholds {
   double failpercent = 0;     ///< FAIL only if more than this % of pixels/vertices fail (idiff -failpercent)
   double warnpercent = 0;     ///< WARN only if more than this % warn (idiff -warnpercent)
   double hardfail = std::numeric_limits<double>::infinity();  ///< any error above this fails, whatever failpercent says
+  double hardwarn = std::numeric_limits<double>::infinity();  ///< any error above this warns, whatever warnpercent says
 };
 
 /// Outcome of a comparison; the value is the exit code of `deform diff`.
@@ -29,7 +30,7 @@ const char* verdict_name(Verdict v);
 
 /// Verdict of a mesh comparison: FAIL if the counts or faces differ, a vertex is NaN, more than
 /// failpercent % of the vertices move more than `fail`, or one moves more than `hardfail`; else WARN
-/// if more than warnpercent % move more than `warn`; else PASS. Hausdorff and normal deviation are
+/// if more than warnpercent % move more than `warn` or one more than `hardwarn`; else PASS. Hausdorff and normal deviation are
 /// reported, not judged (with equal topology the displacement bounds the vertex-sampled Hausdorff).
 ///
 /// @param d  result of diff_meshes with the same warn/fail thresholds
@@ -38,7 +39,8 @@ Verdict mesh_verdict(const MeshDiff& d, const DiffThresholds& t);
 
 /// Verdict of an image comparison, as idiff: FAIL if the sizes or channel counts differ, a value is
 /// NaN/inf in one image only (a NaN pixel is never acceptable in a render), more than failpercent %
-/// of the pixels fail, or max > hardfail; else WARN if more than warnpercent % warn.
+/// of the pixels fail, or max > hardfail; else WARN if more than warnpercent % warn or
+/// max > hardwarn (idiff's rule, its `-allowfailures` aside).
 ///
 /// @param d  result of diff_images with the same warn/fail thresholds
 /// @param t  thresholds

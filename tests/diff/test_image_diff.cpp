@@ -76,6 +76,14 @@ TEST_CASE("thresholds decide pass, warn and fail as idiff does") {
   th.failpercent = 50;
   th.hardfail = 0.12;
   CHECK(diff_paths(t.file("a.exr"), t.file("b.exr"), th).verdict == Verdict::fail);
+  // hardwarn overrides warnpercent
+  th = DiffThresholds();
+  th.fail = 1;
+  th.warn = 0.1;
+  th.warnpercent = 50;
+  CHECK(diff_paths(t.file("a.exr"), t.file("b.exr"), th).verdict == Verdict::pass);
+  th.hardwarn = 0.12;
+  CHECK(diff_paths(t.file("a.exr"), t.file("b.exr"), th).verdict == Verdict::warn);
 }
 
 TEST_CASE("image sizes, NaN pixels and unreadable files") {
