@@ -20,12 +20,24 @@ void complex_colour(std::complex<double> z, double scale, float out[3]) {
   const double up = v * f, down = v * (1 - f);
   double r, g, b;
   switch (sector) {
-    case 0: r = v, g = up, b = 0; break;
-    case 1: r = down, g = v, b = 0; break;
-    case 2: r = 0, g = v, b = up; break;
-    case 3: r = 0, g = down, b = v; break;
-    case 4: r = up, g = 0, b = v; break;
-    default: r = v, g = 0, b = down; break;
+    case 0:
+      r = v, g = up, b = 0;
+      break;
+    case 1:
+      r = down, g = v, b = 0;
+      break;
+    case 2:
+      r = 0, g = v, b = up;
+      break;
+    case 3:
+      r = 0, g = down, b = v;
+      break;
+    case 4:
+      r = up, g = 0, b = v;
+      break;
+    default:
+      r = v, g = 0, b = down;
+      break;
   }
   out[0] = static_cast<float>(r), out[1] = static_cast<float>(g), out[2] = static_cast<float>(b);
 }
@@ -42,9 +54,8 @@ void write_complex_field_exr(const std::string& path, int width, int height,
   for (size_t i = 0; i < n; ++i)
     if (mask[i]) {
       if (!std::isfinite(values[i].real()) || !std::isfinite(values[i].imag()))
-        throw RuntimeFailure("cannot write " + path + ": value at pixel (" +
-                             std::to_string(i % width) + ", " + std::to_string(i / width) +
-                             ") is not finite");
+        throw RuntimeFailure("cannot write " + path + ": value at pixel (" + std::to_string(i % width) +
+                             ", " + std::to_string(i / width) + ") is not finite");
       mags.push_back(std::abs(values[i]));
     }
   double scale = 0;
@@ -69,7 +80,8 @@ void write_complex_field_exr(const std::string& path, int width, int height,
   layout.half = false;  // the values are data, not a picture: keep float precision
   layout.channels = {"R", "G", "B", "A", "re", "im", "abs"};
   layout.alpha_channel = 3;
-  write_exr_channels(path, layout, px.data(), 7 * sizeof(float), static_cast<long>(width) * 7 * sizeof(float));
+  write_exr_channels(path, layout, px.data(), 7 * sizeof(float),
+                     static_cast<long>(width) * 7 * sizeof(float));
 }
 
 }  // namespace deform

@@ -9,8 +9,8 @@
 
 namespace deform {
 
-void write_exr_channels(const std::string& path, const ExrLayout& layout, const float* first,
-                        long xstride, long ystride) {
+void write_exr_channels(const std::string& path, const ExrLayout& layout, const float* first, long xstride,
+                        long ystride) {
   if (layout.width <= 0 || layout.height <= 0 || layout.channels.empty())
     throw RuntimeFailure("cannot write " + path + ": empty image");
   OIIO::ImageSpec spec(layout.width, layout.height, static_cast<int>(layout.channels.size()),
@@ -34,8 +34,7 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
     // The temporary name ends in .tmp-PID-N: name the format, OIIO would otherwise guess it from there.
     auto out = OIIO::ImageOutput::create("openexr");
     if (!out) throw RuntimeFailure("cannot write " + path + ": no OpenEXR writer: " + OIIO::geterror());
-    if (!out->open(tmp, spec))
-      throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
+    if (!out->open(tmp, spec)) throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
     // Hand OIIO 64 rows at a time (four 16-row ZIP blocks): its conversion buffers then stay small enough
     // for malloc to reuse them, instead of a fresh page-faulted 32 MB buffer per frame (measured: the
     // faults cost more than the compression here).

@@ -12,15 +12,15 @@ struct ExrLayout {
   int display_width = 0, display_height = 0;  ///< display window [0,w) x [0,h)
   bool half = true;                           ///< store as half (else float)
   std::string compression = "zip";
-  std::vector<std::string> channels;          ///< channel names, in the order of the input floats
-  int alpha_channel = -1;                     ///< index of the alpha channel in `channels`, -1 none
+  std::vector<std::string> channels;  ///< channel names, in the order of the input floats
+  int alpha_channel = -1;             ///< index of the alpha channel in `channels`, -1 none
 };
 
 /// Write height rows of width pixels of `channels.size()` floats each, pixel (i, j) starting at
 /// `first + j * ystride + i * xstride` (strides in bytes), to `path` atomically and reproducibly.
 ///
 /// @throws RuntimeFailure if OpenImageIO refuses or the write fails
-void write_exr_channels(const std::string& path, const ExrLayout& layout, const float* first,
-                        long xstride, long ystride);
+void write_exr_channels(const std::string& path, const ExrLayout& layout, const float* first, long xstride,
+                        long ystride);
 
 }  // namespace deform

@@ -8,10 +8,10 @@ namespace deform {
 
 /// How write_exr lays out the file.
 struct ExrOptions {
-  bool half = true;                ///< 16-bit half channels (false: 32-bit float)
+  bool half = true;                 ///< 16-bit half channels (false: 32-bit float)
   std::string compression = "zip";  ///< any OpenEXR compression OIIO names: none, rle, zips, zip, piz, ...
   int display_width = 0, display_height = 0;  ///< display window (output frame); 0 = image size
-  int data_x = 0, data_y = 0;      ///< origin of the image's pixels inside the display window
+  int data_x = 0, data_y = 0;                 ///< origin of the image's pixels inside the display window
   /// Shrink the data window to the bounding box of pixels with non-zero alpha (the display window is
   /// unchanged): a small shape on a large frame then stores only its pixels.
   bool crop_transparent = false;

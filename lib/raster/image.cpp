@@ -53,7 +53,7 @@ Image read_image(const std::string& path) {
     if (!std::isfinite(v)) throw InputError(path, "image holds NaN or infinite values");
 
   int alpha = spec.alpha_channel;
-  if (alpha < 0 && nc == 2) alpha = 1;  // grey + alpha without a channel name
+  if (alpha < 0 && nc == 2) alpha = 1;                 // grey + alpha without a channel name
   if (alpha >= 0 && nc >= 3 && alpha < 3) alpha = -1;  // an alpha among the first three: treat as colour
   const bool grey = nc < 3;
   const bool unassociated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;

@@ -19,8 +19,7 @@ MipPyramid build_mip_pyramid(const Image& img) {
         const int ya = static_cast<int>(2 * y), yb = std::min(ya + 1, a.height - 1);
         for (int x = 0; x < b.width; ++x) {
           const int xa = 2 * x, xb = std::min(xa + 1, a.width - 1);
-          const float *p = a.pixel(xa, ya), *q = a.pixel(xb, ya), *r = a.pixel(xa, yb),
-                      *s = a.pixel(xb, yb);
+          const float *p = a.pixel(xa, ya), *q = a.pixel(xb, ya), *r = a.pixel(xa, yb), *s = a.pixel(xb, yb);
           float* d = b.pixel(x, static_cast<int>(y));
           for (int c = 0; c < 4; ++c) d[c] = 0.25f * ((p[c] + q[c]) + (r[c] + s[c]));
         }
@@ -36,8 +35,7 @@ Footprint make_footprint(const double J[4], int levels, Filter filter, int max_a
   if (filter == Filter::kBilinear || levels <= 1) return fp;
   // Eigen-decomposition of J J^T (2x2 symmetric): its eigenvalues are s1^2 >= s2^2, and the first
   // eigenvector is the major axis of the footprint ellipse in source space.
-  const double a = J[0] * J[0] + J[1] * J[1], b = J[0] * J[2] + J[1] * J[3],
-               c = J[2] * J[2] + J[3] * J[3];
+  const double a = J[0] * J[0] + J[1] * J[1], b = J[0] * J[2] + J[1] * J[3], c = J[2] * J[2] + J[3] * J[3];
   const double mean = 0.5 * (a + c), diff = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
   const double s1 = std::sqrt(std::max(0.0, mean + diff)), s2 = std::sqrt(std::max(0.0, mean - diff));
   if (!(s1 > 1.0)) return fp;  // magnification or identity: bilinear on level 0

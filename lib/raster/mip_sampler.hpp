@@ -80,7 +80,8 @@ DEFORM_HOT_INLINE void sample_bilinear(const Image& level, double x, double y, f
   }
 }
 
-DEFORM_HOT_INLINE void sample_trilinear(const MipPyramid& mip, const Footprint& fp, double x, double y, float out[4]) {
+DEFORM_HOT_INLINE void sample_trilinear(const MipPyramid& mip, const Footprint& fp, double x, double y,
+                                        float out[4]) {
   const double k = 1.0 / static_cast<double>(1 << fp.level);
   sample_bilinear(mip.levels[fp.level], x * k, y * k, out);
   if (fp.blend > 0) {

@@ -18,15 +18,15 @@ using i64 = std::int64_t;
 // the grid is uniform across pixel borders (so edge functions step by a constant) and every sample and
 // every snapped vertex is an integer, which makes ownership exact: E_ab = -E_ba bit for bit.
 constexpr int kStep = 32, kHalf = 16;
-constexpr int kTile = 32;  // pixels per tile side: a 32x32x16 owner buffer stays in L2
+constexpr int kTile = 32;              // pixels per tile side: a 32x32x16 owner buffer stays in L2
 constexpr double kMaxCoord = 1 << 20;  // pixels; keeps every edge-function product inside int64
 
 i64 floor_div(i64 a, i64 b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 struct Tri {
-  i64 A[3], B[3], C[3];     // E_i(X, Y) = A X + B Y + C, >= 0 inside (bias folded into C)
-  int kx0, kx1, ky0, ky1;   // owned sample index box, clipped to the frame; empty if kx0 > kx1
-  double J[4], ox, oy;      // source = (ox, oy) + J * output
+  i64 A[3], B[3], C[3];    // E_i(X, Y) = A X + B Y + C, >= 0 inside (bias folded into C)
+  int kx0, kx1, ky0, ky1;  // owned sample index box, clipped to the frame; empty if kx0 > kx1
+  double J[4], ox, oy;     // source = (ox, oy) + J * output
   Footprint fp;
 };
 
@@ -56,8 +56,8 @@ void check_inputs(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, 
 }
 
 // Snap, orient and bound one triangle; returns false if it covers no sample.
-bool setup_tri(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, const int f[3], int N,
-               int W, int H, int levels, const WarpOptions& opt, Tri& t) {
+bool setup_tri(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, const int f[3], int N, int W,
+               int H, int levels, const WarpOptions& opt, Tri& t) {
   const double q = kStep * N;
   i64 X[3], Y[3];
   int v[3] = {f[0], f[1], f[2]};
@@ -216,7 +216,7 @@ void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const
               continue;
             }
             i64 k = static_cast<i64>(std::ceil(std::clamp(ke, lo + 1.0, static_cast<double>(hi))));
-            while (A * k + re < 0) ++k;        // stops at hi: E(hi) >= 0
+            while (A * k + re < 0) ++k;         // stops at hi: E(hi) >= 0
             while (A * (k - 1) + re >= 0) --k;  // stops above lo: E(lo) < 0
             lo = k;
           } else {  // E falls with k: inside for k <= k*
@@ -226,7 +226,7 @@ void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const
               continue;
             }
             i64 k = static_cast<i64>(std::floor(std::clamp(ke, static_cast<double>(lo), hi - 1.0)));
-            while (A * k + re < 0) --k;        // stops at lo: E(lo) >= 0
+            while (A * k + re < 0) --k;         // stops at lo: E(lo) >= 0
             while (A * (k + 1) + re >= 0) ++k;  // stops below hi: E(hi) < 0
             hi = k;
           }
@@ -266,8 +266,7 @@ void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const
         for (int k = 0; k < n; ++k) {
           const Tri& t = tris[ids[k]];
           float c[4];
-          sample_footprint(mip, t.fp, t.ox + t.J[0] * cx + t.J[1] * cy, t.oy + t.J[2] * cx + t.J[3] * cy,
-                           c);
+          sample_footprint(mip, t.fp, t.ox + t.J[0] * cx + t.J[1] * cy, t.oy + t.J[2] * cx + t.J[3] * cy, c);
           const float w = counts[k] == N * N ? 1.0f : counts[k] * inv_samples;
           for (int ch = 0; ch < 4; ++ch) d[ch] += w * c[ch];
         }

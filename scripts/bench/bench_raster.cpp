@@ -3,6 +3,13 @@
 // medians over repeats.
 //
 //   bench_raster [repeats=5] [scratch folder=/tmp]
+//
+// Columns: wall-clock medians, and the process CPU time (all threads) of the warp and of the EXR write,
+// which stays meaningful when other jobs share the cores. The output frame is reused between repeats
+// (warp_image_into), as a frame sequence does. BENCH_MALLOPT=1 makes glibc keep freed large blocks
+// (M_MMAP_THRESHOLD/M_TRIM_THRESHOLD = 1 GB) to show what fresh-page faults cost.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,8 +19,6 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <malloc.h>
 
 #include "core/parallel.hpp"
 #include "raster/exr_write.hpp"
@@ -92,8 +97,10 @@ int main(int argc, char** argv) {
     cases.push_back({"tiled 4096^2 minified", std::move(big)});
   }
 
-  std::printf("| case | threads | triangles | output | N | pyramid ms | warp ms | exr ms | warp+exr ms | warp cpu ms | exr cpu ms |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| case | threads | exr | triangles | output | N | pyramid ms | warp ms | exr ms | warp+exr ms | warp "
+      "cpu ms | exr cpu ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     Eigen::MatrixXd V;
     Eigen::MatrixXi F;
@@ -102,27 +109,30 @@ int main(int argc, char** argv) {
     WarpOptions opt;
     opt.width = opt.height = frame;
     for (int threads : {1, 2}) {
-      set_thread_count(threads);
-      std::vector<double> tp, tw, te, tt, cw, ce;
-      Image out;  // reused across frames, as a frame sequence does (warp_image_into)
-      for (int r = 0; r < repeats; ++r) {
-        double t0 = now();
-        const MipPyramid mip = build_mip_pyramid(c.src);
-        double t1 = now(), c1 = cpu();
-        warp_image_into(mip, V, D, F, opt, out);
-        double t2 = now(), c2 = cpu();
-        ExrOptions eo;
-        eo.crop_transparent = true;
-        write_exr(dir + "/bench_raster.exr", out, eo);
-        double t3 = now(), c3 = cpu();
-        tp.push_back(t1 - t0), tw.push_back(t2 - t1), te.push_back(t3 - t2), tt.push_back(t3 - t1);
-        cw.push_back(c2 - c1), ce.push_back(c3 - c2);
+      for (const char* compression : {"zip", "zip:1"}) {
+        set_thread_count(threads);
+        std::vector<double> tp, tw, te, tt, cw, ce;
+        Image out;  // reused across frames, as a frame sequence does (warp_image_into)
+        for (int r = 0; r < repeats; ++r) {
+          double t0 = now();
+          const MipPyramid mip = build_mip_pyramid(c.src);
+          double t1 = now(), c1 = cpu();
+          warp_image_into(mip, V, D, F, opt, out);
+          double t2 = now(), c2 = cpu();
+          ExrOptions eo;
+          eo.crop_transparent = true;
+          eo.compression = compression;
+          write_exr(dir + "/bench_raster.exr", out, eo);
+          double t3 = now(), c3 = cpu();
+          tp.push_back(t1 - t0), tw.push_back(t2 - t1), te.push_back(t3 - t2), tt.push_back(t3 - t1);
+          cw.push_back(c2 - c1), ce.push_back(c3 - c2);
+        }
+        std::printf("| %s | %d | %s | %ld | %dx%d | %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+                    c.name.c_str(), threads, compression, static_cast<long>(F.rows()), frame, frame,
+                    opt.supersamples, 1e3 * median(tp), 1e3 * median(tw), 1e3 * median(te), 1e3 * median(tt),
+                    1e3 * median(cw), 1e3 * median(ce));
+        std::fflush(stdout);
       }
-      std::printf("| %s | %d | %ld | %dx%d | %d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", c.name.c_str(), threads,
-                  static_cast<long>(F.rows()), frame, frame, opt.supersamples, 1e3 * median(tp),
-                  1e3 * median(tw), 1e3 * median(te), 1e3 * median(tt), 1e3 * median(cw),
-                  1e3 * median(ce));
-      std::fflush(stdout);
     }
   }
   std::filesystem::remove(dir + "/bench_raster.exr");

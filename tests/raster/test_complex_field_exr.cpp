@@ -15,9 +15,12 @@ using namespace deform::test;
 TEST_CASE("complex_colour is HSV with hue = phase and value = |z| / scale") {
   // oracle: the HSV primaries and secondaries at S = V = 1
   const double pi = 3.14159265358979323846;
-  struct Case { double phase; float r, g, b; };
-  for (const Case& k : {Case{0, 1, 0, 0}, Case{pi / 3, 1, 1, 0}, Case{2 * pi / 3, 0, 1, 0},
-                        Case{pi, 0, 1, 1}, Case{-2 * pi / 3, 0, 0, 1}, Case{-pi / 3, 1, 0, 1}}) {
+  struct Case {
+    double phase;
+    float r, g, b;
+  };
+  for (const Case& k : {Case{0, 1, 0, 0}, Case{pi / 3, 1, 1, 0}, Case{2 * pi / 3, 0, 1, 0}, Case{pi, 0, 1, 1},
+                        Case{-2 * pi / 3, 0, 0, 1}, Case{-pi / 3, 1, 0, 1}}) {
     float c[3];
     complex_colour(std::polar(2.0, k.phase), 2.0, c);
     INFO("phase " << k.phase);
