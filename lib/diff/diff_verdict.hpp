@@ -14,12 +14,14 @@ namespace deform {
 /// Thresholds, as idiff's options of the same names. The error of a pixel is its largest channel
 /// error |b - a|; the error of a vertex is its displacement |b_i - a_i| (in mesh units).
 struct DiffThresholds {
-  double fail = 1e-6;         ///< an error above this fails (idiff -fail, default 1e-6)
-  double warn = 1e-6;         ///< an error above this warns (idiff -warn, default 1e-6)
-  double failpercent = 0;     ///< FAIL only if more than this % of pixels/vertices fail (idiff -failpercent)
-  double warnpercent = 0;     ///< WARN only if more than this % warn (idiff -warnpercent)
-  double hardfail = std::numeric_limits<double>::infinity();  ///< any error above this fails, whatever failpercent says
-  double hardwarn = std::numeric_limits<double>::infinity();  ///< any error above this warns, whatever warnpercent says
+  double fail = 1e-6;      ///< an error above this fails (idiff -fail, default 1e-6)
+  double warn = 1e-6;      ///< an error above this warns (idiff -warn, default 1e-6)
+  double failpercent = 0;  ///< FAIL only if more than this % of pixels/vertices fail (idiff -failpercent)
+  double warnpercent = 0;  ///< WARN only if more than this % warn (idiff -warnpercent)
+  /// any error above this fails, whatever failpercent says (idiff -hardfail, default off)
+  double hardfail = std::numeric_limits<double>::infinity();
+  /// any error above this warns, whatever warnpercent says (idiff -hardwarn, default off)
+  double hardwarn = std::numeric_limits<double>::infinity();
 };
 
 /// Outcome of a comparison; the value is the exit code of `deform diff`.
@@ -29,9 +31,10 @@ enum class Verdict : int { pass = 0, warn = 1, fail = 2, unreadable = 4 };
 const char* verdict_name(Verdict v);
 
 /// Verdict of a mesh comparison: FAIL if the counts or faces differ, a vertex is NaN, more than
-/// failpercent % of the vertices move more than `fail`, or one moves more than `hardfail`; else WARN
-/// if more than warnpercent % move more than `warn` or one more than `hardwarn`; else PASS. Hausdorff and normal deviation are
-/// reported, not judged (with equal topology the displacement bounds the vertex-sampled Hausdorff).
+/// failpercent % of the vertices move more than `fail`, or one moves more than `hardfail`; else
+/// WARN if more than warnpercent % move more than `warn` or one more than `hardwarn`; else PASS.
+/// Hausdorff and normal deviation are reported, not judged (with equal topology the largest
+/// displacement bounds the Hausdorff distance anyway).
 ///
 /// @param d  result of diff_meshes with the same warn/fail thresholds
 /// @param t  thresholds

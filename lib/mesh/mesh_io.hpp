@@ -34,20 +34,22 @@ struct MeshReadOptions {
 
 /// Read a triangle mesh, keeping the file's vertex order and count exactly.
 ///
-/// Formats by extension (case-insensitive): `.obj` (`v x y z [extras]`, `f` with `a`, `a/b`,
-/// `a/b/c`, `a//c`, negative (relative) indices and references to vertices defined later; other records
-/// ignored), `.off` (ASCII, also COFF/NOFF:
-/// per-vertex extras and face colours ignored; `#` comments), `.ply` (ASCII or binary of
-/// either byte order; vertex x y z of any scalar type, face vertex_indices; other data skipped). Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first
-/// corner, in file order: exact for convex polygons; a non-convex polygon's fan may fold or give a
-/// zero-area triangle, which the checks then refuse.
+/// Formats by extension (case-insensitive):
+/// - `.obj`: `v x y z [extras]`; `f` with `a`, `a/b`, `a/b/c`, `a//c`, negative (relative) indices
+///   and references to vertices defined later; other records ignored.
+/// - `.off`: ASCII, also COFF/NOFF; per-vertex extras and face colours ignored; `#` comments.
+/// - `.ply`: ASCII or binary of either byte order; vertex x y z of any scalar type, face
+///   vertex_indices; other properties and elements skipped.
+/// Polygons with more than 3 corners are split into a fan (0,i,i+1) around their first corner, in
+/// file order: exact for convex polygons; a non-convex polygon's fan may fold or give a zero-area
+/// triangle, which the checks then refuse.
 ///
 /// Face indices in messages are those of the returned triangles (0-based): for a file of triangles
 /// they are the file's face order; line numbers are given where the parser finds the problem.
 ///
 /// All formats are parsed by deform itself by default. OpenMesh silently drops or duplicates
-/// vertices of non-manifold or repeated-index faces: when it is used (use_openmesh), its vertex and face counts are compared with the counts in the file and the mesh is
-/// refused if they differ.
+/// vertices of non-manifold or repeated-index faces: when it is used (use_openmesh), its vertex and
+/// face counts are compared with the counts in the file and the mesh is refused if they differ.
 ///
 /// @param path  mesh file
 /// @param opt   options (repair, reader), see MeshReadOptions
