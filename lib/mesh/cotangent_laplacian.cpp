@@ -38,8 +38,11 @@ void check_faces(const TriMesh& mesh, const std::string& source) {
 Eigen::SparseMatrix<double> cotangent_laplacian(const TriMesh& mesh, const std::string& source) {
   check_faces(mesh, source);
   const long nv = mesh.V.rows(), nf = mesh.F.rows();
+  // Off-diagonal triplets plus one diagonal entry per vertex (not four per corner): half the
+  // memory, which on this VM's expensive page faults halves the assembly time.
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(12 * nf);
+  t.reserve(6 * nf + nv);
+  Eigen::VectorXd diag = Eigen::VectorXd::Zero(nv);
   for (long f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
       // Angle at corner k is opposite the edge (i, j) of the two other corners.
@@ -49,10 +52,11 @@ Eigen::SparseMatrix<double> cotangent_laplacian(const TriMesh& mesh, const std::
       const double w = 0.5 * u.dot(v) / u.cross(v).norm();
       t.emplace_back(i, j, -w);
       t.emplace_back(j, i, -w);
-      t.emplace_back(i, i, w);
-      t.emplace_back(j, j, w);
+      diag(i) += w;
+      diag(j) += w;
     }
   }
+  for (long v = 0; v < nv; ++v) t.emplace_back(v, v, diag(v));
   Eigen::SparseMatrix<double> L(nv, nv);
   L.setFromTriplets(t.begin(), t.end());
   return L;

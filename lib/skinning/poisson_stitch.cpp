@@ -97,6 +97,8 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
       throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored");
     const auto& Lm = ldlt.matrixL().nestedExpression();
     lcol_.assign(nfree_ + 1, 0);
+    lrow_.reserve(Lm.nonZeros());
+    lval_.reserve(Lm.nonZeros());
     for (int j = 0; j < nfree_; ++j) {
       for (std::remove_reference_t<decltype(Lm)>::InnerIterator it(Lm, j); it; ++it)
         if (it.row() > j) {
@@ -105,8 +107,9 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
         }
       lcol_[j + 1] = static_cast<int>(lrow_.size());
     }
+    const Eigen::VectorXd D = ldlt.vectorD();  // returns a copy: once, not per entry
     dinv_.resize(nfree_);
-    for (int j = 0; j < nfree_; ++j) dinv_[j] = 1.0 / ldlt.vectorD()(j);
+    for (int j = 0; j < nfree_; ++j) dinv_[j] = 1.0 / D(j);
     perm_.resize(nfree_);
     if (ldlt.permutationP().size() == nfree_)
       for (int i = 0; i < nfree_; ++i) perm_[i] = ldlt.permutationP().indices()(i);

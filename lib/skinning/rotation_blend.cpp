@@ -68,6 +68,8 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
         rel[static_cast<size_t>(a) * nb + b] = relative(a, b);
   }
   const int nf = weights.rows();
+  std::vector<Eigen::Matrix3d> M(nb);  // most faces feel one bone after truncation: R(f) = R_d
+  for (int b = 0; b < nb; ++b) M[b] = rotations[b].toRotationMatrix();
   std::vector<Eigen::Matrix3d> R(nf);
   parallel_for(nf, 2048, [&](long begin, long end) {
     for (long f = begin; f < end; ++f) {
@@ -77,6 +79,10 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
         continue;
       }
       const int d = weights.bone[e0];
+      if (e1 - e0 == 1) {
+        R[f] = M[d];
+        continue;
+      }
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       double total = 0;
       for (int e = e0; e < e1; ++e) total += weights.weight[e];
