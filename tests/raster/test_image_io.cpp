@@ -205,3 +205,39 @@ TEST_CASE("write_exr sets the data window inside the display window, and read_im
   const Image cb = read_image(dir + "/c.exr");
   CHECK(cb.rgba == sparse.rgba);
 }
+
+TEST_CASE("read_image reads 16-bit grey TIFF and RGB JPEG as stored, normalised to [0,1]") {
+  // oracle: OpenImageIO's own float read of the stored channels
+  auto raw = [](const std::string& path, int& w, int& h, int& nc) {
+    auto in = OIIO::ImageInput::open(path);
+    REQUIRE(in);
+    w = in->spec().width, h = in->spec().height, nc = in->spec().nchannels;
+    std::vector<float> v(size_t(w) * h * nc);
+    REQUIRE(in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, v.data()));
+    return v;
+  };
+  int w, h, nc;
+  const std::string tif = kSkimage + "chessboard_GRAY_U16.tif";
+  const std::vector<float> t = raw(tif, w, h, nc);
+  REQUIRE(nc == 1);
+  const Image ti = read_image(tif);
+  REQUIRE(ti.width == w);
+  REQUIRE(ti.height == h);
+  bool mid_grey = false;  // a 16-bit value that 8 bits could not hold shows the precision is kept
+  for (int i = 0; i < w * h; ++i) {
+    for (int c = 0; c < 3; ++c) REQUIRE(ti.rgba[4 * i + c] == t[i]);
+    REQUIRE(ti.rgba[4 * i + 3] == 1.0f);
+    mid_grey |= t[i] > 0 && t[i] < 1;
+  }
+  CHECK(mid_grey);
+  const std::string jpg = kSkimage + "hubble_deep_field.jpg";
+  const std::vector<float> j = raw(jpg, w, h, nc);
+  REQUIRE(nc == 3);
+  const Image ji = read_image(jpg);
+  REQUIRE(ji.width == 1000);
+  REQUIRE(ji.height == 872);
+  for (int i = 0; i < w * h; ++i) {
+    for (int c = 0; c < 3; ++c) REQUIRE(ji.rgba[4 * i + c] == j[3 * i + c]);
+    REQUIRE(ji.rgba[4 * i + 3] == 1.0f);
+  }
+}
