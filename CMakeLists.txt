@@ -61,6 +61,7 @@ deform_module(pipeline DEPS deform_core deform_mesh deform_skinning deform_plana
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 add_executable(deform ${_cli_src})
 target_link_libraries(deform PRIVATE deform_pipeline deform_diff CLI11::CLI11)
+target_include_directories(deform PRIVATE ${CMAKE_SOURCE_DIR})
 
 if(DEFORM_BUILD_TESTS)
   find_package(Catch2 2 CONFIG REQUIRED)

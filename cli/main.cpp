@@ -1,4 +1,104 @@
-// placeholder, replaced by the command-line front end
-#include "core/version.hpp"
+// The `deform` executable: command-line parsing (CLI11) and the one place where errors are caught
+// and turned into messages and exit codes (DESIGN.md section 4).
+#include <CLI/CLI.hpp>
 #include <cstdio>
-int main() { std::printf("deform %s\n", deform::version()); return 0; }
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/parallel.hpp"
+#include "core/version.hpp"
+
+using namespace deform;
+
+int main(int argc, char** argv) {
+  CLI::App app{"deform: detail-preserving shape deformation (Weber 2010) as a batch pipeline.\n"
+               "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed;\n"
+               "diff: 0 pass, 1 warning, 2 failure, 4 unreadable input.",
+               "deform"};
+  app.set_version_flag("--version", std::string("deform ") + version());
+  app.require_subcommand(1);
+  app.fallthrough();
+  int threads = 0;
+  bool quiet = false, verbose = false;
+  std::string cache_dir;
+  app.add_option("--threads", threads, "worker threads (default: all cores); outputs do not depend on it")
+      ->check(CLI::Range(0, 1024));
+  app.add_flag("-q,--quiet", quiet, "print errors only (no progress)");
+  app.add_flag("-v,--verbose", verbose, "print stage details and cache hits");
+  app.add_option("--cache", cache_dir, "stage cache folder (default: the job's \"cache\", else out/cache)");
+
+  std::string job_file;
+  RunOptions run_opts;
+  auto add_job_command = [&](const char* name, const char* help, Stage stage, bool frames) {
+    CLI::App* c = app.add_subcommand(name, help);
+    c->add_option("job", job_file, "job file (JSON)")->required();
+    if (frames) {
+      c->add_option("--frames", run_opts.frames, "frames to solve: 1-100, 1001-1100x2, 1,3,7-9");
+      c->add_flag("--skip-existing", run_opts.skip_existing, "skip frames whose outputs exist (resume)");
+      c->add_flag("--dry-run", run_opts.dry_run, "print the resolved frames and output paths, do nothing");
+    }
+    c->callback([&, stage] { run_opts.last_stage = stage; });
+    return c;
+  };
+  CLI::App* run = add_job_command("run", "run the whole pipeline: precompute, anchors, solve every frame",
+                                  Stage::kSolve, true);
+  CLI::App* pre = add_job_command("precompute", "stage 1: fields, factorization, coordinates (cached)",
+                                  Stage::kPrecompute, false);
+  CLI::App* anc = add_job_command("anchors", "stage 2: example encoding and anchor selection (cached)",
+                                  Stage::kAnchors, false);
+  CLI::App* sol = add_job_command("solve", "stage 3: solve frames, reusing cached stages", Stage::kSolve, true);
+
+  CLI::App* val = app.add_subcommand("validate", "check a job and its inputs without running it");
+  val->add_option("job", job_file, "job file (JSON)")->required();
+
+  std::string diff_a, diff_b;
+  cli::DiffOptions diff_opts;
+  CLI::App* diff = app.add_subcommand("diff", "compare two outputs (meshes, images, or folders of frames)");
+  diff->add_option("a", diff_a, "reference file or folder")->required();
+  diff->add_option("b", diff_b, "file or folder to compare")->required();
+  diff->add_option("--fail", diff_opts.fail, "failure threshold (model units / pixel value)")->capture_default_str();
+  diff->add_option("--warn", diff_opts.warn, "warning threshold")->capture_default_str();
+  diff->add_option("--failpercent", diff_opts.failpercent,
+                   "fail only if more than this percent of vertices/pixels exceed --fail")->capture_default_str();
+  diff->add_flag("--json", diff_opts.json, "print a machine-readable JSON report");
+
+  cli::ExportOptions exp_opts;
+  CLI::App* exp = app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR)");
+  exp->add_option("what", exp_opts.what, "weights | anchors | coords")
+      ->required()
+      ->check(CLI::IsMember({"weights", "anchors", "coords"}));
+  exp->add_option("job", job_file, "job file (JSON)")->required();
+  exp->add_option("-o,--output", exp_opts.output, "output file")->required();
+  exp->add_option("--function", exp_opts.function, "coords: index of the coordinate function")->capture_default_str();
+  exp->add_option("--resolution", exp_opts.resolution, "coords: longest side of the EXR in pixels")->capture_default_str()
+      ->check(CLI::Range(16, 16384));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadJob;  // CLI11's own codes map to 2 (bad usage)
+  }
+  set_thread_count(threads);
+  set_verbosity(quiet ? Verbosity::kQuiet : verbose ? Verbosity::kVerbose : Verbosity::kNormal);
+  run_opts.cache_dir = cache_dir;
+  exp_opts.cache_dir = cache_dir;
+  try {
+    if (run->parsed() || pre->parsed() || anc->parsed() || sol->parsed()) return cli::run_command(job_file, run_opts);
+    if (val->parsed()) return cli::validate_command(job_file);
+    if (diff->parsed()) return cli::diff_command(diff_a, diff_b, diff_opts);
+    if (exp->parsed()) return cli::export_command(job_file, exp_opts);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "deform: %s\n", e.what());
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "deform: out of memory\n");
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "deform: internal error: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitBadJob;
+}

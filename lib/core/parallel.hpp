@@ -14,4 +14,10 @@ int thread_count();
 /// rethrown in the caller (the first by chunk order).
 void parallel_for(long n, long grain, const std::function<void(long begin, long end)>& body);
 
+/// Run `task(i)` for every i in [0, n) on up to thread_count() threads, each thread taking the next
+/// index when it finishes one (for independent jobs of uneven cost, such as frames). Inside a task,
+/// parallel_for and parallel_tasks run serially, so nesting never oversubscribes the cores.
+/// Exceptions are rethrown in the caller (the one of the lowest index).
+void parallel_tasks(long n, const std::function<void(long i)>& task);
+
 }  // namespace deform

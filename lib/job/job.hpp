@@ -18,7 +18,7 @@ struct OutputSpec {
 };
 
 /// A geometric handle selector: the vertices inside a sphere or box belong to `bone`'s handle.
-struct HandleSelector {
+struct SelectorSpec {
   int bone = 0;
   std::string shape;             ///< "sphere" or "box"
   Eigen::Vector3d center{0, 0, 0};
@@ -50,7 +50,7 @@ struct SkeletalJob {
   std::string skeleton;                 ///< TGF file; empty if `joints` is used
   std::vector<JointSpec> joints;        ///< inline skeleton (bones = joint -> parent edges)
   std::string handles;                  ///< DMAT per-vertex bone index; empty if selectors are used
-  std::vector<HandleSelector> selectors;
+  std::vector<SelectorSpec> selectors;
   std::string method = "poisson";       ///< poisson | lbs | dqs | context
   std::string pin = "translation";      ///< translation | root-handle
   int root = -1;                        ///< root bone; -1 = the bone leaving the root joint with a handle

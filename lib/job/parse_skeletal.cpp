@@ -13,7 +13,7 @@ Eigen::Vector3d vec3(const JsonValue& v) {
 void parse_selectors(const JsonValue& v, SkeletalJob& s) {
   for (const JsonValue& e : v.elements()) {
     JsonObject o(e);
-    HandleSelector sel;
+    SelectorSpec sel;
     sel.json_path = e.path();
     sel.bone = o.get("bone").as_int();
     if (sel.bone < 0) o.get("bone").fail("expected a bone index >= 0");

@@ -1,0 +1,31 @@
+#pragma once
+// The `deform` subcommands; each returns the process exit code. Errors propagate to main().
+#include <string>
+
+#include "pipeline/run_job.hpp"
+
+namespace deform::cli {
+
+/// `deform run|precompute|anchors|solve JOB`
+int run_command(const std::string& job_file, const RunOptions& options);
+/// `deform validate JOB`: parse and check the job and its inputs, report conditioning; no outputs.
+int validate_command(const std::string& job_file);
+
+struct DiffOptions {
+  double fail = 1e-6, warn = 1e-6, failpercent = 0;  // idiff's defaults
+  bool json = false;
+};
+/// `deform diff A B`: exit 0 pass, 1 warning, 2 failure, 4 unreadable input.
+int diff_command(const std::string& a, const std::string& b, const DiffOptions& options);
+
+struct ExportOptions {
+  std::string what;  ///< weights | anchors | coords
+  std::string output;
+  int function = 0;  ///< coords: the coordinate function index
+  int resolution = 512;
+  std::string cache_dir;
+};
+/// `deform export weights|anchors|coords JOB -o FILE`
+int export_command(const std::string& job_file, const ExportOptions& options);
+
+}  // namespace deform::cli

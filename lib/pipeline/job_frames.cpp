@@ -1,0 +1,18 @@
+#include "mesh/dmat_io.hpp"
+#include "pipeline/prepared_job.hpp"
+#include "pipeline/skeletal_inputs.hpp"
+
+namespace deform {
+
+std::vector<int> job_frames(const Job& job) {
+  if (job.kind == "skeletal") {
+    const Skeleton skeleton = load_skeleton(job);
+    const Eigen::MatrixXd rows = job.skeletal.pose_dmat.empty() ? Eigen::MatrixXd() : read_dmat(job.skeletal.pose_dmat);
+    return skeletal_frames(job, skeleton, rows);
+  }
+  std::vector<int> frames;
+  for (int f = job.planar.keys.front().frame; f <= job.planar.keys.back().frame; ++f) frames.push_back(f);
+  return frames;
+}
+
+}  // namespace deform

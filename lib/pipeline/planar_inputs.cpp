@@ -1,0 +1,91 @@
+#include "pipeline/planar_inputs.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+
+namespace deform {
+
+Eigen::VectorXcd read_cage_obj(const std::string& path) {
+  std::istringstream in(read_file_bytes(path));
+  std::vector<std::complex<double>> v;
+  std::vector<int> order;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") {
+      double x, y;
+      if (!(ls >> x >> y) || !std::isfinite(x) || !std::isfinite(y))
+        throw InputError(path, "line " + std::to_string(lineno) + ": expected finite 'v x y [z]'");
+      v.emplace_back(x, y);
+    } else if (tag == "l" && order.empty()) {
+      std::string tok;
+      while (ls >> tok) order.push_back(std::stoi(tok.substr(0, tok.find('/'))) - 1);
+      if (order.size() > 1 && order.front() == order.back()) order.pop_back();  // closed polyline
+    }
+  }
+  if (order.empty())
+    for (size_t i = 0; i < v.size(); ++i) order.push_back(static_cast<int>(i));
+  Eigen::VectorXcd z(static_cast<Eigen::Index>(order.size()));
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (order[i] < 0 || order[i] >= static_cast<int>(v.size()))
+      throw InputError(path, "polyline index " + std::to_string(order[i] + 1) + " out of range");
+    z[static_cast<Eigen::Index>(i)] = v[static_cast<size_t>(order[i])];
+  }
+  if (z.size() < 3) throw InputError(path, "a cage needs at least 3 vertices, found " + std::to_string(z.size()));
+  return z;
+}
+
+PlanarInputs load_planar_inputs(const Job& job) {
+  const PlanarJob& p = job.planar;
+  PlanarInputs in;
+  const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
+  in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
+  if (!p.cage_obj.empty())
+    for (const PlanarKey& k : p.keys)
+      if (k.cage.size() && k.cage.size() != pts.size())
+        throw JobError(job.file, k.json_path + "/cage", "has " + std::to_string(k.cage.size()) +
+                                                            " vertices; the cage has " + std::to_string(pts.size()));
+  if (p.method == "p2p" || p.method == "mls") {
+    in.controls = p.controls;
+    const auto inside = inside_cage(in.cage, p.controls);
+    for (Eigen::Index i = 0; i < inside.size(); ++i)
+      if (!inside[i]) throw JobError(job.file, "/controls/" + std::to_string(i), "control point lies outside the cage");
+  }
+  if (!p.image.empty()) {
+    in.image = read_image(p.image);
+    const double w = in.image->width, h = in.image->height;
+    const auto& z = in.cage.z;
+    const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
+    if (x1 <= 0 || y1 <= 0 || x0 >= w || y0 >= h)
+      throw JobError(job.file, "/cage", "the cage lies outside the image " + p.image + " (" +
+                                            std::to_string(in.image->width) + " x " + std::to_string(in.image->height) + ")");
+    if (x0 < 0 || y0 < 0 || x1 > w || y1 > h) log_warning(job.file + ": /cage extends beyond the image; outside is transparent");
+  }
+  in.out_width = job.output.width > 0 ? job.output.width : (in.image ? in.image->width : 0);
+  in.out_height = job.output.height > 0 ? job.output.height : (in.image ? in.image->height : 0);
+  if (!job.output.image.empty() && (in.out_width <= 0 || in.out_height <= 0))
+    throw JobError(job.file, "/output/size", "an image output without a source image needs a size [width, height]");
+  return in;
+}
+
+Eigen::VectorXcd planar_targets(const Job& job, const Cage& cage, int frame) {
+  const auto& keys = job.planar.keys;
+  const bool by_controls = job.planar.method == "p2p" || job.planar.method == "mls";
+  auto value = [&](const PlanarKey& k) { return by_controls ? k.controls : orient_like(cage, k.cage); };
+  if (frame <= keys.front().frame) return value(keys.front());
+  if (frame >= keys.back().frame) return value(keys.back());
+  size_t i = 1;
+  while (keys[i].frame < frame) ++i;
+  const double t = double(frame - keys[i - 1].frame) / double(keys[i].frame - keys[i - 1].frame);
+  return (1 - t) * value(keys[i - 1]) + t * value(keys[i]);
+}
+
+}  // namespace deform

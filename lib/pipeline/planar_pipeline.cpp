@@ -1,0 +1,194 @@
+// The planar pipeline (thesis chapter 3): precompute the coordinate matrix of the shape's points
+// (Cauchy-Green, with Szegő's correction matrix or the P2P solve matrix; or MLS), cached; per frame
+// one complex matrix-vector product maps every point, then the image is warped and written.
+#include <chrono>
+#include <memory>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/output_pattern.hpp"
+#include "mesh/mesh_io.hpp"
+#include "mesh/obj_writer.hpp"
+#include "pipeline/planar_inputs.hpp"
+#include "pipeline/triangle_quality.hpp"
+#include "pipeline/prepared_job.hpp"
+#include "planar/cauchy_green.hpp"
+#include "planar/map_points.hpp"
+#include "planar/mls.hpp"
+#include "planar/p2p.hpp"
+#include "planar/szego.hpp"
+#include "planar/quality.hpp"
+#include "planar/triangulate_cage.hpp"
+#include "raster/exr_write.hpp"
+#include "raster/mip_sampler.hpp"
+#include "raster/warp_image.hpp"
+
+namespace deform {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
+  const PlanarJob& p = job.planar;
+  auto in = std::make_shared<PlanarInputs>(load_planar_inputs(job));
+  const auto t0 = std::chrono::steady_clock::now();
+  // Cache key: the oriented cage, the shape source, the method and every parameter of the matrices.
+  ContentHash key;
+  key.add(in->cage.z.data(), sizeof(std::complex<double>) * in->cage.z.size());
+  key.add(std::string_view(p.method));
+  key.add(std::string_view(p.precision));
+  key.add(p.density);
+  key.add(p.lambda);
+  key.add(p.alpha);
+  key.add(static_cast<int64_t>(p.szego_samples));
+  key.add(in->controls.data(), sizeof(std::complex<double>) * in->controls.size());
+  if (!p.mesh.empty()) key.add_file(p.mesh);
+  const Blob blob = cache.get_or_compute("planar-coordinates", key, [&] {
+    Blob b;
+    Eigen::VectorXcd z;
+    Eigen::MatrixXi F;
+    if (!p.mesh.empty()) {
+      const TriMesh m = read_mesh(p.mesh);
+      if (m.V.col(2).cwiseAbs().maxCoeff() > 0) throw InputError(p.mesh, "a planar mesh needs z = 0 at every vertex");
+      z = m.V.col(0).cast<std::complex<double>>() + std::complex<double>(0, 1) * m.V.col(1).cast<std::complex<double>>();
+      F = m.F;
+      const auto inside = inside_cage(in->cage, z);
+      for (Eigen::Index i = 0; i < inside.size(); ++i)
+        if (!inside[i]) throw InputError(p.mesh, "vertex " + std::to_string(i) + " lies outside the cage");
+    } else {
+      const PlanarMesh pm = triangulate_cage(in->cage, p.density);
+      z = pm.z;
+      F = pm.F;
+    }
+    b.put("points", Eigen::MatrixXcd(z));
+    b.put("F", F);
+    Eigen::MatrixXcd K;
+    if (p.method == "mls") {
+      K = mls_coordinates(in->controls, z, p.alpha);
+      b.put("Kc", Eigen::MatrixXcd(mls_coordinates(in->controls, in->controls, p.alpha)));
+    } else {
+      K = cauchy_green(in->cage, z);
+      // |g'| figures: first-derivative coordinates at the points off the cage vertices (singular there).
+      const Eigen::VectorXi off = points_off_vertices(in->cage, z);
+      Eigen::VectorXcd zo(off.size());
+      for (Eigen::Index i = 0; i < off.size(); ++i) zo[i] = z[off[i]];
+      b.put("D1", Eigen::MatrixXcd(cauchy_green_d1(in->cage, zo)));
+      if (p.method == "szego") b.put("M", szego_matrix(in->cage, p.szego_samples));
+      if (p.method == "p2p") {
+        b.put("P", p2p_matrix(in->cage, in->controls, p.lambda));
+        b.put("Kc", Eigen::MatrixXcd(cauchy_green(in->cage, in->controls)));
+      }
+    }
+    // Fold the per-method matrix into the coordinates: Szegő G = C M (n columns), P2P C N (p columns),
+    // so that a frame is one product with the targets alone.
+    if (b.has("M")) K = K * b.get_cd("M");
+    if (b.has("P")) K = K * b.get_cd("P");
+    if (p.precision == "float") b.put("K", Eigen::MatrixXcf(K.cast<std::complex<float>>()));
+    else b.put("K", K);
+    return b;
+  });
+  struct State {
+    Eigen::VectorXcd z;
+    Eigen::MatrixXi F;
+    Eigen::MatrixXcd K, Kc, D1, M, P;
+    Eigen::MatrixXcf Kf;
+    Eigen::MatrixXd uv;
+    std::shared_ptr<BoundaryFit> fit;  // cage methods: Cauchy-Green limits at boundary samples
+    std::shared_ptr<MipPyramid> pyramid;
+  };
+  auto st = std::make_shared<State>();
+  st->z = blob.get_cd("points");
+  st->F = blob.get_i("F");
+  if (p.precision == "float") st->Kf = blob.get_cf("K");
+  else st->K = blob.get_cd("K");
+  if (blob.has("Kc")) st->Kc = blob.get_cd("Kc");
+  if (blob.has("D1")) st->D1 = blob.get_cd("D1");
+  if (p.method == "cauchy-green" || p.method == "szego") st->fit = std::make_shared<BoundaryFit>(make_boundary_fit(in->cage));
+  if (blob.has("M")) st->M = blob.get_cd("M");
+  if (blob.has("P")) st->P = blob.get_cd("P");
+  st->uv.resize(st->z.size(), 2);
+  st->uv.col(0) = st->z.real();
+  st->uv.col(1) = st->z.imag();
+  if (in->image && !job.output.image.empty()) st->pyramid = std::make_shared<MipPyramid>(build_mip_pyramid(*in->image));
+  PreparedJob out;
+  out.summary["method"] = p.method;
+  out.summary["cage_vertices"] = in->cage.z.size();
+  out.summary["cage_was_clockwise"] = in->cage.was_clockwise;
+  out.summary["points"] = st->z.size();
+  out.summary["triangles"] = st->F.rows();
+  out.summary["precision"] = p.precision;
+  out.summary["precompute_ms"] = ms_since(t0);
+  if (last != Stage::kSolve) return out;
+  const Job* jp = &job;
+  out.solve_frame = [in, st, jp](int frame) {
+    const Job& job = *jp;
+    const PlanarJob& p = job.planar;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::VectorXcd target = planar_targets(job, in->cage, frame);
+    // The coefficients c of g = sum_j k_j c_j: the target cage itself (Cauchy-Green), its Szegő
+    // correction c = M f (3.3.1), the P2P solve c = P q (3.3.2); MLS maps by the targets directly.
+    Eigen::VectorXcd c;
+    if (p.method == "cauchy-green" || p.method == "mls") c = target;
+    else if (p.method == "szego") c = st->M * target;
+    else c = st->P * target;
+    // One product of the effective coordinates (K, K M or K N: precomputed) with the frame's targets.
+    const Eigen::VectorXcd w =
+        p.precision == "float"
+            ? Eigen::VectorXcd(map_points(st->Kf, Eigen::VectorXcf(target.cast<std::complex<float>>())).cast<std::complex<double>>())
+            : map_points(st->K, target);
+    nlohmann::json r;
+    r["map_ms"] = ms_since(t0);
+    if (!w.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the map produced non-finite points");
+    Eigen::MatrixXd xy(w.size(), 2);
+    xy.col(0) = w.real();
+    xy.col(1) = w.imag();
+    nlohmann::json q = triangle_quality(st->uv, xy, st->F);
+    if (st->fit) {  // distance of the mapped boundary to the target cage (Szegő's eq. 3.10 measure)
+      const FitError fe = fit_error(*st->fit, target, c);
+      q["fit_mean"] = fe.mean;
+      q["fit_max"] = fe.max;
+    } else {  // control points: how closely they meet their targets
+      const Eigen::ArrayXd d = (st->Kc * c - target).array().abs();
+      q["control_error_mean"] = d.mean();
+      q["control_error_max"] = d.maxCoeff();
+    }
+    if (st->D1.size() > 0) {  // exact |g'| of the holomorphic map at the shape points
+      const DerivativeRange dr = derivative_range(st->D1, c);
+      q["min_abs_derivative"] = dr.min;
+      q["max_abs_derivative"] = dr.max;
+    }
+    r["quality"] = std::move(q);
+    if (!job.output.mesh.empty()) {
+      Eigen::MatrixXd V = Eigen::MatrixXd::Zero(w.size(), 3);
+      V.leftCols(2) = xy;
+      // Texture coordinates: the source positions, normalised to the image (v up, as OBJ expects).
+      Eigen::MatrixXd tex = st->uv;
+      if (in->image) {
+        tex.col(0) /= in->image->width;
+        tex.col(1) = 1.0 - tex.col(1).array() / in->image->height;
+      }
+      write_obj(expand_frame_pattern(job.output.mesh, frame), V, st->F, &tex);
+    }
+    if (!job.output.image.empty()) {
+      const auto t1 = std::chrono::steady_clock::now();
+      WarpOptions wo;
+      wo.width = in->out_width;
+      wo.height = in->out_height;
+      wo.supersamples = p.supersamples;
+      const Image img = warp_image(*st->pyramid, st->uv, xy, st->F, wo);
+      ExrOptions eo;
+      eo.half = job.output.half;
+      write_exr(expand_frame_pattern(job.output.image, frame), img, eo);
+      r["raster_write_ms"] = ms_since(t1);
+    }
+    r["frame_ms"] = ms_since(t0);
+    return r;
+  };
+  return out;
+}
+
+}  // namespace deform

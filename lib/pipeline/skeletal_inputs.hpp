@@ -1,0 +1,39 @@
+#pragma once
+// Loading a skeletal job's inputs (rest mesh, skeleton, handles, poses) into library types, and the
+// per-frame relative bone rotations the poses define.
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "job/job.hpp"
+#include "mesh/tri_mesh.hpp"
+#include "skinning/skeleton.hpp"
+
+namespace deform {
+
+struct SkeletalInputs {
+  TriMesh rest;
+  Skeleton skeleton;
+  Eigen::VectorXi handles;  ///< #V bone index or -1
+  Eigen::MatrixXd pose_rows;  ///< DMAT poses: (#B * frames) by 4 quaternions; empty for keys
+  int pose_frames = 0;        ///< frames in pose_rows
+};
+
+/// The job's skeleton (TGF or inline joints). @throws JobError / InputError
+Skeleton load_skeleton(const Job& job);
+
+/// Everything a skeletal job reads. @throws JobError / InputError
+SkeletalInputs load_skeletal_inputs(const Job& job);
+
+/// Frame numbers defined by the poses: DMAT first_frame.. (+ramp or pose count), keys first..last.
+std::vector<int> skeletal_frames(const Job& job, const Skeleton& skeleton, const Eigen::MatrixXd& pose_rows);
+
+/// Relative per-bone rotations at `frame` (slerp ramp, DMAT row block, or unwrapped rotation-vector keys).
+/// @param warnings  out: messages about normalised quaternions
+/// @param rotvecs   out (optional): for rotation-vector keys the #B by 3 unwrapped relative rotation
+///                  vectors (radians), which let blending tell a full turn from none; left empty
+///                  for quaternion poses
+std::vector<Eigen::Quaterniond> frame_rotations(const Job& job, const SkeletalInputs& in, int frame,
+                                                std::vector<std::string>* warnings,
+                                                Eigen::MatrixXd* rotvecs = nullptr);
+
+}  // namespace deform

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages deform needs, only those missing. Run as root (or with sudo).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libspectra-dev libcli11-dev nlohmann-json3-dev
+  libopenmesh-dev libopenimageio-dev catch2
+  libcgal-dev        # planar: constrained Delaunay triangulation of the cage interior; ARAP baseline
+  libcgal-demo       # test data: armadillo and broken meshes (holes, zero-area faces)
+  python3-skimage    # test data: horse.png, logo.png, astronaut.png
+  python3-jsonschema # tests: configs/*.json against configs/schema.json
+  python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
