@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 
 #include "core/atomic_file.hpp"
@@ -102,8 +103,23 @@ Eigen::MatrixXd read_dmat(const std::string& path) {
   return M;
 }
 
-void write_dmat(const std::string& path, const Eigen::MatrixXd& M) {
+void write_dmat(const std::string& path, const Eigen::MatrixXd& M, bool binary) {
   if (!M.allFinite()) throw RuntimeFailure("cannot write " + path + ": matrix holds NaN or inf");
+  if (binary) {
+    std::string buf = "0 0\n" + std::to_string(M.cols()) + " " + std::to_string(M.rows()) + "\n";
+    const size_t head = buf.size();
+    buf.resize(head + sizeof(double) * static_cast<size_t>(M.size()));
+    const uint16_t probe = 1;
+    const bool little = *reinterpret_cast<const unsigned char*>(&probe) == 1;
+    char* out = buf.data() + head;
+    for (Eigen::Index i = 0; i < M.size(); ++i) {  // M.data() is column-major, as the file
+      const double v = M.data()[i];
+      const char* b = reinterpret_cast<const char*>(&v);
+      for (size_t k = 0; k < sizeof(double); ++k) out[8 * i + k] = little ? b[k] : b[7 - k];
+    }
+    write_text_atomic(path, buf);
+    return;
+  }
   std::string buf;
   buf.reserve(32 + static_cast<size_t>(M.size()) * 24);
   buf += std::to_string(M.cols()) + " " + std::to_string(M.rows()) + "\n";

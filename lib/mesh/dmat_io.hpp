@@ -19,13 +19,16 @@ namespace deform {
 ///         too few numbers, trailing numbers beyond cols*rows.
 Eigen::MatrixXd read_dmat(const std::string& path);
 
-/// Write an ASCII DMAT file atomically (write_file_atomic): header `cols rows`, then one number per
+/// Write a DMAT file atomically (write_file_atomic). ASCII: header `cols rows`, then one number per
 /// line, column-major, each printed with the shortest decimal that reads back to the same double
-/// (std::to_chars), so read_dmat(write_dmat(M)) == M bit for bit.
+/// (std::to_chars), so read_dmat(write_dmat(M)) == M bit for bit. Binary (libigl's variant):
+/// `0 0\n`, `cols rows\n`, then the column-major little-endian doubles; for the 18k x 28 weights
+/// of the human that is 4 MB instead of ~9 MB of text.
 ///
-/// @param path  file to write (folders are created)
-/// @param M     rows by cols matrix; must be finite
+/// @param path    file to write (folders are created)
+/// @param M       rows by cols matrix; must be finite
+/// @param binary  write libigl's binary variant instead of text
 /// @throws RuntimeFailure if the file cannot be written or M holds NaN/inf (libigl could not read it)
-void write_dmat(const std::string& path, const Eigen::MatrixXd& M);
+void write_dmat(const std::string& path, const Eigen::MatrixXd& M, bool binary = false);
 
 }  // namespace deform

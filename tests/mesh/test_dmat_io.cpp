@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "core/error.hpp"
@@ -47,6 +48,10 @@ TEST_CASE("DMAT write then read is bit-exact, including awkward doubles") {
   REQUIRE(R.rows() == 4);
   REQUIRE(R.cols() == 3);
   REQUIRE(std::memcmp(R.data(), M.data(), sizeof(double) * 12) == 0);
+  write_dmat(t.file("b.dmat"), M, /*binary=*/true);
+  const Eigen::MatrixXd B = read_dmat(t.file("b.dmat"));
+  REQUIRE(B.rows() == 4);
+  REQUIRE(std::memcmp(B.data(), M.data(), sizeof(double) * 12) == 0);
 }
 
 TEST_CASE("the shared skinning DMAT files read with the documented shapes") {
@@ -75,6 +80,10 @@ TEST_CASE("libigl's binary DMAT variant is read") {
     f.write(reinterpret_cast<const char*>(v), sizeof(v));
   }
   const Eigen::MatrixXd M = read_dmat(t.file("b.dmat"));
+  // and deform's binary writer gives the same bytes as the hand-made file
+  write_dmat(t.file("w.dmat"), M, /*binary=*/true);
+  std::ifstream a(t.file("b.dmat"), std::ios::binary), b(t.file("w.dmat"), std::ios::binary);
+  CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
   REQUIRE(M.rows() == 3);
   REQUIRE(M.cols() == 2);
   CHECK(M(0, 0) == 1.5);
