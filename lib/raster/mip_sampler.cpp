@@ -49,7 +49,10 @@ Footprint make_footprint(const double J[4], int levels, Filter filter, int max_a
   int n = 1;
   if (filter == Filter::kAnisotropic && max_anisotropy > 1) {
     const double ratio = s2 > 0 ? s1 / s2 : max_anisotropy;
-    n = static_cast<int>(std::min<double>(max_anisotropy, std::ceil(ratio - 1e-9)));
+    // Up to 25% anisotropy is filtered isotropically (one probe, slightly blurred across the minor
+    // axis): conformal maps, the planar methods' output, have ratio 1 up to discretization, and a
+    // second probe there would double the lookups for nothing visible.
+    n = static_cast<int>(std::min<double>(max_anisotropy, std::ceil(ratio - 0.25)));
     n = std::max(1, n);
   }
   const double lod = std::clamp(std::log2(s1 / n), 0.0, static_cast<double>(levels - 1));

@@ -38,7 +38,8 @@ struct Footprint {
 /// {dxs/dx, dxs/dy, dys/dx, dys/dy}), in a pyramid of `levels` levels.
 ///
 /// Singular values s1 >= s2 of J give the ellipse axes; n = min(max_anisotropy, ceil(s1 / s2)) probes
-/// are spaced along the major axis and each filters at level log2(s1 / n), clamped to [0, levels-1].
+/// are spaced along the major axis and each filters at level log2(s1 / n), clamped to [0, levels-1];
+/// ratios below 1.25 use one probe.
 Footprint make_footprint(const double J[4], int levels, Filter filter, int max_anisotropy);
 
 /// Bilinear lookup at continuous coordinates (x, y) of one level (pixel centres at +0.5), clamped to the

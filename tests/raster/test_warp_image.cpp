@@ -338,3 +338,34 @@ TEST_CASE("span rasterization owns exactly the samples a per-sample top-left tes
       }
   }
 }
+
+TEST_CASE("the filter footprint follows the singular values of the Jacobian") {
+  // expected values from the definition: level = log2(s1 / n), n = ceil(s1 / s2 - 0.25) probes
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  {
+    const double J[4] = {3 * c, -3 * s, 3 * s, 3 * c};  // rotation by 0.7 rad, uniform shrink by 3
+    const Footprint fp = make_footprint(J, 10, Filter::kAnisotropic, 8);
+    CHECK(fp.probes == 1);
+    CHECK(fp.level == 1);
+    CHECK(fp.blend == Approx(std::log2(3.0) - 1));
+  }
+  {
+    const double J[4] = {8 * c, -s, 8 * s, c};  // 8x along the rotated x axis, 1x across
+    const Footprint fp = make_footprint(J, 10, Filter::kAnisotropic, 8);
+    CHECK(fp.probes == 8);
+    CHECK(fp.level == 0);
+    CHECK(fp.blend == Approx(0).margin(1e-9));
+    CHECK(std::atan2(fp.step_y, fp.step_x) == Approx(0.7).margin(1e-6));  // major axis direction
+    CHECK(std::hypot(fp.step_x, fp.step_y) == Approx(1.0));               // s1 / n
+    const Footprint tri = make_footprint(J, 10, Filter::kTrilinear, 8);
+    CHECK(tri.probes == 1);
+    CHECK(tri.level == 3);
+  }
+  {
+    const double J[4] = {0.5, 0, 0, 0.5};  // magnification: bilinear on level 0
+    const Footprint fp = make_footprint(J, 10, Filter::kAnisotropic, 8);
+    CHECK(fp.probes == 1);
+    CHECK(fp.level == 0);
+    CHECK(fp.blend == 0);
+  }
+}
