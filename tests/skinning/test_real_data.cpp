@@ -3,6 +3,9 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "skinning/rotation_blend.hpp"
+#include "skinning/rotation_keys.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
@@ -133,4 +136,50 @@ TEST_CASE("real-data input errors name the counts") {
   CHECK_THROWS_WITH(pose_frame(Q, 20, 0, nullptr, "pose.dmat"), Catch::Contains("20 bones"));
   CHECK_THROWS_WITH(handles_from_values(read_dmat(kData + "hand/handles.dmat"), 18453, 20, "handles.dmat"),
                     Catch::Contains("18453 vertices"));
+}
+
+TEST_CASE("cylinder: a 360-degree twist given as a rotation vector turns the middle by about 180") {
+  const Set s = load("cylinder");
+  REQUIRE(s.skel.bone_count() == 2);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, SkinningOptions{1.0, PinMode::kRootHandle, -1});
+  const Eigen::Vector3d axis =
+      (s.skel.joints.row(s.skel.bones(1, 1)) - s.skel.joints.row(s.skel.bones(1, 0))).transpose().normalized();
+  Eigen::MatrixXd rv = Eigen::MatrixXd::Zero(2, 3);
+  rv.row(1) = 2 * M_PI * axis.transpose();
+  const auto hints = unwrapped_rotation_vectors(s.skel, rv);
+  const BoneTransforms T = forward_kinematics(s.skel, quaternions_from_rotation_vectors(rv));
+  const auto R = d.face_rotations(T, &hints);
+  const auto R0 = d.face_rotations(T);
+  // Oracle: a face with weights (h, 1-h) between bone 0 (identity) and bone 1 (a full turn) rotates
+  // by (1-h) * 360 degrees about the axis when unwrapped, and not at all without the hints.
+  const Eigen::MatrixXd H = face_averages(s.mesh.F, d.fields().W);
+  int checked = 0;
+  for (int f = 0; f < s.mesh.F.rows(); ++f) {
+    const double turn = 2 * M_PI * H(f, 1);
+    const Eigen::Matrix3d expect = Eigen::AngleAxisd(turn, axis).toRotationMatrix();
+    REQUIRE((R[f] - expect).norm() < 1e-9);
+    REQUIRE((R0[f] - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+    if (H(f, 1) > 0.4 && H(f, 1) < 0.6) ++checked;
+  }
+  REQUIRE(checked > 10);  // faces near a half turn exist
+  PoissonStats st;
+  const Eigen::MatrixXd X = d.pose(T, &st, &hints);
+  REQUIRE(X.allFinite());
+  REQUIRE(st.relative_residual < 1e-10);
+  WARN("cylinder 360 twist: volume ratio " << signed_volume(X, s.mesh.F) / signed_volume(s.mesh.V, s.mesh.F)
+                                           << ", min edge ratio " << min_edge_length_ratio(s.mesh.V, X, s.mesh.F));
+}
+
+TEST_CASE("posing is bitwise identical for any thread count") {
+  const Set s = load("hand");
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const BoneTransforms T = forward_kinematics(s.skel, pose_frame(read_dmat(kData + "hand/pose_target.dmat"), 20, 0));
+  set_thread_count(1);
+  const Eigen::MatrixXd a = d.pose(T), la = d.linear_blend(T), qa = d.dual_quaternion(T);
+  set_thread_count(3);
+  const Eigen::MatrixXd b = d.pose(T), lb = d.linear_blend(T), qb = d.dual_quaternion(T);
+  set_thread_count(0);
+  REQUIRE((a.array() == b.array()).all());
+  REQUIRE((la.array() == lb.array()).all());
+  REQUIRE((qa.array() == qb.array()).all());
 }
