@@ -17,10 +17,14 @@ namespace deform {
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::pass: return "pass";
-    case Verdict::warn: return "warn";
-    case Verdict::fail: return "fail";
-    default: return "unreadable";
+    case Verdict::pass:
+      return "pass";
+    case Verdict::warn:
+      return "warn";
+    case Verdict::fail:
+      return "fail";
+    default:
+      return "unreadable";
   }
 }
 
@@ -137,7 +141,8 @@ DiffReport diff_paths(const std::string& a, const std::string& b, const DiffThre
   const bool da = fs::is_directory(sa), db = fs::is_directory(sb);
   if (!fs::exists(sa) || !fs::exists(sb)) {
     const std::string missing = !fs::exists(sa) ? a : b;
-    r.files.push_back(unreadable(fs::path(a).filename().string(), a, b, missing + ": no such file or folder"));
+    r.files.push_back(
+        unreadable(fs::path(a).filename().string(), a, b, missing + ": no such file or folder"));
   } else if (da != db) {
     r.files.push_back(unreadable(fs::path(a).filename().string(), a, b,
                                  "cannot compare a file with a folder (" + (da ? a : b) + " is a folder)"));
@@ -193,10 +198,14 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 const char* kind_name(FileDiff::Kind k) {
   switch (k) {
-    case FileDiff::Kind::mesh: return "mesh";
-    case FileDiff::Kind::image: return "image";
-    case FileDiff::Kind::missing: return "missing";
-    default: return "unreadable";
+    case FileDiff::Kind::mesh:
+      return "mesh";
+    case FileDiff::Kind::image:
+      return "image";
+    case FileDiff::Kind::missing:
+      return "missing";
+    default:
+      return "unreadable";
   }
 }
 
@@ -277,7 +286,10 @@ std::string to_text(const DiffReport& r) {
     if (f.kind == FileDiff::Kind::mesh) {
       const MeshDiff& m = f.mesh;
       o << "  vertices " << m.vertices_a << " / " << m.vertices_b << ", faces " << m.faces_a << " / "
-        << m.faces_b << (m.topology_equal ? ", same topology" : m.counts_equal ? ", faces differ" : ", counts differ")
+        << m.faces_b
+        << (m.topology_equal ? ", same topology"
+            : m.counts_equal ? ", faces differ"
+                             : ", counts differ")
         << "\n";
       if (m.counts_equal)
         o << "  displacement max " << fmt(m.max) << " at vertex " << m.worst_vertex << " ("
@@ -295,8 +307,8 @@ std::string to_text(const DiffReport& r) {
           << (std::isfinite(d.psnr) ? fmt(d.psnr) : std::string("inf")) << " dB\n"
           << "  max error " << fmt(d.max) << " at (" << d.max_x << ", " << d.max_y << ", channel "
           << d.max_channel << ")\n"
-          << "  " << d.warn_count << " pixels over warn " << fmt(r.thresholds.warn) << ", "
-          << d.fail_count << " over fail " << fmt(r.thresholds.fail) << " (of " << d.pixels << ")\n";
+          << "  " << d.warn_count << " pixels over warn " << fmt(r.thresholds.warn) << ", " << d.fail_count
+          << " over fail " << fmt(r.thresholds.fail) << " (of " << d.pixels << ")\n";
       }
     } else {
       o << "  " << f.message << "\n";

@@ -1,8 +1,8 @@
 #pragma once
 // `deform diff A B`: compare two output files or two output folders and decide pass / warn / fail
 // the way OpenImageIO's idiff does (DESIGN.md section 5).
-#include <nlohmann/json.hpp>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -56,8 +56,8 @@ struct FileDiff {
   std::string path_a;  ///< empty if only in B
   std::string path_b;  ///< empty if only in A
   Kind kind = Kind::unreadable;
-  MeshDiff mesh;       ///< kind == mesh
-  ImageDiff image;     ///< kind == image
+  MeshDiff mesh;    ///< kind == mesh
+  ImageDiff image;  ///< kind == image
   Verdict verdict = Verdict::fail;
   std::string message;  ///< why it is missing or unreadable; empty otherwise
 };

@@ -64,7 +64,7 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
 namespace {
 
 struct Pixels {
-  int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;  // data window
+  int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;      // data window
   int full_width = 0, full_height = 0, full_x = 0, full_y = 0;  // display window
   std::vector<float> data;
 };

@@ -17,11 +17,11 @@ struct ImageDiff {
   /// 20 log10(peak / rms) with peak = max(1, largest value of A or B), as OIIO's compare (so HDR
   /// images are measured against their own range); +inf for identical images
   double psnr = 0;
-  double max = 0;               ///< largest e
+  double max = 0;                                ///< largest e
   int max_x = -1, max_y = -1, max_channel = -1;  ///< where it is (image coordinates, channel index)
-  long warn_count = 0;          ///< pixels with any channel's e > warn threshold
-  long fail_count = 0;          ///< pixels with any channel's e > fail threshold
-  long nan_count = 0;           ///< values that are NaN/inf in one image but not identically in the other
+  long warn_count = 0;                           ///< pixels with any channel's e > warn threshold
+  long fail_count = 0;                           ///< pixels with any channel's e > fail threshold
+  long nan_count = 0;  ///< values that are NaN/inf in one image but not identically in the other
 };
 
 /// Compare two pixel arrays of the same shape (interleaved channels, rows top to bottom).

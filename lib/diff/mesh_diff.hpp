@@ -14,12 +14,12 @@ struct MeshDiff {
   bool topology_equal = false;  ///< counts equal and F identical, row by row
   long nan_count = 0;           ///< vertices of A or B with a NaN or infinite coordinate
   // per-vertex displacement |b_i - a_i| over the vertices finite in both (counts equal only)
-  double max = 0;           ///< largest displacement
-  double mean = 0;          ///< mean displacement
-  double rms = 0;           ///< root mean square displacement
-  double max_rel_bbox = 0;  ///< max / bounding-box diagonal of A
-  long worst_vertex = -1;   ///< vertex of the largest displacement
-  double bbox_diagonal = 0; ///< of A, over its finite vertices
+  double max = 0;            ///< largest displacement
+  double mean = 0;           ///< mean displacement
+  double rms = 0;            ///< root mean square displacement
+  double max_rel_bbox = 0;   ///< max / bounding-box diagonal of A
+  long worst_vertex = -1;    ///< vertex of the largest displacement
+  double bbox_diagonal = 0;  ///< of A, over its finite vertices
   /// Symmetric Hausdorff distance, vertex-sampled: max over the vertices of A of the exact distance
   /// to the surface of B, and vice versa. It is a lower bound of the continuous Hausdorff distance
   /// (exact when the farthest point is a vertex, e.g. one vertex moved off a surface). Defined for

@@ -45,8 +45,7 @@ TriangleTree::TriangleTree(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) :
   centroid_.resize(F.rows());
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     bool ok = true;
-    for (int k = 0; k < 3; ++k)
-      ok = ok && F(f, k) >= 0 && F(f, k) < V.rows() && V.row(F(f, k)).allFinite();
+    for (int k = 0; k < 3; ++k) ok = ok && F(f, k) >= 0 && F(f, k) < V.rows() && V.row(F(f, k)).allFinite();
     if (!ok) continue;
     order_.push_back(static_cast<int>(f));
     centroid_[f] = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;
@@ -110,7 +109,8 @@ double TriangleTree::squared_distance(const Eigen::Vector3d& p, long* face) cons
     if (n.left < 0) {
       for (int i = n.begin; i < n.end; ++i) {
         const int f = order_[i];
-        const Eigen::Vector3d q = closest_point_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+        const Eigen::Vector3d q =
+            closest_point_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
         const double d2 = (q - p).squaredNorm();
         if (d2 < best || (d2 == best && f < best_face)) {
           best = d2;

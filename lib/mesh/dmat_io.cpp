@@ -2,8 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 #include "core/atomic_file.hpp"
@@ -20,10 +20,9 @@ long header_number(TextScan& sc, const std::string& path, const char* what) {
   if (tok.empty())
     throw InputError(path, std::string("DMAT header: missing ") + what + " (expected `cols rows`)");
   if (!parse_long(tok, v))
-    throw InputError(path, std::string("DMAT header: ") + what + " is " + quote_token(tok) +
-                               ", not an integer");
-  if (v < 0)
-    throw InputError(path, std::string("DMAT header: negative ") + what + " " + std::to_string(v));
+    throw InputError(path,
+                     std::string("DMAT header: ") + what + " is " + quote_token(tok) + ", not an integer");
+  if (v < 0) throw InputError(path, std::string("DMAT header: negative ") + what + " " + std::to_string(v));
   return v;
 }
 
@@ -67,13 +66,13 @@ Eigen::MatrixXd read_dmat(const std::string& path) {
     return read_binary_body(path, bytes, sc2);
   }
   if (cols > 0 && rows > (long(1) << 40) / cols)
-    throw InputError(path, "DMAT header: " + std::to_string(cols) + " x " + std::to_string(rows) +
-                               " is too large");
+    throw InputError(path,
+                     "DMAT header: " + std::to_string(cols) + " x " + std::to_string(rows) + " is too large");
   {
     const std::string_view extra = sc.line_token();
     if (!extra.empty())
-      throw InputError(path, "DMAT header: first line must be `cols rows`, found extra " +
-                                 quote_token(extra));
+      throw InputError(path,
+                       "DMAT header: first line must be `cols rows`, found extra " + quote_token(extra));
   }
   Eigen::MatrixXd M(rows, cols);
   double* out = M.data();  // column-major, as the file
@@ -81,25 +80,24 @@ Eigen::MatrixXd read_dmat(const std::string& path) {
   for (long i = 0; i < n; ++i) {
     const std::string_view tok = sc.token();
     if (tok.empty())
-      throw InputError(path, "has " + std::to_string(i) + " numbers, the header `" +
-                                 std::to_string(cols) + " " + std::to_string(rows) +
-                                 "` announces " + std::to_string(n) + " (truncated?)");
+      throw InputError(path, "has " + std::to_string(i) + " numbers, the header `" + std::to_string(cols) +
+                                 " " + std::to_string(rows) + "` announces " + std::to_string(n) +
+                                 " (truncated?)");
     double v;
     if (!parse_double(tok, v))
-      throw InputError(path, "line " + std::to_string(sc.line()) + ": " + quote_token(tok) +
-                                 " is not a number");
+      throw InputError(path,
+                       "line " + std::to_string(sc.line()) + ": " + quote_token(tok) + " is not a number");
     if (!std::isfinite(v))
       throw InputError(path, "line " + std::to_string(sc.line()) + ": entry (row " +
                                  std::to_string(i % (rows ? rows : 1)) + ", column " +
-                                 std::to_string(i / (rows ? rows : 1)) + ") is " +
-                                 std::string(tok));
+                                 std::to_string(i / (rows ? rows : 1)) + ") is " + std::string(tok));
     out[i] = v;
   }
   const std::string_view extra = sc.token();
   if (!extra.empty())
-    throw InputError(path, "line " + std::to_string(sc.line()) + ": more than the " +
-                               std::to_string(n) + " numbers the header `" + std::to_string(cols) +
-                               " " + std::to_string(rows) + "` announces");
+    throw InputError(path, "line " + std::to_string(sc.line()) + ": more than the " + std::to_string(n) +
+                               " numbers the header `" + std::to_string(cols) + " " + std::to_string(rows) +
+                               "` announces");
   return M;
 }
 

@@ -28,8 +28,7 @@ struct UnionFind {
 };
 
 std::string face_str(const Eigen::MatrixXi& F, long f) {
-  return "(" + std::to_string(F(f, 0)) + " " + std::to_string(F(f, 1)) + " " +
-         std::to_string(F(f, 2)) + ")";
+  return "(" + std::to_string(F(f, 0)) + " " + std::to_string(F(f, 1)) + " " + std::to_string(F(f, 2)) + ")";
 }
 
 std::string num(double v) {
@@ -91,8 +90,8 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
       }
   for (long i = 0; i < nv; ++i)
     if (!V.row(i).allFinite())
-      problem("vertex " + std::to_string(i) + " has a non-finite coordinate (" + num(V(i, 0)) +
-              " " + num(V(i, 1)) + " " + num(V(i, 2)) + ")");
+      problem("vertex " + std::to_string(i) + " has a non-finite coordinate (" + num(V(i, 0)) + " " +
+              num(V(i, 1)) + " " + num(V(i, 2)) + ")");
   r.bbox_diagonal = bbox_diagonal(V);
   if (nf == 0) problem("has no faces");
   if (!indices_ok) return r;
@@ -104,8 +103,7 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
   for (long f = 0; f < nf; ++f) {
     if (repeats_index(F, f)) {
       const int v = F(f, 0) == F(f, 1) || F(f, 0) == F(f, 2) ? F(f, 0) : F(f, 1);
-      problem("face " + std::to_string(f) + " repeats vertex " + std::to_string(v) + " " +
-              face_str(F, f));
+      problem("face " + std::to_string(f) + " repeats vertex " + std::to_string(v) + " " + face_str(F, f));
       usable[f] = 0;
       r.min_face_area = 0;
       r.smallest_face = f;
@@ -176,8 +174,10 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
     used[F(f, 0)] = used[F(f, 1)] = used[F(f, 2)] = 1;
   }
   for (long v = 0; v < nv; ++v) {
-    if (!used[v]) ++r.unreferenced_vertices;
-    else if (parts.find(v) == v) ++r.components;
+    if (!used[v])
+      ++r.unreferenced_vertices;
+    else if (parts.find(v) == v)
+      ++r.components;
   }
 
   // Non-manifold vertices: the faces around a vertex must form one fan, i.e. the link (the

@@ -2,10 +2,9 @@
 // Validity checks of a triangle mesh before any solver sees it (DESIGN.md section 2): degenerate
 // triangles give infinite cotangents, non-manifold configurations break the half-edge assumptions
 // of the Laplacian and of OpenMesh, NaN coordinates poison every solve.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mesh/tri_mesh.hpp"
 
@@ -13,11 +12,11 @@ namespace deform {
 
 /// What check_mesh found. The counts are information; `problems` are reasons to refuse the mesh.
 struct MeshReport {
-  long vertices = 0;               ///< #V
-  long faces = 0;                  ///< #F
-  long components = 0;             ///< connected parts (faces sharing a vertex), isolated vertices not counted
-  long boundary_edges = 0;         ///< edges with exactly one face
-  long boundary_loops = 0;         ///< connected chains of boundary edges (holes and open rims)
+  long vertices = 0;        ///< #V
+  long faces = 0;           ///< #F
+  long components = 0;      ///< connected parts (faces sharing a vertex), isolated vertices not counted
+  long boundary_edges = 0;  ///< edges with exactly one face
+  long boundary_loops = 0;  ///< connected chains of boundary edges (holes and open rims)
   long unreferenced_vertices = 0;  ///< vertices used by no face (a zero row in a Laplacian)
   double bbox_diagonal = 0;        ///< length of the bounding-box diagonal of all vertices
   double min_face_area = 0;        ///< smallest triangle area (0 without faces)

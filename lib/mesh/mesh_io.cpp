@@ -43,12 +43,12 @@ void add_polygon(RawMesh& m, const std::vector<int>& poly) {
 double read_coordinate(TextScan& sc, const std::string& path, long line, long vertex, int k) {
   const std::string_view tok = sc.line_token();
   if (tok.empty() || tok[0] == '#')
-    throw InputError(path, at(line) + "vertex " + std::to_string(vertex) + " has " +
-                               std::to_string(k) + " coordinates, 3 needed (truncated file?)");
+    throw InputError(path, at(line) + "vertex " + std::to_string(vertex) + " has " + std::to_string(k) +
+                               " coordinates, 3 needed (truncated file?)");
   double v;
   if (!parse_double(tok, v))
-    throw InputError(path, at(line) + "vertex " + std::to_string(vertex) + " coordinate " +
-                               quote_token(tok) + " is not a number");
+    throw InputError(path, at(line) + "vertex " + std::to_string(vertex) + " coordinate " + quote_token(tok) +
+                               " is not a number");
   return v;  // NaN/inf are reported by check_mesh with the vertex index
 }
 
@@ -129,8 +129,8 @@ RawMesh parse_off(const std::string& path, const std::string& bytes) {
   TextScan sc(bytes);
   const std::string_view magic = off_token(sc);
   // OFF, COFF, NOFF, CNOFF, STOFF...: a prefix of optional per-vertex extras
-  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF" || magic.find('4') != std::string_view::npos ||
-      magic.find('n') != std::string_view::npos)
+  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF" ||
+      magic.find('4') != std::string_view::npos || magic.find('n') != std::string_view::npos)
     throw InputError(path, "not an OFF file (first word " + quote_token(magic) + ")");
   {
     TextScan peek = sc;
@@ -168,8 +168,8 @@ RawMesh parse_off(const std::string& path, const std::string& bytes) {
     const std::string_view t = sc.line_token();
     long n;
     if (!parse_long(t, n) || n < 0)
-      throw InputError(path, at(line) + "face " + std::to_string(f) + ": corner count " +
-                                 quote_token(t) + " is not a non-negative integer");
+      throw InputError(path, at(line) + "face " + std::to_string(f) + ": corner count " + quote_token(t) +
+                                 " is not a non-negative integer");
     poly.clear();
     for (long k = 0; k < n; ++k) {
       const std::string_view it = sc.line_token();
@@ -212,8 +212,8 @@ FileCounts count_ply(const std::string& path, const std::string& bytes) {
       const std::string_view name = sc.line_token(), n = sc.line_token();
       long v;
       if (!parse_long(n, v) || v < 0)
-        throw InputError(path, "PLY header: element " + std::string(name) + " count " +
-                                   quote_token(n) + " is not a non-negative integer");
+        throw InputError(path, "PLY header: element " + std::string(name) + " count " + quote_token(n) +
+                                   " is not a non-negative integer");
       if (name == "vertex") c.vertices = v;
       if (name == "face") c.faces = v;
     }
@@ -253,9 +253,9 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
   RawMesh raw;
   if (opt.use_openmesh || ext == ".ply") {
     const FileCounts c = !opt.use_openmesh ? FileCounts{-1, -1}
-                         : ext == ".obj"    ? count_obj(bytes)
-                         : ext == ".off"    ? count_off(path, bytes)
-                                            : count_ply(path, bytes);
+                         : ext == ".obj"   ? count_obj(bytes)
+                         : ext == ".off"   ? count_off(path, bytes)
+                                           : count_ply(path, bytes);
     PolygonSoup d = opt.use_openmesh ? read_with_openmesh(path, c.vertices, c.faces) : parse_ply(path, bytes);
     raw.xyz = std::move(d.xyz);
     std::vector<int> poly;
@@ -263,8 +263,8 @@ TriMesh read_mesh(const std::string& path, const MeshReadOptions& opt) {
     for (size_t f = 0; f < d.face_sizes.size(); ++f) {
       const int n = d.face_sizes[f];
       if (n < 3)
-        throw InputError(path, "face " + std::to_string(f) + " has " + std::to_string(n) +
-                                   " corners, at least 3 needed");
+        throw InputError(
+            path, "face " + std::to_string(f) + " has " + std::to_string(n) + " corners, at least 3 needed");
       poly.assign(d.corners.begin() + at, d.corners.begin() + at + n);
       at += n;
       add_polygon(raw, poly);

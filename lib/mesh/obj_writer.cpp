@@ -23,8 +23,7 @@ void check_shapes(const char* what, const Eigen::MatrixXd& V, const Eigen::Matri
                          std::to_string(UV->cols()));
   if (!V.allFinite()) {
     for (Eigen::Index i = 0; i < V.rows(); ++i)
-      if (!V.row(i).allFinite())
-        throw RuntimeFailure(w + ": vertex " + std::to_string(i) + " is not finite");
+      if (!V.row(i).allFinite()) throw RuntimeFailure(w + ": vertex " + std::to_string(i) + " is not finite");
   }
   if (UV && !UV->allFinite()) throw RuntimeFailure(w + ": UV holds NaN or inf");
   const long nv = V.rows();

@@ -32,9 +32,8 @@ PolygonSoup read_with_openmesh(const std::string& path, long expected_vertices, 
   if (!ok) throw InputError(path, "OpenMesh cannot read this file (corrupt or truncated?)");
   const long nv = static_cast<long>(om.n_vertices()), nf = static_cast<long>(om.n_faces());
   if ((expected_vertices >= 0 && nv != expected_vertices) || (expected_faces >= 0 && nf != expected_faces))
-    throw InputError(path, "OpenMesh imported " + std::to_string(nv) + " vertices and " +
-                               std::to_string(nf) + " faces; the file has " +
-                               std::to_string(expected_vertices) + " and " +
+    throw InputError(path, "OpenMesh imported " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                               " faces; the file has " + std::to_string(expected_vertices) + " and " +
                                std::to_string(expected_faces) +
                                ": it dropped or duplicated vertices of non-manifold or "
                                "repeated-index faces, which would renumber per-vertex data. "

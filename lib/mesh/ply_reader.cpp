@@ -17,9 +17,9 @@ bool type_of(std::string_view s, Type& t) {
     const char* a;
     const char* b;
     Type t;
-  } names[] = {{"char", "int8", Type::i8},     {"uchar", "uint8", Type::u8},
-               {"short", "int16", Type::i16},  {"ushort", "uint16", Type::u16},
-               {"int", "int32", Type::i32},    {"uint", "uint32", Type::u32},
+  } names[] = {{"char", "int8", Type::i8},      {"uchar", "uint8", Type::u8},
+               {"short", "int16", Type::i16},   {"ushort", "uint16", Type::u16},
+               {"int", "int32", Type::i32},     {"uint", "uint32", Type::u32},
                {"float", "float32", Type::f32}, {"double", "float64", Type::f64}};
   for (const auto& n : names)
     if (s == n.a || s == n.b) {
@@ -31,10 +31,18 @@ bool type_of(std::string_view s, Type& t) {
 
 size_t size_of(Type t) {
   switch (t) {
-    case Type::i8: case Type::u8: return 1;
-    case Type::i16: case Type::u16: return 2;
-    case Type::i32: case Type::u32: case Type::f32: return 4;
-    default: return 8;
+    case Type::i8:
+    case Type::u8:
+      return 1;
+    case Type::i16:
+    case Type::u16:
+      return 2;
+    case Type::i32:
+    case Type::u32:
+    case Type::f32:
+      return 4;
+    default:
+      return 8;
   }
 }
 
@@ -61,14 +69,16 @@ class Body {
     if (format_ == 0) {
       const std::string_view tok = scan_.token();
       double v;
-      if (tok.empty()) throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
+      if (tok.empty())
+        throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
       if (!parse_double(tok, v))
         throw InputError(path_, "line " + std::to_string(scan_.line()) + ": " + quote_token(tok) +
                                     " is not a number (" + what + ")");
       return v;
     }
     const size_t n = size_of(t);
-    if (pos_ + n > b_.size()) throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
+    if (pos_ + n > b_.size())
+      throw InputError(path_, std::string("PLY body ends inside ") + what + " (truncated file?)");
     unsigned char raw[8];
     std::memcpy(raw, b_.data() + pos_, n);
     pos_ += n;
@@ -76,14 +86,46 @@ class Body {
       for (size_t i = 0; i < n / 2; ++i) std::swap(raw[i], raw[n - 1 - i]);
     }
     switch (t) {
-      case Type::i8: { int8_t v; std::memcpy(&v, raw, 1); return v; }
-      case Type::u8: { uint8_t v; std::memcpy(&v, raw, 1); return v; }
-      case Type::i16: { int16_t v; std::memcpy(&v, raw, 2); return v; }
-      case Type::u16: { uint16_t v; std::memcpy(&v, raw, 2); return v; }
-      case Type::i32: { int32_t v; std::memcpy(&v, raw, 4); return v; }
-      case Type::u32: { uint32_t v; std::memcpy(&v, raw, 4); return v; }
-      case Type::f32: { float v; std::memcpy(&v, raw, 4); return v; }
-      default: { double v; std::memcpy(&v, raw, 8); return v; }
+      case Type::i8: {
+        int8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case Type::u8: {
+        uint8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case Type::i16: {
+        int16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Type::u16: {
+        uint16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Type::i32: {
+        int32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Type::u32: {
+        uint32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Type::f32: {
+        float v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      default: {
+        double v;
+        std::memcpy(&v, raw, 8);
+        return v;
+      }
     }
   }
 
@@ -114,7 +156,8 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
     if (kw == "format") {
       const std::string_view f = sc.line_token();
       format = f == "ascii" ? 0 : f == "binary_little_endian" ? 1 : f == "binary_big_endian" ? 2 : -1;
-      if (format < 0) throw InputError(path, "line " + std::to_string(line) + ": unknown PLY format " + quote_token(f));
+      if (format < 0)
+        throw InputError(path, "line " + std::to_string(line) + ": unknown PLY format " + quote_token(f));
     } else if (kw == "element") {
       Element e;
       e.name = std::string(sc.line_token());
@@ -124,7 +167,8 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
                                    quote_token(n) + " is not a non-negative integer");
       elements.push_back(e);
     } else if (kw == "property") {
-      if (elements.empty()) throw InputError(path, "line " + std::to_string(line) + ": property before any element");
+      if (elements.empty())
+        throw InputError(path, "line " + std::to_string(line) + ": property before any element");
       Property p;
       std::string_view t = sc.line_token();
       if (t == "list") {
@@ -154,7 +198,8 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
     int xyz_of[3] = {-1, -1, -1}, list_of = -1;
     for (size_t i = 0; i < e.props.size(); ++i) {
       const Property& p = e.props[i];
-      if (is_vertex && !p.list && (p.name == "x" || p.name == "y" || p.name == "z")) xyz_of[p.name[0] - 'x'] = int(i);
+      if (is_vertex && !p.list && (p.name == "x" || p.name == "y" || p.name == "z"))
+        xyz_of[p.name[0] - 'x'] = int(i);
       if (is_face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) list_of = int(i);
     }
     if (is_vertex && (xyz_of[0] < 0 || xyz_of[1] < 0 || xyz_of[2] < 0))
@@ -177,7 +222,9 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
           continue;
         }
         const double cnt = body.value(p.count_type, is_face ? "a face" : "a list");
-        if (!(cnt >= 0)) throw InputError(path, "PLY list of " + e.name + " " + std::to_string(item) + " has a negative length");
+        if (!(cnt >= 0))
+          throw InputError(path,
+                           "PLY list of " + e.name + " " + std::to_string(item) + " has a negative length");
         const long n = static_cast<long>(cnt);
         for (long k = 0; k < n; ++k) {
           const double v = body.value(p.type, is_face ? "a face" : "a list");

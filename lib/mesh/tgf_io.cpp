@@ -39,25 +39,24 @@ TgfSkeleton read_tgf(const std::string& path) {
     if (!in_bones) {
       long index;
       if (!parse_long(first, index))
-        throw InputError(path, at_line(line) + "joint index " + quote_token(first) +
-                                   " is not an integer");
+        throw InputError(path, at_line(line) + "joint index " + quote_token(first) + " is not an integer");
       const long expected = static_cast<long>(xyz.size() / 3) + 1;
       if (index != expected)
-        throw InputError(path, at_line(line) + "joint index " + std::to_string(index) +
-                                   ", expected " + std::to_string(expected) +
+        throw InputError(path, at_line(line) + "joint index " + std::to_string(index) + ", expected " +
+                                   std::to_string(expected) +
                                    " (joints must be numbered 1, 2, ... in order)");
       for (int k = 0; k < 3; ++k) {
         const std::string_view tok = sc.line_token();
         double v;
         if (tok.empty())
-          throw InputError(path, at_line(line) + "joint " + std::to_string(index) +
-                                     " has fewer than 3 coordinates");
+          throw InputError(
+              path, at_line(line) + "joint " + std::to_string(index) + " has fewer than 3 coordinates");
         if (!parse_double(tok, v))
-          throw InputError(path, at_line(line) + "joint " + std::to_string(index) +
-                                     " coordinate " + quote_token(tok) + " is not a number");
+          throw InputError(path, at_line(line) + "joint " + std::to_string(index) + " coordinate " +
+                                     quote_token(tok) + " is not a number");
         if (!std::isfinite(v))
-          throw InputError(path, at_line(line) + "joint " + std::to_string(index) +
-                                     " coordinate is " + std::string(tok));
+          throw InputError(
+              path, at_line(line) + "joint " + std::to_string(index) + " coordinate is " + std::string(tok));
         xyz.push_back(v);
       }
     } else {
@@ -73,8 +72,8 @@ TgfSkeleton read_tgf(const std::string& path) {
                                      " names joint " + std::to_string(j) + "; the skeleton has " +
                                      std::to_string(nj) + " joints (1-based)");
       if (a == b)
-        throw InputError(path, at_line(line) + "bone " + std::to_string(edges.size() / 2) +
-                                   " joins joint " + std::to_string(a) + " to itself");
+        throw InputError(path, at_line(line) + "bone " + std::to_string(edges.size() / 2) + " joins joint " +
+                                   std::to_string(a) + " to itself");
       // forward kinematics needs a tree: one parent bone per joint
       for (size_t k = 0; k < edges.size(); k += 2)
         if (edges[k + 1] == b - 1)
@@ -134,9 +133,8 @@ void write_tgf(const std::string& path, const TgfSkeleton& s) {
   for (Eigen::Index b = 0; b < s.bones.rows(); ++b) {
     for (int k = 0; k < 2; ++k)
       if (s.bones(b, k) < 0 || s.bones(b, k) >= s.joints.rows())
-        throw RuntimeFailure("cannot write " + path + ": bone " + std::to_string(b) +
-                             " names joint " + std::to_string(s.bones(b, k)) + " of " +
-                             std::to_string(s.joints.rows()));
+        throw RuntimeFailure("cannot write " + path + ": bone " + std::to_string(b) + " names joint " +
+                             std::to_string(s.bones(b, k)) + " of " + std::to_string(s.joints.rows()));
     buf += std::to_string(s.bones(b, 0) + 1) + " " + std::to_string(s.bones(b, 1) + 1) + "\n";
   }
   buf += "#\n";  // libigl's writeTGF closes the edge list the same way

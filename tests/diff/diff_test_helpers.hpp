@@ -1,11 +1,11 @@
 #pragma once
 // Scratch folders and synthetic meshes/images with known differences for the diff tests.
+#include <OpenImageIO/imageio.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imageio.h>
 
 #include "mesh/tri_mesh.hpp"
 

@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "diff/diff_verdict.hpp"
@@ -85,8 +84,8 @@ TEST_CASE("mismatched counts and NaN vertices fail; unreadable meshes give 4") {
 TEST_CASE("folders: pairs by name, a missing frame fails, other files are skipped") {
   TempDir t("folders");
   const TriMesh a = grid_mesh(3);
-  for (const char* f : {"A/seq.0001.obj", "A/seq.0002.obj", "A/sub/seq.0003.obj", "B/seq.0001.obj",
-                        "B/sub/seq.0003.obj"}) {
+  for (const char* f :
+       {"A/seq.0001.obj", "A/seq.0002.obj", "A/sub/seq.0003.obj", "B/seq.0001.obj", "B/sub/seq.0003.obj"}) {
     write_obj(t.file(f), a.V, a.F);
   }
   t.write("A/report.json", "{\"time\": 1}");

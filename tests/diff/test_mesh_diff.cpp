@@ -1,6 +1,5 @@
-#include <catch2/catch.hpp>
-
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
@@ -14,8 +13,8 @@ using deform_test::grid_mesh;
 
 /// Independent point-triangle distance: projection onto the plane if it falls inside (by the signs
 /// of the three sub-triangle normals), else the nearest of the three segments.
-static double reference_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                 const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+static double reference_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c) {
   auto seg = [&](const Eigen::Vector3d& s, const Eigen::Vector3d& t) {
     const Eigen::Vector3d d = t - s;
     double u = (p - s).dot(d) / d.squaredNorm();
@@ -93,8 +92,9 @@ TEST_CASE("one vertex moved by 0.25 gives the closed-form figures") {
   // Hausdorff: the lifted vertex is 0.25 above the plane of A (its projection is inside A); every
   // vertex of A is at most 0.25 from B. Brute force with the independent distance agrees.
   CHECK(d.hausdorff == Approx(0.25).epsilon(1e-14));
-  CHECK(d.hausdorff == Approx(std::max(brute_one_sided(a, b, a.V.rows()), brute_one_sided(b, a, b.V.rows())))
-                            .epsilon(1e-12));
+  CHECK(
+      d.hausdorff ==
+      Approx(std::max(brute_one_sided(a, b, a.V.rows()), brute_one_sided(b, a, b.V.rows()))).epsilon(1e-12));
   // the steepest tent face has the lifted vertex at its right angle: tan = sqrt(2) * 0.25 / 1
   CHECK(d.normal_deviation_deg == Approx(std::atan(std::sqrt(2.0) * 0.25) * 180 / M_PI).epsilon(1e-12));
 }

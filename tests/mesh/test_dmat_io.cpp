@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -41,8 +40,8 @@ TEST_CASE("DMAT write then read is bit-exact, including awkward doubles") {
   TempDir t("dmat_roundtrip");
   Eigen::MatrixXd M(4, 3);
   M << 0.1, 1.0 / 3.0, -2.5e-310, std::nextafter(1.0, 2.0), 6.02214076e23, -0.0,
-      std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), 123456789.123456789,
-      -1e-300, 7, M_PI;
+      std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), 123456789.123456789, -1e-300, 7,
+      M_PI;
   write_dmat(t.file("m.dmat"), M);
   const Eigen::MatrixXd R = read_dmat(t.file("m.dmat"));
   REQUIRE(R.rows() == 4);
@@ -83,7 +82,8 @@ TEST_CASE("libigl's binary DMAT variant is read") {
   // and deform's binary writer gives the same bytes as the hand-made file
   write_dmat(t.file("w.dmat"), M, /*binary=*/true);
   std::ifstream a(t.file("b.dmat"), std::ios::binary), b(t.file("w.dmat"), std::ios::binary);
-  CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
+  CHECK(std::string(std::istreambuf_iterator<char>(a), {}) ==
+        std::string(std::istreambuf_iterator<char>(b), {}));
   REQUIRE(M.rows() == 3);
   REQUIRE(M.cols() == 2);
   CHECK(M(0, 0) == 1.5);
@@ -94,14 +94,13 @@ TEST_CASE("libigl's binary DMAT variant is read") {
 
 TEST_CASE("bad DMAT files are refused with the file and the problem named") {
   TempDir t("dmat_errors");
-  CHECK_THAT(message_of([&] { read_dmat(t.write("few.dmat", "2 2\n1 2 3\n")); }),
-             Catch::Contains("few.dmat") && Catch::Contains("has 3 numbers") &&
-                 Catch::Contains("announces 4"));
+  CHECK_THAT(
+      message_of([&] { read_dmat(t.write("few.dmat", "2 2\n1 2 3\n")); }),
+      Catch::Contains("few.dmat") && Catch::Contains("has 3 numbers") && Catch::Contains("announces 4"));
   CHECK_THAT(message_of([&] { read_dmat(t.write("tok.dmat", "1 3\n1\nabc\n3\n")); }),
              Catch::Contains("tok.dmat: line 3: 'abc' is not a number"));
   CHECK_THAT(message_of([&] { read_dmat(t.write("nan.dmat", "2 1\n1\nnan\n")); }),
-             Catch::Contains("nan.dmat") && Catch::Contains("row 0, column 1") &&
-                 Catch::Contains("nan"));
+             Catch::Contains("nan.dmat") && Catch::Contains("row 0, column 1") && Catch::Contains("nan"));
   CHECK_THAT(message_of([&] { read_dmat(t.write("neg.dmat", "-1 3\n")); }),
              Catch::Contains("neg.dmat: DMAT header: negative column count -1"));
   CHECK_THAT(message_of([&] { read_dmat(t.write("many.dmat", "1 1\n1 2\n")); }),

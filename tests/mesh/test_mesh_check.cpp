@@ -2,9 +2,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // OpenMesh headers under GCC 12
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 
@@ -103,6 +101,6 @@ TEST_CASE("check_mesh on hand-made problems lists each with its index") {
   REQUIRE(r.problems.size() >= 2);
   CHECK_THAT(r.problems[0], Catch::Contains("face 2 refers to vertex 7; the mesh has 5 vertices"));
   CHECK_THAT(r.problems[1], Catch::Contains("vertex 4 has a non-finite coordinate"));
-  CHECK_THROWS_WITH(throw_if_invalid(r, "m.obj"), Catch::StartsWith("m.obj: face 2 refers to vertex 7") &&
-                                                      Catch::Contains("more problem"));
+  CHECK_THROWS_WITH(throw_if_invalid(r, "m.obj"),
+                    Catch::StartsWith("m.obj: face 2 refers to vertex 7") && Catch::Contains("more problem"));
 }

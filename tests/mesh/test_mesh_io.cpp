@@ -1,5 +1,4 @@
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -69,8 +68,8 @@ TEST_CASE("the human's first and last records are read exactly, and its tiny fac
 
 TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
   // OpenMesh is the independent oracle of the parser; equal counts also show it dropped nothing
-  for (const char* f : {"skinning/context-aware/rest.obj", "skinning/hand/rest.obj",
-                        "skinning/cylinder/rest.obj"}) {
+  for (const char* f :
+       {"skinning/context-aware/rest.obj", "skinning/hand/rest.obj", "skinning/cylinder/rest.obj"}) {
     INFO(f);
     const TriMesh a = read_mesh(deform_test::shared(f));
     MeshReadOptions om;
@@ -157,7 +156,8 @@ TEST_CASE("polygons are split into fans around their first corner") {
   // a face before the vertices it uses: accepted, as most OBJ readers do
   const auto fwd = t.write("fwd.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 1 1 0\n");
   CHECK(read_mesh(fwd).F.row(0) == Eigen::RowVector3i(0, 1, 2));
-  const auto o = t.write("quad.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
+  const auto o =
+      t.write("quad.off", "OFF\n# comment\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
   CHECK(read_mesh(o).F == m.F);
 }
 
@@ -207,9 +207,9 @@ TEST_CASE("broken meshes are refused naming the file, the element and the proble
              Catch::Contains("vertex 1 coordinate 'zero' is not a number"));
   CHECK_THAT(mesh_error(t.write("flip.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n")),
              Catch::Contains("faces 0 and 1 both traverse edge (0, 2) in the same direction"));
-  CHECK_THAT(mesh_error(t.write("bowtie.obj",
-                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n")),
-             Catch::Contains("vertex 0 is non-manifold: its 2 faces form 2 separate fans"));
+  CHECK_THAT(
+      mesh_error(t.write("bowtie.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n")),
+      Catch::Contains("vertex 0 is non-manifold: its 2 faces form 2 separate fans"));
   CHECK_THAT(mesh_error(t.write("none.obj", "v 0 0 0\n")), Catch::Contains("has no faces"));
   CHECK_THAT(mesh_error(t.write("x.stl", "solid\n")), Catch::Contains("unknown mesh format '.stl'"));
 }
@@ -229,8 +229,9 @@ TEST_CASE("OpenMesh's renumbering of a broken face is caught by the count check"
 TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when asked") {
   TempDir t("mesh_repair");
   // vertex 4 (0-based) is unused; face 2 is degenerate (repeated index); face 3 has zero area
-  const auto p = t.write("fix.obj", std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 7 7 7\nv 2 0 0\nv 3 0 0\n") +
-                                        "f 1 2 3\nf 1 3 4\nf 1 1 2\nf 2 6 7\n");
+  const auto p =
+      t.write("fix.obj", std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 7 7 7\nv 2 0 0\nv 3 0 0\n") +
+                             "f 1 2 3\nf 1 3 4\nf 1 1 2\nf 2 6 7\n");
   CHECK_THAT(mesh_error(p), Catch::Contains("face 2 repeats vertex 0"));
   MeshRepair log;
   MeshReadOptions opt;

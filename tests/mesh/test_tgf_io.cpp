@@ -60,11 +60,9 @@ TEST_CASE("bad TGF files are refused with file, line and problem") {
              Catch::Contains("line 2: joint index 3, expected 2"));
   CHECK_THAT(tgf_error(t.write("coord.tgf", "1 0 x 0\n#\n")),
              Catch::Contains("coordinate 'x' is not a number"));
-  CHECK_THAT(tgf_error(t.write("short.tgf", "1 0 0\n#\n")),
-             Catch::Contains("fewer than 3 coordinates"));
+  CHECK_THAT(tgf_error(t.write("short.tgf", "1 0 0\n#\n")), Catch::Contains("fewer than 3 coordinates"));
   CHECK_THAT(tgf_error(t.write("nosep.tgf", "1 0 0 0\n")), Catch::Contains("no `#` line"));
-  CHECK_THAT(tgf_error(t.write("self.tgf", "1 0 0 0\n2 0 0 1\n#\n2 2\n")),
-             Catch::Contains("to itself"));
+  CHECK_THAT(tgf_error(t.write("self.tgf", "1 0 0 0\n2 0 0 1\n#\n2 2\n")), Catch::Contains("to itself"));
   CHECK_THAT(tgf_error(t.file("missing.tgf")), Catch::Contains("missing.tgf"));
   CHECK_THAT(tgf_error(t.write("twoparents.tgf", "1 0 0 0\n2 0 0 1\n3 0 1 0\n#\n1 3\n2 3\n")),
              Catch::Contains("line 6: joint 3 is the child of bone 0 and of bone 1"));
