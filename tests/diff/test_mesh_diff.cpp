@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/parallel.hpp"
 #include "diff/mesh_diff.hpp"
 #include "diff/triangle_tree.hpp"
 #include "diff_test_helpers.hpp"
@@ -131,4 +132,21 @@ TEST_CASE("different counts, different faces and NaN vertices are reported") {
   CHECK(nn.max == 0);  // the NaN vertex is excluded from the figures, counted instead
   CHECK(nn.over_fail == 1);
   CHECK(std::isfinite(nn.hausdorff));
+}
+
+TEST_CASE("mesh diff figures do not depend on the thread count") {
+  // DESIGN.md section 5: runs are deterministic for any thread count
+  const TriMesh a = read_mesh(std::string(DEFORM_SHARED_DATA) + "/skinning/hand/rest.obj");
+  TriMesh b = a;
+  for (Eigen::Index i = 0; i < b.V.rows(); ++i) b.V(i, 2) += 0.001 * std::cos(11.0 * b.V(i, 0));
+  deform::set_thread_count(1);
+  const MeshDiff one = diff_meshes(a, b);
+  deform::set_thread_count(3);
+  const MeshDiff three = diff_meshes(a, b);
+  deform::set_thread_count(0);
+  CHECK(one.hausdorff == three.hausdorff);
+  CHECK(one.max == three.max);
+  CHECK(one.rms == three.rms);
+  CHECK(one.normal_deviation_deg == three.normal_deviation_deg);
+  CHECK(one.hausdorff > 0);
 }
