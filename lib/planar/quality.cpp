@@ -1,5 +1,6 @@
 #include "planar/quality.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -53,6 +54,26 @@ double conformal_distortion(const Eigen::VectorXcd& fz, const Eigen::VectorXcd& 
     k = std::max(k, (a + b) / (a - b));
   }
   return k;
+}
+
+QualityContext make_quality_context(const Cage& cage, const Eigen::VectorXcd& shape, long max_points, double per_edge) {
+  QualityContext q;
+  q.fit = make_boundary_fit(cage, per_edge);
+  const Eigen::VectorXi keep = points_off_vertices(cage, shape);
+  const long stride = std::max<long>(1, (keep.size() + max_points - 1) / std::max<long>(1, max_points));
+  Eigen::VectorXcd pts((keep.size() + stride - 1) / stride);
+  for (long i = 0; i < pts.size(); ++i) pts[i] = shape[keep[i * stride]];
+  q.D1 = cauchy_green_d1(cage, pts);
+  return q;
+}
+
+FrameQuality frame_quality(const QualityContext& ctx, const Eigen::VectorXcd& target, const Eigen::VectorXcd& c) {
+  FrameQuality f;
+  f.fit = fit_error(ctx.fit, target, c);
+  f.dg = derivative_range(ctx.D1, c);
+  f.scale_ratio = f.dg.min > 0 ? f.dg.max / f.dg.min : std::numeric_limits<double>::infinity();
+  f.conformal_distortion = 1;  // holomorphic: f_zbar = 0 identically
+  return f;
 }
 
 }  // namespace deform

@@ -57,4 +57,31 @@ Eigen::VectorXi points_off_vertices(const Cage& cage, const Eigen::VectorXcd& po
 /// @return  max K over the points; +infinity if some |f_zbar| >= |f_z| (orientation reversed)
 double conformal_distortion(const Eigen::VectorXcd& fz, const Eigen::VectorXcd& fzbar);
 
+/// Everything the per-frame figures of a holomorphic planar map need, precomputed per source cage.
+struct QualityContext {
+  BoundaryFit fit;      ///< boundary samples and their Cauchy-Green limits
+  Eigen::MatrixXcd D1;  ///< s by n first-derivative coordinates of (a subsample of) the shape points
+};
+
+/// @param cage        source cage, n vertices
+/// @param shape       m shape points (mesh vertices or pixels) inside the cage or on it
+/// @param max_points  |g'| is checked on at most this many of them (every ceil(m / max_points)-th
+///                    point off the cage vertices), since D1 costs as much memory as the map itself
+/// @param per_edge    boundary samples per edge for the fit error
+QualityContext make_quality_context(const Cage& cage, const Eigen::VectorXcd& shape, long max_points = 20000,
+                                    double per_edge = 24);
+
+/// The per-frame figures of report.json for a holomorphic map g = sum_j C_j c_j.
+struct FrameQuality {
+  FitError fit;             ///< mapped boundary vs target cage, pixels
+  DerivativeRange dg;       ///< min / max |g'| over the checked shape points (min ~ 0: foldover)
+  double scale_ratio = 1;   ///< dg.max / dg.min: the holomorphic map's only distortion
+  double conformal_distortion = 1;  ///< max sigma_max / sigma_min: 1 by construction (f_zbar = 0)
+};
+
+/// @param ctx     from make_quality_context
+/// @param target  n target cage vertices (cage order)
+/// @param c       n Cauchy-Green coefficients of the frame (target, M target, N q)
+FrameQuality frame_quality(const QualityContext& ctx, const Eigen::VectorXcd& target, const Eigen::VectorXcd& c);
+
 }  // namespace deform

@@ -173,3 +173,31 @@ TEST_CASE("coordinate_field samples one coordinate on a grid with an inside mask
   CHECK(cg.valid.count() == inside);
   CHECK_THROWS(coordinate_field(cage, M, 10, origin, 5.0, 4, 4));
 }
+
+TEST_CASE("frame_quality reports fit, |g'| range and scale ratio of a Szegő frame") {
+  const Cage cage = make_cage(test::giraffe_points(), "");
+  const PlanarMesh mesh = triangulate_cage(cage, 6);
+  const QualityContext ctx = make_quality_context(cage, mesh.z, 500);
+  CHECK(ctx.D1.rows() <= 500);
+  CHECK(ctx.D1.rows() > 250);
+  const Eigen::VectorXcd sim = (cd(0, 1.5) * cage.z.array() + cd(4, 4)).matrix();
+  const FrameQuality q = frame_quality(ctx, sim, szego_matrix(cage) * sim);
+  CHECK(q.fit.max < 1e-9);
+  CHECK(q.dg.min == Approx(1.5).epsilon(1e-8));
+  CHECK(q.scale_ratio == Approx(1.0).epsilon(1e-8));
+  Eigen::VectorXcd f = cage.z;
+  f[16] += cd(40, 0);  // drag the head
+  const FrameQuality b = frame_quality(ctx, f, szego_matrix(cage) * f);
+  CHECK(b.fit.max > 1.0);
+  CHECK(b.scale_ratio > 1.01);
+}
+
+TEST_CASE("Cauchy-Green coordinates do not depend on the thread count") {
+  const Cage cage = make_cage(test::giraffe_points(), "");
+  const Eigen::VectorXcd z = test::interior_points(cage, 3000);
+  const Eigen::MatrixXcd a = cauchy_green(cage, z);
+  set_thread_count(1);
+  const Eigen::MatrixXcd b = cauchy_green(cage, z);
+  set_thread_count(0);
+  CHECK((a - b).cwiseAbs().maxCoeff() == 0);
+}

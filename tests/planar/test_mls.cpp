@@ -97,6 +97,12 @@ TEST_CASE("MLS coordinates have constant and linear precision and reproduce simi
   const Eigen::VectorXcd q = (a * s.p.array() + b).matrix();
   CHECK(max_abs(M * q - expect) < 1e-10 * max_abs(expect));
   CHECK(max_abs(mls_warp(s.p, q, s.z) - expect) < 1e-10 * max_abs(expect));
+  // also on a cage's vertices and edges (MLS ignores the cage; these are just more points)
+  const Cage cage = make_cage(test::giraffe_points(), "");
+  const Eigen::VectorXcd on = test::boundary_points(cage);
+  const Eigen::MatrixXcd Mb = mls_coordinates(s.p, on);
+  CHECK(max_abs(Mb.rowwise().sum() - Eigen::VectorXcd::Ones(on.size())) < 1e-12);
+  CHECK(max_abs(Mb * s.p - on) < 1e-10);
 }
 
 TEST_CASE("MLS interpolates its control points exactly, never NaN, and is continuous there") {
