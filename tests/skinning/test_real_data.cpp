@@ -128,6 +128,15 @@ TEST_CASE("hand: the target pose keeps bone lengths and the skin close to LBS") 
   REQUIRE(st.relative_residual < 1e-10);
   const Eigen::MatrixXd seq = read_dmat(kData + "hand/pose.dmat");
   REQUIRE(pose_frame_count(seq, 20) == 34);
+  double worst_edge = 1e300;
+  for (int f = 0; f < 34; ++f) {
+    PoissonStats fs;
+    const Eigen::MatrixXd Y = d.pose(forward_kinematics(s.skel, pose_frame(seq, 20, f)), &fs);
+    REQUIRE(fs.relative_residual < 1e-10);
+    worst_edge = std::min(worst_edge, min_edge_length_ratio(s.mesh.V, Y, s.mesh.F));
+  }
+  WARN("hand 34 frames: smallest edge ratio " << worst_edge);
+  REQUIRE(worst_edge > 0.1);
 }
 
 TEST_CASE("real-data input errors name the counts") {
