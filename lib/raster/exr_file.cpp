@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace deform {
 
@@ -30,6 +31,9 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
   spec.erase_attribute("HostComputer");
   spec.erase_attribute("Artist");
 
+  // OpenEXR compresses line blocks on its own global pool: size it like parallel_for, so that
+  // `--threads N` bounds the cores a farm task uses (the bytes do not depend on it).
+  OIIO::attribute("exr_threads", thread_count());
   write_file_atomic(path, [&](const std::string& tmp) {
     // The temporary name ends in .tmp-PID-N: name the format, OIIO would otherwise guess it from there.
     auto out = OIIO::ImageOutput::create("openexr");

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "raster/exr_write.hpp"
 #include "raster/image.hpp"
 #include "raster_test_util.hpp"
@@ -120,8 +121,11 @@ TEST_CASE("write_exr is byte-identical across runs and round-trips float and hal
   const std::string dir = scratch_dir("exr_roundtrip");
   Image img = read_image(kSkimage + "astronaut.png");
   img.pixel(3, 4)[0] = 0.123456789f;  // not representable in 8 bits
+  set_thread_count(1);
   write_exr(dir + "/a.exr", img);
-  write_exr(dir + "/b.exr", img);
+  set_thread_count(2);
+  write_exr(dir + "/b.exr", img);  // other thread count for OpenEXR's compression pool, same bytes
+  set_thread_count(0);
   CHECK(read_file_bytes(dir + "/a.exr") == read_file_bytes(dir + "/b.exr"));
 
   ExrOptions full;
