@@ -16,7 +16,32 @@ int pick_root(const Skeleton& s, const Eigen::VectorXi& handles, int requested, 
     throw InputError(source, "root bone " + std::to_string(requested) + " has no handle vertex to pin");
   return requested;
 }
+InfluenceFields cached_fields(const TriMesh& rest, const Skeleton& s, const Eigen::VectorXi& handles,
+                              const Eigen::MatrixXd& W, const std::string& source) {
+  if (W.rows() != rest.V.rows() || W.cols() != s.bone_count())
+    throw InputError(source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
+                                 std::to_string(W.cols()) + "; the rig needs " + std::to_string(rest.V.rows()) +
+                                 " by " + std::to_string(s.bone_count()));
+  InfluenceFields f;
+  f.W = W;
+  for (int b = 0; b < s.bone_count(); ++b)
+    if (!(handles.array() == b).any()) f.bones_without_handle.push_back(b);
+  f.min_value = W.size() ? W.minCoeff() : 0;
+  f.max_value = W.size() ? W.maxCoeff() : 0;
+  return f;
+}
 }  // namespace
+
+SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                                   const Eigen::MatrixXd& W, const SkinningOptions& options, const std::string& source)
+    : rest_(rest),
+      skeleton_(skeleton),
+      L_(cotangent_laplacian(rest, source)),
+      fields_(cached_fields(rest, skeleton, handles, W, source)),
+      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      vertex_weights_(truncate_weights(fields_.W, 1.0)),
+      root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
+      stitcher_(rest, L_, handle_vertices(handles, root_bone_), options.pin, source) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    const SkinningOptions& options, const std::string& source)

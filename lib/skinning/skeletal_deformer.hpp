@@ -33,6 +33,13 @@ class SkeletalDeformer {
   SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                    const SkinningOptions& options = {}, const std::string& source = {});
 
+  /// Same, with vertex fields loaded from a precompute cache instead of solved (eq. 2.1 skipped).
+  ///
+  /// @param W  #V by #B vertex fields (fields().W of an earlier rig of the same inputs)
+  /// @throws InputError if W's size does not match the mesh and skeleton
+  SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                   const Eigen::MatrixXd& W, const SkinningOptions& options = {}, const std::string& source = {});
+
   /// Per-face blended rotations R(f) of a pose (section 2.3.2), the S of eq. 2.3 without examples.
   ///
   /// @param transforms  #B absolute bone transforms (forward_kinematics)

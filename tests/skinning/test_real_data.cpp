@@ -192,3 +192,14 @@ TEST_CASE("posing is bitwise identical for any thread count") {
   REQUIRE((la.array() == lb.array()).all());
   REQUIRE((qa.array() == qb.array()).all());
 }
+
+TEST_CASE("a rig built from cached fields poses exactly like the solved one") {
+  const Set s = load("hand");
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer c(s.mesh, s.skel, s.handles, d.fields().W);
+  const BoneTransforms T = forward_kinematics(s.skel, pose_frame(read_dmat(kData + "hand/pose_target.dmat"), 20, 0));
+  REQUIRE((d.pose(T).array() == c.pose(T).array()).all());
+  REQUIRE(c.fields().bones_without_handle == d.fields().bones_without_handle);
+  CHECK_THROWS_WITH(SkeletalDeformer(s.mesh, s.skel, s.handles, Eigen::MatrixXd::Zero(3, 20)),
+                    Catch::Contains("3 by 20") && Catch::Contains("4780 by 20"));
+}
