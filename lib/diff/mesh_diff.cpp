@@ -95,7 +95,6 @@ MeshDiff diff_meshes(const TriMesh& a, const TriMesh& b, double warn, double fai
     d.mean = n ? sum / n : 0.0;
     d.rms = n ? std::sqrt(sum2 / n) : 0.0;
     d.max_rel_bbox = d.bbox_diagonal > 0 ? d.max / d.bbox_diagonal : (d.max > 0 ? INFINITY : 0.0);
-    if (d.worst_vertex < 0 && n > 0) d.worst_vertex = 0;
   } else {
     d.max = d.mean = d.rms = d.max_rel_bbox = nan;
   }

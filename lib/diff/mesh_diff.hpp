@@ -18,7 +18,7 @@ struct MeshDiff {
   double mean = 0;           ///< mean displacement
   double rms = 0;            ///< root mean square displacement
   double max_rel_bbox = 0;   ///< max / bounding-box diagonal of A
-  long worst_vertex = -1;    ///< vertex of the largest displacement
+  long worst_vertex = -1;    ///< vertex of the largest displacement (-1 if none moved)
   double bbox_diagonal = 0;  ///< of A, over its finite vertices
   /// Symmetric Hausdorff distance, vertex-sampled: max over the vertices of A of the exact distance
   /// to the surface of B, and vice versa. It is a lower bound of the continuous Hausdorff distance

@@ -16,7 +16,8 @@ namespace deform {
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-/// AABB tree over the triangles of a mesh; faces with a non-finite corner are left out.
+/// AABB tree over the triangles of a mesh; faces with a non-finite corner are left out. The tree
+/// keeps references to V and F: they must outlive it.
 class TriangleTree {
  public:
   /// @param V  #V by 3 positions
