@@ -42,9 +42,49 @@ void complex_colour(std::complex<double> z, double scale, float out[3]) {
   out[0] = static_cast<float>(r), out[1] = static_cast<float>(g), out[2] = static_cast<float>(b);
 }
 
+namespace {
+// Piecewise-linear interpolation between control colours at t = 0, 1/(n-1), ..., 1.
+void ramp(const float (*stops)[3], int n, double t, float out[3]) {
+  t = std::clamp(t, 0.0, 1.0) * (n - 1);
+  const int i = std::min(n - 2, static_cast<int>(t));
+  const float f = static_cast<float>(t - i);
+  for (int c = 0; c < 3; ++c) out[c] = stops[i][c] + f * (stops[i + 1][c] - stops[i][c]);
+}
+
+float srgb_to_linear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+double channel(std::complex<double> z, FieldColours colours) {
+  switch (colours) {
+    case FieldColours::kReal:
+      return z.real();
+    case FieldColours::kImag:
+      return z.imag();
+    default:
+      return std::abs(z);
+  }
+}
+}  // namespace
+
+void field_colour(std::complex<double> z, double scale, FieldColours colours, float out[3]) {
+  // Moreland (2009) cool-warm end points with a neutral grey middle; viridis sampled at 0, .25, .5, .75, 1.
+  static const float cool_warm[3][3] = {
+      {0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}};
+  static const float viridis[5][3] = {{0.267f, 0.005f, 0.329f},
+                                      {0.229f, 0.322f, 0.545f},
+                                      {0.128f, 0.567f, 0.551f},
+                                      {0.369f, 0.789f, 0.383f},
+                                      {0.993f, 0.906f, 0.144f}};
+  if (colours == FieldColours::kDomain) return complex_colour(z, scale, out);
+  const double v = scale > 0 ? channel(z, colours) / scale : 0.0;
+  if (colours == FieldColours::kAbs)
+    ramp(viridis, 5, v, out);
+  else
+    ramp(cool_warm, 3, 0.5 * (v + 1), out);
+}
+
 void write_complex_field_exr(const std::string& path, int width, int height,
                              const std::vector<std::complex<double>>& values,
-                             const std::vector<unsigned char>& mask) {
+                             const std::vector<unsigned char>& mask, FieldColours colours) {
   const size_t n = static_cast<size_t>(std::max(0, width)) * std::max(0, height);
   if (width <= 0 || height <= 0 || values.size() != n || mask.size() != n)
     throw RuntimeFailure("cannot write " + path + ": field of " + std::to_string(values.size()) +
@@ -56,7 +96,7 @@ void write_complex_field_exr(const std::string& path, int width, int height,
       if (!std::isfinite(values[i].real()) || !std::isfinite(values[i].imag()))
         throw RuntimeFailure("cannot write " + path + ": value at pixel (" + std::to_string(i % width) +
                              ", " + std::to_string(i / width) + ") is not finite");
-      mags.push_back(std::abs(values[i]));
+      mags.push_back(std::abs(channel(values[i], colours)));
     }
   double scale = 0;
   if (!mags.empty()) {
@@ -68,7 +108,8 @@ void write_complex_field_exr(const std::string& path, int width, int height,
   for (size_t i = 0; i < n; ++i) {
     if (!mask[i]) continue;
     float* p = px.data() + i * 7;
-    complex_colour(values[i], scale, p);
+    field_colour(values[i], scale, colours, p);
+    for (int c = 0; c < 3; ++c) p[c] = srgb_to_linear(p[c]);
     p[3] = 1;
     p[4] = static_cast<float>(values[i].real());
     p[5] = static_cast<float>(values[i].imag());

@@ -79,3 +79,33 @@ TEST_CASE("write_complex_field_exr stores re, im, abs, the colour map and the ma
   mask[2] = 1;
   CHECK_THROWS_AS(write_complex_field_exr(dir + "/bad.exr", w, h, v, mask), RuntimeFailure);
 }
+
+TEST_CASE("field colours: diverging map of Re / Im, sequential map of |z|, in the file as linear") {
+  // expected: the published end colours of the maps (Moreland cool-warm, viridis)
+  float c[3];
+  field_colour({2, 5}, 2, FieldColours::kReal, c);  // Re = +scale: warm end
+  CHECK(c[0] == Approx(0.706f));
+  CHECK(c[2] == Approx(0.150f));
+  field_colour({-9, 5}, 2, FieldColours::kReal, c);  // beyond -scale: clamped to the cool end
+  CHECK(c[2] == Approx(0.754f));
+  field_colour({5, 0}, 2, FieldColours::kImag, c);  // Im = 0: the neutral middle
+  CHECK(c[0] == Approx(0.865f));
+  CHECK(c[1] == Approx(0.865f));
+  field_colour({0, 0}, 2, FieldColours::kAbs, c);  // viridis starts dark purple ...
+  CHECK(c[0] == Approx(0.267f));
+  field_colour({0, -2}, 2, FieldColours::kAbs, c);  // ... and ends yellow
+  CHECK(c[1] == Approx(0.906f));
+
+  const std::string dir = scratch_dir("complex_field_colours");
+  const int w = 101, h = 1;
+  std::vector<std::complex<double>> v(w);
+  for (int i = 0; i < w; ++i) v[i] = {i - 50.0, 0.0};  // Re from -50 to 50; the 99th percentile of |Re| is 49
+  write_complex_field_exr(dir + "/re.exr", w, h, v, std::vector<unsigned char>(w, 1), FieldColours::kReal);
+  auto in = OIIO::ImageInput::open(dir + "/re.exr");
+  REQUIRE(in);
+  std::vector<float> px(w * 7);
+  REQUIRE(in->read_image(0, 0, 0, 7, OIIO::TypeDesc::FLOAT, px.data()));
+  // R at Re = 0 (pixel 50) is the neutral 0.865 decoded by the sRGB curve (IEC 61966-2-1): 0.71993
+  CHECK(px[7 * 50 + 0] == Approx(0.71993).epsilon(1e-4));
+  CHECK(px[7 * 100 + 0] == Approx(std::pow((0.706 + 0.055) / 1.055, 2.4)).epsilon(1e-4));
+}
