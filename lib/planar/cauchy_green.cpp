@@ -85,6 +85,7 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const EdgeData& ed, double tol
     // Limit at z_v (Appendix B): B_v log B_v -> 0 kills the neighbours' singular terms; for C_v the
     // coefficients of the two adjacent logs are both 1 and their ln|B_v| parts cancel, leaving
     // ln(|A_{v+1}|/|A_v|) + i (2 pi - interior angle): the angle the two edges subtend from inside.
+    // (Appendix B's "angle z_{j-1} z_j z_{j+1}" is this one, measured on the outer side.)
     const long v = vertex, p = (v + n - 1) % n, q = (v + 1) % n;
     const cd out = zc[q] - zc[v], back = zc[p] - zc[v];
     double interior = std::arg(back / out);  // angle from the outgoing to the incoming edge, CCW

@@ -168,3 +168,41 @@ TEST_CASE("Cauchy-Green refuses points outside the cage, and derivatives at vert
   CHECK_THROWS_AS(cauchy_green_d1(cage, cage.z.head(1)), InputError);
   CHECK_NOTHROW(cauchy_green(cage, cage.z));
 }
+
+TEST_CASE("Cauchy-Green boundary values equal the closed forms of Appendix B") {
+  // the thesis's limit formulas for C_j on the edges e_j = (z_{j-1}, z_j), e_{j+1} and at z_{j-1}, z_{j+1}
+  Eigen::VectorXcd p(6);
+  p << cd(0, 0), cd(5, -1), cd(9, 2), cd(8, 6), cd(3, 7), cd(-1, 3);  // convex: principal logs suffice
+  const Cage cage = make_cage(p, "");
+  const long n = cage.z.size();
+  const cd i2pi(0, 2 * kPi), ipi(0, kPi);
+  for (long j = 0; j < n; ++j) {
+    const long jm = (j + n - 1) % n, jp = (j + 1) % n;
+    const cd Aj = cage.z[j] - cage.z[jm], Aj1 = cage.z[jp] - cage.z[j];
+    for (double t : {0.2, 0.5, 0.85}) {
+      Eigen::VectorXcd z(2);
+      z[0] = cage.z[jm] * (1 - t) + cage.z[j] * t;  // on e_j
+      z[1] = cage.z[j] * (1 - t) + cage.z[jp] * t;  // on e_{j+1}
+      const Eigen::MatrixXcd C = cauchy_green(cage, z);
+      const cd on_ej = ((1.0 + (1 - t) * Aj / Aj1) * std::log(1.0 + Aj1 / ((1 - t) * Aj)) +
+                        t * (std::log((1 - t) / t) + ipi)) / i2pi;
+      const cd on_ej1 = ((1 - t) * (std::log((1 - t) / t) + ipi) -
+                         (1.0 + t * Aj1 / Aj) * std::log(1.0 + Aj / (t * Aj1))) / i2pi;
+      INFO("j " << j << " t " << t);
+      CHECK(std::abs(C(0, j) - on_ej) < 1e-13);
+      CHECK(std::abs(C(1, j) - on_ej1) < 1e-13);
+    }
+    Eigen::VectorXcd v(2);
+    v << cage.z[jm], cage.z[jp];
+    const Eigen::MatrixXcd C = cauchy_green(cage, v);
+    CHECK(std::abs(C(0, j) - (1.0 + Aj / Aj1) * std::log(1.0 + Aj1 / Aj) / i2pi) < 1e-13);
+    CHECK(std::abs(C(1, j) + (1.0 + Aj1 / Aj) * std::log(1.0 + Aj / Aj1) / i2pi) < 1e-13);
+    // at z_j: ln(|A_{j+1}|/|A_j|) + i*angle, where the angle z_{j-1} z_j z_{j+1} is measured on the
+    // outer side, 2 pi minus the interior angle (the value the limit from inside and linear precision
+    // at the vertex require; for the square's corner, 3 pi / 2)
+    double interior = std::arg(-Aj / Aj1);
+    if (interior <= 0) interior += 2 * kPi;
+    const Eigen::MatrixXcd Cv = cauchy_green(cage, cage.z.segment(j, 1));
+    CHECK(std::abs(Cv(0, j) - cd(std::log(std::abs(Aj1) / std::abs(Aj)), 2 * kPi - interior) / i2pi) < 1e-13);
+  }
+}
