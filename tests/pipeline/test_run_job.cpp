@@ -1,0 +1,150 @@
+#include <catch2/catch.hpp>
+
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "mesh/mesh_io.hpp"
+#include "pipeline/run_job.hpp"
+
+using namespace deform;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kCyl = DEFORM_SHARED_DATA "/skinning/cylinder";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Job write_and_load(const fs::path& dir, const json& j) {
+  const std::string path = (dir / "job.json").string();
+  write_text_atomic(path, j.dump(2));
+  return load_job(path);
+}
+
+json cylinder_job(const std::string& method, const json& keys) {
+  return json{{"kind", "skeletal"},
+              {"rest", kCyl + "/rest.obj"},
+              {"skeleton", kCyl + "/skeleton.tgf"},
+              {"handles", kCyl + "/handles.dmat"},
+              {"poses", {{"keys", keys}}},
+              {"method", method},
+              {"root", 1},
+              {"output", {{"mesh", "out/cyl.####.obj"}, {"report", "out/report.json"}}}};
+}
+
+// A clockwise (as listed) L-shaped cage and a similarity of it as the target.
+const std::vector<std::complex<double>> kCage = {{10, 10}, {10, 90}, {40, 90}, {40, 40}, {90, 40}, {90, 10}};
+const std::complex<double> kA(0.8, 0.35), kB(12.5, -4.0);  // z -> a z + b
+
+json planar_job(const std::string& method) {
+  json cage = json::array(), target = json::array();
+  for (auto z : kCage) {
+    cage.push_back({z.real(), z.imag()});
+    const auto w = kA * z + kB;
+    target.push_back({w.real(), w.imag()});
+  }
+  json j = {{"kind", "planar"}, {"method", method}, {"cage", {{"points", cage}}}, {"density", 6.0},
+            {"output", {{"mesh", "out/p.####.obj"}}}};
+  if (method == "p2p" || method == "mls") {
+    json c = json::array(), t = json::array();
+    for (std::complex<double> z : {std::complex<double>(20, 20), {25, 75}, {75, 25}, {30, 30}, {20, 50}}) {
+      c.push_back({z.real(), z.imag()});
+      const auto w = kA * z + kB;
+      t.push_back({w.real(), w.imag()});
+    }
+    j["controls"] = c;
+    j["lambda"] = 1e-4;
+    j["keys"] = {{{"frame", 1}, {"controls", c}}, {{"frame", 3}, {"controls", t}}};
+  } else {
+    j["keys"] = {{{"frame", 1}, {"cage", cage}}, {{"frame", 3}, {"cage", target}}};
+  }
+  return j;
+}
+}  // namespace
+
+TEST_CASE("the identity pose returns the rest mesh for poisson, lbs and dqs") {
+  const TriMesh rest = read_mesh(kCyl + "/rest.obj");
+  const double diag = (rest.V.colwise().maxCoeff() - rest.V.colwise().minCoeff()).norm();
+  for (const char* method : {"poisson", "lbs", "dqs"}) {
+    INFO(method);
+    const fs::path dir = fresh_dir(std::string("identity-") + method);
+    const Job job = write_and_load(dir, cylinder_job(method, {{{"frame", 1}, {"bones", {{"0", {0, 0, 0}}}}}}));
+    const RunSummary s = run_job(job, {});
+    REQUIRE(s.frames_written == 1);
+    const TriMesh out = read_mesh((dir / "out/cyl.0001.obj").string());
+    REQUIRE(out.V.rows() == rest.V.rows());
+    CHECK(out.F == rest.F);
+    CHECK((out.V - rest.V).cwiseAbs().maxCoeff() <= 1e-12 * diag);
+  }
+}
+
+TEST_CASE("a planar target cage that is a similarity of the source maps every point by it") {
+  for (const char* method : {"cauchy-green", "szego", "p2p", "mls"}) {
+    INFO(method);
+    const fs::path dir = fresh_dir(std::string("similarity-") + method);
+    const Job job = write_and_load(dir, planar_job(method));
+    REQUIRE(run_job(job, {}).frames_written == 3);
+    const TriMesh src = read_mesh((dir / "out/p.0001.obj").string());
+    const TriMesh dst = read_mesh((dir / "out/p.0003.obj").string());
+    REQUIRE(src.V.rows() == dst.V.rows());
+    double worst = 0;
+    for (Eigen::Index i = 0; i < src.V.rows(); ++i) {
+      const std::complex<double> z(src.V(i, 0), src.V(i, 1)), w(dst.V(i, 0), dst.V(i, 1));
+      worst = std::max(worst, std::abs(w - (kA * z + kB)));
+    }
+    CHECK(worst <= 1e-10 * 100);  // relative to the cage size (100 px)
+  }
+}
+
+TEST_CASE("outputs are byte-identical for any thread count; the cache and --skip-existing are used") {
+  const fs::path dir = fresh_dir("determinism");
+  json j = cylinder_job("poisson", {{{"frame", 1}, {"bones", {{"0", {0, 0, 0}}}}},
+                                    {{"frame", 4}, {"bones", {{"0", {0, 0, 270}}}}}});
+  const Job job = write_and_load(dir, j);
+  set_thread_count(1);
+  RunSummary s1 = run_job(job, {});
+  CHECK(s1.cache.misses == 1);
+  std::vector<std::string> first;
+  for (int f = 1; f <= 4; ++f) first.push_back(read_file_bytes((dir / ("out/cyl.000" + std::to_string(f) + ".obj")).string()));
+  set_thread_count(2);
+  RunSummary s2 = run_job(job, {});
+  CHECK(s2.cache.hits == 1);  // the fields come from the first run's cache
+  for (int f = 1; f <= 4; ++f)
+    CHECK(read_file_bytes((dir / ("out/cyl.000" + std::to_string(f) + ".obj")).string()) == first[static_cast<size_t>(f - 1)]);
+  RunOptions skip;
+  skip.skip_existing = true;
+  fs::remove(dir / "out/cyl.0003.obj");
+  const RunSummary s3 = run_job(job, skip);
+  CHECK(s3.frames_skipped == 3);
+  CHECK(s3.frames_written == 1);
+  CHECK(read_file_bytes((dir / "out/cyl.0003.obj").string()) == first[2]);
+  set_thread_count(0);
+}
+
+TEST_CASE("frames that fail are counted and reported while the others are written (exit 3)") {
+  const fs::path dir = fresh_dir("frame-failure");
+  json j = cylinder_job("lbs", nullptr);
+  j["poses"] = {{"dmat", kCyl + "/pose_target.dmat"}};  // one pose: frame 1 only
+  const Job job = write_and_load(dir, j);
+  RunOptions opt;
+  opt.frames = "1-3";
+  const RunSummary s = run_job(job, opt);
+  CHECK(s.frames_written == 1);
+  CHECK(s.frames_failed == 2);
+  CHECK(s.exit_code() == kExitFramesFailed);
+  CHECK(fs::exists(dir / "out/cyl.0001.obj"));
+  CHECK_FALSE(fs::exists(dir / "out/cyl.0002.obj"));
+  const json report = json::parse(read_file_bytes((dir / "out/report.json").string()));
+  REQUIRE(report["frames"].size() == 3);
+  CHECK(report["frames"][1]["error"].get<std::string>().find("no pose for frame 2") != std::string::npos);
+}
