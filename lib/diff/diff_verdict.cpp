@@ -291,7 +291,9 @@ std::string to_text(const DiffReport& r) {
             : m.counts_equal ? ", faces differ"
                              : ", counts differ")
         << "\n";
-      if (m.counts_equal)
+      if (m.counts_equal && m.worst_vertex < 0)
+        o << "  displacement 0 (no vertex moved)\n";
+      else if (m.counts_equal)
         o << "  displacement max " << fmt(m.max) << " at vertex " << m.worst_vertex << " ("
           << fmt(m.max_rel_bbox) << " of the bbox diagonal), mean " << fmt(m.mean) << ", rms " << fmt(m.rms)
           << ", " << m.over_fail << " vertices over " << fmt(r.thresholds.fail) << "\n";
