@@ -106,13 +106,17 @@ int main(int argc, char** argv) {
     const Cage cage = wavy_cage(150, 300);
     const Eigen::VectorXcd pts = inside_points(cage, 15000);
     Eigen::MatrixXcd G;
+    std::clock_t c0 = std::clock();
     const double t_cg = median_time(5, [&] { G = cauchy_green(cage, pts); });
+    const double cpu_cg = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / 5;
     Eigen::MatrixXcd M;
     const double t_sz = median_time(5, [&] { M = szego_matrix(cage, 16); });
+    c0 = std::clock();
     const double t_all = median_time(3, [&] { G = cauchy_green(cage, pts) * szego_matrix(cage, 16); });
-    std::printf("| planar precompute Cauchy-Green | m=15000 n=150 | %.3f s | %d threads |\n", t_cg, threads);
+    const double cpu_all = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / 3;
+    std::printf("| planar precompute Cauchy-Green | m=15000 n=150 | %.3f s | %d threads, %.3f s CPU |\n", t_cg, threads, cpu_cg);
     std::printf("| planar precompute Szegő M (k=16n samples, COD) | n=150 | %.3f s | |\n", t_sz);
-    std::printf("| planar precompute Cauchy-Green + Szegő (K M) | m=15000 n=150 | %.3f s | thesis: under 10 s |\n", t_all);
+    std::printf("| planar precompute Cauchy-Green + Szegő (K M) | m=15000 n=150 | %.3f s | %.3f s CPU; thesis: under 10 s |\n", t_all, cpu_all);
     const PlanarMesh mesh = triangulate_cage(cage, 4.4);
     const double t_mesh = median_time(3, [&] { triangulate_cage(cage, 4.4); });
     std::printf("| planar triangulate_cage (CGAL) | %ld vertices, %ld faces | %.3f s | max edge 4.4 px |\n",

@@ -110,9 +110,13 @@ TEST_CASE("MLS interpolates its control points exactly, never NaN, and is contin
   const Eigen::MatrixXcd M = mls_coordinates(s.p, s.p);
   CHECK(M.allFinite());
   CHECK((M - Eigen::MatrixXcd::Identity(7, 7)).cwiseAbs().maxCoeff() == 0);
-  const Eigen::VectorXcd g = mls_warp(s.p, s.q, s.p);
-  REQUIRE(g.allFinite());
-  CHECK(max_abs(g - s.q) < 1e-12 * max_abs(s.q));
+  for (double alpha : {1.0, 0.75, 2.0}) {
+    INFO("alpha " << alpha);
+    const Eigen::VectorXcd g = mls_warp(s.p, s.q, s.p, alpha);
+    REQUIRE(g.allFinite());
+    CHECK(max_abs(g - s.q) < 1e-12 * max_abs(s.q));
+    CHECK((mls_coordinates(s.p, s.p, alpha) - Eigen::MatrixXcd::Identity(7, 7)).cwiseAbs().maxCoeff() == 0);
+  }
   // a grid that passes exactly through a control point
   Eigen::VectorXcd p = s.p;
   p[0] = cd(10, 20);
