@@ -16,8 +16,8 @@ namespace deform {
 /// normal equations C*C of eq. 3.11, which square the condition number).
 ///
 /// @param cage      n vertices
-/// @param per_edge  mean boundary samples per edge (the sampling density k / n); 16 fits cages of a
-///                  few hundred vertices to far below a pixel
+/// @param per_edge  mean boundary samples per edge (the sampling density k / n), distributed by edge
+///                  length, at least 4 per edge
 /// @return          n by n; rows sum to 1 and M z = z (Theorem A2), to rounding
 Eigen::MatrixXcd szego_matrix(const Cage& cage, double per_edge = 16);
 
