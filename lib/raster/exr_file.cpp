@@ -39,12 +39,13 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
     auto out = OIIO::ImageOutput::create("openexr");
     if (!out) throw RuntimeFailure("cannot write " + path + ": no OpenEXR writer: " + OIIO::geterror());
     if (!out->open(tmp, spec)) throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
-    // Hand OIIO 64 rows at a time (four 16-row ZIP blocks): its conversion buffers then stay small enough
-    // for malloc to reuse them, instead of a fresh page-faulted 32 MB buffer per frame (measured: the
-    // faults cost more than the compression here).
+    // Hand OIIO 256 rows at a time: sixteen 16-row ZIP blocks for OpenEXR's pool to compress in
+    // parallel, and conversion buffers (4 MB) small enough for malloc to reuse, instead of a fresh
+    // page-faulted 32 MB buffer per frame (measured: those faults cost more than the compression).
     bool ok = true;
-    for (int r = 0; r < layout.height && ok; r += 64) {
-      const int e = std::min(layout.height, r + 64);
+    constexpr int kRows = 256;
+    for (int r = 0; r < layout.height && ok; r += kRows) {
+      const int e = std::min(layout.height, r + kRows);
       ok = out->write_scanlines(layout.y + r, layout.y + e, 0, OIIO::TypeDesc::FLOAT,
                                 reinterpret_cast<const char*>(first) + static_cast<long>(r) * ystride,
                                 xstride, ystride);
