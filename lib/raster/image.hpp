@@ -1,6 +1,7 @@
 #pragma once
 // The raster image every planar stage exchanges, and reading it from disk.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace deform {
@@ -18,6 +19,8 @@ struct Image {
   /// pages where Linux offers them: a 2048^2 frame is 64 MB, and faulting it in 4 KB pages cost more
   /// than rasterizing it in our VM (16k page faults per frame).
   Image(int w, int h);
+  /// An image from its pixels (w*h*4 premultiplied floats); keeps `Image{w, h, pixels}` working.
+  Image(int w, int h, std::vector<float> pixels) : width(w), height(h), rgba(std::move(pixels)) {}
   float* pixel(int x, int y) { return rgba.data() + (static_cast<size_t>(y) * width + x) * 4; }
   const float* pixel(int x, int y) const { return rgba.data() + (static_cast<size_t>(y) * width + x) * 4; }
 };
