@@ -1,5 +1,6 @@
 #pragma once
 // The `deform` subcommands; each returns the process exit code. Errors propagate to main().
+#include <limits>
 #include <string>
 
 #include "pipeline/run_job.hpp"
@@ -12,7 +13,8 @@ int run_command(const std::string& job_file, const RunOptions& options);
 int validate_command(const std::string& job_file);
 
 struct DiffOptions {
-  double fail = 1e-6, warn = 1e-6, failpercent = 0;  // idiff's defaults
+  double fail = 1e-6, warn = 1e-6, failpercent = 0, warnpercent = 0;  // idiff's defaults
+  double hardfail = std::numeric_limits<double>::infinity(), hardwarn = std::numeric_limits<double>::infinity();
   bool json = false;
 };
 /// `deform diff A B`: exit 0 pass, 1 warning, 2 failure, 4 unreadable input.

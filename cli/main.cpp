@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
   diff->add_option("--warn", diff_opts.warn, "warning threshold")->capture_default_str();
   diff->add_option("--failpercent", diff_opts.failpercent,
                    "fail only if more than this percent of vertices/pixels exceed --fail")->capture_default_str();
+  diff->add_option("--warnpercent", diff_opts.warnpercent,
+                   "warn only if more than this percent of vertices/pixels exceed --warn")->capture_default_str();
+  diff->add_option("--hardfail", diff_opts.hardfail, "fail if any error exceeds this, whatever --failpercent says");
+  diff->add_option("--hardwarn", diff_opts.hardwarn, "warn if any error exceeds this, whatever --warnpercent says");
   diff->add_flag("--json", diff_opts.json, "print a machine-readable JSON report");
 
   cli::ExportOptions exp_opts;

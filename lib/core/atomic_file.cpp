@@ -5,8 +5,6 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
 
@@ -57,12 +55,20 @@ void write_text_atomic(const std::string& path, const std::string& bytes) {
 }
 
 std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, "cannot read file");
-  return ss.str();
+  // One sized fread: a mesh or a cache file is read in a single pass, no stream copies.
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path, "cannot open file");
+  std::string bytes;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    if (size > 0) bytes.resize(static_cast<size_t>(size));
+    std::rewind(f);
+  }
+  const size_t n = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f);
+  const bool bad = std::ferror(f) || n != bytes.size();
+  std::fclose(f);
+  if (bad) throw InputError(path, "cannot read file");
+  return bytes;
 }
 
 }  // namespace deform

@@ -68,10 +68,19 @@ SkeletalInputs load_skeletal_inputs(const Job& job) {
   const int bones = in.skeleton.bone_count();
   MeshReadOptions opt;
   opt.repair = s.repair;
+  MeshRepair repair;
+  opt.repair_log = &repair;
   in.rest = read_mesh(s.rest, opt);
   const int nv = static_cast<int>(in.rest.V.rows());
-  if (!s.handles.empty()) in.handles = handles_from_values(read_dmat(s.handles), nv, bones, s.handles);
-  else in.handles = handles_from_selectors(in.rest.V, to_selectors(job), bones, job.file + ": /handles");
+  if (!s.handles.empty()) {
+    // A handle file numbers the vertices of the file; repair may have removed some: follow the renumbering.
+    const bool renumbered = s.repair && repair.removed_vertices > 0;
+    const int file_vertices = renumbered ? nv + static_cast<int>(repair.removed_vertices) : nv;
+    const Eigen::VectorXi per_file = handles_from_values(read_dmat(s.handles), file_vertices, bones, s.handles);
+    in.handles = renumbered ? Eigen::VectorXi(per_file(repair.kept_vertices)) : per_file;
+  } else {
+    in.handles = handles_from_selectors(in.rest.V, to_selectors(job), bones, job.file + ": /handles");
+  }
   if (!s.pose_dmat.empty()) {
     in.pose_rows = read_dmat(s.pose_dmat);
     in.pose_frames = pose_frame_count(in.pose_rows, bones, s.pose_dmat);

@@ -1,27 +1,22 @@
 #pragma once
-// The skeletal precompute stage's result: inputs, Laplacian, influence fields, root pins.
-#include <Eigen/SparseCore>
-#include <vector>
+// The skeletal precompute stage: inputs and the rig (Laplacian, harmonic fields from the cache when
+// present, truncated face fields, the factored Poisson system).
+#include <memory>
 
 #include "pipeline/skeletal_inputs.hpp"
 #include "pipeline/stage_cache.hpp"
-#include "skinning/sparse_weights.hpp"
+#include "skinning/skeletal_deformer.hpp"
 
 namespace deform {
 
 struct SkeletalPrecompute {
   SkeletalInputs in;
-  Eigen::SparseMatrix<double> L;       ///< #V by #V cotangent Laplacian
-  Eigen::MatrixXd W;                   ///< #V by #B harmonic fields (eq. 2.1), from the cache if present
-  SparseWeights face_weights;          ///< truncated face fields h_k (section 2.5)
-  SparseWeights vertex_weights;        ///< untruncated vertex fields (lbs, dqs baselines only)
-  std::vector<int> bones_without_handle;
-  int root = 0;                        ///< root bone the pins follow
-  std::vector<int> pins;               ///< the root bone's handle vertices
-  double fields_ms = 0;
+  std::shared_ptr<const SkeletalDeformer> rig;
+  double precompute_ms = 0;
 };
 
-/// Load the inputs and compute (or fetch from the cache) the influence fields.
+/// Load the inputs and build the rig; the harmonic fields (eq. 2.1) come from the stage cache when a
+/// run with the same mesh, handles and bone count stored them.
 SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache);
 
 }  // namespace deform
