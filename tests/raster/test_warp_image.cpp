@@ -369,3 +369,15 @@ TEST_CASE("the filter footprint follows the singular values of the Jacobian") {
     CHECK(fp.blend == 0);
   }
 }
+
+TEST_CASE("a huge triangle with vertices near the 2^20-pixel limit covers the frame exactly") {
+  // int64 edge functions at the largest grid (N = 16, 1/512 pixel) and the largest coordinates allowed
+  const Image white = constant_image(4, 4, 1, 1, 1, 1);
+  Eigen::MatrixXd S(3, 2), D(3, 2);
+  S << 0, 0, 4, 0, 0, 4;
+  D << -1.0e6, -1.0e6, 1.04e6, -0.9e6, -0.95e6, 1.03e6;
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const Image out = warp_image(white, S, D, F, frame(97, 61, 16));
+  for (int i = 0; i < 97 * 61; ++i) REQUIRE(out.rgba[4 * i + 3] == 1.0f);
+}
