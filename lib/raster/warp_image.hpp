@@ -27,7 +27,8 @@ struct WarpOptions {
 /// overlap and the one with the HIGHER face index owns the sample (painter's order), deterministically.
 /// Colour: each triangle owning samples of a pixel is shaded once, at the pixel centre mapped through its
 /// affine map (extrapolated slightly at silhouettes), with a filter following that triangle's Jacobian.
-/// Both orientations are drawn (a fold flips a triangle); zero-area triangles draw nothing.
+/// Both orientations are drawn (a fold flips a triangle); zero-area triangles draw nothing. Source
+/// lookups beyond the source image repeat its edge pixels.
 /// The result is identical for any thread count (tiles are independent).
 ///
 /// @param src     source image, or its pyramid (build once to warp many frames of one image)

@@ -381,3 +381,49 @@ TEST_CASE("a huge triangle with vertices near the 2^20-pixel limit covers the fr
   const Image out = warp_image(white, S, D, F, frame(97, 61, 16));
   for (int i = 0; i < 97 * 61; ++i) REQUIRE(out.rgba[4 * i + 3] == 1.0f);
 }
+
+TEST_CASE("rotated and scaled warps of a linear ramp land on the exact mapped values") {
+  // Oracle: bilinear lookups, box mip levels and symmetric anisotropic probes all reproduce a linear
+  // function exactly, so away from the image border every output pixel must equal the ramp at the
+  // pixel centre mapped back through the inverse similarity.
+  const int S = 256;
+  Image src(S, S);
+  for (int y = 0; y < S; ++y)
+    for (int x = 0; x < S; ++x) {
+      float* p = src.pixel(x, y);
+      p[0] = (x + 0.5f) / S, p[1] = (y + 0.5f) / S, p[2] = 0.25f, p[3] = 1;
+    }
+  Eigen::MatrixXd V;
+  Eigen::MatrixXi F;
+  grid_mesh(S, S, 9, 7, V, F);
+  for (double scale : {1.7, 0.37}) {
+    for (double angle : {0.52, -1.1}) {
+      const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
+      const int W = static_cast<int>(S * scale * 1.5) + 4;
+      const double t = W / 2.0;
+      Eigen::MatrixXd D(V.rows(), 2);  // p = R (q - centre) + t
+      for (int i = 0; i < V.rows(); ++i) {
+        const double qx = V(i, 0) - S / 2.0, qy = V(i, 1) - S / 2.0;
+        D.row(i) << t + c * qx - s * qy, t + s * qx + c * qy;
+      }
+      const Image out = warp_image(src, V, D, F, frame(W, W));
+      double worst = 0;
+      int checked = 0;
+      const double margin = 2.0 / std::min(1.0, scale) + 1;  // filter support stays inside the image
+      for (int y = 0; y < W; ++y)
+        for (int x = 0; x < W; ++x) {
+          const double px = x + 0.5 - t, py = y + 0.5 - t;
+          const double det = c * c + s * s;
+          const double qx = (c * px + s * py) / det + S / 2.0, qy = (-s * px + c * py) / det + S / 2.0;
+          if (qx < margin || qy < margin || qx > S - margin || qy > S - margin) continue;
+          REQUIRE(out.pixel(x, y)[3] == 1.0f);
+          worst =
+              std::max({worst, std::abs(out.pixel(x, y)[0] - qx / S), std::abs(out.pixel(x, y)[1] - qy / S)});
+          ++checked;
+        }
+      INFO("scale " << scale << " angle " << angle << ": " << checked << " pixels, worst " << worst);
+      CHECK(checked > 1000);
+      CHECK(worst < 1e-6);
+    }
+  }
+}
