@@ -210,6 +210,23 @@ TEST_CASE("stage commands share the cache; export writes weights as DMAT") {
   CHECK(run_deform("export anchors " + job + " -o x").code == 2);
 }
 
+TEST_CASE("non-unit quaternions are normalised with a warning; export coords writes an EXR per function") {
+  const fs::path dir = fresh_dir("normalise");
+  Eigen::MatrixXd q = deform::read_dmat(kData + "/hand/pose_target.dmat");
+  q.row(3) *= 2.5;
+  deform::write_dmat((dir / "scaled.dmat").string(), q);
+  json j = hand_job();
+  j["poses"] = {{"dmat", (dir / "scaled.dmat").string()}};
+  const CliResult r = run_deform("run " + write_job(dir, j));
+  CHECK(r.code == 0);
+  CHECK(has(r.out, "normalised"));
+  const std::string horse = (fs::path(DEFORM_SOURCE_DIR) / "configs/horse-szego.json").string();
+  const std::string exr = (dir / "k3.exr").string();
+  CHECK(run_deform("export coords " + horse + " --function 3 --resolution 64 -o " + exr).code == 0);
+  CHECK(fs::file_size(exr) > 1000);
+  CHECK(run_deform("export coords " + horse + " --function 999 -o " + exr).code == 2);
+}
+
 TEST_CASE("deform diff: exit 0 for equal outputs, 2 over the threshold, 4 for unreadable input") {
   const fs::path dir = fresh_dir("diff");
   write_text_atomic((dir / "a.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");

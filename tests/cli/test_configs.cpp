@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
 
 #include "cli/cli_run.hpp"
 
@@ -14,6 +18,8 @@ TEST_CASE("every job in configs/ validates against the schema and the C++ valida
     if (e.path().extension() == ".json" && e.path().filename() != "schema.json") jobs.push_back(e.path());
   std::sort(jobs.begin(), jobs.end());
   REQUIRE(jobs.size() >= 8);
+  // Jobs on Debian's data packages read the meshes data-gen/ extracts into out/data/.
+  REQUIRE(std::system(("bash " + (fs::path(DEFORM_SOURCE_DIR) / "data-gen/debian_data.sh").string()).c_str()) == 0);
   // The schema check uses Debian's python3-jsonschema (installed by scripts/install_deps.sh).
   const std::string py = "/usr/bin/python3 -c \"import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
                          "[jsonschema.validate(json.load(open(f)), s) for f in sys.argv[2:]]\" " +
@@ -44,4 +50,43 @@ TEST_CASE("the schema refuses what the C++ validator refuses: an unknown field, 
   CHECK(std::system((py + "'{\"metod\": \"lbs\"}' 2>/dev/null").c_str()) != 0);
   CHECK(std::system((py + "'{\"method\": \"szego\"}' 2>/dev/null").c_str()) != 0);
   CHECK(std::system((py + "'{\"cutoff\": 0}' 2>/dev/null").c_str()) != 0);
+}
+
+// Issue 3: Szegő fits the target cage at least as well as Cauchy-Green, on every cage config. Both
+// runs of each config report the boundary fit per frame; the mean fit (what eq. 3.10 minimizes) is
+// compared frame by frame, and both figures are printed.
+TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Cauchy-Green's") {
+  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
+  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "fit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(configs)) {
+    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
+    nlohmann::json job = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
+    if (job["kind"] != "planar" || (job["method"] != "cauchy-green" && job["method"] != "szego")) continue;
+    std::map<std::string, std::vector<double>> fit;
+    for (const char* method : {"cauchy-green", "szego"}) {
+      nlohmann::json j = job;
+      j["method"] = method;
+      if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
+      const std::string stem = e.path().stem().string() + "-" + method;
+      j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
+      const std::string path = (dir / (stem + "-job.json")).string();
+      deform::write_text_atomic(path, j.dump());
+      REQUIRE(run_deform("-q run " + path).code == 0);
+      const auto report = nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+      for (const auto& f : report["frames"]) fit[method].push_back(f["quality"]["fit_mean"].get<double>());
+    }
+    REQUIRE(fit["szego"].size() == fit["cauchy-green"].size());
+    for (size_t i = 0; i < fit["szego"].size(); ++i) {
+      INFO(e.path().filename().string() << " frame " << i + 1 << ": cauchy-green " << fit["cauchy-green"][i]
+                                        << " px, szego " << fit["szego"][i] << " px");
+      CHECK(fit["szego"][i] <= fit["cauchy-green"][i] + 1e-9);
+    }
+    WARN(e.path().filename().string() << ": last frame fit mean cauchy-green " << fit["cauchy-green"].back()
+                                      << " px, szego " << fit["szego"].back() << " px");
+    ++compared;
+  }
+  CHECK(compared >= 2);
 }

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Extract the meshes that configs/ and tests use from Debian's libcgal-demo into out/data/
+# (never committed). Idempotent: existing files are kept.
+set -euo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+dest="$top/out/data"
+tarball=/usr/share/doc/libcgal-dev/data.tar.gz
+[ -f "$tarball" ] || { echo "missing $tarball: apt-get install libcgal-demo" >&2; exit 1; }
+mkdir -p "$dest"
+for m in armadillo; do
+  if [ ! -f "$dest/$m.off" ]; then
+    tmp="$(mktemp -d "$dest/.extract.XXXXXX")"
+    tar xzf "$tarball" -C "$tmp" "data/meshes/$m.off"
+    mv "$tmp/data/meshes/$m.off" "$dest/$m.off"
+    rm -rf "$tmp"
+  fi
+done
