@@ -8,7 +8,7 @@
 #include "core/log.hpp"
 #include "core/output_pattern.hpp"
 #include "mesh/mesh_io.hpp"
-#include "mesh/obj_writer.hpp"
+#include "mesh/write_mesh.hpp"
 #include "pipeline/planar_inputs.hpp"
 #include "pipeline/triangle_quality.hpp"
 #include "pipeline/prepared_job.hpp"
@@ -171,7 +171,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
         tex.col(0) /= in->image->width;
         tex.col(1) = 1.0 - tex.col(1).array() / in->image->height;
       }
-      write_obj(expand_frame_pattern(job.output.mesh, frame), V, st->F, &tex);
+      write_mesh(expand_frame_pattern(job.output.mesh, frame), V, st->F, &tex);
     }
     if (!job.output.image.empty()) {
       const auto t1 = std::chrono::steady_clock::now();

@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/output_pattern.hpp"
-#include "mesh/obj_writer.hpp"
+#include "mesh/write_mesh.hpp"
 #include "pipeline/prepared_job.hpp"
 #include "pipeline/skeletal_precompute.hpp"
 #include "skinning/rotation_blend.hpp"
@@ -99,7 +99,7 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
     if (!X.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the solve produced non-finite positions");
     r["solve_ms"] = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    write_obj(expand_frame_pattern(job.output.mesh, frame), X, rig.rest().F);
+    write_mesh(expand_frame_pattern(job.output.mesh, frame), X, rig.rest().F);
     r["write_ms"] = ms_since(t1);
     if (!warnings.empty()) r["warnings"] = warnings;
     return r;

@@ -148,3 +148,16 @@ TEST_CASE("frames that fail are counted and reported while the others are writte
   REQUIRE(report["frames"].size() == 3);
   CHECK(report["frames"][1]["error"].get<std::string>().find("no pose for frame 2") != std::string::npos);
 }
+
+TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly") {
+  const fs::path dir = fresh_dir("ply-output");
+  json j = cylinder_job("lbs", {{{"frame", 1}, {"bones", {{"0", {0, 0, 30}}}}}});
+  j["output"]["mesh"] = "out/cyl.####.ply";
+  REQUIRE(run_job(write_and_load(dir, j), {}).frames_written == 1);
+  j["output"]["mesh"] = "out/cyl.####.obj";
+  REQUIRE(run_job(write_and_load(dir, j), {}).frames_written == 1);
+  const TriMesh ply = read_mesh((dir / "out/cyl.0001.ply").string());
+  const TriMesh obj = read_mesh((dir / "out/cyl.0001.obj").string());
+  CHECK(ply.F == obj.F);
+  CHECK(ply.V == obj.V);  // both round-trip doubles exactly
+}
