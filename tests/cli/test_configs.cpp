@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <array>
+#include <cmath>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
@@ -89,4 +92,52 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
     ++compared;
   }
   CHECK(compared >= 2);
+}
+
+namespace {
+// Vertices (x, y) of an OBJ written by deform.
+std::vector<std::array<double, 2>> obj_xy(const std::string& path) {
+  std::vector<std::array<double, 2>> v;
+  std::istringstream in(deform::read_file_bytes(path));
+  std::string tag;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    double x, y;
+    if ((ls >> tag >> x >> y) && tag == "v") v.push_back({x, y});
+  }
+  return v;
+}
+}  // namespace
+
+// Thesis Figure 3.12: two hooves 35 px apart in the plane but far apart inside the shape. When one
+// steps forward, MLS (Euclidean weights) drags the other leg along; P2P (Cauchy-type) does not.
+TEST_CASE("giraffe: P2P keeps the inner leg in place where MLS drags it along (Figure 3.12)") {
+  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
+  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "giraffe";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::map<std::string, double> inner_motion;
+  for (const char* method : {"p2p", "mls"}) {
+    nlohmann::json j = nlohmann::json::parse(
+        deform::read_file_bytes((configs / (std::string("giraffe-") + method + ".json")).string()));
+    j["output"] = {{"mesh", (dir / (std::string(method) + ".####.obj")).string()}};
+    const std::string path = (dir / (std::string(method) + ".json")).string();
+    deform::write_text_atomic(path, j.dump());
+    REQUIRE(run_deform("-q run " + path).code == 0);
+    const auto a = obj_xy((dir / (std::string(method) + ".0001.obj")).string());
+    const auto b = obj_xy((dir / (std::string(method) + ".0010.obj")).string());
+    REQUIRE(a.size() == b.size());
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i][0] > 240 && a[i][0] < 262 && a[i][1] > 300 && a[i][1] < 370) {  // the inner front leg
+        sum += std::hypot(b[i][0] - a[i][0], b[i][1] - a[i][1]);
+        ++n;
+      }
+    REQUIRE(n > 10);
+    inner_motion[method] = sum / n;
+  }
+  WARN("inner leg mean motion: p2p " << inner_motion["p2p"] << " px, mls " << inner_motion["mls"] << " px");
+  CHECK(inner_motion["p2p"] < 4.0);
+  CHECK(inner_motion["mls"] > 2.5 * inner_motion["p2p"]);
 }
