@@ -1,8 +1,10 @@
 #include "raster/exr_file.hpp"
 
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -40,15 +42,32 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
     if (!out) throw RuntimeFailure("cannot write " + path + ": no OpenEXR writer: " + OIIO::geterror());
     if (!out->open(tmp, spec)) throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
     // Hand OIIO 256 rows at a time: sixteen 16-row ZIP blocks for OpenEXR's pool to compress in
-    // parallel, and conversion buffers (4 MB) small enough for malloc to reuse, instead of a fresh
-    // page-faulted 32 MB buffer per frame (measured: those faults cost more than the compression).
-    bool ok = true;
+    // parallel, and buffers (4 MB) small enough for malloc to reuse, instead of a fresh page-faulted
+    // 32 MB buffer per frame (measured: those faults cost more than the compression). Half rows are
+    // converted here by parallel_for; OIIO would convert on the calling thread alone, while OpenEXR's
+    // workers wait.
     constexpr int kRows = 256;
+    const int nc = static_cast<int>(layout.channels.size());
+    const long row_values = static_cast<long>(layout.width) * nc;
+    std::vector<Imath::half> halves(layout.half ? static_cast<size_t>(kRows) * row_values : 0);
+    bool ok = true;
     for (int r = 0; r < layout.height && ok; r += kRows) {
       const int e = std::min(layout.height, r + kRows);
-      ok = out->write_scanlines(layout.y + r, layout.y + e, 0, OIIO::TypeDesc::FLOAT,
-                                reinterpret_cast<const char*>(first) + static_cast<long>(r) * ystride,
-                                xstride, ystride);
+      const char* rows = reinterpret_cast<const char*>(first) + static_cast<long>(r) * ystride;
+      if (!layout.half) {
+        ok = out->write_scanlines(layout.y + r, layout.y + e, 0, OIIO::TypeDesc::FLOAT, rows, xstride,
+                                  ystride);
+        continue;
+      }
+      parallel_for(e - r, 16, [&](long b, long en) {
+        for (long j = b; j < en; ++j)
+          for (int i = 0; i < layout.width; ++i) {
+            const float* p = reinterpret_cast<const float*>(rows + j * ystride + i * xstride);
+            Imath::half* h = halves.data() + j * row_values + static_cast<long>(i) * nc;
+            for (int c = 0; c < nc; ++c) h[c] = Imath::half(p[c]);
+          }
+      });
+      ok = out->write_scanlines(layout.y + r, layout.y + e, 0, OIIO::TypeDesc::HALF, halves.data());
     }
     const std::string why = ok ? std::string() : out->geterror();
     const bool closed = out->close();
