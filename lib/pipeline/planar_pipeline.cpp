@@ -179,11 +179,16 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
       wo.width = in->out_width;
       wo.height = in->out_height;
       wo.supersamples = p.supersamples;
-      const Image img = warp_image(*st->pyramid, st->uv, xy, st->F, wo);
+      // One frame buffer per worker thread, reused frame after frame: a 2048^2 RGBA float frame is
+      // 64 MB, and faulting in fresh pages each frame cost more than the rasterization.
+      thread_local Image img;
+      warp_image_into(*st->pyramid, st->uv, xy, st->F, wo, img);
+      r["raster_ms"] = ms_since(t1);
+      const auto t2 = std::chrono::steady_clock::now();
       ExrOptions eo;
       eo.half = job.output.half;
       write_exr(expand_frame_pattern(job.output.image, frame), img, eo);
-      r["raster_write_ms"] = ms_since(t1);
+      r["exr_write_ms"] = ms_since(t2);
     }
     r["frame_ms"] = ms_since(t0);
     return r;
