@@ -3,6 +3,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
@@ -160,4 +161,22 @@ TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly
   const TriMesh obj = read_mesh((dir / "out/cyl.0001.obj").string());
   CHECK(ply.F == obj.F);
   CHECK(ply.V == obj.V);  // both round-trip doubles exactly
+}
+
+TEST_CASE("single-precision coordinate storage stays within a thousandth of a pixel of double") {
+  std::map<std::string, TriMesh> out;
+  for (const char* precision : {"double", "float"}) {
+    const fs::path dir = fresh_dir(std::string("precision-") + precision);
+    json j = planar_job("szego");
+    j["precision"] = precision;
+    // a non-similar target: move one vertex of the L
+    j["keys"][1]["cage"][3] = {47.0, 33.0};
+    REQUIRE(run_job(write_and_load(dir, j), {}).frames_written == 3);
+    out[precision] = read_mesh((dir / "out/p.0003.obj").string());
+  }
+  REQUIRE(out["float"].V.rows() == out["double"].V.rows());
+  const double err = (out["float"].V - out["double"].V).cwiseAbs().maxCoeff();
+  WARN("float vs double storage, max difference " << err << " px on a 100 px cage");
+  CHECK(err < 1e-3);
+  CHECK(err > 0);  // float storage really is in use
 }
