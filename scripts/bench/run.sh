@@ -24,6 +24,9 @@ bench=build/scripts/bench
   echo "### Skeletal: factor, per frame, quality, OBJ writing (bench_skinning)"
   "$bench/bench_skinning"
   echo
+  echo "### OBJ writer (bench_obj_writer)"
+  "$bench/bench_obj_writer"
+  echo
   echo "### Pin modes on the human (bench_pin_modes)"
   "$bench/bench_pin_modes"
   if [ -x "$bench/baseline_cgal_arap" ]; then
