@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "armadillo_rig.hpp"
 #include "mesh/mesh_io.hpp"
 
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -86,16 +87,10 @@ int main(int argc, char** argv) {
     if (k == "--repeats") repeats = std::atoi(argv[a + 1]);
     else if (k == "--armadillo") path = argv[a + 1];
   }
+  if (path.empty()) path = deform::bench::extract_armadillo();
   if (path.empty()) {
-    const auto dir = std::filesystem::temp_directory_path() / "deform_bench_skinning";
-    std::filesystem::create_directories(dir);
-    const std::string cmd =
-        "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() + "' data/meshes/armadillo.off";
-    if (std::system(cmd.c_str()) != 0) {
-      std::fprintf(stderr, "baseline_cgal_arap: cannot extract the armadillo (package libcgal-demo)\n");
-      return 1;
-    }
-    path = (dir / "data/meshes/armadillo.off").string();
+    std::fprintf(stderr, "baseline_cgal_arap: cannot extract the armadillo (package libcgal-demo)\n");
+    return 1;
   }
   const deform::TriMesh tm = deform::read_mesh(path);
   const Eigen::MatrixXd& V = tm.V;
@@ -106,23 +101,7 @@ int main(int argc, char** argv) {
   // Same rig as bench_skinning's armadillo(): root at the centroid, bones to the extremities.
   const double diag = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   const Eigen::RowVector3d c = V.colwise().mean();
-  Eigen::Index i;
-  std::vector<Eigen::RowVector3d> ends;
-  V.col(0).minCoeff(&i);
-  ends.push_back(V.row(i));
-  V.col(0).maxCoeff(&i);
-  ends.push_back(V.row(i));
-  V.col(1).maxCoeff(&i);
-  ends.push_back(V.row(i));
-  for (int side : {-1, 1}) {
-    double best = 1e300;
-    for (int v = 0; v < V.rows(); ++v)
-      if ((V(v, 0) - c(0)) * side > 0 && V(v, 1) < best) {
-        best = V(v, 1);
-        i = v;
-      }
-    ends.push_back(V.row(i));
-  }
+  const std::vector<Eigen::RowVector3d> ends = deform::bench::armadillo_extremities(V);
   std::vector<int> bone(V.rows(), -1);
   for (int v = 0; v < V.rows(); ++v) {
     if ((V.row(v) - c).norm() <= 0.16 * diag) bone[v] = 0;

@@ -21,6 +21,7 @@
 #include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/dmat_io.hpp"
+#include "armadillo_rig.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
 #include "skinning/blend_skinning.hpp"
@@ -187,23 +188,7 @@ Rig armadillo(const std::string& path) {
   const Eigen::MatrixXd& V = r.mesh.V;
   const double diag = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   const Eigen::RowVector3d c = V.colwise().mean();
-  Eigen::Index i;
-  std::vector<Eigen::RowVector3d> ends;
-  V.col(0).minCoeff(&i);
-  ends.push_back(V.row(i));
-  V.col(0).maxCoeff(&i);
-  ends.push_back(V.row(i));
-  V.col(1).maxCoeff(&i);
-  ends.push_back(V.row(i));
-  for (int side : {-1, 1}) {
-    double best = 1e300;
-    for (int v = 0; v < V.rows(); ++v)
-      if ((V(v, 0) - c(0)) * side > 0 && V(v, 1) < best) {
-        best = V(v, 1);
-        i = v;
-      }
-    ends.push_back(V.row(i));
-  }
+  const std::vector<Eigen::RowVector3d> ends = bench::armadillo_extremities(V);
   Eigen::MatrixXd J(2 + ends.size(), 3);
   J.row(0) = c;
   J.row(1) = c + Eigen::RowVector3d(0, 0.05 * diag, 0);
@@ -243,14 +228,6 @@ std::vector<BoneTransforms> swing_poses(const Skeleton& s, int frames) {
   return out;
 }
 
-std::string extract_armadillo() {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "deform_bench_skinning";
-  std::filesystem::create_directories(dir);
-  const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
-                          "' data/meshes/armadillo.off";
-  if (std::system(cmd.c_str()) != 0) return {};
-  return (dir / "data/meshes/armadillo.off").string();
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -276,7 +253,7 @@ int main(int argc, char** argv) {
       human.poses.push_back(forward_kinematics(human.skel, pose_frame(Q, human.skel.bone_count(), f)));
     time_rig(human);
     // Timings: the armadillo.
-    if (arm.empty()) arm = extract_armadillo();
+    if (arm.empty()) arm = bench::extract_armadillo();
     if (!arm.empty()) {
       Rig a = armadillo(arm);
       a.poses = swing_poses(a.skel, g_frames);
