@@ -58,6 +58,8 @@ void parse_output(const JsonValue& v, Job& job) {
       if (d < 1 || d > 65536 || d != static_cast<int>(d)) s->fail("expected [width, height], integers in 1..65536");
     job.output.width = static_cast<int>(wh[0]);
     job.output.height = static_cast<int>(wh[1]);
+    // A float RGBA frame buffer is 16 bytes per pixel: 16384 x 16384 is 4 GB, as far as we go.
+    if (wh[0] * wh[1] > 16384.0 * 16384.0) s->fail("a frame of more than 16384 x 16384 pixels (4 GB) is refused");
   }
   o.finish();
   if (job.output.mesh.empty() && job.output.image.empty())

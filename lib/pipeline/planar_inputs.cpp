@@ -8,6 +8,10 @@
 #include "core/log.hpp"
 
 namespace deform {
+namespace {
+constexpr double kMaxShapePoints = 2e7;
+constexpr double kMaxCoordinateBytes = 8e9;
+}  // namespace
 
 Eigen::VectorXcd read_cage_obj(const std::string& path) {
   std::istringstream in(read_file_bytes(path));
@@ -53,6 +57,18 @@ PlanarInputs load_planar_inputs(const Job& job) {
       if (k.cage.size() && k.cage.size() != pts.size())
         throw JobError(job.file, k.json_path + "/cage", "has " + std::to_string(k.cage.size()) +
                                                             " vertices; the cage has " + std::to_string(pts.size()));
+  // Refuse a density that would make a coordinate matrix beyond memory before anyone waits for it:
+  // a triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K.
+  if (p.mesh.empty()) {
+    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density);
+    const double columns = (p.method == "p2p" || p.method == "mls") ? double(p.controls.size()) : double(in.cage.z.size());
+    const double bytes = estimate * columns * (p.precision == "float" ? 8.0 : 16.0);
+    if (estimate > kMaxShapePoints || bytes > kMaxCoordinateBytes)
+      throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
+                                               std::to_string(static_cast<long long>(estimate)) +
+                                               " points (a coordinate matrix of " + std::to_string(static_cast<long long>(bytes / 1e9)) +
+                                               " GB); the limits are 2e7 points and 8 GB: use a larger density");
+  }
   if (p.method == "p2p" || p.method == "mls") {
     in.controls = p.controls;
     const auto inside = inside_cage(in.cage, p.controls);

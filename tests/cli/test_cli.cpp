@@ -155,6 +155,18 @@ TEST_CASE("bad planar input: self-intersecting cage, control outside, cage outsi
     CHECK(r.code == 2);
     CHECK(has(r.out, "/controls/1: control point lies outside the cage"));
   }
+  SECTION("a density that would need more memory than the machine has") {
+    j["density"] = 0.001;
+    const CliResult r = run_deform("run " + write_job(dir, j));
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "/density: a 0.001000 px triangulation of this cage has about"));
+  }
+  SECTION("an output frame beyond 16384 x 16384") {
+    j["output"]["size"] = {65536, 65536};
+    const CliResult r = run_deform("validate " + write_job(dir, j));
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "/output/size: a frame of more than 16384 x 16384 pixels"));
+  }
   SECTION("zero-sized image") {
     write_text_atomic((dir / "empty.png").string(), "");
     j["image"] = "empty.png";
