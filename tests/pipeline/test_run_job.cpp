@@ -180,3 +180,25 @@ TEST_CASE("single-precision coordinate storage stays within a thousandth of a pi
   CHECK(err < 1e-3);
   CHECK(err > 0);  // float storage really is in use
 }
+
+TEST_CASE("warped EXR frames are byte-identical for any thread count and across runs") {
+  const fs::path dir = fresh_dir("exr-determinism");
+  json j = planar_job("szego");
+  j["image"] = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  j["keys"][1]["cage"][3] = {47.0, 33.0};
+  j["output"]["image"] = "out/p.####.exr";
+  j["output"]["size"] = {160, 120};
+  const Job job = write_and_load(dir, j);
+  std::vector<std::string> first;
+  for (int threads : {1, 2, 3}) {
+    set_thread_count(threads);
+    REQUIRE(run_job(job, {}).frames_written == 3);
+    for (int f = 1; f <= 3; ++f) {
+      const std::string bytes = read_file_bytes((dir / ("out/p.000" + std::to_string(f) + ".exr")).string());
+      if (threads == 1) first.push_back(bytes);
+      else CHECK(bytes == first[static_cast<size_t>(f - 1)]);
+    }
+  }
+  set_thread_count(0);
+  CHECK(first[2] != first[0]);  // the frames differ: the test compares real warps
+}
