@@ -202,3 +202,25 @@ TEST_CASE("warped EXR frames are byte-identical for any thread count and across 
   set_thread_count(0);
   CHECK(first[2] != first[0]);  // the frames differ: the test compares real warps
 }
+
+TEST_CASE("a user's 2D mesh is mapped vertex by vertex, keeping its vertices and faces") {
+  const fs::path dir = fresh_dir("user-mesh");
+  // A fan of triangles inside the L-shaped cage, some vertices on its boundary.
+  write_text_atomic((dir / "shape.obj").string(),
+                    "v 10 10 0\nv 40 10 0\nv 40 40 0\nv 10 40 0\nv 25 25 0\nv 20 80 0\nv 80 20 0\n"
+                    "f 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 4 3 6\nf 2 7 3\n");
+  json j = planar_job("cauchy-green");
+  j["mesh"] = "shape.obj";
+  REQUIRE(run_job(write_and_load(dir, j), {}).frames_written == 3);
+  const TriMesh in = read_mesh((dir / "shape.obj").string());
+  const TriMesh out = read_mesh((dir / "out/p.0003.obj").string());
+  REQUIRE(out.V.rows() == in.V.rows());
+  CHECK(out.F == in.F);
+  for (Eigen::Index i = 0; i < in.V.rows(); ++i) {
+    const std::complex<double> z(in.V(i, 0), in.V(i, 1)), w(out.V(i, 0), out.V(i, 1));
+    CHECK(std::abs(w - (kA * z + kB)) < 1e-10 * 100);
+  }
+  // A vertex outside the cage is refused, naming it.
+  write_text_atomic((dir / "shape.obj").string(), "v 10 10 0\nv 95 95 0\nv 10 40 0\nf 1 2 3\n");
+  CHECK_THROWS_WITH(run_job(write_and_load(dir, j), {}), Catch::Contains("vertex 1 lies outside the cage"));
+}
