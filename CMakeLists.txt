@@ -73,11 +73,11 @@ if(DEFORM_BUILD_TESTS)
     DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     DEFORM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # tests/<module>/*.cpp -> one executable test_<module>, registered with ctest.
-  foreach(m core mesh skinning planar raster diff job pipeline cli)
+  foreach(m core mesh skinning planar raster diff job pipeline cli robustness)
     file(GLOB _tsrc CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${m}/*.cpp)
     if(_tsrc)
       add_executable(test_${m} ${_tsrc})
-      if(m STREQUAL "cli")
+      if(m STREQUAL "cli" OR m STREQUAL "robustness")
         target_link_libraries(test_${m} PRIVATE deform_test_main deform_pipeline deform_diff)
         add_dependencies(test_${m} deform)
         target_compile_definitions(test_${m} PRIVATE DEFORM_EXE="$<TARGET_FILE:deform>" DEFORM_VERSION_STRING="${PROJECT_VERSION}")
