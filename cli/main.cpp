@@ -14,7 +14,7 @@ using namespace deform;
 
 int main(int argc, char** argv) {
   CLI::App app{"deform: detail-preserving shape deformation (Weber 2010) as a batch pipeline.\n"
-               "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed;\n"
+               "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed (if all did: their code);\n"
                "diff: 0 pass, 1 warning, 2 failure, 4 unreadable input.",
                "deform"};
   app.set_version_flag("--version", std::string("deform ") + version());

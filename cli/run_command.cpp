@@ -25,7 +25,6 @@ int run_command(const std::string& job_file, const RunOptions& options) {
                 s.frames_written, s.frames_written == 1 ? "" : "s", s.frames_skipped, s.frames_failed,
                 s.seconds, where.c_str());
   log_info(line);
-  for (const auto& f : s.failures) std::fprintf(stderr, "  %s\n", f.c_str());
   return s.exit_code();
 }
 

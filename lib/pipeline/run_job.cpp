@@ -20,7 +20,7 @@ namespace deform {
 
 int RunSummary::exit_code() const {
   if (frames_failed == 0) return kExitOk;
-  return frames_failed == frames_total - frames_skipped ? kExitFailure : kExitFramesFailed;
+  return frames_failed == frames_total - frames_skipped ? first_failure_code : kExitFramesFailed;
 }
 
 std::vector<int> resolve_frames(const Job& job, const RunOptions& options) {
@@ -89,6 +89,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   // count. Reports are gathered by frame index and written in frame order.
   std::vector<nlohmann::json> frame_reports(todo.size());
   std::vector<std::string> errors(todo.size());
+  std::vector<int> error_codes(todo.size(), kExitOk);
   Progress progress(static_cast<long>(todo.size()));
   std::mutex progress_mutex;
   parallel_tasks(static_cast<long>(todo.size()), [&](long i) {
@@ -97,6 +98,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
       frame_reports[static_cast<size_t>(i)] = prepared.solve_frame(f);
     } catch (const Error& e) {
       errors[static_cast<size_t>(i)] = e.what();
+      error_codes[static_cast<size_t>(i)] = e.exit_code();
       log_warning("frame " + std::to_string(f) + " failed: " + e.what());
     }
     std::lock_guard<std::mutex> lock(progress_mutex);
@@ -109,7 +111,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
       frame_reports[i]["frame"] = todo[i];
       frames_json.push_back(std::move(frame_reports[i]));
     } else {
-      ++summary.frames_failed;
+      if (summary.frames_failed++ == 0) summary.first_failure_code = error_codes[i];
       summary.failures.push_back("frame " + std::to_string(todo[i]) + ": " + errors[i]);
       frames_json.push_back({{"frame", todo[i]}, {"error", errors[i]}});
     }

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "job/job.hpp"
 #include "pipeline/prepared_job.hpp"
 
@@ -21,8 +22,10 @@ struct RunSummary {
   double seconds = 0;
   std::vector<std::string> output_dirs;
   std::vector<std::string> failures;  ///< "frame N: message"
+  int first_failure_code = kExitFailure;  ///< exit code of the first failed frame's error
   CacheStats cache;
-  /// kExitOk, or kExitFramesFailed if some frames failed (kExitFailure if all did)
+  /// kExitOk; kExitFramesFailed if some frames failed; if every frame failed, the first failure's
+  /// own code (2 for bad input such as frames beyond the poses, 1 for a failure while solving)
   int exit_code() const;
 };
 

@@ -204,6 +204,8 @@ TEST_CASE("run --dry-run lists frames and outputs and writes nothing; progress l
   CHECK(q.out.empty());
   // Frames beyond the pose sequence fail; the others are written: exit 3.
   CHECK(run_deform("-q run " + job + " --frames 33-36").code == 3);
+  // Every frame beyond the poses: the run fails with the frames' own code (bad input).
+  CHECK(run_deform("-q run " + job + " --frames 40-42").code == 2);
   CHECK(run_deform("-q run " + job + " --frames 1-3x0").code == 2);
 }
 
