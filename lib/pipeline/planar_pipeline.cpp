@@ -1,6 +1,7 @@
 // The planar pipeline (thesis chapter 3): precompute the coordinate matrix of the shape's points
 // (Cauchy-Green, with Szegő's correction matrix or the P2P solve matrix; or MLS), cached; per frame
 // one complex matrix-vector product maps every point, then the image is warped and written.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -25,6 +26,8 @@
 
 namespace deform {
 namespace {
+
+constexpr Eigen::Index kDerivativeSamples = 20000;
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -72,10 +75,13 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
       b.put("Kc", Eigen::MatrixXcd(mls_coordinates(in->controls, in->controls, p.alpha)));
     } else {
       K = cauchy_green(in->cage, z);
-      // |g'| figures: first-derivative coordinates at the points off the cage vertices (singular there).
+      // |g'| figures: first-derivative coordinates at the points off the cage vertices (singular
+      // there), at most kDerivativeSamples of them spread evenly: the exact |g'| range of the
+      // holomorphic map, while folds of the written triangles are counted on every triangle.
       const Eigen::VectorXi off = points_off_vertices(in->cage, z);
-      Eigen::VectorXcd zo(off.size());
-      for (Eigen::Index i = 0; i < off.size(); ++i) zo[i] = z[off[i]];
+      const Eigen::Index stride = std::max<Eigen::Index>(1, (off.size() + kDerivativeSamples - 1) / kDerivativeSamples);
+      Eigen::VectorXcd zo((off.size() + stride - 1) / stride);
+      for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = z[off[i * stride]];
       b.put("D1", Eigen::MatrixXcd(cauchy_green_d1(in->cage, zo)));
       if (p.method == "szego") b.put("M", szego_matrix(in->cage, p.szego_samples));
       if (p.method == "p2p") {
