@@ -8,7 +8,6 @@
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
 #include "skinning/handles.hpp"
-#include "skinning/rotation_keys.hpp"
 
 namespace deform {
 
@@ -88,11 +87,18 @@ SkeletalInputs load_skeletal_inputs(const Job& job) {
       throw JobError(job.file, "/poses/ramp", "a ramp needs a DMAT with one pose; " + s.pose_dmat + " holds " +
                                                   std::to_string(in.pose_frames));
   } else {
-    for (const PoseKey& k : s.keys)
-      for (int b : k.bones)
-        if (b >= bones)
-          throw JobError(job.file, k.json_path, "names bone " + std::to_string(b) + "; the skeleton has " +
+    for (const PoseKey& k : s.keys) {
+      RotationKey rk;
+      rk.frame = k.frame;
+      rk.rotvec = Eigen::MatrixXd::Zero(bones, 3);
+      for (size_t i = 0; i < k.bones.size(); ++i) {
+        if (k.bones[i] >= bones)
+          throw JobError(job.file, k.json_path, "names bone " + std::to_string(k.bones[i]) + "; the skeleton has " +
                                                     std::to_string(bones) + " bones (0.." + std::to_string(bones - 1) + ")");
+        rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (M_PI / 180.0);  // the job gives degrees
+      }
+      in.rotation_keys.push_back(std::move(rk));
+    }
   }
   return in;
 }
@@ -123,15 +129,7 @@ std::vector<Eigen::Quaterniond> frame_rotations(const Job& job, const SkeletalIn
                           std::to_string(frame) + ")");
     return q;
   }
-  std::vector<RotationKey> keys;
-  for (const PoseKey& k : s.keys) {
-    RotationKey rk;
-    rk.frame = k.frame;
-    rk.rotvec = Eigen::MatrixXd::Zero(bones, 3);
-    for (size_t i = 0; i < k.bones.size(); ++i) rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (M_PI / 180.0);
-    keys.push_back(std::move(rk));
-  }
-  const Eigen::MatrixXd r = interpolate_rotation_keys(keys, frame);
+  const Eigen::MatrixXd r = interpolate_rotation_keys(in.rotation_keys, frame);
   if (rotvecs) *rotvecs = r;
   return quaternions_from_rotation_vectors(r);
 }

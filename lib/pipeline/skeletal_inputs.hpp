@@ -6,6 +6,7 @@
 
 #include "job/job.hpp"
 #include "mesh/tri_mesh.hpp"
+#include "skinning/rotation_keys.hpp"
 #include "skinning/skeleton.hpp"
 
 namespace deform {
@@ -16,6 +17,7 @@ struct SkeletalInputs {
   Eigen::VectorXi handles;  ///< #V bone index or -1
   Eigen::MatrixXd pose_rows;  ///< DMAT poses: (#B * frames) by 4 quaternions; empty for keys
   int pose_frames = 0;        ///< frames in pose_rows
+  std::vector<RotationKey> rotation_keys;  ///< rotation-vector keys, #B by 3 each, in radians
 };
 
 /// The job's skeleton (TGF or inline joints). @throws JobError / InputError
