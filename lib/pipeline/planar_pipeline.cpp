@@ -193,6 +193,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
       const auto t2 = std::chrono::steady_clock::now();
       ExrOptions eo;
       eo.half = job.output.half;
+      eo.crop_transparent = true;  // data window = the pixels the shape covers, display window = the frame
       write_exr(expand_frame_pattern(job.output.image, frame), img, eo);
       r["exr_write_ms"] = ms_since(t2);
     }
