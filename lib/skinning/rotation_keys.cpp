@@ -27,7 +27,9 @@ Eigen::MatrixXd interpolate_rotation_keys(const std::vector<RotationKey>& keys, 
 }
 
 Eigen::Quaterniond quaternion_from_rotation_vector(const Eigen::Vector3d& rotvec) {
-  const double angle = rotvec.norm();
+  // stableNorm: norm() squares first, so a key of 1e300 degrees gave an infinite angle and a NaN
+  // quaternion; the scaled norm keeps every finite vector's angle finite.
+  const double angle = rotvec.stableNorm();
   if (angle < 1e-300) return Eigen::Quaterniond::Identity();
   // AngleAxis keeps angles beyond pi: q(2*pi) = -1, the same rotation as +1 (double cover).
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotvec / angle));
