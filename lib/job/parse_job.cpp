@@ -72,7 +72,8 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // Not only parse_error: a number beyond double range (1e400) is an out_of_range exception.
     throw JobError(file, "", std::string("malformed JSON: ") + e.what());
   }
   Job job;
