@@ -99,7 +99,8 @@ MeshDiff diff_meshes(const TriMesh& a, const TriMesh& b, double warn, double fai
     d.max = d.mean = d.rms = d.max_rel_bbox = nan;
   }
 
-  if (valid_indices(a) && valid_indices(b)) {
+  // Without faces on either side there is no surface to measure to (the tree's distance is inf).
+  if (valid_indices(a) && valid_indices(b) && a.F.rows() > 0 && b.F.rows() > 0) {
     d.hausdorff = std::max(one_sided_distance(a, b), one_sided_distance(b, a));
   } else {
     d.hausdorff = nan;
