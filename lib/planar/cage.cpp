@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -71,11 +73,21 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
       fail("edge " + std::to_string(j) + "-" + std::to_string(k) + " has zero length (vertices " +
            std::to_string(j) + " and " + std::to_string(k) + " coincide at " + fmt_point(points[j]) + ")");
   }
-  for (long i = 0; i < n; ++i)
-    for (long j = i + 2; j < n; ++j)
-      if (std::abs(points[i] - points[j]) <= tol)
-        fail("vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated at " +
-             fmt_point(points[i]));
+  // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs: a
+  // 20,000-vertex silhouette cage took 7 s here before. The smallest offending pair is reported, as
+  // the all-pairs loop did.
+  std::vector<long> by_x(static_cast<size_t>(n));
+  for (long j = 0; j < n; ++j) by_x[static_cast<size_t>(j)] = j;
+  std::sort(by_x.begin(), by_x.end(), [&](long a, long b) { return points[a].real() < points[b].real(); });
+  std::pair<long, long> repeated{n, n};
+  for (size_t a = 0; a < by_x.size(); ++a)
+    for (size_t b = a + 1; b < by_x.size() && points[by_x[b]].real() - points[by_x[a]].real() <= tol; ++b) {
+      const long i = std::min(by_x[a], by_x[b]), j = std::max(by_x[a], by_x[b]);
+      if (j - i >= 2 && std::abs(points[i] - points[j]) <= tol) repeated = std::min(repeated, {i, j});
+    }
+  if (repeated.first < n)
+    fail("vertices " + std::to_string(repeated.first) + " and " + std::to_string(repeated.second) +
+         " are repeated at " + fmt_point(points[repeated.first]));
   const double area = signed_area(points);
   const double diag = tol / 1e-12;
   if (std::abs(area) <= 1e-12 * diag * diag)
@@ -89,14 +101,28 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
       fail("edges " + std::to_string(p) + "-" + std::to_string(j) + " and " + std::to_string(j) + "-" +
            std::to_string(q) + " fold back onto each other at vertex " + std::to_string(j));
   }
-  for (long i = 0; i < n; ++i)
-    for (long j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+  // Edges by the left end of their x extent; only edges whose x extents overlap (within tol) can meet.
+  auto lo_x = [&](long e) { return std::min(points[e].real(), points[(e + 1) % n].real()); };
+  auto hi_x = [&](long e) { return std::max(points[e].real(), points[(e + 1) % n].real()); };
+  std::vector<long> edges(static_cast<size_t>(n));
+  for (long e = 0; e < n; ++e) edges[static_cast<size_t>(e)] = e;
+  std::sort(edges.begin(), edges.end(), [&](long a, long b) { return lo_x(a) < lo_x(b); });
+  std::pair<long, long> crossing{n, n};
+  for (size_t a = 0; a < edges.size(); ++a)
+    for (size_t b = a + 1; b < edges.size() && lo_x(edges[b]) <= hi_x(edges[a]) + tol; ++b) {
+      const long i = std::min(edges[a], edges[b]), j = std::max(edges[a], edges[b]);
+      if (j - i < 2 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
       const long i1 = (i + 1) % n, j1 = (j + 1) % n;
-      if (segments_meet(points[i], points[i1], points[j], points[j1], tol))
-        fail("is self-intersecting: edge " + std::to_string(i) + "-" + std::to_string(i1) + " meets edge " +
-             std::to_string(j) + "-" + std::to_string(j1));
+      if (std::max(points[i].imag(), points[i1].imag()) + tol < std::min(points[j].imag(), points[j1].imag()) ||
+          std::max(points[j].imag(), points[j1].imag()) + tol < std::min(points[i].imag(), points[i1].imag()))
+        continue;
+      if (segments_meet(points[i], points[i1], points[j], points[j1], tol)) crossing = std::min(crossing, {i, j});
     }
+  if (crossing.first < n) {
+    const long i = crossing.first, j = crossing.second;
+    fail("is self-intersecting: edge " + std::to_string(i) + "-" + std::to_string((i + 1) % n) + " meets edge " +
+         std::to_string(j) + "-" + std::to_string((j + 1) % n));
+  }
   Cage cage;
   cage.was_clockwise = area < 0;
   cage.z = cage.was_clockwise ? Eigen::VectorXcd(points.reverse()) : points;
