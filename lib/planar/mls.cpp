@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -21,6 +22,9 @@ void check_controls(const Eigen::VectorXcd& controls, double alpha) {
     throw InputError("", "MLS: needs at least 2 distinct control points (a similarity has 2 complex unknowns)");
   if (!controls.allFinite()) throw InputError("", "MLS: a control point is not a finite number");
 }
+
+/// Floor of log(w / w_nearest) for alpha != 1 (see mls_coordinates).
+constexpr double kMinLogWeight = -600;
 
 constexpr int kBlock = 64;  // points per block handed to a kernel
 
@@ -42,6 +46,20 @@ inline __attribute__((always_inline)) void mls_block(const double* px, const dou
     __builtin_memcpy(&y, zy + b, sizeof y);
     const v4d zero = {0, 0, 0, 0}, e2 = zero + eps2;
     v4d W = zero, WX = zero, WY = zero, QX = zero, QY = zero, SX = zero, SY = zero, R = zero;
+    // alpha != 1: weights relative to the nearest control's, w = (r2_min / r2)^alpha <= 1. The map is
+    // invariant to a common scale of the weights (q*, d* and n / mu are ratios), and |d|^(-2 alpha)
+    // itself overflows or underflows for large alpha: alpha = 1e308 gave 0/0 and NaN frames.
+    double log_min[4] = {0, 0, 0, 0};
+    if (!kAlphaOne) {
+      v4d m = zero + std::numeric_limits<double>::max();
+      for (long i = 0; i < p; ++i) {
+        const v4d dx = px[i] - x, dy = py[i] - y;
+        const v4d r2 = dx * dx + dy * dy;
+        m = r2 < m ? r2 : m;
+      }
+      m = m > e2 ? m : e2;
+      for (int l = 0; l < 4; ++l) log_min[l] = std::log(m[l]);
+    }
     for (long i = 0; i < p; ++i) {
       const v4d dx = px[i] - x, dy = py[i] - y;
       v4d r2 = dx * dx + dy * dy;
@@ -50,7 +68,7 @@ inline __attribute__((always_inline)) void mls_block(const double* px, const dou
       if (kAlphaOne) {
         w = 1.0 / r2;
       } else {
-        for (int l = 0; l < 4; ++l) w[l] = std::exp(-alpha * std::log(r2[l]));
+        for (int l = 0; l < 4; ++l) w[l] = std::exp(std::max(-alpha * (std::log(r2[l]) - log_min[l]), kMinLogWeight));
         R += w * r2;  // for alpha = 1 every w |d|^2 is 1: R = p
       }
       W += w;
@@ -171,7 +189,11 @@ Eigen::MatrixXcd mls_coordinates(const Eigen::VectorXcd& controls, const Eigen::
       // only ratios w_i / w* enter: weights relative to the nearest control, in the log domain, stay
       // finite next to a control and never underflow all together far away
       const double dmin = w.minCoeff();
-      for (long i = 0; i < p; ++i) w[i] = std::exp(-2 * alpha * (w[i] - dmin));
+      // The exponent is clamped at -600 (weights below 1e-260 of the nearest's change nothing at
+      // double precision): for a large alpha every other weight underflowed to 0, mu was 0 and the
+      // row 0/0; clamped, the row is the limit (the similarity of the nearest controls).
+      for (long i = 0; i < p; ++i)
+        w[i] = w[i] > dmin ? std::exp(std::max(-alpha * (w[i] - dmin) * 2, kMinLogWeight)) : 1.0;  // 2 alpha may be inf
       const double ws = w.sum();
       cd ps = 0;
       for (long i = 0; i < p; ++i) ps += w[i] * controls[i];
