@@ -27,9 +27,9 @@ void export_coordinate_function(const Job& job, int function, int resolution, co
   const bool by_controls = p.method == "p2p" || p.method == "mls";
   const int count = static_cast<int>(by_controls ? in.controls.size() : in.cage.z.size());
   if (function < 0 || function >= count)
-    throw Error("--function " + std::to_string(function) + ": the job has " + std::to_string(count) +
-                    (by_controls ? " control points" : " cage vertices") + " (0.." + std::to_string(count - 1) + ")",
-                kExitBadJob);
+    throw JobError(job.file, "", "--function " + std::to_string(function) + ": the job has " + std::to_string(count) +
+                                     (by_controls ? " control points" : " cage vertices") + " (0.." +
+                                     std::to_string(count - 1) + ")");
   const auto& z = in.cage.z;
   const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
   const double step = std::max(x1 - x0, y1 - y0) / resolution;

@@ -1,6 +1,9 @@
 #include "pipeline/planar_inputs.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
@@ -31,7 +34,16 @@ Eigen::VectorXcd read_cage_obj(const std::string& path) {
       v.emplace_back(x, y);
     } else if (tag == "l" && order.empty()) {
       std::string tok;
-      while (ls >> tok) order.push_back(std::stoi(tok.substr(0, tok.find('/'))) - 1);
+      while (ls >> tok) {
+        // An index is a positive integer (optionally `i/t`); std::stoi threw an uncaught "stoi" on `nan`.
+        const std::string digits = tok.substr(0, tok.find('/'));
+        char* end = nullptr;
+        errno = 0;
+        const long i = std::strtol(digits.c_str(), &end, 10);
+        if (digits.empty() || *end != '\0' || errno == ERANGE || i < 1 || i > 1000000000)
+          throw InputError(path, "line " + std::to_string(lineno) + ": bad polyline index '" + tok + "'");
+        order.push_back(static_cast<int>(i) - 1);
+      }
       if (order.size() > 1 && order.front() == order.back()) order.pop_back();  // closed polyline
     }
   }
@@ -60,9 +72,12 @@ PlanarInputs load_planar_inputs(const Job& job) {
   // Refuse a density that would make a coordinate matrix beyond memory before anyone waits for it:
   // a triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K.
   if (p.mesh.empty()) {
-    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density);
+    // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density),
+    // and the |g'| check holds derivative coordinates of up to 20,000 points beside K: without both
+    // terms such a cage passed the check and was killed for memory (23 GB) instead of refused.
+    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + double(in.cage.z.size());
     const double columns = (p.method == "p2p" || p.method == "mls") ? double(p.controls.size()) : double(in.cage.z.size());
-    const double bytes = estimate * columns * (p.precision == "float" ? 8.0 : 16.0);
+    const double bytes = (estimate + std::min(estimate, 20000.0)) * columns * (p.precision == "float" ? 8.0 : 16.0);
     if (estimate > kMaxShapePoints || bytes > kMaxCoordinateBytes)
       throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
                                                std::to_string(static_cast<long long>(estimate)) +
@@ -74,6 +89,12 @@ PlanarInputs load_planar_inputs(const Job& job) {
     const auto inside = inside_cage(in.cage, p.controls);
     for (Eigen::Index i = 0; i < inside.size(); ++i)
       if (!inside[i]) throw JobError(job.file, "/controls/" + std::to_string(i), "control point lies outside the cage");
+    // MLS fits a similarity (2 complex unknowns): refused here with the field named, not deep in mls.cpp.
+    if (p.method == "mls") {
+      bool distinct = false;
+      for (Eigen::Index i = 1; i < p.controls.size() && !distinct; ++i) distinct = p.controls[i] != p.controls[0];
+      if (!distinct) throw JobError(job.file, "/controls", "MLS needs at least 2 distinct control points");
+    }
   }
   if (!p.image.empty()) {
     in.image = read_image(p.image);
