@@ -13,9 +13,8 @@ int export_command(const std::string& job_file, const ExportOptions& options) {
   } else if (options.what == "coords") {
     export_coordinate_function(job, options.function, options.resolution, options.output);
   } else {
-    throw Error("export anchors: anchors exist for the context method (examples, thesis 2.4), which this "
-                "version does not provide",
-                kExitBadJob);
+    throw JobError(job.file, "", "export anchors: anchors exist for the context method (examples, thesis 2.4), "
+                                 "which this version does not provide");
   }
   log_info("wrote " + options.output);
   return kExitOk;

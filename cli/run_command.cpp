@@ -25,6 +25,10 @@ int run_command(const std::string& job_file, const RunOptions& options) {
                 s.frames_written, s.frames_written == 1 ? "" : "s", s.frames_skipped, s.frames_failed,
                 s.seconds, where.c_str());
   log_info(line);
+  // Every frame failed: the run is an error, so it ends on an error line naming the cause (the first
+  // failure, which names its input file), printed even with --quiet.
+  if (s.frames_failed > 0 && s.exit_code() != kExitFramesFailed && !s.failures.empty())
+    std::fprintf(stderr, "deform: every frame failed; %s\n", s.failures.front().c_str());
   return s.exit_code();
 }
 
