@@ -80,8 +80,9 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
   job.file = file;
   job.dir = fs::absolute(dir).lexically_normal().string();
   JsonObject top(JsonValue(j, file, ""));
-  top.find("$schema");
-  top.find("description");
+  // Free text, but text: a typo'd object or array here must not pass silently either.
+  for (const char* text_field : {"$schema", "description"})
+    if (auto v = top.find(text_field)) v->as_string();
   job.kind = top.get_choice("kind", {"skeletal", "planar"}, "");
   if (auto fr = top.find("frames")) {
     job.frames = fr->as_string();
