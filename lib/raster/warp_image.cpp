@@ -19,7 +19,7 @@ using i64 = std::int64_t;
 // every snapped vertex is an integer, which makes ownership exact: E_ab = -E_ba bit for bit.
 constexpr int kStep = 32, kHalf = 16;
 constexpr int kTile = 32;              // pixels per tile side: a 32x32x16 owner buffer stays in L2
-constexpr double kMaxCoord = 1 << 20;  // pixels; keeps every edge-function product inside int64
+constexpr double kMaxCoord = kMaxWarpCoordinate;
 
 i64 floor_div(i64 a, i64 b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 

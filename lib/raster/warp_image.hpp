@@ -8,6 +8,10 @@
 
 namespace deform {
 
+/// Largest |x| or |y| (pixels) of a destination vertex that warp_image draws: keeps every
+/// edge-function product of the fixed-point rasterizer inside int64.
+constexpr double kMaxWarpCoordinate = 1 << 20;
+
 /// Output frame and quality of warp_image.
 struct WarpOptions {
   int width = 0, height = 0;  ///< output frame in pixels
