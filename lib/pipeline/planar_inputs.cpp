@@ -75,7 +75,12 @@ PlanarInputs load_planar_inputs(const Job& job) {
     // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density),
     // and the |g'| check holds derivative coordinates of up to 20,000 points beside K: without both
     // terms such a cage passed the check and was killed for memory (23 GB) instead of refused.
-    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + double(in.cage.z.size());
+    // The boundary is refined to the density too: a long thin cage (one vertex at x = 2e9) has few
+    // interior points but 1e8 on its boundary, refused by the triangulation with no file named.
+    double perimeter = 0;
+    for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
+    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
+                            double(in.cage.z.size());
     const double columns = (p.method == "p2p" || p.method == "mls") ? double(p.controls.size()) : double(in.cage.z.size());
     const double bytes = (estimate + std::min(estimate, 20000.0)) * columns * (p.precision == "float" ? 8.0 : 16.0);
     if (estimate > kMaxShapePoints || bytes > kMaxCoordinateBytes)

@@ -3,6 +3,7 @@
 // one complex matrix-vector product maps every point, then the image is warped and written.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 
 #include "core/error.hpp"
@@ -148,7 +149,20 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
             : map_points(st->K, target);
     nlohmann::json r;
     r["map_ms"] = ms_since(t0);
-    if (!w.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the map produced non-finite points");
+    if (!w.allFinite())
+      throw RuntimeFailure(job.file + ": frame " + std::to_string(frame) + ": the map produced non-finite points");
+    // Checked before any output of the frame is written: a failure inside the rasterizer came after
+    // the OBJ, leaving a frame half written (targets at 1e308 did).
+    if (!job.output.image.empty()) {
+      Eigen::Index worst = 0;
+      const double reach = w.real().cwiseAbs().cwiseMax(w.imag().cwiseAbs()).maxCoeff(&worst);
+      if (reach > kMaxWarpCoordinate) {
+        char at[96];
+        std::snprintf(at, sizeof at, "(%.6g, %.6g)", w[worst].real(), w[worst].imag());
+        throw JobError(job.file, "/keys", "frame " + std::to_string(frame) + ": the mapped shape reaches " + at +
+                                              ", beyond the +-1048576 px the image warp draws; check the key targets");
+      }
+    }
     Eigen::MatrixXd xy(w.size(), 2);
     xy.col(0) = w.real();
     xy.col(1) = w.imag();
