@@ -164,6 +164,16 @@ TEST_CASE("degenerate cages, targets and controls") {
     j["keys"][1]["cage"] = {{60, 60}, {200, 60}, {200, 200}};
     add(base, cases, std::string(method) + ": a target with another count", j, {}, {2});
   }
+  // A target beyond the rasterizer's coordinate range failed inside the image warp, after the
+  // frame's OBJ was written, and named no file.
+  const std::size_t far_target = cases.size();
+  {
+    json j = horse_job("cauchy-green");
+    j["keys"][1]["cage"][0] = {1e308, 1e308};
+    add(base, cases, "a target vertex at 1e308", j, {}, {3});
+  }
+  // One cage vertex at x = 2^31: a long thin cage whose boundary alone needs 1e8 points.
+  add(base, cases, "a cage vertex at 2^31", with_cage(json::array({{2147483648.0, 60}, {200, 60}, {200, 200}, {60, 200}})), {}, {2});
   m = 0;
   for (const json& c : {json::array({{60, 60}, {150, 150}}), json::array({{130, 60}, {150, 150}}),
                         json::array({{100, 100}, {100, 100}}), json::array({{100, 100}}),
@@ -210,6 +220,9 @@ TEST_CASE("degenerate cages, targets and controls") {
   add(base, cases, "a cage of 20000 points", big, {}, {2});
   add(base, cases, "a cage around the whole image", with_cage(json::array({{-10, -10}, {500, -10}, {500, 500}, {-10, 500}})), {}, {0, 2});
   run_cases(cases);
+  CHECK(fs::exists(cases[far_target].outdir / "h.0001.obj"));
+  CHECK_FALSE(fs::exists(cases[far_target].outdir / "h.0002.obj"));  // no half-written frame
+  CHECK_FALSE(fs::exists(cases[far_target].outdir / "h.0002.exr"));
 }
 
 TEST_CASE("export coords with out-of-range function indices, export of a planar job's weights") {
