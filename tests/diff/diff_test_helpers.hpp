@@ -7,28 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "../mesh/test_helpers.hpp"
+
 #include "mesh/tri_mesh.hpp"
 
 namespace deform_test {
-
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name) {
-    path = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / ("diff-" + name);
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::filesystem::create_directories((path / name).parent_path());
-    std::ofstream(file(name), std::ios::binary) << text;
-    return file(name);
-  }
-};
 
 /// A flat n x n grid of unit squares in the plane z = 0, two triangles per square
 /// (v00 v10 v11) and (v00 v11 v01), vertex (i, j) at index j * (n + 1) + i.

@@ -10,7 +10,7 @@ using deform_test::grid_mesh;
 using deform_test::TempDir;
 
 TEST_CASE("mesh files: a moved vertex fails by default, thresholds relax it") {
-  TempDir t("mesh_files");
+  TempDir t("diff-mesh_files");
   const TriMesh a = grid_mesh(6);
   TriMesh b = a;
   b.V(10, 2) += 0.25;
@@ -37,7 +37,7 @@ TEST_CASE("mesh files: a moved vertex fails by default, thresholds relax it") {
 }
 
 TEST_CASE("mesh JSON keys and text summary") {
-  TempDir t("mesh_json");
+  TempDir t("diff-mesh_json");
   const TriMesh a = grid_mesh(6);
   TriMesh b = a;
   b.V(10, 2) += 0.25;
@@ -57,7 +57,7 @@ TEST_CASE("mesh JSON keys and text summary") {
 }
 
 TEST_CASE("mismatched counts and NaN vertices fail; unreadable meshes give 4") {
-  TempDir t("mesh_bad");
+  TempDir t("diff-mesh_bad");
   const TriMesh a = grid_mesh(4), c = grid_mesh(3);
   write_obj(t.file("a.obj"), a.V, a.F);
   write_obj(t.file("c.obj"), c.V, c.F);
@@ -82,7 +82,7 @@ TEST_CASE("mismatched counts and NaN vertices fail; unreadable meshes give 4") {
 }
 
 TEST_CASE("folders: pairs by name, a missing frame fails, other files are skipped") {
-  TempDir t("folders");
+  TempDir t("diff-folders");
   const TriMesh a = grid_mesh(3);
   for (const char* f :
        {"A/seq.0001.obj", "A/seq.0002.obj", "A/sub/seq.0003.obj", "B/seq.0001.obj", "B/sub/seq.0003.obj"}) {

@@ -28,7 +28,7 @@ std::vector<float> changed() {
 }  // namespace
 
 TEST_CASE("a known change of k pixels gives the closed-form mean, RMS and PSNR") {
-  TempDir t("image_known");
+  TempDir t("diff-image_known");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   const ImageDiff d = diff_images(t.file("a.exr"), t.file("b.exr"), 1e-6, 1e-6);
@@ -55,7 +55,7 @@ TEST_CASE("a known change of k pixels gives the closed-form mean, RMS and PSNR")
 }
 
 TEST_CASE("thresholds decide pass, warn and fail as idiff does") {
-  TempDir t("image_thresholds");
+  TempDir t("diff-image_thresholds");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   DiffThresholds th;  // defaults 1e-6: any change fails
@@ -86,7 +86,7 @@ TEST_CASE("thresholds decide pass, warn and fail as idiff does") {
 }
 
 TEST_CASE("image sizes, NaN pixels and unreadable files") {
-  TempDir t("image_errors");
+  TempDir t("diff-image_errors");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("small.exr"), W, H - 1, C, std::vector<float>(W * (H - 1) * C, 0.f));
   const DiffReport r = diff_paths(t.file("a.exr"), t.file("small.exr"));
@@ -109,7 +109,7 @@ TEST_CASE("image sizes, NaN pixels and unreadable files") {
 }
 
 TEST_CASE("image report JSON has idiff's figures") {
-  TempDir t("image_json");
+  TempDir t("diff-image_json");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   const nlohmann::json j = to_json(diff_paths(t.file("a.exr"), t.file("b.exr")));
@@ -130,7 +130,7 @@ TEST_CASE("EXR data windows: a cropped copy of the written pixels equals the ful
   // A: full 40 x 30 frame, zero except the block x 10..19, y 5..14. B: only that block stored, as a
   // 10 x 10 data window at (10, 5) of the same 40 x 30 display window. Outside a data window the
   // frame is 0, so the two are the same picture.
-  TempDir t("image_window");
+  TempDir t("diff-image_window");
   std::vector<float> full(W * H * C, 0.f), crop(10 * 10 * C);
   for (int y = 5; y < 15; ++y)
     for (int x = 10; x < 20; ++x)

@@ -1,6 +1,7 @@
 #pragma once
 // Scratch folders and small files for the mesh tests (nothing is committed: files are made here).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -21,10 +22,25 @@ struct TempDir {
   }
   std::string file(const std::string& name) const { return (path / name).string(); }
   std::string write(const std::string& name, const std::string& text) const {
+    std::filesystem::create_directories((path / name).parent_path());
     std::ofstream(file(name), std::ios::binary) << text;
     return file(name);
   }
 };
+
+/// CGAL's demo meshes (Debian libcgal-demo), extracted at test time (never committed). Empty if the
+/// package is missing.
+inline std::string cgal_mesh(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / "cgal";
+  const auto file = dir / "data" / "meshes" / name;
+  if (!std::filesystem::exists(file)) {
+    std::filesystem::create_directories(dir);
+    const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
+                            "' data/meshes/" + name + " 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) return "";
+  }
+  return file.string();
+}
 
 inline std::string shared(const std::string& rel) { return std::string(DEFORM_SHARED_DATA) + "/" + rel; }
 

@@ -52,22 +52,10 @@ static long openmesh_components(const OmTri& m) {
   return n;
 }
 
-static std::string cgal(const std::string& name) {
-  const auto dir = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / "cgal";
-  const auto file = dir / "data" / "meshes" / name;
-  if (!std::filesystem::exists(file)) {
-    std::filesystem::create_directories(dir);
-    const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
-                            "' data/meshes/" + name + " 2>/dev/null";
-    if (std::system(cmd.c_str()) != 0) return "";
-  }
-  return file.string();
-}
-
 TEST_CASE("boundary loops, boundary edges and components agree with OpenMesh's half-edges") {
   for (const char* name : {"elephant-with-holes.off", "holes.off", "blobby_3cc.off", "b9_mesh.off",
                            "boeing.off", "mech-holes-shark.off"}) {
-    const std::string f = cgal(name);
+    const std::string f = deform_test::cgal_mesh(name);
     if (f.empty()) {
       WARN("libcgal-dev demo data missing: skipped");
       return;

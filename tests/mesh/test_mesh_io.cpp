@@ -19,19 +19,6 @@ static std::string mesh_error(const std::string& path, const MeshReadOptions& op
   return "(no InputError)";
 }
 
-/// CGAL's demo meshes, extracted at test time (never committed). Empty if the package is missing.
-static std::string cgal_mesh(const std::string& name) {
-  static const std::filesystem::path dir = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / "cgal";
-  const auto file = dir / "data" / "meshes" / name;
-  if (!std::filesystem::exists(file)) {
-    std::filesystem::create_directories(dir);
-    const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
-                            "' data/meshes/" + name + " 2>/dev/null";
-    if (std::system(cmd.c_str()) != 0) return "";
-  }
-  return file.string();
-}
-
 // A unit square as two triangles: the smallest valid mesh for the broken variants below.
 static const char* kSquare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
 
@@ -100,7 +87,7 @@ TEST_CASE("the human loads in well under 100 ms") {
 }
 
 TEST_CASE("CGAL meshes: holes are reported as boundary loops, OFF and PLY read") {
-  const std::string holes = cgal_mesh("elephant-with-holes.off");
+  const std::string holes = deform_test::cgal_mesh("elephant-with-holes.off");
   if (holes.empty()) {
     WARN("libcgal-dev demo data missing: skipped");
     return;
@@ -119,7 +106,7 @@ TEST_CASE("CGAL meshes: holes are reported as boundary loops, OFF and PLY read")
   CHECK(((o.V - m.V).array().abs() <= 1.2e-7 * m.V.array().abs() + 1e-30).all());
   CHECK(o.F == m.F);
   // a closed mesh has no loops: the elephant without holes
-  const std::string closed = cgal_mesh("elephant.off");
+  const std::string closed = deform_test::cgal_mesh("elephant.off");
   MeshReport rc;
   MeshReadOptions oc;
   oc.report = &rc;
@@ -250,7 +237,7 @@ TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when a
 }
 
 TEST_CASE("CGAL's broken meshes: zero-area faces refused and repaired, shuffled orientation refused") {
-  const std::string deg = cgal_mesh("degtri_sliding.off");
+  const std::string deg = deform_test::cgal_mesh("degtri_sliding.off");
   if (deg.empty()) {
     WARN("libcgal-dev demo data missing: skipped");
     return;
@@ -270,13 +257,13 @@ TEST_CASE("CGAL's broken meshes: zero-area faces refused and repaired, shuffled 
   CHECK(m.F.rows() == 4);
   CHECK(rep.components == 2);  // faces 0,1 and 6,7 share no vertex once the sliver strip is gone
   // the shuffled cube has faces flipped at random: neighbours traverse shared edges the same way
-  CHECK_THAT(mesh_error(cgal_mesh("cube-shuffled.off")), Catch::Contains("inconsistent orientation"));
+  CHECK_THAT(mesh_error(deform_test::cgal_mesh("cube-shuffled.off")), Catch::Contains("inconsistent orientation"));
   // quads are split into fans: 6 quads -> 12 triangles, a closed manifold
   MeshReport q;
   MeshReadOptions qo;
   qo.report = &q;
-  CHECK(read_mesh(cgal_mesh("cube_quad.off"), qo).F.rows() == 12);
+  CHECK(read_mesh(deform_test::cgal_mesh("cube_quad.off"), qo).F.rows() == 12);
   CHECK(q.closed());
   // a point cloud is not a mesh
-  CHECK_THAT(mesh_error(cgal_mesh("b9.ply")), Catch::Contains("b9.ply: has no faces"));
+  CHECK_THAT(mesh_error(deform_test::cgal_mesh("b9.ply")), Catch::Contains("b9.ply: has no faces"));
 }
