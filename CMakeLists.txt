@@ -30,14 +30,25 @@ foreach(_t OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
   endif()
 endforeach()
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
+# CGAL (header-only in Debian 12): the constrained Delaunay triangulation of a cage's interior.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-get_filename_component(DEFORM_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(DEFORM_DATA_DIR "${CMAKE_SOURCE_DIR}/data")  # the data sets the repository carries (data/README.md)
 
 # One static library per module; dependencies run one way:
 #   core <- mesh, skinning, planar, raster <- job, diff <- pipeline <- cli
+# ISOLATE lists sources of the module built apart, as their own object library linked to ISOLATE_DEPS
+# only: the CGAL translation unit is the slowest of the build and needs CGAL's -frounding-math, which
+# must not reach the other sources; a change elsewhere in the module does not rebuild it.
 function(deform_module name)
-  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(M "" "" "DEPS;ISOLATE;ISOLATE_DEPS" ${ARGN})
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/${name}/*.cpp)
+  set(_iso)
+  foreach(_f ${M_ISOLATE})
+    list(REMOVE_ITEM _src ${CMAKE_SOURCE_DIR}/lib/${name}/${_f})
+    list(APPEND _iso ${CMAKE_SOURCE_DIR}/lib/${name}/${_f})
+  endforeach()
   if(NOT _src)  # a module still without sources builds as an empty library
     set(_src ${CMAKE_BINARY_DIR}/empty_${name}.cpp)
     file(WRITE ${_src} "// empty module\n")
@@ -45,6 +56,15 @@ function(deform_module name)
   add_library(deform_${name} STATIC ${_src})
   target_include_directories(deform_${name} PUBLIC ${CMAKE_SOURCE_DIR}/lib)
   target_link_libraries(deform_${name} PUBLIC ${M_DEPS})
+  if(_iso)
+    add_library(deform_${name}_isolated OBJECT ${_iso})
+    target_include_directories(deform_${name}_isolated PRIVATE ${CMAKE_SOURCE_DIR}/lib)
+    target_link_libraries(deform_${name}_isolated PRIVATE ${M_DEPS} ${M_ISOLATE_DEPS})
+    target_sources(deform_${name} PRIVATE $<TARGET_OBJECTS:deform_${name}_isolated>)
+    foreach(_d ${M_ISOLATE_DEPS})  # link only: their compile flags stay in the isolated sources
+      target_link_libraries(deform_${name} PRIVATE $<LINK_ONLY:${_d}>)
+    endforeach()
+  endif()
 endfunction()
 
 deform_module(core DEPS Eigen3::Eigen Threads::Threads)
@@ -52,7 +72,7 @@ target_compile_definitions(deform_core PUBLIC DEFORM_VERSION="${PROJECT_VERSION}
 deform_module(mesh DEPS deform_core OpenMeshCore OpenMeshTools)
 deform_module(skinning DEPS deform_core deform_mesh)
 target_include_directories(deform_skinning PUBLIC ${SPECTRA_INCLUDE_DIR})
-deform_module(planar DEPS deform_core)
+deform_module(planar DEPS deform_core ISOLATE triangulate_cage.cpp ISOLATE_DEPS CGAL::CGAL)
 deform_module(raster DEPS deform_core OpenImageIO::OpenImageIO)
 deform_module(diff DEPS deform_core deform_mesh deform_raster nlohmann_json::nlohmann_json)
 deform_module(job DEPS deform_core nlohmann_json::nlohmann_json)
@@ -69,7 +89,7 @@ if(DEFORM_BUILD_TESTS)
   add_library(deform_test_main STATIC tests/test_main.cpp)
   target_link_libraries(deform_test_main PUBLIC Catch2::Catch2)
   target_compile_definitions(deform_test_main PUBLIC
-    DEFORM_SHARED_DATA="${DEFORM_SHARED_DATA_DIR}"
+    DEFORM_DATA="${DEFORM_DATA_DIR}"
     DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     DEFORM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # tests/<module>/*.cpp -> one executable test_<module>, registered with ctest.

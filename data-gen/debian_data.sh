@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Extract the meshes that configs/ and tests use from Debian's libcgal-demo into out/data/
-# (never committed). Idempotent: existing files are kept.
+# (never committed). Idempotent: existing files are kept. Run by scripts/demo.sh and scripts/test.sh.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 dest="$top/out/data"
 tarball=/usr/share/doc/libcgal-dev/data.tar.gz
-[ -f "$tarball" ] || { echo "missing $tarball: apt-get install libcgal-demo" >&2; exit 1; }
+[ -f "$tarball" ] || { echo "missing $tarball: run scripts/install_deps.sh (Debian package libcgal-demo)" >&2; exit 1; }
 mkdir -p "$dest"
 for m in armadillo; do
   if [ ! -f "$dest/$m.off" ]; then

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libspectra-dev libcli11-dev nlohmann-json3-dev
   libopenmesh-dev libopenimageio-dev catch2
+  openimageio-tools  # libopenimageio-dev's CMake config exports its tools as imported targets (/usr/bin/iconvert ...) but does not depend on them
   libcgal-dev        # planar: constrained Delaunay triangulation of the cage interior; ARAP baseline
   libcgal-demo       # test data: armadillo and broken meshes (holes, zero-area faces)
   python3-skimage    # test data: horse.png, logo.png, astronaut.png

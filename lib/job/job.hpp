@@ -95,6 +95,7 @@ struct Job {
   std::string kind;       ///< skeletal | planar
   std::string frames;     ///< default frame spec; empty = every frame the poses/keys define
   std::string cache_dir;  ///< stage cache folder (absolute)
+  std::string inputs_from;  ///< `inputs_from`: the command that makes generated inputs, named when one is missing
   OutputSpec output;
   SkeletalJob skeletal;
   PlanarJob planar;

@@ -6,12 +6,13 @@
 
 namespace deform {
 
-/// Resolve a path field against the job folder and check that the file exists.
-std::string input_path(const JsonValue& v, const std::string& dir);
+struct Job;
+/// Resolve a path field against the job folder (`job.dir`) and check that the file exists; a missing
+/// file's message names `job.inputs_from`, the command that makes it, when the job gives one.
+std::string input_path(const JsonValue& v, const Job& job);
 /// Resolve an output path field against the job folder (the file need not exist).
 std::string output_path(const JsonValue& v, const std::string& dir);
 
-struct Job;
 class JsonObject;
 void parse_skeletal(const JsonObject& top, Job& job);
 void parse_planar(const JsonObject& top, Job& job);

@@ -10,12 +10,14 @@ namespace fs = std::filesystem;
 
 namespace deform {
 
-std::string input_path(const JsonValue& v, const std::string& dir) {
+std::string input_path(const JsonValue& v, const Job& job) {
   const std::string s = v.as_string();
   if (s.empty()) v.fail("expected a file name, found an empty string");
-  const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(dir) / s;
+  const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : fs::path(job.dir) / s;
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) v.fail("file not found: " + p.lexically_normal().string());
+  if (!fs::is_regular_file(p, ec))
+    v.fail("file not found: " + p.lexically_normal().string() +
+           (job.inputs_from.empty() ? "" : " (this job's generated inputs are made by: " + job.inputs_from + ")"));
   return p.lexically_normal().string();
 }
 
@@ -83,6 +85,8 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
   // Free text, but text: a typo'd object or array here must not pass silently either.
   for (const char* text_field : {"$schema", "description"})
     if (auto v = top.find(text_field)) v->as_string();
+  // Read before any input path, so that a missing generated input names the command that makes it.
+  if (auto v = top.find("inputs_from")) job.inputs_from = v->as_string();
   job.kind = top.get_choice("kind", {"skeletal", "planar"}, "");
   if (auto fr = top.find("frames")) {
     job.frames = fr->as_string();

@@ -21,8 +21,8 @@ Eigen::VectorXcd points(const JsonValue& v, size_t min_count) {
 
 void parse_planar(const JsonObject& top, Job& job) {
   PlanarJob& p = job.planar;
-  if (auto im = top.find("image")) p.image = input_path(*im, job.dir);
-  if (auto m = top.find("mesh")) p.mesh = input_path(*m, job.dir);
+  if (auto im = top.find("image")) p.image = input_path(*im, job);
+  if (auto m = top.find("mesh")) p.mesh = input_path(*m, job);
   if (p.image.empty() && p.mesh.empty() && !job.output.image.empty())
     top.get("image").fail("an image output needs a source \"image\"");
   p.method = top.get_choice("method", {"cauchy-green", "szego", "p2p", "mls"}, "cauchy-green");
@@ -34,7 +34,7 @@ void parse_planar(const JsonObject& top, Job& job) {
     const auto obj = co.find("obj");
     if (bool(pts) == bool(obj)) cv.fail("give exactly one of \"points\" or \"obj\"");
     if (pts) p.cage = points(*pts, 3);
-    else p.cage_obj = input_path(*obj, job.dir);
+    else p.cage_obj = input_path(*obj, job);
     co.finish();
   }
   if (auto c = top.find("controls")) p.controls = points(*c, 1);

@@ -41,13 +41,13 @@ void parse_selectors(const JsonValue& v, SkeletalJob& s) {
   if (s.selectors.empty()) v.fail("expected at least one handle selector");
 }
 
-void parse_poses(const JsonValue& v, const std::string& dir, SkeletalJob& s) {
+void parse_poses(const JsonValue& v, const Job& job, SkeletalJob& s) {
   JsonObject o(v);
   const auto dmat = o.find("dmat");
   const auto keys = o.find("keys");
   if (bool(dmat) == bool(keys)) v.fail("give exactly one of \"dmat\" (quaternions) or \"keys\" (rotation vectors)");
   if (dmat) {
-    s.pose_dmat = input_path(*dmat, dir);
+    s.pose_dmat = input_path(*dmat, job);
     s.pose_ramp = o.get_int("ramp", 0);
     if (s.pose_ramp < 0) o.get("ramp").fail("expected a frame count >= 0");
     s.first_frame = o.get_int("first_frame", 1);
@@ -97,11 +97,11 @@ void parse_poses(const JsonValue& v, const std::string& dir, SkeletalJob& s) {
 
 void parse_skeletal(const JsonObject& top, Job& job) {
   SkeletalJob& s = job.skeletal;
-  s.rest = input_path(top.get("rest"), job.dir);
+  s.rest = input_path(top.get("rest"), job);
   s.repair = top.get_bool("repair", false);
   const JsonValue sk = top.get("skeleton");
   if (sk.is_string()) {
-    s.skeleton = input_path(sk, job.dir);
+    s.skeleton = input_path(sk, job);
   } else {
     JsonObject so(sk);
     const JsonValue joints = so.get("joints");
@@ -119,9 +119,9 @@ void parse_skeletal(const JsonObject& top, Job& job) {
     so.finish();
   }
   const JsonValue h = top.get("handles");
-  if (h.is_string()) s.handles = input_path(h, job.dir);
+  if (h.is_string()) s.handles = input_path(h, job);
   else parse_selectors(h, s);
-  parse_poses(top.get("poses"), job.dir, s);
+  parse_poses(top.get("poses"), job, s);
   s.method = top.get_choice("method", {"poisson", "lbs", "dqs", "context"}, "poisson");
   s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");
   s.root = top.get_int("root", -1);
@@ -131,7 +131,7 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   if (auto ex = top.find("examples")) {
     for (const JsonValue& e : ex->elements()) {
       JsonObject eo(e);
-      s.examples.push_back({input_path(eo.get("mesh"), job.dir), input_path(eo.get("pose"), job.dir)});
+      s.examples.push_back({input_path(eo.get("mesh"), job), input_path(eo.get("pose"), job)});
       eo.finish();
     }
   }

@@ -46,7 +46,7 @@ std::string snprintf_obj(const TriMesh& m) {
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 15;
   const std::string scratch = argc > 2 ? argv[2] : "/tmp";
-  const TriMesh human = read_mesh(DEFORM_SHARED_DATA "/skinning/context-aware/rest.obj");
+  const TriMesh human = read_mesh(DEFORM_DATA "/skinning/context-aware/rest.obj");
   size_t ours_bytes = 0, base_bytes = 0;
   const double ours = median_ms(repeats, [&] { ours_bytes = format_obj(human.V, human.F).size(); });
   const double base = median_ms(repeats, [&] { base_bytes = snprintf_obj(human).size(); });

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   int frames = 394;
   for (int a = 1; a + 1 < argc; ++a)
     if (!std::strcmp(argv[a], "--frames")) frames = std::atoi(argv[a + 1]);
-  const std::string dir = DEFORM_SHARED_DATA "/skinning/context-aware/";
+  const std::string dir = DEFORM_DATA "/skinning/context-aware/";
   const TriMesh rest = read_mesh(dir + "rest.obj");
   const Skeleton skel = make_skeleton(read_tgf(dir + "skeleton.tgf"), dir + "skeleton.tgf");
   const Eigen::VectorXi handles =

@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   set_thread_count(threads);
   std::printf("| module | data | measurement | median | unit | notes |\n|---|---|---|---|---|---|\n");
   row("setup", "threads", threads, "", "repeats " + std::to_string(g_repeats));
-  const std::string data = std::string(DEFORM_SHARED_DATA) + "/skinning";
+  const std::string data = std::string(DEFORM_DATA) + "/skinning";
   try {
     // Timings: the human with its own animation.
     Rig human = load_set("human", data + "/context-aware");

@@ -13,7 +13,7 @@ using deform::read_file_bytes;
 using deform::write_text_atomic;
 
 namespace {
-const std::string kData = DEFORM_SHARED_DATA "/skinning";
+const std::string kData = DEFORM_DATA "/skinning";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("cli-" + name);

@@ -58,7 +58,7 @@ TEST_CASE("closest point on a triangle matches the plane/segment reference in ev
 }
 
 TEST_CASE("the AABB tree finds the same distances as brute force on a real mesh") {
-  const TriMesh hand = read_mesh(std::string(DEFORM_SHARED_DATA) + "/skinning/hand/rest.obj");
+  const TriMesh hand = read_mesh(std::string(DEFORM_DATA) + "/skinning/hand/rest.obj");
   const TriangleTree tree(hand.V, hand.F);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(-1, 1);
@@ -101,7 +101,7 @@ TEST_CASE("one vertex moved by 0.25 gives the closed-form figures") {
 }
 
 TEST_CASE("Hausdorff of a real mesh against a displaced copy agrees with brute force") {
-  const TriMesh a = read_mesh(std::string(DEFORM_SHARED_DATA) + "/skinning/hand/rest.obj");
+  const TriMesh a = read_mesh(std::string(DEFORM_DATA) + "/skinning/hand/rest.obj");
   TriMesh b = a;
   for (Eigen::Index i = 0; i < b.V.rows(); ++i) b.V(i, 0) += 0.002 * std::sin(37.0 * b.V(i, 1));
   // one-sided tree distance over the first 300 vertices vs brute force over all faces
@@ -136,7 +136,7 @@ TEST_CASE("different counts, different faces and NaN vertices are reported") {
 
 TEST_CASE("mesh diff figures do not depend on the thread count") {
   // DESIGN.md section 5: runs are deterministic for any thread count
-  const TriMesh a = read_mesh(std::string(DEFORM_SHARED_DATA) + "/skinning/hand/rest.obj");
+  const TriMesh a = read_mesh(std::string(DEFORM_DATA) + "/skinning/hand/rest.obj");
   TriMesh b = a;
   for (Eigen::Index i = 0; i < b.V.rows(); ++i) b.V(i, 2) += 0.001 * std::cos(11.0 * b.V(i, 0));
   deform::set_thread_count(1);

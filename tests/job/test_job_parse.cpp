@@ -9,7 +9,7 @@ using namespace deform;
 using nlohmann::json;
 
 namespace {
-const std::string kData = DEFORM_SHARED_DATA "/skinning/context-aware";
+const std::string kData = DEFORM_DATA "/skinning/context-aware";
 
 json skeletal_job() {
   return json{{"kind", "skeletal"},

@@ -55,12 +55,12 @@ TEST_CASE("DMAT write then read is bit-exact, including awkward doubles") {
 
 TEST_CASE("the shared skinning DMAT files read with the documented shapes") {
   // counts from data/skinning/FORMAT.md: 18,453 human vertices, 28 bones, 394 frames
-  const Eigen::MatrixXd H = read_dmat(deform_test::shared("skinning/context-aware/handles.dmat"));
+  const Eigen::MatrixXd H = read_dmat(deform_test::data_file("skinning/context-aware/handles.dmat"));
   CHECK(H.rows() == 18453);
   CHECK(H.cols() == 1);
   CHECK(H.minCoeff() == -1);
   CHECK(H.maxCoeff() == 27);
-  const Eigen::MatrixXd P = read_dmat(deform_test::shared("skinning/context-aware/pose.dmat"));
+  const Eigen::MatrixXd P = read_dmat(deform_test::data_file("skinning/context-aware/pose.dmat"));
   CHECK(P.cols() == 4);
   CHECK(P.rows() == 28 * 394);
   // every row a unit quaternion: an independent check that the column-major order is right

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace deform_test {
@@ -28,8 +29,9 @@ struct TempDir {
   }
 };
 
-/// CGAL's demo meshes (Debian libcgal-demo), extracted at test time (never committed). Empty if the
-/// package is missing.
+/// CGAL's demo meshes (Debian libcgal-demo, installed by scripts/install_deps.sh), extracted at test
+/// time (never committed). Throws, failing the test with the reason, if the package or the mesh is missing:
+/// a test whose data is absent must not pass.
 inline std::string cgal_mesh(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(DEFORM_BINARY_DIR) / "test-tmp" / "cgal";
   const auto file = dir / "data" / "meshes" / name;
@@ -37,11 +39,13 @@ inline std::string cgal_mesh(const std::string& name) {
     std::filesystem::create_directories(dir);
     const std::string cmd = "tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + dir.string() +
                             "' data/meshes/" + name + " 2>/dev/null";
-    if (std::system(cmd.c_str()) != 0) return "";
+    if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(file))
+      throw std::runtime_error("test data missing: " + name + " from /usr/share/doc/libcgal-dev/data.tar.gz "
+                               "(Debian package libcgal-demo; run scripts/install_deps.sh)");
   }
   return file.string();
 }
 
-inline std::string shared(const std::string& rel) { return std::string(DEFORM_SHARED_DATA) + "/" + rel; }
+inline std::string data_file(const std::string& rel) { return std::string(DEFORM_DATA) + "/" + rel; }
 
 }  // namespace deform_test

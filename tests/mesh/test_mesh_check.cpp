@@ -56,10 +56,6 @@ TEST_CASE("boundary loops, boundary edges and components agree with OpenMesh's h
   for (const char* name : {"elephant-with-holes.off", "holes.off", "blobby_3cc.off", "b9_mesh.off",
                            "boeing.off", "mech-holes-shark.off"}) {
     const std::string f = deform_test::cgal_mesh(name);
-    if (f.empty()) {
-      WARN("libcgal-dev demo data missing: skipped");
-      return;
-    }
     INFO(name);
     OmTri om;
     omerr().disable();

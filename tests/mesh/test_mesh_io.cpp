@@ -34,7 +34,7 @@ TEST_CASE("the three skinning meshes load with the counts of FORMAT.md") {
     MeshReport rep;
     MeshReadOptions opt;
     opt.report = &rep;
-    const TriMesh m = read_mesh(deform_test::shared(c.file), opt);
+    const TriMesh m = read_mesh(deform_test::data_file(c.file), opt);
     INFO(c.file);
     CHECK(m.V.rows() == c.v);
     CHECK(m.F.rows() == c.f);
@@ -45,7 +45,7 @@ TEST_CASE("the three skinning meshes load with the counts of FORMAT.md") {
 
 TEST_CASE("the human's first and last records are read exactly, and its tiny faces are kept") {
   // values copied from the text of rest.obj (first `v` line and last `f` line)
-  const TriMesh m = read_mesh(deform_test::shared("skinning/context-aware/rest.obj"));
+  const TriMesh m = read_mesh(deform_test::data_file("skinning/context-aware/rest.obj"));
   MeshReport rep = check_mesh(m);
   // smallest face of the human: area 3.6e-7, a real face that a zero-area test must not refuse
   CHECK(rep.min_face_area > 3e-7);
@@ -58,10 +58,10 @@ TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
   for (const char* f :
        {"skinning/context-aware/rest.obj", "skinning/hand/rest.obj", "skinning/cylinder/rest.obj"}) {
     INFO(f);
-    const TriMesh a = read_mesh(deform_test::shared(f));
+    const TriMesh a = read_mesh(deform_test::data_file(f));
     MeshReadOptions om;
     om.use_openmesh = true;
-    const TriMesh b = read_mesh(deform_test::shared(f), om);
+    const TriMesh b = read_mesh(deform_test::data_file(f), om);
     REQUIRE(a.V.rows() == b.V.rows());
     REQUIRE(a.F.rows() == b.F.rows());
     CHECK(a.F == b.F);
@@ -69,7 +69,7 @@ TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
     CHECK(((a.V - b.V).array().abs() <= 1.2e-7 * a.V.array().abs() + 1e-30).all());
   }
   // deform's parser gives the nearest double to the file's text (first `v` line of hand/rest.obj)
-  const TriMesh h = read_mesh(deform_test::shared("skinning/hand/rest.obj"));
+  const TriMesh h = read_mesh(deform_test::data_file("skinning/hand/rest.obj"));
   CHECK(h.V(0, 0) == 0.013411);
   CHECK(h.V(0, 1) == -0.798051);
   CHECK(h.V(0, 2) == -0.081061);
@@ -77,7 +77,7 @@ TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
 
 TEST_CASE("the human loads in well under 100 ms") {
   // not a benchmark: a guard against an accidental quadratic step (measured ~10 ms)
-  const std::string f = deform_test::shared("skinning/context-aware/rest.obj");
+  const std::string f = deform_test::data_file("skinning/context-aware/rest.obj");
   read_mesh(f);  // warm the page cache
   const auto t0 = std::chrono::steady_clock::now();
   const TriMesh m = read_mesh(f);
@@ -88,10 +88,6 @@ TEST_CASE("the human loads in well under 100 ms") {
 
 TEST_CASE("CGAL meshes: holes are reported as boundary loops, OFF and PLY read") {
   const std::string holes = deform_test::cgal_mesh("elephant-with-holes.off");
-  if (holes.empty()) {
-    WARN("libcgal-dev demo data missing: skipped");
-    return;
-  }
   MeshReport rep;
   MeshReadOptions opt;
   opt.report = &rep;
@@ -238,10 +234,6 @@ TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when a
 
 TEST_CASE("CGAL's broken meshes: zero-area faces refused and repaired, shuffled orientation refused") {
   const std::string deg = deform_test::cgal_mesh("degtri_sliding.off");
-  if (deg.empty()) {
-    WARN("libcgal-dev demo data missing: skipped");
-    return;
-  }
   // degtri_sliding.off: faces 2..5 lie on the line y = 0 (read from the file's 8 vertices)
   CHECK_THAT(mesh_error(deg), Catch::Contains("degtri_sliding.off: face 2 (3 2 4) has zero area") &&
                                   Catch::Contains("and 3 more problems"));

@@ -24,7 +24,7 @@ static bool bit_equal(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 /// The human with every coordinate perturbed to a full-precision double (a deformed frame).
 static TriMesh perturbed_human() {
-  TriMesh m = read_mesh(deform_test::shared("skinning/context-aware/rest.obj"));
+  TriMesh m = read_mesh(deform_test::data_file("skinning/context-aware/rest.obj"));
   for (Eigen::Index i = 0; i < m.V.rows(); ++i)
     for (int k = 0; k < 3; ++k) m.V(i, k) = m.V(i, k) * (1.0 + 1.0 / 3.0) + std::sqrt(2.0) * 1e-3 * k;
   return m;

@@ -19,7 +19,7 @@ static std::string tgf_error(const std::string& path) {
 TEST_CASE("the hand's TGF reads despite garbage extra columns") {
   // hand/skeleton.tgf: 21 joints, 20 bones (FORMAT.md); line 2 is
   // `2 0.10546931 -0.57479244 -0.084241846 2.7982368e+199 ...`, first bone line `6 7`
-  const TgfSkeleton s = read_tgf(deform_test::shared("skinning/hand/skeleton.tgf"));
+  const TgfSkeleton s = read_tgf(deform_test::data_file("skinning/hand/skeleton.tgf"));
   REQUIRE(s.joints.rows() == 21);
   REQUIRE(s.bones.rows() == 20);
   CHECK(s.joints(1, 0) == 0.10546931);
@@ -30,8 +30,8 @@ TEST_CASE("the hand's TGF reads despite garbage extra columns") {
 }
 
 TEST_CASE("the human and cylinder TGFs have the documented bone counts") {
-  CHECK(read_tgf(deform_test::shared("skinning/context-aware/skeleton.tgf")).bones.rows() == 28);
-  const TgfSkeleton c = read_tgf(deform_test::shared("skinning/cylinder/skeleton.tgf"));
+  CHECK(read_tgf(deform_test::data_file("skinning/context-aware/skeleton.tgf")).bones.rows() == 28);
+  const TgfSkeleton c = read_tgf(deform_test::data_file("skinning/cylinder/skeleton.tgf"));
   CHECK(c.bones.rows() == 2);
   CHECK(c.joints.rows() == 3);
   CHECK(c.bones(1, 0) == 0);

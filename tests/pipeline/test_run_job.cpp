@@ -17,7 +17,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kCyl = DEFORM_SHARED_DATA "/skinning/cylinder";
+const std::string kCyl = DEFORM_DATA "/skinning/cylinder";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / name;

@@ -16,7 +16,7 @@
 using namespace deform;
 
 namespace {
-const std::string kData = std::string(DEFORM_SHARED_DATA) + "/skinning/";
+const std::string kData = std::string(DEFORM_DATA) + "/skinning/";
 
 struct Set {
   TriMesh mesh;
