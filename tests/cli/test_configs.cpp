@@ -141,3 +141,37 @@ TEST_CASE("giraffe: P2P keeps the inner leg in place where MLS drags it along (F
   CHECK(inner_motion["p2p"] < 4.0);
   CHECK(inner_motion["mls"] > 2.5 * inner_motion["p2p"]);
 }
+
+// A user's clone holds only the repository: every input a config reads is a committed file under data/,
+// a file of an installed Debian package (/usr/...), or a generated file under out/ whose config names the
+// command that makes it (inputs_from); nothing points outside the checkout.
+TEST_CASE("every config reads only the repository, Debian packages, or generated inputs it names the maker of") {
+  const fs::path src = fs::weakly_canonical(fs::path(DEFORM_SOURCE_DIR));
+  const fs::path configs = src / "configs";
+  int inputs = 0;
+  for (const auto& e : fs::directory_iterator(configs)) {
+    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
+    INFO(e.path().string());
+    const nlohmann::json j = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
+    std::vector<std::string> files;
+    for (const char* k : {"rest", "skeleton", "handles", "image", "mesh"})
+      if (j.contains(k) && j[k].is_string()) files.push_back(j[k]);
+    if (j.contains("poses") && j["poses"].contains("dmat")) files.push_back(j["poses"]["dmat"]);
+    if (j.contains("examples"))
+      for (const auto& x : j["examples"])
+        for (const char* k : {"mesh", "pose"})
+          if (x.contains(k) && x[k].is_string()) files.push_back(x[k]);
+    for (const auto& f : files) {
+      const fs::path p = fs::weakly_canonical(fs::path(f).is_absolute() ? fs::path(f) : configs / f);
+      INFO(p.string());
+      const std::string s = p.string();
+      const bool in_data = s.rfind((src / "data").string() + "/", 0) == 0;
+      const bool debian = s.rfind("/usr/", 0) == 0;
+      const bool generated = s.rfind((src / "out").string() + "/", 0) == 0 || s.rfind((src / "build").string() + "/", 0) == 0;
+      CHECK((in_data || debian || generated));
+      if (generated) CHECK(j.contains("inputs_from"));
+      ++inputs;
+    }
+  }
+  CHECK(inputs > 20);
+}

@@ -167,3 +167,16 @@ TEST_CASE("rotation-vector keys accept bones by index and full rotation lists") 
   CHECK(job.skeletal.keys[1].bones == std::vector<int>{0, 1});
   CHECK(job.skeletal.keys[1].rotations[1].z() == 360.0);
 }
+
+TEST_CASE("a missing generated input names the command that makes it (inputs_from)") {
+  json j = skeletal_job();
+  j["rest"] = "../../out/data/never-made.off";
+  const std::string plain = error_of(j);
+  CHECK_THAT(plain, Catch::Contains("/rest: file not found:") && Catch::Contains("never-made.off"));
+  CHECK_THAT(plain, !Catch::Contains("made by"));
+  j["inputs_from"] = "bash data-gen/debian_data.sh";
+  CHECK_THAT(error_of(j), Catch::Contains("never-made.off (this job's generated inputs are made by: bash "
+                                          "data-gen/debian_data.sh)"));
+  j["inputs_from"] = json::array({"x"});
+  CHECK_THAT(error_of(j), Catch::Contains("/inputs_from"));
+}
