@@ -1,5 +1,13 @@
 #include "core/blob.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/content_hash.hpp"
@@ -7,36 +15,67 @@
 
 namespace deform {
 namespace {
-constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '1'};
+constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '2'};
+constexpr size_t kAlign = 64;  // entry data starts at a multiple of this file offset (SIMD loads)
 
-template <typename M>
-std::vector<char> bytes_of(const M& m) {
-  std::vector<char> out(sizeof(typename M::Scalar) * m.size());
-  if (!out.empty()) std::memcpy(out.data(), m.data(), out.size());
-  return out;
-}
-template <typename M>
-M matrix_of(const std::vector<char>& d, int64_t rows, int64_t cols) {
-  M m(rows, cols);
-  if (!d.empty()) std::memcpy(m.data(), d.data(), d.size());
-  return m;
-}
+size_t padded(size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 void append(std::string& s, const void* p, size_t n) { s.append(static_cast<const char*>(p), n); }
+
+size_t scalar_bytes(char type) {
+  switch (type) {
+    case 'd': return sizeof(double);
+    case 'f': return sizeof(float);
+    case 'i': return sizeof(int32_t);
+    case 'c': return sizeof(std::complex<double>);
+    case 'z': return sizeof(std::complex<float>);
+    case 't': return 1;
+    default: return 0;
+  }
+}
+const char* type_name(char type) {
+  switch (type) {
+    case 'd': return "double";
+    case 'f': return "float";
+    case 'i': return "int32";
+    case 'c': return "complex double";
+    case 'z': return "complex float";
+    case 't': return "text";
+    default: return "unknown";
+  }
+}
+
+// A 64-byte-aligned heap buffer shared by the entries that point into it.
+std::shared_ptr<const void> aligned_buffer(const void* src, size_t bytes, char** out) {
+  void* p = std::aligned_alloc(kAlign, padded(bytes == 0 ? 1 : bytes));
+  if (!p) throw std::bad_alloc();
+  if (bytes) std::memcpy(p, src, bytes);
+  *out = static_cast<char*>(p);
+  return std::shared_ptr<const void>(p, [](const void* q) { std::free(const_cast<void*>(q)); });
+}
+
+template <typename T>
+bool all_finite(const char* data, size_t count) {
+  const T* v = reinterpret_cast<const T*>(data);
+  bool ok = true;  // no early exit: a branch-free pass the compiler vectorizes
+  for (size_t i = 0; i < count; ++i) ok &= std::isfinite(v[i]);
+  return ok;
+}
 }  // namespace
 
-#define DEFORM_BLOB_PUT(T, code)                                  \
-  void Blob::put(const std::string& name, const T& m) {           \
-    entries_[name] = Entry{code, m.rows(), m.cols(), bytes_of(m)}; \
-  }
-DEFORM_BLOB_PUT(Eigen::MatrixXd, 'd')
-DEFORM_BLOB_PUT(Eigen::MatrixXf, 'f')
-DEFORM_BLOB_PUT(Eigen::MatrixXi, 'i')
-DEFORM_BLOB_PUT(Eigen::MatrixXcd, 'c')
-DEFORM_BLOB_PUT(Eigen::MatrixXcf, 'z')
-#undef DEFORM_BLOB_PUT
+void Blob::put_bytes(const std::string& name, char type, int64_t rows, int64_t cols, const void* data, size_t bytes) {
+  Entry e;
+  e.type = type;
+  e.rows = rows;
+  e.cols = cols;
+  e.bytes = bytes;
+  char* p = nullptr;
+  e.storage = aligned_buffer(data, bytes, &p);
+  e.data = p;
+  entries_[name] = std::move(e);
+}
 
 void Blob::put(const std::string& name, const std::string& text) {
-  entries_[name] = Entry{'t', static_cast<int64_t>(text.size()), 1, std::vector<char>(text.begin(), text.end())};
+  put_bytes(name, 't', static_cast<int64_t>(text.size()), 1, text.data(), text.size());
 }
 
 const Blob::Entry& Blob::find(const std::string& name, char type) const {
@@ -46,33 +85,37 @@ const Blob::Entry& Blob::find(const std::string& name, char type) const {
   return it->second;
 }
 
-Eigen::MatrixXd Blob::get_d(const std::string& n) const {
-  const Entry& e = find(n, 'd');
-  return matrix_of<Eigen::MatrixXd>(e.data, e.rows, e.cols);
-}
-Eigen::MatrixXf Blob::get_f(const std::string& n) const {
-  const Entry& e = find(n, 'f');
-  return matrix_of<Eigen::MatrixXf>(e.data, e.rows, e.cols);
-}
-Eigen::MatrixXi Blob::get_i(const std::string& n) const {
-  const Entry& e = find(n, 'i');
-  return matrix_of<Eigen::MatrixXi>(e.data, e.rows, e.cols);
-}
-Eigen::MatrixXcd Blob::get_cd(const std::string& n) const {
-  const Entry& e = find(n, 'c');
-  return matrix_of<Eigen::MatrixXcd>(e.data, e.rows, e.cols);
-}
-Eigen::MatrixXcf Blob::get_cf(const std::string& n) const {
-  const Entry& e = find(n, 'z');
-  return matrix_of<Eigen::MatrixXcf>(e.data, e.rows, e.cols);
-}
 std::string Blob::get_text(const std::string& n) const {
   const Entry& e = find(n, 't');
-  return std::string(e.data.begin(), e.data.end());
+  return std::string(e.data, e.bytes);
+}
+
+int64_t Blob::rows(const std::string& name) const {
+  auto it = entries_.find(name);
+  return it == entries_.end() ? -1 : it->second.rows;
+}
+
+std::string Blob::mismatch_of(const std::string& name, char type, int64_t rows, int64_t cols) const {
+  auto it = entries_.find(name);
+  if (it == entries_.end()) return "entry '" + name + "' is missing";
+  const Entry& e = it->second;
+  if (e.type != type)
+    return "entry '" + name + "' holds " + type_name(e.type) + " values, expected " + type_name(type);
+  if ((rows >= 0 && e.rows != rows) || (cols >= 0 && e.cols != cols))
+    return "entry '" + name + "' is " + std::to_string(e.rows) + " x " + std::to_string(e.cols) + ", expected " +
+           (rows >= 0 ? std::to_string(rows) : "any") + " x " + (cols >= 0 ? std::to_string(cols) : "any");
+  bool finite = true;
+  if (type == 'd' || type == 'c') finite = all_finite<double>(e.data, e.bytes / sizeof(double));
+  if (type == 'f' || type == 'z') finite = all_finite<float>(e.data, e.bytes / sizeof(float));
+  if (!finite) return "entry '" + name + "' holds a non-finite value";
+  return "";
 }
 
 std::string Blob::serialize() const {
+  size_t total = 16;
+  for (const auto& [name, e] : entries_) total = padded(total + 8 + name.size() + 1 + 24) + e.bytes;
   std::string s;
+  s.reserve(total + 8);
   append(s, kMagic, 8);
   const int64_t count = static_cast<int64_t>(entries_.size());
   append(s, &count, 8);
@@ -83,26 +126,27 @@ std::string Blob::serialize() const {
     s.push_back(e.type);
     append(s, &e.rows, 8);
     append(s, &e.cols, 8);
-    const int64_t bytes = static_cast<int64_t>(e.data.size());
+    const int64_t bytes = static_cast<int64_t>(e.bytes);
     append(s, &bytes, 8);
-    append(s, e.data.data(), e.data.size());
+    s.append(padded(s.size()) - s.size(), '\0');
+    append(s, e.data, e.bytes);
   }
   const uint64_t sum = hash_bytes(s.data(), s.size());
   append(s, &sum, 8);
   return s;
 }
 
-bool Blob::deserialize(const std::string& s) {
+bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage) {
   entries_.clear();
-  if (s.size() < 24 || std::memcmp(s.data(), kMagic, 8) != 0) return false;
+  if (size < 24 || std::memcmp(s, kMagic, 8) != 0) return false;
   uint64_t sum;
-  std::memcpy(&sum, s.data() + s.size() - 8, 8);
-  const size_t body = s.size() - 8;
-  if (hash_bytes(s.data(), body) != sum) return false;
+  std::memcpy(&sum, s + size - 8, 8);
+  const size_t body = size - 8;
+  if (hash_bytes(s, body) != sum) return false;
   size_t pos = 8;
   auto read = [&](void* out, size_t n) {
-    if (pos + n > body) return false;
-    std::memcpy(out, s.data() + pos, n);
+    if (n > body - pos) return false;
+    std::memcpy(out, s + pos, n);
     pos += n;
     return true;
   };
@@ -110,22 +154,77 @@ bool Blob::deserialize(const std::string& s) {
   if (!read(&count, 8) || count < 0) return false;
   for (int64_t i = 0; i < count; ++i) {
     int64_t len;
-    if (!read(&len, 8) || len < 0 || pos + static_cast<size_t>(len) > body) return false;
-    std::string name = s.substr(pos, static_cast<size_t>(len));
+    if (!read(&len, 8) || len < 0 || static_cast<uint64_t>(len) > body - pos) return false;
+    std::string name(s + pos, static_cast<size_t>(len));
     pos += static_cast<size_t>(len);
     Entry e;
     int64_t bytes;
     if (!read(&e.type, 1) || !read(&e.rows, 8) || !read(&e.cols, 8) || !read(&bytes, 8)) return false;
-    if (bytes < 0 || pos + static_cast<size_t>(bytes) > body) return false;
-    e.data.assign(s.data() + pos, s.data() + pos + bytes);
-    pos += static_cast<size_t>(bytes);
-    entries_[name] = std::move(e);
+    // The byte count must be exactly rows x cols scalars of the type: sizes that disagree with the
+    // data would make every view read past its entry.
+    const size_t scalar = scalar_bytes(e.type);
+    if (scalar == 0 || bytes < 0 || e.rows < 0 || e.cols < 0) return false;
+    if (e.rows > 0 && static_cast<uint64_t>(e.cols) > static_cast<uint64_t>(bytes) / scalar / static_cast<uint64_t>(e.rows))
+      return false;
+    if (static_cast<uint64_t>(e.rows) * static_cast<uint64_t>(e.cols) * scalar != static_cast<uint64_t>(bytes))
+      return false;
+    const size_t start = padded(pos);
+    if (start > body || static_cast<uint64_t>(bytes) > body - start) return false;
+    e.data = s + start;
+    e.bytes = static_cast<size_t>(bytes);
+    e.storage = storage;
+    pos = start + e.bytes;
+    entries_[std::move(name)] = std::move(e);
   }
   if (pos != body) {
     entries_.clear();
     return false;
   }
   return true;
+}
+
+bool Blob::deserialize(const std::string& bytes) {
+  char* p = nullptr;
+  auto storage = aligned_buffer(bytes.data(), bytes.size(), &p);
+  return parse(p, bytes.size(), storage);
+}
+
+BlobLoad Blob::load_file(const std::string& path, std::string* why) {
+  entries_.clear();
+  auto fail = [&](BlobLoad status, int err) {
+    if (why) *why = std::strerror(err);
+    return status;
+  };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return fail(errno == ENOENT ? BlobLoad::kMissing : BlobLoad::kUnreadable, errno);
+  struct stat st;
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    return fail(BlobLoad::kUnreadable, err);
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return fail(BlobLoad::kUnreadable, S_ISDIR(st.st_mode) ? EISDIR : EINVAL);
+  }
+  const size_t size = static_cast<size_t>(st.st_size);
+  if (size < 24) {
+    ::close(fd);
+    if (why) *why = "too short";
+    return BlobLoad::kCorrupt;
+  }
+  // MAP_POPULATE: the checksum reads every page next; populating up front costs one kernel call
+  // instead of one minor fault per 4 KB page.
+  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  const int map_err = errno;
+  ::close(fd);  // the mapping keeps the file
+  if (map == MAP_FAILED) return fail(BlobLoad::kUnreadable, map_err);
+  std::shared_ptr<const void> storage(map, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+  if (!parse(static_cast<const char*>(map), size, storage)) {
+    if (why) *why = "checksum or layout mismatch";
+    return BlobLoad::kCorrupt;
+  }
+  return BlobLoad::kOk;
 }
 
 }  // namespace deform

@@ -1,45 +1,94 @@
 #pragma once
 // A checksummed binary container of named dense matrices: the stage-cache file format.
-// Layout: "DFMBLOB1", entry count, entries (name, scalar type, rows, cols, data), then a 64-bit
-// checksum of everything before it. A truncated or corrupt file fails the checksum and is rejected.
+// Layout ("DFMBLOB2"): magic, entry count, entries (name, scalar type, rows, cols, byte count, zero
+// padding to a 64-byte file offset, data), then a 64-bit checksum of everything before it. A
+// truncated or corrupt file fails the checksum and is rejected.
+//
+// A blob loaded from a file maps it (read-only, shared with the page cache) and its entries are views
+// into the mapping: a farm task reading a 150 MB coordinate matrix copies nothing. The checksum pass
+// over the mapping stays (it also faults the pages in, which the first frame would pay anyway).
+// Copies of a Blob share its storage; views stay valid while any copy lives.
 #include <Eigen/Core>
 #include <complex>
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
-#include <vector>
 
 namespace deform {
 
+/// Scalar type codes of blob entries, and the matrix types they hold.
+template <typename M> struct BlobType;
+template <> struct BlobType<Eigen::MatrixXd> { static constexpr char code = 'd'; };
+template <> struct BlobType<Eigen::MatrixXf> { static constexpr char code = 'f'; };
+template <> struct BlobType<Eigen::MatrixXi> { static constexpr char code = 'i'; };
+template <> struct BlobType<Eigen::MatrixXcd> { static constexpr char code = 'c'; };
+template <> struct BlobType<Eigen::MatrixXcf> { static constexpr char code = 'z'; };
+
+/// How reading a blob file went.
+enum class BlobLoad { kOk, kMissing, kUnreadable, kCorrupt };
+
 class Blob {
  public:
-  void put(const std::string& name, const Eigen::MatrixXd& m);
-  void put(const std::string& name, const Eigen::MatrixXf& m);
-  void put(const std::string& name, const Eigen::MatrixXi& m);
-  void put(const std::string& name, const Eigen::MatrixXcd& m);
-  void put(const std::string& name, const Eigen::MatrixXcf& m);
+  void put(const std::string& name, const Eigen::MatrixXd& m) { put_matrix(name, m); }
+  void put(const std::string& name, const Eigen::MatrixXf& m) { put_matrix(name, m); }
+  void put(const std::string& name, const Eigen::MatrixXi& m) { put_matrix(name, m); }
+  void put(const std::string& name, const Eigen::MatrixXcd& m) { put_matrix(name, m); }
+  void put(const std::string& name, const Eigen::MatrixXcf& m) { put_matrix(name, m); }
   void put(const std::string& name, const std::string& text);
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
+
+  /// A read-only view of entry `name` (no copy); valid while this blob or a copy of it lives.
+  /// @tparam M  Eigen::MatrixXd, MatrixXf, MatrixXi, MatrixXcd or MatrixXcf
   /// @throws RuntimeFailure if the entry is missing or holds another scalar type
-  Eigen::MatrixXd get_d(const std::string& name) const;
-  Eigen::MatrixXf get_f(const std::string& name) const;
-  Eigen::MatrixXi get_i(const std::string& name) const;
-  Eigen::MatrixXcd get_cd(const std::string& name) const;
-  Eigen::MatrixXcf get_cf(const std::string& name) const;
+  template <typename M>
+  Eigen::Map<const M> view(const std::string& name) const {
+    const Entry& e = find(name, BlobType<M>::code);
+    return Eigen::Map<const M>(reinterpret_cast<const typename M::Scalar*>(e.data), e.rows, e.cols);
+  }
+  /// Copies of entries. @throws RuntimeFailure if the entry is missing or holds another scalar type
+  Eigen::MatrixXd get_d(const std::string& name) const { return view<Eigen::MatrixXd>(name); }
+  Eigen::MatrixXf get_f(const std::string& name) const { return view<Eigen::MatrixXf>(name); }
+  Eigen::MatrixXi get_i(const std::string& name) const { return view<Eigen::MatrixXi>(name); }
+  Eigen::MatrixXcd get_cd(const std::string& name) const { return view<Eigen::MatrixXcd>(name); }
+  Eigen::MatrixXcf get_cf(const std::string& name) const { return view<Eigen::MatrixXcf>(name); }
   std::string get_text(const std::string& name) const;
+
+  /// Why entry `name` does not fit what a reader expects, or "" if it does: present, of type M,
+  /// `rows` by `cols` (-1: any), every value finite (floating types).
+  template <typename M>
+  std::string mismatch(const std::string& name, int64_t rows, int64_t cols) const {
+    return mismatch_of(name, BlobType<M>::code, rows, cols);
+  }
+  /// The rows of an entry (-1 if absent), to check one entry's size against another's.
+  int64_t rows(const std::string& name) const;
 
   std::string serialize() const;
   /// @return false (and leaves the blob empty) if the bytes are not a complete, intact blob
   bool deserialize(const std::string& bytes);
+  /// Map the file read-only and check it: kMissing if there is no such file, kUnreadable if it
+  /// cannot be opened or read (permissions, a directory; `why` says what), kCorrupt if it is not a
+  /// complete, intact blob. The blob is left empty unless kOk.
+  BlobLoad load_file(const std::string& path, std::string* why = nullptr);
 
  private:
   struct Entry {
-    char type;  // 'd' double, 'f' float, 'i' int32, 'c' complex<double>, 'z' complex<float>, 't' text
+    char type = 0;  // 'd' double, 'f' float, 'i' int32, 'c' complex<double>, 'z' complex<float>, 't' text
     int64_t rows = 0, cols = 0;
-    std::vector<char> data;
+    const char* data = nullptr;  // into storage
+    size_t bytes = 0;
+    std::shared_ptr<const void> storage;  // the mapping or the buffer `data` points into
   };
   std::map<std::string, Entry> entries_;
   const Entry& find(const std::string& name, char type) const;
+  std::string mismatch_of(const std::string& name, char type, int64_t rows, int64_t cols) const;
+  void put_bytes(const std::string& name, char type, int64_t rows, int64_t cols, const void* data, size_t bytes);
+  template <typename M>
+  void put_matrix(const std::string& name, const M& m) {
+    put_bytes(name, BlobType<M>::code, m.rows(), m.cols(), m.data(), sizeof(typename M::Scalar) * m.size());
+  }
+  bool parse(const char* p, size_t size, const std::shared_ptr<const void>& storage);
 };
 
 }  // namespace deform

@@ -34,6 +34,34 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Why a loaded planar-coordinates entry does not fit the job, or "": every matrix of the method
+// present with its type, finite, and sized against the cage (n vertices), the controls (p) and the
+// entry's own point count m; face indices within the points. (A face index past the points crashed
+// a run with SIGSEGV; K one column short gave wrong frames with exit 0.)
+std::string planar_entry_mismatch(const Blob& b, const PlanarJob& p, int64_t n, int64_t controls) {
+  using Eigen::MatrixXcd;
+  std::string why = b.mismatch<MatrixXcd>("points", -1, 1);
+  if (!why.empty()) return why;
+  const int64_t m = b.rows("points");
+  if (!(why = b.mismatch<Eigen::MatrixXi>("F", -1, 3)).empty()) return why;
+  const auto F = b.view<Eigen::MatrixXi>("F");
+  if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= m)) return "entry 'F' has a face index outside the points";
+  const bool mls = p.method == "mls", p2p = p.method == "p2p";
+  const int64_t k_cols = (mls || p2p) ? controls : n;
+  why = p.precision == "float" ? b.mismatch<Eigen::MatrixXcf>("K", m, k_cols) : b.mismatch<MatrixXcd>("K", m, k_cols);
+  if (!why.empty()) return why;
+  if (mls || p2p) {
+    if (!(why = b.mismatch<MatrixXcd>("Kc", controls, mls ? controls : n)).empty()) return why;
+  }
+  if (!mls) {
+    if (!(why = b.mismatch<MatrixXcd>("D1", -1, n)).empty()) return why;
+    if (b.rows("D1") > m) return "entry 'D1' has more rows than there are points";
+  }
+  if (p.method == "szego" && !(why = b.mismatch<MatrixXcd>("M", n, n)).empty()) return why;
+  if (p2p && !(why = b.mismatch<MatrixXcd>("P", n, controls)).empty()) return why;
+  return "";
+}
+
 }  // namespace
 
 PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
@@ -51,7 +79,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   key.add(static_cast<int64_t>(p.szego_samples));
   key.add(in->controls.data(), sizeof(std::complex<double>) * in->controls.size());
   if (!p.mesh.empty()) key.add_file(p.mesh);
-  const Blob blob = cache.get_or_compute("planar-coordinates", key, [&] {
+  const Blob blob = cache.get_or_compute(kPlanarCoordinatesStage, key, [&] {
     Blob b;
     Eigen::VectorXcd z;
     Eigen::MatrixXi F;
@@ -97,23 +125,30 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
     if (p.precision == "float") b.put("K", Eigen::MatrixXcf(K.cast<std::complex<float>>()));
     else b.put("K", K);
     return b;
-  });
+  }, [&](const Blob& b) { return planar_entry_mismatch(b, p, in->cage.z.size(), in->controls.size()); });
+  // The large matrices (K, D1) are views into the cache entry (a mapped file on a hit): a farm task
+  // pays no copy of them; the small ones are copied.
+  using CMap = Eigen::Map<const Eigen::MatrixXcd>;
+  using FMap = Eigen::Map<const Eigen::MatrixXcf>;
   struct State {
+    Blob blob;  // owns what the views point into
     Eigen::VectorXcd z;
     Eigen::MatrixXi F;
-    Eigen::MatrixXcd K, Kc, D1, M, P;
-    Eigen::MatrixXcf Kf;
+    CMap K{nullptr, 0, 0}, D1{nullptr, 0, 0};
+    FMap Kf{nullptr, 0, 0};
+    Eigen::MatrixXcd Kc, M, P;
     Eigen::MatrixXd uv;
     std::shared_ptr<BoundaryFit> fit;  // cage methods: Cauchy-Green limits at boundary samples
     std::shared_ptr<MipPyramid> pyramid;
   };
   auto st = std::make_shared<State>();
+  st->blob = blob;
   st->z = blob.get_cd("points");
   st->F = blob.get_i("F");
-  if (p.precision == "float") st->Kf = blob.get_cf("K");
-  else st->K = blob.get_cd("K");
+  if (p.precision == "float") new (&st->Kf) FMap(blob.view<Eigen::MatrixXcf>("K"));
+  else new (&st->K) CMap(blob.view<Eigen::MatrixXcd>("K"));
   if (blob.has("Kc")) st->Kc = blob.get_cd("Kc");
-  if (blob.has("D1")) st->D1 = blob.get_cd("D1");
+  if (blob.has("D1")) new (&st->D1) CMap(blob.view<Eigen::MatrixXcd>("D1"));
   if (p.method == "cauchy-green" || p.method == "szego") st->fit = std::make_shared<BoundaryFit>(make_boundary_fit(in->cage));
   if (blob.has("M")) st->M = blob.get_cd("M");
   if (blob.has("P")) st->P = blob.get_cd("P");

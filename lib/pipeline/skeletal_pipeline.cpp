@@ -39,12 +39,18 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   key.add(static_cast<int64_t>(pre.in.skeleton.bone_count()));
   const std::string source = s.handles.empty() ? job.file : s.handles;
   std::optional<SkeletalDeformer> solved;
-  const Blob blob = cache.get_or_compute("skeletal-fields", key, [&] {
-    solved.emplace(pre.in.rest, pre.in.skeleton, pre.in.handles, opt, source);
-    Blob b;
-    b.put("W", solved->fields().W);
-    return b;
-  });
+  // A loaded entry must hold one finite weight per vertex and bone (a wrong-sized W was refused as
+  // bad input, an infinite one gave NaN frames): anything else is recomputed.
+  const int64_t vertices = pre.in.rest.V.rows(), bones = pre.in.skeleton.bone_count();
+  const Blob blob = cache.get_or_compute(
+      kSkeletalFieldsStage, key,
+      [&] {
+        solved.emplace(pre.in.rest, pre.in.skeleton, pre.in.handles, opt, source);
+        Blob b;
+        b.put("W", solved->fields().W);
+        return b;
+      },
+      [&](const Blob& b) { return b.mismatch<Eigen::MatrixXd>("W", vertices, bones); });
   pre.rig = solved ? std::make_shared<const SkeletalDeformer>(std::move(*solved))
                    : std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles,
                                                               blob.get_d("W"), opt, source);

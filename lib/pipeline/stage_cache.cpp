@@ -11,41 +11,58 @@ namespace fs = std::filesystem;
 
 namespace deform {
 
-std::string StageCache::file_for(const std::string& stage, const ContentHash& key) const {
+std::string StageCache::file_for(const StageId& stage, const ContentHash& key) const {
   ContentHash k = key;
   k.add(std::string_view(version()));
-  k.add(std::string_view(stage));
-  return (fs::path(dir_) / (stage + "-" + k.hex() + ".deformcache")).string();
+  k.add(std::string_view(stage.name));
+  k.add(static_cast<int64_t>(stage.revision));
+  return (fs::path(dir_) / (std::string(stage.name) + "-" + k.hex() + ".deformcache")).string();
 }
 
-Blob StageCache::get_or_compute(const std::string& stage, const ContentHash& key,
-                                const std::function<Blob()>& compute) {
+Blob StageCache::get_or_compute(const StageId& stage, const ContentHash& key, const std::function<Blob()>& compute,
+                                const BlobCheck& check) {
   if (dir_.empty()) {
     ++stats_.misses;
     return compute();
   }
   const std::string file = file_for(stage, key);
-  std::error_code ec;
-  if (fs::is_regular_file(file, ec)) {
-    Blob blob;
-    std::string bytes;
-    try {
-      bytes = read_file_bytes(file);
-    } catch (const Error&) {
+  Blob blob;
+  std::string why;
+  switch (blob.load_file(file, &why)) {
+    case BlobLoad::kOk: {
+      const std::string misfit = check ? check(blob) : std::string();
+      if (misfit.empty()) {
+        ++stats_.hits;
+        log_verbose("cache hit: " + file);
+        return blob;
+      }
+      ++stats_.mismatched;
+      log_warning("cache file " + file + " does not fit the job (" + misfit + "); recomputing " + stage.name);
+      break;
     }
-    if (blob.deserialize(bytes)) {
-      ++stats_.hits;
-      log_verbose("cache hit: " + file);
-      return blob;
-    }
-    ++stats_.corrupt;
-    log_warning("cache file " + file + " is corrupt or truncated; recomputing " + stage);
+    case BlobLoad::kMissing:
+      break;
+    case BlobLoad::kUnreadable:
+      ++stats_.unreadable;
+      log_warning("cache file " + file + " is unreadable (" + why + "); recomputing " + stage.name);
+      break;
+    case BlobLoad::kCorrupt:
+      ++stats_.corrupt;
+      log_warning("cache file " + file + " is corrupt or truncated; recomputing " + stage.name);
+      break;
   }
   ++stats_.misses;
-  Blob blob = compute();
-  // Atomic: a farm task reading the cache never sees a half-written file from another task.
-  write_text_atomic(file, blob.serialize());
-  log_verbose("cache store: " + file);
+  blob = compute();
+  // Atomic: a farm task reading the cache never sees a half-written file from another task (and a
+  // reader's mapping of the old file stays valid: the rename replaces the name, not the inode).
+  // A failed store (a full disk, a directory in the way) costs the next task a recompute, not this
+  // run its result.
+  try {
+    write_text_atomic(file, blob.serialize());
+    log_verbose("cache store: " + file);
+  } catch (const Error& e) {
+    log_warning(std::string("could not store the cache entry: ") + e.what());
+  }
   return blob;
 }
 

@@ -115,5 +115,11 @@ Eigen::VectorXcd map_points(const Eigen::MatrixXcd& K, const Eigen::VectorXcd& c
 Eigen::VectorXcf map_points(const Eigen::MatrixXcf& K, const Eigen::VectorXcf& c) {
   return map_rows<float>(K, c);
 }
+Eigen::VectorXcd map_points(const Eigen::Map<const Eigen::MatrixXcd>& K, const Eigen::VectorXcd& c) {
+  return map_rows<double>(K, c);
+}
+Eigen::VectorXcf map_points(const Eigen::Map<const Eigen::MatrixXcf>& K, const Eigen::VectorXcf& c) {
+  return map_rows<float>(K, c);
+}
 
 }  // namespace deform

@@ -26,7 +26,7 @@ FitError fit_error(const BoundaryFit& fit, const Eigen::VectorXcd& target, const
   return e;
 }
 
-DerivativeRange derivative_range(const Eigen::MatrixXcd& D1, const Eigen::VectorXcd& c) {
+DerivativeRange derivative_range(const Eigen::Ref<const Eigen::MatrixXcd>& D1, const Eigen::VectorXcd& c) {
   const Eigen::VectorXd a = (D1 * c).cwiseAbs();
   DerivativeRange r;
   if (a.size() == 0) return r;

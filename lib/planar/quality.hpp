@@ -42,7 +42,7 @@ struct DerivativeRange {
 
 /// @param D1  m by n first-derivative coordinates (cauchy_green_d1) of the shape points
 /// @param c   n coefficients
-DerivativeRange derivative_range(const Eigen::MatrixXcd& D1, const Eigen::VectorXcd& c);
+DerivativeRange derivative_range(const Eigen::Ref<const Eigen::MatrixXcd>& D1, const Eigen::VectorXcd& c);
 
 /// Indices of the points not within 1e-12 * cage_scale of a cage vertex: derivative coordinates are
 /// singular at the vertices, so per-frame |g'| figures use these points.

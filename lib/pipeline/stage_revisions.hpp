@@ -1,0 +1,27 @@
+#pragma once
+// The algorithm revision of every cached stage. A stage's cache key carries its name, its revision
+// and the tool version, so that a farm's shared cache filled before a numerical fix is never reused
+// after it, while a release that changes nothing a stage computes keeps its entries (the version
+// string alone would either keep stale entries between releases or throw every entry away).
+//
+// WHEN TO BUMP: change a stage's revision in the same commit as any change that alters the numbers
+// it stores (its formulas, quadrature, solver, tolerances, the entries it writes or their layout),
+// not for changes that only affect what is done with a loaded entry. Write why, one line per bump.
+// The Blob file format has its own version in its magic (core/blob.hpp); older files read as corrupt.
+
+namespace deform {
+
+struct StageId {
+  const char* name;  ///< also the cache file's prefix
+  int revision;
+};
+
+/// Planar coordinate matrices (Cauchy-Green K, |g'| samples D1, Szegő M, P2P P and Kc, MLS).
+///   1: first revision with per-stage keys.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 1};
+
+/// Skeletal harmonic influence fields W (eq. 2.1).
+///   1: first revision with per-stage keys.
+inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
+
+}  // namespace deform
