@@ -2,7 +2,9 @@
 // The `deform` subcommands; each returns the process exit code. Errors propagate to main().
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "pipeline/farm_plan.hpp"
 #include "pipeline/run_job.hpp"
 
 namespace deform::cli {
@@ -27,6 +29,19 @@ struct ExportOptions {
   int resolution = 512;
   std::string cache_dir;
 };
+/// `deform plan JOB --chunk N [--json]`: the farm task list (docs/FARM.md).
+int plan_command(const std::string& job_file, PlanOptions options, bool json);
+
+/// `deform report merge -o OUT REPORT...`: per-chunk reports combined into one.
+int report_merge_command(const std::string& output, const std::vector<std::string>& inputs);
+
+/// Block SIGTERM/SIGINT in every thread and handle them on one thread: remove the temporaries being
+/// written, exit 128 + signal. Call first in main(), before any thread starts.
+void install_stop_signals();
+
+/// Exit code of a `deform diff` usage error: distinct from 2, which diff returns for a real difference.
+constexpr int kExitDiffUsage = 5;
+
 /// `deform export weights|anchors|coords JOB -o FILE`
 int export_command(const std::string& job_file, const ExportOptions& options);
 

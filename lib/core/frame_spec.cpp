@@ -22,11 +22,14 @@ bool read_int(const std::string& s, size_t& pos, long long& out) {
   return true;
 }
 
+std::string range_text(long long a, long long b) {
+  return a == b ? std::to_string(a) : std::to_string(a) + "-" + std::to_string(b);
+}
+
 }  // namespace
 
-std::vector<int> parse_frame_spec(const std::string& spec) {
-  std::vector<int> frames;
-  std::set<int> seen;
+std::vector<FrameRange> parse_frame_ranges(const std::string& spec) {
+  std::vector<FrameRange> ranges;
   if (spec.empty()) throw Error("frame spec is empty", kExitBadJob);
   size_t start = 0;
   while (start <= spec.size()) {
@@ -52,14 +55,67 @@ std::vector<int> parse_frame_spec(const std::string& spec) {
     }
     const long long limit = 100000000;
     if (a < -limit || b > limit) bad(spec, item, "is out of the frame range +-1e8");
-    if ((b - a) / step > 10000000) bad(spec, item, "names more than 1e7 frames");
-    for (long long f = a; f <= b; f += step) {
-      if (seen.insert(static_cast<int>(f)).second) frames.push_back(static_cast<int>(f));
-    }
+    ranges.push_back({a, a + (b - a) / step * step, step, item});
     start = comma + 1;
     if (comma == spec.size()) break;
   }
+  return ranges;
+}
+
+std::vector<int> parse_frame_spec(const std::string& spec) {
+  std::vector<int> frames;
+  std::set<int> seen;
+  const std::vector<FrameRange> ranges = parse_frame_ranges(spec);
+  for (const FrameRange& r : ranges)
+    if ((r.last - r.first) / r.step > 10000000) bad(spec, r.item, "names more than 1e7 frames");
+  for (const FrameRange& r : ranges)
+    for (long long f = r.first; f <= r.last; f += r.step)
+      if (seen.insert(static_cast<int>(f)).second) frames.push_back(static_cast<int>(f));
   return frames;
+}
+
+void check_frames_defined(const std::string& spec, const std::vector<int>& defined, const std::string& where) {
+  const std::vector<FrameRange> ranges = parse_frame_ranges(spec);
+  if (defined.empty()) throw Error(where + ": the job defines no frames", kExitBadJob);
+  const long long lo = defined.front(), hi = defined.back();
+  std::vector<std::string> outside;
+  long long count = 0;
+  for (const FrameRange& r : ranges) {
+    // The part below the job's span, then the part above it, each as one range of the item's frames.
+    if (r.first < lo) {
+      const long long end = std::min(r.last, lo - 1);
+      const long long last_in = r.first + (end - r.first) / r.step * r.step;
+      outside.push_back(range_text(r.first, last_in) + (r.step > 1 && last_in > r.first ? "x" + std::to_string(r.step) : ""));
+      count += (last_in - r.first) / r.step + 1;
+    }
+    if (r.last > hi) {
+      long long begin = std::max(r.first, hi + 1);
+      begin = r.first + (begin - r.first + r.step - 1) / r.step * r.step;
+      if (begin <= r.last) {
+        outside.push_back(range_text(begin, r.last) + (r.step > 1 && r.last > begin ? "x" + std::to_string(r.step) : ""));
+        count += (r.last - begin) / r.step + 1;
+      }
+    }
+  }
+  if (outside.empty()) return;
+  std::string list;
+  for (size_t i = 0; i < outside.size() && i < 5; ++i) list += (i ? ", " : "") + outside[i];
+  if (outside.size() > 5) list += ", ...";
+  throw Error(where + ": frame spec '" + spec + "' names " + std::to_string(count) + " frame" +
+                  (count == 1 ? "" : "s") + " the job does not define (" + list + "); the job's frames are " +
+                  range_text(lo, hi),
+              kExitBadJob);
+}
+
+std::string format_frame_spec(const std::vector<int>& frames) {
+  std::string out;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    out += (out.empty() ? "" : ",") + range_text(frames[i], frames[j]);
+    i = j + 1;
+  }
+  return out;
 }
 
 }  // namespace deform

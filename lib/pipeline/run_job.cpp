@@ -1,9 +1,11 @@
 #include "pipeline/run_job.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <new>
 #include <set>
 
 #include "core/atomic_file.hpp"
@@ -13,6 +15,8 @@
 #include "core/output_pattern.hpp"
 #include "core/parallel.hpp"
 #include "core/version.hpp"
+#include "pipeline/frame_manifest.hpp"
+#include "pipeline/job_checks.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,9 +28,28 @@ int RunSummary::exit_code() const {
 }
 
 std::vector<int> resolve_frames(const Job& job, const RunOptions& options) {
-  if (!options.frames.empty()) return parse_frame_spec(options.frames);
-  if (!job.frames.empty()) return parse_frame_spec(job.frames);
-  return job_frames(job);
+  const std::string& spec = !options.frames.empty() ? options.frames : job.frames;
+  const std::vector<int> defined = job_frames(job);
+  if (spec.empty()) return defined;
+  // Checked on the spec's ranges before expanding it: `1-10000000` on a 394-pose job is refused at
+  // once instead of failing ten million frames one by one.
+  check_frames_defined(spec, defined, !options.frames.empty() ? "--frames" : job.file + ": /frames");
+  return parse_frame_spec(spec);
+}
+
+std::string report_path(const Job& job, const RunOptions& options, const std::vector<int>& frames) {
+  std::string path = options.report.empty() ? job.output.report : options.report;
+  const std::string token = "{frames}";
+  const size_t at = path.find(token);
+  if (at == std::string::npos) return path;
+  int lo = 0, hi = 0;
+  if (!frames.empty()) {
+    lo = *std::min_element(frames.begin(), frames.end());
+    hi = *std::max_element(frames.begin(), frames.end());
+  }
+  char range[64];
+  std::snprintf(range, sizeof range, "%04d-%04d", lo, hi);
+  return path.replace(at, token.size(), range);
 }
 
 std::vector<std::string> frame_outputs(const Job& job, int frame) {
@@ -36,22 +59,50 @@ std::vector<std::string> frame_outputs(const Job& job, int frame) {
   return out;
 }
 
+std::vector<FrameOutcome> solve_frames(const std::vector<int>& frames, const std::function<nlohmann::json(int)>& solve,
+                                       const std::function<void()>& on_done) {
+  std::vector<FrameOutcome> outcomes(frames.size());
+  std::mutex done_mutex;
+  // Frames are independent: several run at once (each frame's own parallel loops then run serially),
+  // and every frame's outputs depend on nothing but the frame, so files are identical for any thread
+  // count. A frame that throws anything at all is a failed frame; the others go on.
+  parallel_tasks(static_cast<long>(frames.size()), [&](long i) {
+    FrameOutcome& o = outcomes[static_cast<size_t>(i)];
+    const int f = frames[static_cast<size_t>(i)];
+    try {
+      o.report = solve(f);
+    } catch (const Error& e) {
+      o.error = e.what();
+      o.code = e.exit_code();
+    } catch (const std::bad_alloc&) {
+      o.error = "out of memory";
+      o.code = kExitFailure;
+    } catch (const std::exception& e) {
+      o.error = std::string("internal error: ") + e.what();
+      o.code = kExitFailure;
+    } catch (...) {
+      o.error = "internal error: unknown exception";
+      o.code = kExitFailure;
+    }
+    if (!o.error.empty()) log_warning("frame " + std::to_string(f) + " failed: " + o.error);
+    std::lock_guard<std::mutex> lock(done_mutex);
+    if (on_done) on_done();
+  });
+  return outcomes;
+}
+
 RunSummary run_job(const Job& job, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   RunSummary summary;
   const std::vector<int> frames = options.last_stage == Stage::kSolve ? resolve_frames(job, options) : std::vector<int>{};
   summary.frames_total = static_cast<int>(frames.size());
-  // Two frames writing one file would race on a farm; refuse a pattern without a frame token.
-  if (frames.size() > 1) {
-    for (const std::string& p : {job.output.mesh, job.output.image})
-      if (!p.empty() && !has_frame_token(p))
-        throw JobError(job.file, "/output", "pattern '" + p + "' has no frame token (#, @ or %04d) but " +
-                                                std::to_string(frames.size()) + " frames are requested");
-  }
+  const std::string report_file = options.last_stage == Stage::kSolve ? report_path(job, options, frames) : "";
+  check_job_outputs(job, frames, report_file);
   std::set<std::string> dirs;
   for (int f : frames)
     for (const auto& o : frame_outputs(job, f)) dirs.insert(fs::path(o).parent_path().string());
   summary.output_dirs.assign(dirs.begin(), dirs.end());
+  const std::string cache_dir = options.cache_dir.empty() ? job.cache_dir : options.cache_dir;
 
   if (options.dry_run) {
     for (int f : frames) {
@@ -59,70 +110,86 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
       for (const auto& o : frame_outputs(job, f)) std::printf(" %s", o.c_str());
       std::printf("\n");
     }
-    if (!job.output.report.empty()) std::printf("report: %s\n", job.output.report.c_str());
-    std::printf("cache: %s\n", (options.cache_dir.empty() ? job.cache_dir : options.cache_dir).c_str());
+    if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
+    std::printf("cache: %s\n", cache_dir.c_str());
     return summary;
   }
 
-  // Frames to solve (after --skip-existing), decided before precompute so a finished chunk costs nothing.
-  std::vector<int> todo;
+  // Temporaries of killed runs (their PID dead, their lock free) are swept from the folders this
+  // run writes: outputs, report, cache.
+  std::set<std::string> sweep = dirs;
+  if (!report_file.empty()) sweep.insert(fs::path(report_file).parent_path().string());
+  if (!cache_dir.empty()) {
+    sweep.insert(cache_dir);
+    sweep.insert((fs::path(cache_dir) / "frames").string());
+  }
+  for (const auto& d : sweep) summary.temporaries_swept += sweep_stale_temporaries(d);
+  if (summary.temporaries_swept > 0)
+    log_info("removed " + std::to_string(summary.temporaries_swept) + " temporary file(s) left by killed runs");
+
+  // Frames to solve (after --skip-existing), decided before precompute so a finished chunk costs
+  // nothing. A frame is done only if every output is complete (frame_manifest.hpp).
+  std::vector<int> todo, skipped;
   for (int f : frames) {
-    bool all_exist = options.skip_existing;
-    for (const auto& o : frame_outputs(job, f)) all_exist = all_exist && fs::exists(o);
-    if (all_exist) ++summary.frames_skipped;
+    bool done = options.skip_existing;
+    for (const auto& o : frame_outputs(job, f)) done = done && frame_output_complete(cache_dir, o);
+    if (done) skipped.push_back(f);
     else todo.push_back(f);
   }
-  StageCache cache(options.cache_dir.empty() ? job.cache_dir : options.cache_dir);
+  summary.frames_skipped = static_cast<int>(skipped.size());
+  StageCache cache(cache_dir);
+  nlohmann::json report;
+  report["tool"] = std::string("deform ") + version();
+  report["job"] = job.file;
+  report["kind"] = job.kind;
+  auto write_report = [&](nlohmann::json frames_json) {
+    if (report_file.empty() || options.last_stage != Stage::kSolve) return;
+    // Skipped frames are listed too: a retried chunk whose frames were all written before it was
+    // killed still reports every frame it covers (`deform report merge` counts them).
+    for (int f : skipped) frames_json.push_back({{"frame", f}, {"skipped", true}});
+    std::stable_sort(frames_json.begin(), frames_json.end(),
+                     [](const nlohmann::json& a, const nlohmann::json& b) { return a["frame"].get<int>() < b["frame"].get<int>(); });
+    report["frames"] = std::move(frames_json);
+    // Timings differ between runs; they stay in the report (not in the frame outputs, which are
+    // byte-identical across runs and thread counts).
+    write_text_atomic(report_file, report.dump(2) + "\n");
+    summary.report = report_file;
+  };
   if (options.last_stage == Stage::kSolve && todo.empty()) {
+    write_report(nlohmann::json::array());
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return summary;
   }
   PreparedJob prepared = job.kind == "skeletal" ? prepare_skeletal(job, cache, options.last_stage)
                                                 : prepare_planar(job, cache, options.last_stage);
-  nlohmann::json report;
-  report["tool"] = std::string("deform ") + version();
-  report["job"] = job.file;
-  report["kind"] = job.kind;
   report["precompute"] = prepared.summary;
-  // Frames are independent: several run at once (each frame's own parallel loops then run serially),
-  // and every frame's outputs depend on nothing but the frame, so files are identical for any thread
-  // count. Reports are gathered by frame index and written in frame order.
-  std::vector<nlohmann::json> frame_reports(todo.size());
-  std::vector<std::string> errors(todo.size());
-  std::vector<int> error_codes(todo.size(), kExitOk);
   Progress progress(static_cast<long>(todo.size()));
-  std::mutex progress_mutex;
-  parallel_tasks(static_cast<long>(todo.size()), [&](long i) {
-    const int f = todo[static_cast<size_t>(i)];
-    try {
-      frame_reports[static_cast<size_t>(i)] = prepared.solve_frame(f);
-    } catch (const Error& e) {
-      errors[static_cast<size_t>(i)] = e.what();
-      error_codes[static_cast<size_t>(i)] = e.exit_code();
-      log_warning("frame " + std::to_string(f) + " failed: " + e.what());
-    }
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    progress.advance();
-  });
+  std::vector<FrameOutcome> outcomes;
+  if (options.last_stage == Stage::kSolve) {
+    outcomes = solve_frames(
+        todo,
+        [&](int f) {
+          nlohmann::json r = prepared.solve_frame(f);
+          for (const auto& o : frame_outputs(job, f)) record_frame_output(cache_dir, o);
+          return r;
+        },
+        [&] { progress.advance(); });
+  }
   nlohmann::json frames_json = nlohmann::json::array();
-  for (size_t i = 0; i < todo.size(); ++i) {
-    if (errors[i].empty()) {
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    FrameOutcome& o = outcomes[i];
+    if (o.error.empty()) {
       ++summary.frames_written;
-      frame_reports[i]["frame"] = todo[i];
-      frames_json.push_back(std::move(frame_reports[i]));
+      o.report["frame"] = todo[i];
+      frames_json.push_back(std::move(o.report));
     } else {
-      if (summary.frames_failed++ == 0) summary.first_failure_code = error_codes[i];
-      summary.failures.push_back("frame " + std::to_string(todo[i]) + ": " + errors[i]);
-      frames_json.push_back({{"frame", todo[i]}, {"error", errors[i]}});
+      if (summary.frames_failed++ == 0) summary.first_failure_code = o.code;
+      summary.failures.push_back("frame " + std::to_string(todo[i]) + ": " + o.error);
+      frames_json.push_back({{"frame", todo[i]}, {"error", o.error}});
     }
   }
   summary.cache = cache.stats();
-  if (!job.output.report.empty() && options.last_stage == Stage::kSolve) {
-    report["frames"] = std::move(frames_json);
-    // Timings differ between runs; they stay in the report (not in the frame outputs, which are
-    // byte-identical across runs and thread counts).
-    write_text_atomic(job.output.report, report.dump(2) + "\n");
-  }
+  write_report(std::move(frames_json));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;
 }

@@ -8,6 +8,7 @@
 #include "core/log.hpp"
 #include "core/output_pattern.hpp"
 #include "mesh/write_mesh.hpp"
+#include "pipeline/job_checks.hpp"
 #include "pipeline/prepared_job.hpp"
 #include "pipeline/skeletal_precompute.hpp"
 #include "skinning/rotation_blend.hpp"
@@ -22,6 +23,7 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   SkeletalPrecompute pre;
   pre.in = load_skeletal_inputs(job);
+  check_skeletal_rig(job, pre.in);  // the checks validate shares (job_checks.hpp)
   const SkeletalJob& s = job.skeletal;
   const auto t0 = std::chrono::steady_clock::now();
   SkinningOptions opt;

@@ -42,10 +42,16 @@ Blob StageCache::get_or_compute(const std::string& stage, const ContentHash& key
     log_warning("cache file " + file + " is corrupt or truncated; recomputing " + stage);
   }
   ++stats_.misses;
+  const bool replace = fs::exists(file, ec);  // a corrupt entry is replaced; a missing one is created only once
   Blob blob = compute();
-  // Atomic: a farm task reading the cache never sees a half-written file from another task.
-  write_text_atomic(file, blob.serialize());
-  log_verbose("cache store: " + file);
+  // Atomic: a farm task reading the cache never sees a half-written file from another task. Two
+  // tasks racing on one entry both compute it; the first to place it wins, the other keeps its file.
+  if (replace || write_text_atomic_if_absent(file, blob.serialize())) {
+    if (replace) write_text_atomic(file, blob.serialize());
+    log_verbose("cache store: " + file);
+  } else {
+    log_verbose("cache: another task stored " + file + " first; kept");
+  }
   return blob;
 }
 

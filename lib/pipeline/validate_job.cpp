@@ -4,6 +4,7 @@
 #include "mesh/mesh_check.hpp"
 #include "pipeline/planar_inputs.hpp"
 #include "pipeline/prepared_job.hpp"
+#include "pipeline/job_checks.hpp"
 #include "pipeline/run_job.hpp"
 #include "pipeline/skeletal_inputs.hpp"
 #include "skinning/conditioning.hpp"
@@ -16,6 +17,8 @@ nlohmann::json validate_job(const Job& job) {
   nlohmann::json warnings = nlohmann::json::array();
   r["kind"] = job.kind;
   const std::vector<int> frames = resolve_frames(job, RunOptions{});
+  // The checks run makes before its first frame, so that exit 0 here means run will not refuse.
+  check_job_outputs(job, frames, report_path(job, RunOptions{}, frames));
   r["frames"] = frames.size();
   if (!frames.empty()) r["frame_range"] = {frames.front(), frames.back()};
   if (job.kind == "skeletal") {
@@ -27,7 +30,7 @@ nlohmann::json validate_job(const Job& job) {
     r["boundary_loops"] = mr.boundary_loops;
     r["min_face_area"] = mr.min_face_area;
     r["bones"] = in.skeleton.bone_count();
-    const int root = job.skeletal.root >= 0 ? job.skeletal.root : default_root_bone(in.skeleton.bone_parent, in.handles);
+    const int root = check_skeletal_rig(job, in);
     r["root_bone"] = root;
     // Conditioning of the stitching system with the root handle as its Dirichlet set (Spectra).
     const Eigen::SparseMatrix<double> L = cotangent_laplacian(in.rest);

@@ -188,11 +188,11 @@ TEST_CASE("bad planar input: self-intersecting cage, control outside, cage outsi
 TEST_CASE("run --dry-run lists frames and outputs and writes nothing; progress lines for farms") {
   const fs::path dir = fresh_dir("dry-run");
   const std::string job = write_job(dir, hand_job());
-  const CliResult d = run_deform("run " + job + " --frames 1001-1005x2,3 --dry-run");
+  const CliResult d = run_deform("run " + job + " --frames 21-25x2,3 --dry-run");
   CHECK(d.code == 0);
-  CHECK(has(d.out, "frame 1001: " + (dir / "out/hand.1001.obj").string()));
+  CHECK(has(d.out, "frame 21: " + (dir / "out/hand.0021.obj").string()));
   CHECK(has(d.out, "frame 3: "));
-  CHECK_FALSE(has(d.out, "frame 1002"));
+  CHECK_FALSE(has(d.out, "frame 22"));
   CHECK_FALSE(fs::exists(dir / "out"));
   const CliResult r = run_deform("run " + job + " --frames 1-4");
   CHECK(r.code == 0);
@@ -202,9 +202,11 @@ TEST_CASE("run --dry-run lists frames and outputs and writes nothing; progress l
   CHECK(has(r.out, "4 frames written"));
   const CliResult q = run_deform("-q run " + job + " --frames 1-4");
   CHECK(q.out.empty());
-  // Frames beyond the pose sequence fail; the others are written: exit 3.
-  CHECK(run_deform("-q run " + job + " --frames 33-36").code == 3);
-  // Every frame beyond the poses: the run fails with the frames' own code (bad input).
+  // Frames beyond the pose sequence are refused up front, naming them: exit 2, nothing written.
+  const CliResult beyond = run_deform("-q run " + job + " --frames 30-36");
+  CHECK(beyond.code == 2);
+  CHECK(has(beyond.out, "names 2 frames the job does not define (35-36); the job's frames are 1-34"));
+  CHECK_FALSE(fs::exists(dir / "out/hand.0030.obj"));
   CHECK(run_deform("-q run " + job + " --frames 40-42").code == 2);
   CHECK(run_deform("-q run " + job + " --frames 1-3x0").code == 2);
 }

@@ -135,19 +135,24 @@ TEST_CASE("outputs are byte-identical for any thread count; the cache and --skip
 TEST_CASE("frames that fail are counted and reported while the others are written (exit 3)") {
   const fs::path dir = fresh_dir("frame-failure");
   json j = cylinder_job("lbs", nullptr);
-  j["poses"] = {{"dmat", kCyl + "/pose_target.dmat"}};  // one pose: frame 1 only
+  j["poses"] = {{"dmat", kCyl + "/pose_target.dmat"}, {"ramp", 3}};  // frames 1-3
   const Job job = write_and_load(dir, j);
-  RunOptions opt;
-  opt.frames = "1-3";
-  const RunSummary s = run_job(job, opt);
-  CHECK(s.frames_written == 1);
-  CHECK(s.frames_failed == 2);
+  // Frames the job does not define are refused before anything runs.
+  RunOptions beyond;
+  beyond.frames = "1-5";
+  CHECK_THROWS_AS(run_job(job, beyond), Error);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // A folder where frame 2 goes: that frame fails alone.
+  fs::create_directories(dir / "out/cyl.0002.obj/x");
+  const RunSummary s = run_job(job, {});
+  CHECK(s.frames_written == 2);
+  CHECK(s.frames_failed == 1);
   CHECK(s.exit_code() == kExitFramesFailed);
   CHECK(fs::exists(dir / "out/cyl.0001.obj"));
-  CHECK_FALSE(fs::exists(dir / "out/cyl.0002.obj"));
+  CHECK(fs::exists(dir / "out/cyl.0003.obj"));
   const json report = json::parse(read_file_bytes((dir / "out/report.json").string()));
   REQUIRE(report["frames"].size() == 3);
-  CHECK(report["frames"][1]["error"].get<std::string>().find("no pose for frame 2") != std::string::npos);
+  CHECK(report["frames"][1]["error"].get<std::string>().find("Is a directory") != std::string::npos);
 }
 
 TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly") {

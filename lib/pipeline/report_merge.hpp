@@ -1,0 +1,19 @@
+#pragma once
+// `deform report merge`: the per-chunk reports of a farm run combined into one report.json.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace deform {
+
+/// Merge chunk reports (each as `deform run|solve` writes them) into one: the frames of all, sorted,
+/// one entry per frame (a solved entry over a failed one over a skipped one, when a retried chunk
+/// or overlapping chunks list a frame twice), the first precompute summary, the list of sources and
+/// counts {frames, written, skipped, failed}.
+///
+/// @param files  report files, at least one
+/// @throws InputError (exit 2) for an unreadable file, one that is not a deform report, or reports
+///         of different jobs
+nlohmann::json merge_reports(const std::vector<std::string>& files);
+
+}  // namespace deform

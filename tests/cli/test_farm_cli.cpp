@@ -1,0 +1,98 @@
+// The command line of farm tasks: plan, report merge, frame specs refused up front, usage errors,
+// write errors on stdout.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_run.hpp"
+#include "core/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+const std::string kData = DEFORM_DATA "/skinning";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("cli-farm-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+std::string hand_job(const fs::path& dir) {
+  const json j{{"kind", "skeletal"},
+               {"rest", kData + "/hand/rest.obj"},
+               {"skeleton", kData + "/hand/skeleton.tgf"},
+               {"handles", kData + "/hand/handles.dmat"},
+               {"poses", {{"dmat", kData + "/hand/pose.dmat"}}},
+               {"output", {{"mesh", "out/hand.####.obj"}, {"report", "out/report.json"}}}};
+  const std::string path = (dir / "job.json").string();
+  deform::write_text_atomic(path, j.dump(2));
+  return path;
+}
+}  // namespace
+
+TEST_CASE("huge and empty frame specs are refused at once, before any output") {
+  const fs::path dir = fresh_dir("specs");
+  const std::string job = hand_job(dir);
+  for (const char* spec : {"1-10000000", "1-100000000"}) {
+    for (const char* extra : {"", " --dry-run"}) {
+      const CliResult r = run_deform("run " + job + " --frames " + spec + extra);
+      INFO(spec << extra << ": " << r.out);
+      CHECK(r.code == 2);
+      CHECK(has(r.out, "the job does not define (35-"));
+      CHECK(r.out.size() < 400);  // one line, not a warning per frame
+    }
+  }
+  const CliResult empty = run_deform("run " + job + " --frames ''");
+  CHECK(empty.code == 2);
+  CHECK(has(empty.out, "deform: --frames: the frame spec is empty"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+  CHECK(run_deform("run " + job + " --frames 1-3 --dry-run").code == 0);
+}
+
+TEST_CASE("deform plan prints the task list; report merge combines the chunk reports") {
+  const fs::path dir = fresh_dir("plan");
+  const std::string job = hand_job(dir);
+  const CliResult p = run_deform("plan " + job + " --chunk 10 --json");
+  REQUIRE(p.code == 0);
+  const json plan = json::parse(p.out);
+  REQUIRE(plan["tasks"].size() == 6);  // precompute, 4 chunks of 34 frames, merge
+  CHECK(plan["tasks"][4]["frames"] == "31-34");
+  CHECK(plan["tasks"][4]["argv"][0] == DEFORM_EXE);
+  // Running the tasks in order gives the sequence and a merged report of every frame.
+  for (const auto& t : plan["tasks"]) {
+    const CliResult r = run_deform(t["command"].get<std::string>().substr(std::string(DEFORM_EXE).size()));
+    INFO(t["command"] << r.out);
+    REQUIRE(r.code == 0);
+  }
+  const json merged = json::parse(deform::read_file_bytes((dir / "out/report.json").string()));
+  CHECK(merged["frames"].size() == 34);
+  CHECK(merged["merged_from"].size() == 4);
+  CHECK(fs::exists(dir / "out/report.0031-0034.json"));
+  const CliResult text = run_deform("plan " + job + " --chunk 34");
+  CHECK(has(text.out, "\nsolve-0001-0034\tprecompute\t"));
+  CHECK(run_deform("plan " + job + " --chunk 0").code == 2);
+  const CliResult self = run_deform("report merge -o " + (dir / "out/report.0001-0010.json").string() + " " +
+                                    (dir / "out/report.0001-0010.json").string());
+  CHECK(self.code == 2);
+  CHECK(run_deform("report merge -o x.json " + (dir / "nope.json").string()).code == 2);
+}
+
+TEST_CASE("usage errors carry the deform: prefix; diff's have their own code; stdout write errors fail") {
+  const CliResult r = run_deform("run");
+  CHECK(r.code == 2);
+  CHECK(r.out.rfind("deform: ", 0) == 0);
+  const CliResult d = run_deform("diff onlyone.obj");
+  CHECK(d.code == 5);
+  CHECK(d.out.rfind("deform: ", 0) == 0);
+  CHECK(run_deform("diff --fail x a.obj b.obj").code == 5);
+  CHECK(has(run_deform("--help").out, "5 bad usage"));
+  // > /dev/full: the output cannot be written, the exit code says so.
+  const fs::path dir = fresh_dir("full");
+  const std::string job = hand_job(dir);
+  CHECK(run_deform("--help > /dev/full").code == 1);
+  CHECK(run_deform("validate " + job + " > /dev/full").code == 1);
+  CHECK(run_deform("plan " + job + " > /dev/full").code == 1);
+}
