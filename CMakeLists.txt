@@ -113,3 +113,12 @@ endif()
 if(DEFORM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/scripts/bench/CMakeLists.txt)
   add_subdirectory(scripts/bench)
 endif()
+
+# Farm integration tests (tests/farm/, docs/FARM.md): shell scripts driving the deform executable.
+# farm_slurm starts a single-node Slurm cluster and skips (77) with a message where it cannot.
+if(DEFORM_BUILD_TESTS)
+  add_test(NAME farm_task_safety COMMAND bash ${CMAKE_SOURCE_DIR}/tests/farm/task_safety.sh $<TARGET_FILE:deform> ${CMAKE_SOURCE_DIR})
+  add_test(NAME farm_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/tests/farm/slurm_farm.sh $<TARGET_FILE:deform> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(farm_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+  set_tests_properties(farm_task_safety PROPERTIES TIMEOUT 300)
+endif()

@@ -11,6 +11,7 @@ packages=(
   python3-skimage    # test data: horse.png, logo.png, astronaut.png
   python3-jsonschema # tests: configs/*.json against configs/schema.json
   python3-numpy
+  slurm-wlm munge    # tests/farm: a single-node Slurm cluster for scripts/farm/slurm-submit (docs/FARM.md)
 )
 missing=()
 for p in "${packages[@]}"; do
