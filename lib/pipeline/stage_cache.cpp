@@ -52,14 +52,23 @@ Blob StageCache::get_or_compute(const StageId& stage, const ContentHash& key, co
       break;
   }
   ++stats_.misses;
+  std::error_code ec;
+  const bool replace = fs::exists(file, ec);  // a corrupt entry is replaced; a missing one is created only once
   blob = compute();
   // Atomic: a farm task reading the cache never sees a half-written file from another task (and a
-  // reader's mapping of the old file stays valid: the rename replaces the name, not the inode).
+  // reader's mapping of the old file stays valid: the rename replaces the name, not the inode). Two
+  // tasks racing on one entry both compute it; the first to place it wins, the other keeps its file.
   // A failed store (a full disk, a directory in the way) costs the next task a recompute, not this
   // run its result.
   try {
-    write_text_atomic(file, blob.serialize());
-    log_verbose("cache store: " + file);
+    if (replace) {
+      write_text_atomic(file, blob.serialize());
+      log_verbose("cache store: " + file);
+    } else if (write_text_atomic_if_absent(file, blob.serialize())) {
+      log_verbose("cache store: " + file);
+    } else {
+      log_verbose("cache: another task stored " + file + " first; kept");
+    }
   } catch (const Error& e) {
     log_warning(std::string("could not store the cache entry: ") + e.what());
   }
