@@ -1,21 +1,33 @@
-// The skeletal pipeline (thesis section 2.3.2): precompute the rig once (harmonic influence fields
-// cached), then per frame forward kinematics, log-quaternion rotation blending and Poisson stitching,
-// or the LBS / DQS baselines with the same weights.
+// The skeletal pipeline (thesis chapter 2): the shared precompute (inputs, harmonic influence fields
+// cached), then the job's method from the registry (skeletal_method.hpp) solves each frame after
+// forward kinematics.
 #include <chrono>
-#include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/output_pattern.hpp"
+#include "mesh/cotangent_laplacian.hpp"
 #include "mesh/write_mesh.hpp"
 #include "pipeline/prepared_job.hpp"
+#include "pipeline/skeletal_method.hpp"
 #include "pipeline/skeletal_precompute.hpp"
 #include "skinning/rotation_blend.hpp"
+#include "skinning/rotation_keys.hpp"
 
 namespace deform {
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+InfluenceFields fields_from_cache(const Eigen::MatrixXd& W, const Eigen::VectorXi& handles, int bones) {
+  InfluenceFields f;
+  f.W = W;
+  for (int b = 0; b < bones; ++b)
+    if (!(handles.array() == b).any()) f.bones_without_handle.push_back(b);
+  f.min_value = W.size() ? W.minCoeff() : 0;
+  f.max_value = W.size() ? W.maxCoeff() : 0;
+  return f;
 }
 }  // namespace
 
@@ -24,82 +36,91 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   pre.in = load_skeletal_inputs(job);
   const SkeletalJob& s = job.skeletal;
   const auto t0 = std::chrono::steady_clock::now();
-  SkinningOptions opt;
-  opt.cutoff = s.cutoff;
-  opt.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
-  opt.root_bone = s.root;
-  if (s.root >= pre.in.skeleton.bone_count())
+  pre.options.cutoff = s.cutoff;
+  pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
+  pre.options.root_bone = s.root;
+  const int bones = pre.in.skeleton.bone_count();
+  if (s.root >= bones)
     throw JobError(job.file, "/root", "bone " + std::to_string(s.root) + " does not exist; the skeleton has " +
-                                          std::to_string(pre.in.skeleton.bone_count()) + " bones");
+                                          std::to_string(bones) + " bones");
+  pre.source = s.handles.empty() ? job.file : s.handles;
   // The fields depend on the mesh, the handles and the bone count only (content, not file names).
   ContentHash key;
   key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
   key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
   key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
-  key.add(static_cast<int64_t>(pre.in.skeleton.bone_count()));
-  const std::string source = s.handles.empty() ? job.file : s.handles;
-  std::optional<SkeletalDeformer> solved;
+  key.add(static_cast<int64_t>(bones));
+  bool solved = false;
   const Blob blob = cache.get_or_compute("skeletal-fields", key, [&] {
-    solved.emplace(pre.in.rest, pre.in.skeleton, pre.in.handles, opt, source);
+    pre.fields = influence_fields(pre.in.rest, cotangent_laplacian(pre.in.rest, pre.source), pre.in.handles, bones,
+                                  pre.source);
+    solved = true;
     Blob b;
-    b.put("W", solved->fields().W);
+    b.put("W", pre.fields.W);
     return b;
   });
-  pre.rig = solved ? std::make_shared<const SkeletalDeformer>(std::move(*solved))
-                   : std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles,
-                                                              blob.get_d("W"), opt, source);
+  if (!solved) {
+    const Eigen::MatrixXd W = blob.get_d("W");
+    if (W.rows() != pre.in.rest.V.rows() || W.cols() != bones)
+      throw InputError(pre.source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
+                                       std::to_string(W.cols()) + "; the rig needs " +
+                                       std::to_string(pre.in.rest.V.rows()) + " by " + std::to_string(bones));
+    pre.fields = fields_from_cache(W, pre.in.handles, bones);
+  }
+  if (s.root >= 0) {
+    if (!(pre.in.handles.array() == s.root).any())
+      throw InputError(pre.source, "root bone " + std::to_string(s.root) + " has no handle vertex to pin");
+    pre.root_bone = s.root;
+  } else {
+    pre.root_bone = default_root_bone(pre.in.skeleton.bone_parent, pre.in.handles);
+  }
   pre.precompute_ms = ms_since(t0);
   return pre;
 }
 
 PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
+  const SkeletalMethod& method = find_skeletal_method(job, job.skeletal.method);
   auto pre = std::make_shared<SkeletalPrecompute>(skeletal_precompute(job, cache));
-  const SkeletalDeformer& rig = *pre->rig;
   const SkeletalJob& s = job.skeletal;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto unit = std::make_shared<SkeletalMethodUnit>(method.prepare(job, *pre, cache, last));
   PreparedJob out;
-  out.summary["vertices"] = rig.rest().V.rows();
-  out.summary["faces"] = rig.rest().F.rows();
-  out.summary["bones"] = rig.skeleton().bone_count();
-  out.summary["root_bone"] = rig.root_bone();
+  out.summary["vertices"] = pre->in.rest.V.rows();
+  out.summary["faces"] = pre->in.rest.F.rows();
+  out.summary["bones"] = pre->in.skeleton.bone_count();
+  out.summary["root_bone"] = pre->root_bone;
   out.summary["pin"] = s.pin;
   out.summary["method"] = s.method;
   out.summary["cutoff"] = s.cutoff;
-  out.summary["precompute_ms"] = pre->precompute_ms;
-  out.summary["factor_nonzeros"] = rig.stitcher().factor_nonzeros();
-  out.summary["bones_without_handle"] = rig.fields().bones_without_handle;
-  if (!rig.fields().bones_without_handle.empty())
-    log_info("note: " + std::to_string(rig.fields().bones_without_handle.size()) +
+  out.summary["precompute_ms"] = pre->precompute_ms + ms_since(t0);
+  for (auto it = unit->summary.begin(); it != unit->summary.end(); ++it) out.summary[it.key()] = it.value();
+  out.summary["bones_without_handle"] = pre->fields.bones_without_handle;
+  if (!pre->fields.bones_without_handle.empty())
+    log_info("note: " + std::to_string(pre->fields.bones_without_handle.size()) +
              " bones have no handle and get zero influence (listed in the report)");
   if (last != Stage::kSolve) return out;
   const Job* jp = &job;
-  out.solve_frame = [pre, jp](int frame) {
+  out.solve_frame = [pre, unit, jp](int frame) {
     const Job& job = *jp;
-    const SkeletalDeformer& rig = *pre->rig;
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::string> warnings;
-    Eigen::MatrixXd rotvecs;
-    const auto relative = frame_rotations(job, pre->in, frame, &warnings, &rotvecs);
+    SkeletalFramePose pose;
+    const auto relative = frame_rotations(job, pre->in, frame, &warnings, &pose.relative_rotvecs);
     for (const auto& w : warnings) log_warning(w);
-    const BoneTransforms T = forward_kinematics(rig.skeleton(), relative);
-    nlohmann::json r;
-    Eigen::MatrixXd X;
-    const std::string& method = job.skeletal.method;
-    if (method == "poisson") {
-      // Rotation-vector poses carry their winding: blending then tells a 360-degree turn from none.
-      std::vector<Eigen::Vector3d> hints;
-      if (rotvecs.size() > 0) hints = unwrapped_rotation_vectors(rig.skeleton(), rotvecs);
-      PoissonStats stats;
-      X = rig.pose(T, &stats, hints.empty() ? nullptr : &hints);
-      r["relative_residual"] = stats.relative_residual;
-    } else if (method == "lbs") {
-      X = rig.linear_blend(T);
+    if (pose.relative_rotvecs.size() > 0) {
+      pose.hints = unwrapped_rotation_vectors(pre->in.skeleton, pose.relative_rotvecs);
     } else {
-      X = rig.dual_quaternion(T);
+      pose.relative_rotvecs.resize(static_cast<Eigen::Index>(relative.size()), 3);
+      for (size_t b = 0; b < relative.size(); ++b)
+        pose.relative_rotvecs.row(static_cast<Eigen::Index>(b)) = rotation_vector_from_quaternion(relative[b]).transpose();
     }
+    pose.transforms = forward_kinematics(pre->in.skeleton, relative);
+    nlohmann::json r;
+    const Eigen::MatrixXd X = unit->solve(pose, r);
     if (!X.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the solve produced non-finite positions");
     r["solve_ms"] = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    write_mesh(expand_frame_pattern(job.output.mesh, frame), X, rig.rest().F);
+    write_mesh(expand_frame_pattern(job.output.mesh, frame), X, pre->in.rest.F);
     r["write_ms"] = ms_since(t1);
     if (!warnings.empty()) r["warnings"] = warnings;
     return r;
