@@ -1,0 +1,54 @@
+#pragma once
+// Choosing the refinement by the residual it reaches (DESIGN.md section 2): corners limit accuracy,
+// geometric grading toward them helps singular problems (L-shape Dirichlet: 2.5e-4 uniform vs 5e-8
+// graded) but can stall on smooth ones (Riemann map of the square), so the automatic mode tries both
+// families at growing sizes and keeps the smallest basis that meets the requested tolerance.
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "conformal/boundary_quadrature.hpp"
+#include "conformal/least_squares.hpp"
+#include "conformal/refined_cage.hpp"
+
+namespace deform {
+
+/// What refinement was used and the boundary residual it reached.
+struct RefinementReport {
+  std::string mode;        ///< "uniform" or "graded"
+  int pieces = 0;          ///< uniform pieces requested over the boundary
+  int levels = 0;          ///< graded levels per corner (0 for uniform)
+  int r = 0, p = 0, s = 0, k = 0;  ///< refined vertices, singular vertices, functions, samples
+  double residual = 0;     ///< relative arc-length RMS residual of the Dirichlet fit (largest column)
+  double tolerance = 0;    ///< requested (automatic mode), 0 otherwise
+  bool met = true;         ///< residual <= tolerance (always true outside automatic mode)
+  std::string tried;       ///< automatic: "mode pieces levels s residual; ..." of every candidate
+};
+
+/// A Dirichlet system on one refinement: the refined cage, its samples, the coordinates at them, the
+/// factored system (4.6), and the solution for the problem's data.
+struct BoundarySystem {
+  RefinedCage refined;
+  BoundaryQuadrature samples;
+  Eigen::MatrixXcd coords;     ///< k by s generalized Cauchy coordinates at the samples
+  HilbertSystem hilbert;
+  Eigen::MatrixXd data;        ///< k by q boundary data
+  Eigen::MatrixXcd solution;   ///< s by q Hilbert coefficients
+  RefinementReport report;
+};
+
+/// Boundary data of a problem on a given refinement: k by q real values at the samples.
+using BoundaryData = std::function<Eigen::MatrixXd(const RefinedCage&, const BoundaryQuadrature&)>;
+
+/// Build and solve the Dirichlet system, with the refinement `opt` asks for (automatic: the
+/// candidate with fewest functions whose residual meets opt.tolerance, else the lowest residual).
+///
+/// @param cage      n vertices, counter-clockwise
+/// @param singular  p singular vertex indices
+/// @param opt       refinement options
+/// @param data      the problem's boundary data on a refinement
+/// @throws InputError("", ...) for a bad singular list
+BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
+                                     const BoundaryData& data);
+
+}  // namespace deform

@@ -1,0 +1,47 @@
+#pragma once
+// Boundary samples of the least-squares systems (thesis 4.5, 4.6, 4.8): Gauss-Legendre nodes strictly
+// inside every piece of the refined cage (never at a vertex, where the discontinuous coordinates and
+// every derivative have log singularities, DESIGN.md section 2), weighted by the arc length they stand
+// for, so the sums approximate the boundary integral (4.5) even where graded pieces are tiny.
+#include <Eigen/Core>
+
+#include "conformal/refined_cage.hpp"
+
+namespace deform {
+
+struct BoundaryQuadrature {
+  Eigen::VectorXcd w;       ///< k sample points
+  Eigen::VectorXd weight;   ///< k arc-length quadrature weights (sum = perimeter)
+  Eigen::VectorXi piece;    ///< k refined piece indices j (piece j runs z_j -> z_{j+1})
+  Eigen::VectorXd t;        ///< k parameters in (0, 1) on the piece
+};
+
+/// Gauss-Legendre samples, `per_piece` on every piece of the refined cage.
+///
+/// @param rc         refined cage, r pieces
+/// @param per_piece  nodes per piece, >= 1
+/// @return           k = r * per_piece samples, in boundary order
+BoundaryQuadrature sample_pieces(const RefinedCage& rc, int per_piece);
+
+/// Arc-length position of every sample from refined vertex 0 (k), and of every refined vertex (r + 1,
+/// the last one the perimeter).
+Eigen::VectorXd vertex_arclength(const RefinedCage& rc);
+
+/// The sampling matrix S of 4.8: theta at the samples is S theta, theta linear in arc length between
+/// consecutive singular vertices, from theta^+ of one to theta^- of the next.
+///
+/// @param rc  refined cage with p >= 1 singular vertices
+/// @param q   k samples
+/// @return    k by 2p; column 2i is theta^- of singular vertex i, column 2i+1 its theta^+; rows sum to 1
+Eigen::MatrixXd theta_sampling(const RefinedCage& rc, const BoundaryQuadrature& q);
+
+/// Piecewise-linear hat functions of the original cage vertices at the samples (the boundary data of
+/// harmonic coordinates, 4.9).
+///
+/// @param cage  the original cage, n vertices
+/// @param rc    its refinement
+/// @param q     k samples
+/// @return      k by n; rows sum to 1, and reproduce the boundary point: row * cage.z = w
+Eigen::MatrixXd hat_sampling(const Cage& cage, const RefinedCage& rc, const BoundaryQuadrature& q);
+
+}  // namespace deform

@@ -1,0 +1,196 @@
+#include "conformal/generalized_cauchy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace deform {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846;
+
+[[noreturn]] void refuse_point(long i, cd z, const char* why) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "point " << i << " at (" << z.real() << ", " << z.imag() << ") " << why;
+  throw InputError("", s.str());
+}
+
+/// Far from a piece (|tau| > 8) the closed forms L(tau) lambda + poly(tau) cancel to O(1/tau) from
+/// terms of size tau^2 (graded pieces near a corner are 1e-5 of the distance to most points): there
+/// the Laurent series of the integral is used instead, int_0^1 L(t)/(t - tau) dt = -sum_n M_n tau^-(n+1)
+/// with the moments M_n = int_0^1 L(t) t^n dt; 18 terms reach 8^-19 = 7e-18.
+constexpr int kSeriesTerms = 18;
+constexpr double kSeriesRadius2 = 64;
+struct Moments {
+  double m0[kSeriesTerms], mc[kSeriesTerms], m1[kSeriesTerms];
+  Moments() {
+    for (int n = 0; n < kSeriesTerms; ++n) {
+      m0[n] = 2.0 / (n + 3) - 3.0 / (n + 2) + 1.0 / (n + 1);  // L0 = 2t^2 - 3t + 1
+      mc[n] = 4.0 / (n + 2) - 4.0 / (n + 3);                  // Lc = 4t - 4t^2
+      m1[n] = 2.0 / (n + 3) - 1.0 / (n + 2);                  // L1 = 2t^2 - t
+    }
+  }
+};
+const Moments kMoments;
+
+struct PieceData {
+  Eigen::VectorXcd E, invE;  // E[j] = z_{j+1} - z_j
+  Eigen::VectorXd lenE;
+};
+
+/// Interior angle at refined vertex v (in (0, 2 pi)) and the unit inward bisector.
+void corner(const Eigen::VectorXcd& z, const PieceData& pd, long v, double& alpha, cd& bisector) {
+  const long r = z.size();
+  const cd out = pd.E[v] / pd.lenE[v];
+  const long p = (v + r - 1) % r;
+  const cd back = -pd.E[p] / pd.lenE[p];
+  alpha = std::arg(back / out);  // from the outgoing to the incoming edge, counter-clockwise
+  if (alpha <= 0) alpha += 2 * kPi;
+  bisector = out * std::polar(1.0, 0.5 * alpha);
+}
+
+/// One row (order 0: coordinates, 1: derivatives) at point z, written to `row` (s contiguous values).
+void gc_row(const RefinedCage& rc, const PieceData& pd, double tol, int order, long index, cd z,
+            std::vector<cd>& B, std::vector<double>& lb, cd* row) {
+  const long r = rc.z.size(), s = rc.functions;
+  auto fill = [&](cd zz) {
+    long vertex = -1;
+    for (long j = 0; j < r; ++j) {
+      B[j] = rc.z[j] - zz;
+      const double nb = std::norm(B[j]);
+      if (vertex < 0 && nb <= tol * tol) vertex = j;
+      lb[j] = std::log(nb);
+    }
+    return vertex;
+  };
+  long v = fill(z);
+  if (v >= 0 && (order > 0 || rc.is_singular(static_cast<int>(v)))) {
+    // no limit here: evaluate just inside (a triangulation of the cage has its vertices as points)
+    double alpha;
+    cd bis;
+    corner(rc.z, pd, v, alpha, bis);
+    // 1e-8 of a piece for values (the map's displacement there is |f'| times that); 1e-6 for
+    // derivatives, whose 1/B terms cancel between the two pieces and would lose digits closer in
+    z = rc.z[v] + (order > 0 ? 1e-6 : 1e-8) * std::min(pd.lenE[v], pd.lenE[(v + r - 1) % r]) * bis;
+    v = fill(z);
+    if (v >= 0) refuse_point(index, z, "cannot be moved off a singular cage vertex");
+  }
+  for (long c = 0; c < s; ++c) row[c] = 0;
+  double winding = 0;
+  for (long j = 0; j < r; ++j) {
+    const long k = (j + 1) % r;
+    const long c0 = rc.cv_plus[j], cc = rc.ce[j], c1 = rc.cv_minus[k];
+    if (j == v || k == v) {
+      // the piece touches the vertex z is at: tau = 0 (j == v) or 1 (k == v); the L(tau) lambda terms
+      // with L = 0 there vanish (tau log tau -> 0), the one with L = 1 is combined below
+      if (j == v) {
+        row[c0] += -2.0;
+        row[cc] += 2.0;
+      } else {
+        row[cc] += -2.0;
+        row[c1] += 2.0;
+      }
+      continue;
+    }
+    // angle the piece subtends, interior-side limit on the piece itself (see planar/cauchy_green.cpp)
+    const cd P = std::conj(B[j]) * B[k];
+    double angle = std::atan2(P.imag(), P.real());
+    if (angle < 0 && P.real() < 0 && std::abs((std::conj(B[j]) * pd.E[j]).imag()) <= tol * pd.lenE[j])
+      angle += 2 * kPi;
+    winding += angle;
+    const cd tau = -B[j] * pd.invE[j];
+    if (std::norm(tau) > kSeriesRadius2) {
+      // Horner in u = 1/tau: J = -sum M_n u^(n+1); dJ/dtau = sum (n+1) M_n u^(n+2)
+      const cd u = 1.0 / tau;
+      cd a0 = 0, ac = 0, a1 = 0;
+      if (order == 0) {
+        for (int q = kSeriesTerms - 1; q >= 0; --q) {
+          a0 = a0 * u + kMoments.m0[q];
+          ac = ac * u + kMoments.mc[q];
+          a1 = a1 * u + kMoments.m1[q];
+        }
+        row[c0] -= a0 * u;
+        row[cc] -= ac * u;
+        row[c1] -= a1 * u;
+      } else {
+        for (int q = kSeriesTerms - 1; q >= 0; --q) {
+          a0 = a0 * u + (q + 1.0) * kMoments.m0[q];
+          ac = ac * u + (q + 1.0) * kMoments.mc[q];
+          a1 = a1 * u + (q + 1.0) * kMoments.m1[q];
+        }
+        const cd f = u * u * pd.invE[j];
+        row[c0] += a0 * f;
+        row[cc] += ac * f;
+        row[c1] += a1 * f;
+      }
+      continue;
+    }
+    const cd lam(0.5 * (lb[k] - lb[j]), angle);
+    if (order == 0) {
+      // Lagrange basis on the piece: L0 = (1-t)(1-2t), Lc = 4t(1-t), L1 = t(2t-1); the integral of
+      // L(t)/(t - tau) over (0, 1) is L(tau) lambda + the integral of the polynomial quotient
+      row[c0] += (1.0 - tau) * (1.0 - 2.0 * tau) * lam + 2.0 * tau - 2.0;
+      row[cc] += 4.0 * tau * (1.0 - tau) * lam + 2.0 - 4.0 * tau;
+      row[c1] += tau * (2.0 * tau - 1.0) * lam + 2.0 * tau;
+    } else {
+      // d/dz = (1/E) d/dtau, dlambda/dtau = 1/(tau (tau - 1)); 1/tau = -E/B_j, 1/(tau - 1) = -E/B_k
+      const cd iE = pd.invE[j];
+      row[c0] += iE * ((4.0 * tau - 3.0) * lam + 4.0) + 1.0 / B[j];
+      row[cc] += iE * ((4.0 - 8.0 * tau) * lam - 8.0);
+      row[c1] += iE * ((4.0 * tau - 1.0) * lam + 4.0) - 1.0 / B[k];
+    }
+  }
+  if (v >= 0) {
+    // regular vertex (order 0 only): the two adjacent logs combine into the angle the two pieces
+    // subtend from inside, 2 pi - interior angle (Appendix F, CV_j(z_j))
+    double alpha;
+    cd bis;
+    corner(rc.z, pd, v, alpha, bis);
+    const long p = (v + r - 1) % r;
+    row[rc.cv_minus[v]] += cd(std::log(pd.lenE[v] / pd.lenE[p]), 2 * kPi - alpha);
+  } else if (winding < kPi) {
+    refuse_point(index, z, "lies outside the cage; generalized Cauchy coordinates are defined inside it and on it");
+  }
+  const cd inv2pii = 1.0 / cd(0, 2 * kPi);
+  for (long c = 0; c < s; ++c) row[c] *= inv2pii;
+}
+
+Eigen::MatrixXcd evaluate(const RefinedCage& rc, const Eigen::VectorXcd& points, int order) {
+  const long r = rc.z.size(), m = points.size(), s = rc.functions;
+  PieceData pd;
+  pd.E.resize(r);
+  for (long j = 0; j < r; ++j) pd.E[j] = rc.z[(j + 1) % r] - rc.z[j];
+  pd.invE = pd.E.cwiseInverse();
+  pd.lenE = pd.E.cwiseAbs();
+  const double tol = 1e-12 * rc.scale;
+  Eigen::MatrixXcd K(m, s);
+  const long group = 64;  // rows per row-major buffer (one row of column-major K spans s cache lines)
+  parallel_for((m + group - 1) / group, 2, [&](long b, long e) {
+    std::vector<cd> B(r);
+    std::vector<double> lb(r);
+    Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> buf(group, s);
+    for (long g = b; g < e; ++g) {
+      const long i0 = g * group, len = std::min(group, m - i0);
+      for (long q = 0; q < len; ++q) gc_row(rc, pd, tol, order, i0 + q, points[i0 + q], B, lb, buf.row(q).data());
+      K.middleRows(i0, len) = buf.topRows(len);
+    }
+  });
+  return K;
+}
+
+}  // namespace
+
+Eigen::MatrixXcd generalized_cauchy(const RefinedCage& rc, const Eigen::VectorXcd& points) {
+  return evaluate(rc, points, 0);
+}
+Eigen::MatrixXcd generalized_cauchy_d1(const RefinedCage& rc, const Eigen::VectorXcd& points) {
+  return evaluate(rc, points, 1);
+}
+
+}  // namespace deform

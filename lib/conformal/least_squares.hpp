@@ -1,0 +1,61 @@
+#pragma once
+// The two boundary least-squares systems of chapter 4, prefactored once by Householder QR (never the
+// normal equations, which square the condition number; DESIGN.md section 2):
+//  - the Dirichlet / Hilbert system (eq. 4.6): real, k x 2s, unknowns (Re f_c, Im f_c) interleaved;
+//    co-rank one (an imaginary constant has zero real part), fixed by one extra row sum_c Im f_c = 0;
+//  - the antiderivative system (eq. 4.7): complex, k x s; co-rank one (a constant has zero
+//    derivative), fixed by one extra row sum_c d_c = 0.
+// Rows are weighted by the square root of the samples' arc length, so the fit minimises (4.5).
+// The factors are plain matrices, so a caller may cache them.
+#include <Eigen/Core>
+
+namespace deform {
+
+struct HilbertSystem {
+  Eigen::MatrixXd qr;        ///< (k+1) x 2s Householder QR factors (Eigen's HouseholderQR layout)
+  Eigen::VectorXd hcoeffs;   ///< 2s Householder coefficients
+  Eigen::VectorXd sqrt_weight;  ///< k
+};
+
+struct AntiderivativeSystem {
+  Eigen::MatrixXcd qr;       ///< (k+1) x s Householder QR factors
+  Eigen::VectorXcd hcoeffs;  ///< s
+  Eigen::VectorXd sqrt_weight;  ///< k
+};
+
+/// Factor the Dirichlet system of eq. 4.6.
+///
+/// @param C       k by s generalized Cauchy coordinates at the boundary samples
+/// @param weight  k arc-length weights
+HilbertSystem factor_hilbert(const Eigen::MatrixXcd& C, const Eigen::VectorXd& weight);
+
+/// Coefficients f (s complex) whose Cauchy transform g = C f has Re g closest to u on the boundary
+/// (the discrete Hilbert transform, 4.5.2), one column per data column.
+///
+/// @param u  k by q real boundary data at the samples
+/// @return   s by q complex coefficients, gauge sum_c Im f_c = 0
+Eigen::MatrixXcd hilbert_solve(const HilbertSystem& h, const Eigen::MatrixXd& u);
+
+/// Factor the antiderivative system of eq. 4.7.
+///
+/// @param D       k by s derivative coordinates at the boundary samples
+/// @param weight  k arc-length weights
+AntiderivativeSystem factor_antiderivative(const Eigen::MatrixXcd& D, const Eigen::VectorXd& weight);
+
+/// Coefficients d (s complex) with D d closest to f' at the samples; gauge sum_c d_c = 0.
+///
+/// @param fprime  k derivative values at the samples
+Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime);
+
+/// Arc-length RMS of Re(C f) - u over the boundary, relative to the range of u (1 if u is constant):
+/// the residual of the Dirichlet fit that refinement is chosen by.
+///
+/// @param C       k by s coordinates at the samples
+/// @param weight  k arc-length weights
+/// @param f       s by q coefficients
+/// @param u       k by q data
+/// @return        the largest relative residual over the q columns
+double boundary_residual(const Eigen::MatrixXcd& C, const Eigen::VectorXd& weight, const Eigen::MatrixXcd& f,
+                         const Eigen::MatrixXd& u);
+
+}  // namespace deform

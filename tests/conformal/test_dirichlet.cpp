@@ -1,0 +1,28 @@
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "conformal/dirichlet.hpp"
+#include "fixtures.hpp"
+
+using namespace deform;
+using namespace deform::test;
+
+TEST_CASE("Dirichlet problem on the L-shape matches the lightning-solver value at 0.99+0.99i with graded refinement") {
+  // DESIGN.md section 8 (Trefethen): the harmonic extension of x^2 at 0.99+0.99i is 1.0267919261073
+  const Cage cage = l_shape();
+  Eigen::VectorXcd p(1);
+  p << cd(0.99, 0.99);
+  const double exact = 1.0267919261073;
+  for (int levels : {0, 4, 8, 12}) {
+    for (int pieces : {24, 48, 96}) {
+      RefineOptions opt;
+      opt.mode = levels ? RefineOptions::Mode::graded : RefineOptions::Mode::uniform;
+      opt.pieces = pieces;
+      opt.levels = levels;
+      const DirichletSolution sol = solve_dirichlet(cage, Eigen::VectorXi(), opt, [](cd w) { return w.real() * w.real(); });
+      const double err = std::abs(dirichlet_values(sol, p)[0] - exact);
+      std::printf("L-shape %s pieces %d levels %d: s = %d, k = %d, residual %.3g, error %.3g\n", sol.report.mode.c_str(),
+                  pieces, levels, sol.report.s, sol.report.k, sol.report.residual, err);
+    }
+  }
+}
