@@ -113,3 +113,60 @@ Eigen::MatrixXd hat_sampling(const Cage& cage, const RefinedCage& rc, const Boun
 }
 
 }  // namespace deform
+
+namespace deform {
+
+Eigen::MatrixXd gauss_integration(int per_piece) {
+  std::vector<double> x, w;
+  gauss_legendre(per_piece, x, w);
+  const int n = per_piece;
+  // P_k(2t - 1) at the nodes, and its integral from 0: (P_{k+1} - P_{k-1}) / (2 (2k + 1)), x for k = 0
+  Eigen::MatrixXd V(n, n), I(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double u = 2 * x[i] - 1;
+    std::vector<double> P(n + 1);
+    P[0] = 1;
+    if (n >= 1) P[1] = u;
+    for (int k = 1; k < n; ++k) P[k + 1] = ((2 * k + 1) * u * P[k] - k * P[k - 1]) / (k + 1);
+    for (int k = 0; k < n; ++k) {
+      V(i, k) = P[k];
+      I(i, k) = k == 0 ? x[i] : (P[k + 1] - P[k - 1]) / (2.0 * (2 * k + 1));
+    }
+  }
+  // V^{-1} = diag(2k + 1) V^T diag(w): discrete orthogonality of Legendre polynomials under the rule
+  Eigen::MatrixXd Vinv(n, n);
+  for (int k = 0; k < n; ++k)
+    for (int g = 0; g < n; ++g) Vinv(k, g) = (2 * k + 1) * V(g, k) * w[g];
+  return I * Vinv;
+}
+
+Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::MatrixXd& W,
+                                         const Eigen::VectorXcd& fprime) {
+  const long r = rc.z.size(), per = W.rows(), k = q.w.size();
+  std::vector<double> x, wt;
+  gauss_legendre(static_cast<int>(per), x, wt);
+  Eigen::VectorXcd f(k);
+  Eigen::VectorXd pos(k);
+  std::complex<double> start = 0;
+  double arc = 0;
+  for (long j = 0; j < r; ++j) {
+    const std::complex<double> E = rc.z[(j + 1) % r] - rc.z[j];
+    const double len = std::abs(E);
+    const auto fp = fprime.segment(j * per, per);
+    std::complex<double> total = 0;
+    for (long i = 0; i < per; ++i) {
+      std::complex<double> acc = 0;
+      for (long g = 0; g < per; ++g) acc += W(i, g) * fp[g];
+      f[j * per + i] = start + E * acc;
+      pos[j * per + i] = arc + x[i] * len;
+      total += wt[i] * fp[i];
+    }
+    start += E * total;
+    arc += len;
+  }
+  // start is now the loop's closure error
+  for (long i = 0; i < k; ++i) f[i] -= start * (pos[i] / arc);
+  return f;
+}
+
+}  // namespace deform

@@ -45,3 +45,28 @@ Eigen::MatrixXd theta_sampling(const RefinedCage& rc, const BoundaryQuadrature& 
 Eigen::MatrixXd hat_sampling(const Cage& cage, const RefinedCage& rc, const BoundaryQuadrature& q);
 
 }  // namespace deform
+
+namespace deform {
+
+/// Integration matrix of the Gauss-Legendre rule of sample_pieces on one piece: W(i, g) =
+/// int_0^{x_i} l_g(t) dt, l_g the Lagrange polynomial of node g (through the Legendre basis, whose
+/// Gauss-Legendre Vandermonde matrix is inverted exactly by its transpose and the weights).
+///
+/// @param per_piece  nodes per piece
+/// @return           per_piece by per_piece
+Eigen::MatrixXd gauss_integration(int per_piece);
+
+/// Values of a function along the boundary from its derivative at the samples: f(w_l) = int f'(w) dw
+/// from refined vertex 0, piece by piece with the integration matrix (exact for polynomial f' of degree
+/// < per_piece in each piece). The closure error of the loop (zero for an exact holomorphic f') is
+/// removed in proportion to arc length.
+///
+/// @param rc      refined cage
+/// @param q       samples (per_piece = q.w.size() / r per piece, in piece order)
+/// @param W       gauss_integration(per_piece)
+/// @param fprime  k derivative values at the samples
+/// @return        k values
+Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::MatrixXd& W,
+                                         const Eigen::VectorXcd& fprime);
+
+}  // namespace deform

@@ -77,7 +77,7 @@ void gc_row(const RefinedCage& rc, const PieceData& pd, double tol, int order, l
     corner(rc.z, pd, v, alpha, bis);
     // 1e-8 of a piece for values (the map's displacement there is |f'| times that); 1e-6 for
     // derivatives, whose 1/B terms cancel between the two pieces and would lose digits closer in
-    z = rc.z[v] + (order > 0 ? 1e-6 : 1e-8) * std::min(pd.lenE[v], pd.lenE[(v + r - 1) % r]) * bis;
+    z = rc.z[v] + std::max((order > 0 ? 1e-6 : 1e-8) * std::min(pd.lenE[v], pd.lenE[(v + r - 1) % r]), 10 * tol) * bis;
     v = fill(z);
     if (v >= 0) refuse_point(index, z, "cannot be moved off a singular cage vertex");
   }

@@ -54,12 +54,27 @@ AntiderivativeSystem factor_antiderivative(const Eigen::MatrixXcd& D, const Eige
   return a;
 }
 
-Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime) {
-  const long k = a.sqrt_weight.size(), s = a.qr.cols();
-  Eigen::VectorXcd b(k + 1);
+AntiderivativeSystem factor_boundary_fit(const Eigen::MatrixXcd& C, const Eigen::VectorXd& weight) {
+  AntiderivativeSystem a;
+  a.sqrt_weight = weight.cwiseSqrt();
+  // full column rank: a Cauchy transform vanishing on the whole boundary vanishes inside, and a
+  // piecewise polynomial continuing holomorphically outside the cage and vanishing at infinity is 0
+  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(a.sqrt_weight.asDiagonal() * C);
+  a.qr = qr.matrixQR();
+  a.hcoeffs = qr.hCoeffs();
+  return a;
+}
+
+Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime, double* residual) {
+  const long k = a.sqrt_weight.size(), s = a.qr.cols(), rows = a.qr.rows();
+  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(rows);  // the gauge row's right-hand side is 0
   b.head(k) = a.sqrt_weight.cwiseProduct(fprime);
-  b[k] = 0;
-  b.applyOnTheLeft(Eigen::HouseholderSequence<Eigen::MatrixXcd, Eigen::VectorXcd>(a.qr, a.hcoeffs).setLength(s).adjoint());
+  // Q = H_0 ... H_{s-1} with the conjugated coefficients (as HouseholderQR::householderQ builds it)
+  const Eigen::VectorXcd h = a.hcoeffs.conjugate();
+  const double norm = b.norm();
+  b.applyOnTheLeft(Eigen::HouseholderSequence<Eigen::MatrixXcd, Eigen::VectorXcd>(a.qr, h).setLength(s).adjoint());
+  // the least-squares residual is the part of Q^H b below the first s rows
+  if (residual) *residual = norm > 0 ? b.tail(rows - s).norm() / norm : 0;
   return a.qr.topLeftCorner(s, s).triangularView<Eigen::Upper>().solve(b.head(s));
 }
 

@@ -42,10 +42,21 @@ Eigen::MatrixXcd hilbert_solve(const HilbertSystem& h, const Eigen::MatrixXd& u)
 /// @param weight  k arc-length weights
 AntiderivativeSystem factor_antiderivative(const Eigen::MatrixXcd& D, const Eigen::VectorXd& weight);
 
-/// Coefficients d (s complex) with D d closest to f' at the samples; gauge sum_c d_c = 0.
+/// Factor the boundary fit of a holomorphic function's values: C d closest to f at the samples
+/// (complex, k x s, full column rank, no gauge row). Used for the antiderivative by integration
+/// along the boundary (conformal_map.hpp), the more accurate alternative to eq. 4.7.
 ///
-/// @param fprime  k derivative values at the samples
-Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime);
+/// @param C       k by s generalized Cauchy coordinates at the samples
+/// @param weight  k arc-length weights
+AntiderivativeSystem factor_boundary_fit(const Eigen::MatrixXcd& C, const Eigen::VectorXd& weight);
+
+/// Coefficients d (s complex) with A d closest to the data at the samples, A the matrix the system
+/// was factored from (D for eq. 4.7 with the gauge sum_c d_c = 0; C for factor_boundary_fit).
+///
+/// @param fprime    k values at the samples (f' for 4.7, f for the boundary fit)
+/// @param residual  if given: the arc-length RMS of A d - data relative to that of the data
+Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime,
+                                      double* residual = nullptr);
 
 /// Arc-length RMS of Re(C f) - u over the boundary, relative to the range of u (1 if u is constant):
 /// the residual of the Dirichlet fit that refinement is chosen by.

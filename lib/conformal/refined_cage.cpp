@@ -72,6 +72,8 @@ RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular_in, Re
       double d = first;
       for (int l = 0; l < levels; ++l) {
         d *= ratio;
+        // pieces far below the coincidence tolerance would merge with the corner (1e-9 of the cage)
+        if (d * len < 1e-9 * rc.scale) break;
         if (corner[e]) t.push_back(d);
         if (corner[(e + 1) % n]) t.push_back(1 - d);
       }

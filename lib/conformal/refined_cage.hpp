@@ -58,7 +58,8 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 /// uniform: every edge split into equal pieces, about `pieces` over the whole boundary (at least one
 /// per edge). graded: the same, then the piece touching each corner (a singular vertex, or a vertex
 /// where the boundary turns by more than 15 degrees) split geometrically toward it: breakpoints at
-/// h ratio, h ratio^2, ..., h ratio^levels from the corner (h the uniform piece length), as hp boundary
+/// h ratio, h ratio^2, ..., h ratio^levels from the corner (h the uniform piece length; none closer than
+/// 1e-9 of the cage scale), as hp boundary
 /// elements cluster their unknowns where the solution is singular (DESIGN.md section 2).
 ///
 /// @param cage      n vertices, counter-clockwise

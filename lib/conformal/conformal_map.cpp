@@ -1,0 +1,130 @@
+#include "conformal/conformal_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "conformal/generalized_cauchy.hpp"
+#include "core/error.hpp"
+
+namespace deform {
+namespace {
+using cd = std::complex<double>;
+
+bool strictly_inside(const Cage& cage, cd z) {
+  Eigen::VectorXcd one(1);
+  one[0] = z;
+  if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || !inside_cage(cage, one)[0]) return false;
+  const long n = cage.z.size();
+  for (long j = 0; j < n; ++j) {
+    const cd a = cage.z[j], b = cage.z[(j + 1) % n];
+    const double t = std::clamp(std::real((z - a) / (b - a)), 0.0, 1.0);
+    if (std::abs(z - (a + t * (b - a))) <= 1e-9 * cage_scale(cage)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& singular_in, const RefineOptions& opt,
+                                    const Eigen::VectorXcd& points, const std::optional<cd>& anchor_point,
+                                    AntiderivativeMethod method) {
+  const Eigen::VectorXi singular = check_singular(cage, singular_in, "");
+  if (anchor_point && !strictly_inside(cage, *anchor_point)) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "the anchor point (" << anchor_point->real() << ", " << anchor_point->imag()
+      << ") is not strictly inside the cage";
+    throw InputError("", m.str());
+  }
+  // the Dirichlet system of theta's 2p basis functions (the columns of S, 4.8)
+  BoundarySystem b = build_boundary_system(
+      cage, singular, opt, [](const RefinedCage& rc, const BoundaryQuadrature& q) { return theta_sampling(rc, q); });
+  ConformalPrecompute pre;
+  pre.refined = std::move(b.refined);
+  pre.report = b.report;
+  // Hilbert coordinates at the samples: H_i = sum_c C_c T_ci, T = C^+ S (4.8)
+  pre.hilbert_at_samples = b.coords * b.solution;
+  pre.method = method;
+  if (method == AntiderivativeMethod::derivative_fit) {
+    pre.antiderivative = factor_antiderivative(generalized_cauchy_d1(pre.refined, b.samples.w), b.samples.weight);
+  } else {
+    pre.antiderivative = factor_boundary_fit(b.coords, b.samples.weight);
+    pre.integration = gauss_integration(static_cast<int>(b.samples.w.size() / pre.refined.z.size()));
+  }
+  pre.samples = std::move(b.samples);
+  pre.coords = generalized_cauchy(pre.refined, points);
+  if (anchor_point) {
+    Eigen::VectorXcd a(1);
+    a[0] = *anchor_point;
+    pre.anchor_coords = generalized_cauchy(pre.refined, a);
+    pre.anchor_derivs = generalized_cauchy_d1(pre.refined, a);
+  }
+  pre.vertex_coords = generalized_cauchy(pre.refined, cage.z);
+  return pre;
+}
+
+Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Eigen::VectorXd& theta,
+                                        const Placement& placement, double* residual) {
+  const long p2 = pre.hilbert_at_samples.cols();
+  std::ostringstream m;
+  if (theta.size() != p2) {
+    m << "has " << theta.size() << " angles; the cage has " << p2 / 2 << " singular vertices (" << p2
+      << " angles: one before and one after each)";
+    throw InputError("", m.str());
+  }
+  if (!theta.allFinite()) throw InputError("", "an angle is not finite");
+  // g = Log f' = i H(theta) at the samples; its real part's constant is the free global scale, so it is
+  // shifted to a maximum of 0 before exp (no overflow for any theta)
+  Eigen::VectorXcd g = cd(0, 1) * (pre.hilbert_at_samples * theta.cast<cd>());
+  g.array() -= g.real().maxCoeff();
+  const Eigen::VectorXcd fprime = g.array().exp();
+  Eigen::VectorXcd d =
+      pre.method == AntiderivativeMethod::derivative_fit
+          ? antiderivative_solve(pre.antiderivative, fprime, residual)
+          : antiderivative_solve(pre.antiderivative,
+                                 integrate_along_boundary(pre.refined, pre.samples, pre.integration, fprime), residual);
+  double lambda;
+  cd shift;
+  if (placement.mode == Placement::Mode::anchor) {
+    if (pre.anchor_coords.rows() != 1) throw InputError("", "the map is placed by an anchor, but no anchor point was given");
+    if (!(placement.scale > 0) || !std::isfinite(placement.scale))
+      throw InputError("", "the anchor's scale must be a finite number > 0");
+    if (!std::isfinite(placement.target.real()) || !std::isfinite(placement.target.imag()))
+      throw InputError("", "the anchor's target is not finite");
+    const cd fa = (pre.anchor_coords * d)(0, 0), dfa = (pre.anchor_derivs * d)(0, 0);
+    if (!(std::abs(dfa) > 0)) throw RuntimeFailure("conformal map: the derivative vanished at the anchor point");
+    lambda = placement.scale / std::abs(dfa);
+    shift = placement.target - lambda * fa;
+  } else {
+    const long n = pre.vertex_coords.rows();
+    if (placement.cage.size() != n) {
+      m << "the target cage has " << placement.cage.size() << " vertices; the cage has " << n;
+      throw InputError("", m.str());
+    }
+    if (!placement.cage.allFinite()) throw InputError("", "the target cage has a non-finite coordinate");
+    const Eigen::VectorXcd v = pre.vertex_coords * d;
+    const cd vm = v.mean(), qm = placement.cage.mean();
+    double num = 0, den = 0, qq = 0;
+    for (long i = 0; i < n; ++i) {
+      num += std::real(std::conj(v[i] - vm) * (placement.cage[i] - qm));
+      den += std::norm(v[i] - vm);
+      qq += std::norm(placement.cage[i] - qm);
+    }
+    if (!(den > 0)) throw RuntimeFailure("conformal map: the mapped cage vertices coincide");
+    // scale >= 0 by construction of the rotation (theta); a negative fit means the target disagrees
+    // with the angles by a half turn: fall back to matching the spread
+    lambda = num > 0 ? num / den : std::sqrt(qq / den);
+    shift = qm - lambda * vm;
+  }
+  // sum_c C_c = 1 (constant reproduction): a translation is added to every coefficient
+  Eigen::VectorXcd c = lambda * d;
+  c.array() += shift;
+  if (!c.allFinite()) throw RuntimeFailure("conformal map: the coefficients are not finite");
+  return c;
+}
+
+Eigen::VectorXd derivative_modulus(const Eigen::MatrixXcd& derivs, const Eigen::VectorXcd& c) {
+  return (derivs * c).cwiseAbs();
+}
+
+}  // namespace deform
