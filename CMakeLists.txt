@@ -13,6 +13,19 @@ add_compile_options(-Wall -Wextra)
 option(DEFORM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(DEFORM_BUILD_BENCH "Build the benchmarks in scripts/bench" ON)
 
+# Hardening builds (scripts/hardening.sh): DEFORM_SANITIZE=address,undefined instruments every
+# target (the test suite under ASan+UBSan); DEFORM_BUILD_FUZZ (clang) adds the libFuzzer targets of
+# tests/fuzz and builds the libraries with fuzzer coverage. Both off in the normal build.
+set(DEFORM_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined")
+option(DEFORM_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(DEFORM_SANITIZE)
+  add_compile_options(-fsanitize=${DEFORM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${DEFORM_SANITIZE})
+endif()
+if(DEFORM_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -112,4 +125,8 @@ endif()
 
 if(DEFORM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/scripts/bench/CMakeLists.txt)
   add_subdirectory(scripts/bench)
+endif()
+
+if(DEFORM_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

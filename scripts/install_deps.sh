@@ -11,6 +11,8 @@ packages=(
   python3-skimage    # test data: horse.png, logo.png, astronaut.png
   python3-jsonschema # tests: configs/*.json against configs/schema.json
   python3-numpy
+  clang-14           # scripts/hardening.sh: libFuzzer targets (tests/fuzz) and the ASan+UBSan test build
+  libclang-rt-14-dev # scripts/hardening.sh: clang's libFuzzer and sanitizer runtimes
 )
 missing=()
 for p in "${packages[@]}"; do

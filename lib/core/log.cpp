@@ -30,4 +30,32 @@ void Progress::advance(long steps) {
   }
 }
 
+Heartbeat::Heartbeat(std::string what, std::chrono::milliseconds interval)
+    : what_(std::move(what)), interval_(interval), start_(std::chrono::steady_clock::now()) {
+  if (g_verbosity == Verbosity::kQuiet) return;
+  thread_ = std::thread([this] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!cv_.wait_for(lock, interval_, [this] { return stop_; })) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::fprintf(stderr, "deform: %s: still running, %.0f s\n", what_.c_str(), s);
+      std::fflush(stderr);
+      ++lines_;
+    }
+  });
+}
+
+Heartbeat::~Heartbeat() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_one();
+  thread_.join();
+  if (lines_ > 0) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "deform: %s: done in %.1f s\n", what_.c_str(), s);
+  }
+}
+
 }  // namespace deform

@@ -147,8 +147,12 @@ RawMesh parse_off(const std::string& path, const std::string& bytes) {
   }
   const long nv = counts[0], nf = counts[1];
   RawMesh m;
-  m.xyz.reserve(3 * nv);
-  m.tri.reserve(3 * nf);
+  // Reserve no more than the file can hold: a header announcing 10^12 faces in a 60-byte file threw
+  // std::length_error / bad_alloc here (found by tests/fuzz); the loops below then report the
+  // truncation.
+  const size_t room = bytes.size();
+  m.xyz.reserve(std::min<size_t>(3 * static_cast<size_t>(nv), room));
+  m.tri.reserve(std::min<size_t>(3 * static_cast<size_t>(nf), room));
   for (long v = 0; v < nv; ++v) {
     off_next_record(sc);
     if (sc.at_end())

@@ -208,6 +208,11 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
       throw InputError(path, "PLY element face has no list property vertex_indices");
     if (is_face && nv < 0) throw InputError(path, "PLY element face comes before element vertex");
     if (is_vertex) {
+      // Every vertex takes at least one byte per coordinate: a larger count is a corrupt header (it
+      // made a huge allocation before reading anything; found by tests/fuzz).
+      if (e.count > static_cast<long>((bytes.size() - sc.pos()) / 3))
+        throw InputError(path, "PLY element vertex count " + std::to_string(e.count) + " exceeds what the file's " +
+                                   std::to_string(bytes.size()) + " bytes can hold (truncated or corrupt header?)");
       nv = e.count;
       d.xyz.resize(3 * e.count);
     }

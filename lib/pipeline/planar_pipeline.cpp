@@ -80,6 +80,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   key.add(in->controls.data(), sizeof(std::complex<double>) * in->controls.size());
   if (!p.mesh.empty()) key.add_file(p.mesh);
   const Blob blob = cache.get_or_compute(kPlanarCoordinatesStage, key, [&] {
+    const Heartbeat alive("planar coordinates precompute");
     Blob b;
     Eigen::VectorXcd z;
     Eigen::MatrixXi F;

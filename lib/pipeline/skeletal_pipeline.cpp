@@ -24,6 +24,8 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   pre.in = load_skeletal_inputs(job);
   const SkeletalJob& s = job.skeletal;
   const auto t0 = std::chrono::steady_clock::now();
+  // Progress lines while the rig is built (fields on a cache miss, the factorization always).
+  const Heartbeat alive("skeletal precompute, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
   SkinningOptions opt;
   opt.cutoff = s.cutoff;
   opt.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;

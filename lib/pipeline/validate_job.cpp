@@ -1,5 +1,6 @@
 #include "pipeline/validate_job.hpp"
 
+#include "core/log.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/mesh_check.hpp"
 #include "pipeline/planar_inputs.hpp"
@@ -30,13 +31,19 @@ nlohmann::json validate_job(const Job& job) {
     const int root = job.skeletal.root >= 0 ? job.skeletal.root : default_root_bone(in.skeleton.bone_parent, in.handles);
     r["root_bone"] = root;
     // Conditioning of the stitching system with the root handle as its Dirichlet set (Spectra).
-    const Eigen::SparseMatrix<double> L = cotangent_laplacian(in.rest);
-    const Conditioning c = reduced_laplacian_conditioning(L, handle_vertices(in.handles, root));
-    r["conditioning"] = {{"lambda_min", c.lambda_min}, {"lambda_max", c.lambda_max}, {"ratio", c.ratio},
-                         {"converged", c.converged}};
-    if (!(c.ratio < kConditionWarning))
-      warnings.push_back("the stitching system is ill-conditioned (ratio " + std::to_string(c.ratio) +
-                         " above " + std::to_string(kConditionWarning) + "): look for near-degenerate triangles");
+    if (in.rest.V.rows() > kConditioningMaxVertices) {
+      r["conditioning"] = {{"skipped", "more than " + std::to_string(kConditioningMaxVertices) +
+                                           " vertices: the estimate would factor the whole system"}};
+      log_info("note: conditioning estimate skipped above " + std::to_string(kConditioningMaxVertices) + " vertices");
+    } else {
+      const Eigen::SparseMatrix<double> L = cotangent_laplacian(in.rest);
+      const Conditioning c = reduced_laplacian_conditioning(L, handle_vertices(in.handles, root));
+      r["conditioning"] = {{"lambda_min", c.lambda_min}, {"lambda_max", c.lambda_max}, {"ratio", c.ratio},
+                           {"converged", c.converged}};
+      if (!(c.ratio < kConditionWarning))
+        warnings.push_back("the stitching system is ill-conditioned (ratio " + std::to_string(c.ratio) +
+                           " above " + std::to_string(kConditionWarning) + "): look for near-degenerate triangles");
+    }
   } else {
     const PlanarInputs in = load_planar_inputs(job);
     r["cage_vertices"] = in.cage.z.size();

@@ -12,6 +12,11 @@ namespace deform {
 /// 10^4-10^7 (the human: see the benchmark), so 1e10 flags needle faces, not size.
 constexpr double kConditionWarning = 1e10;
 
+/// Above this many free vertices `deform validate` skips the estimate and says so: its shift-invert
+/// step factors the whole reduced Laplacian, which costs as much as a run's precompute (a 2M-vertex
+/// mesh gave no answer in 300 s), while validate should answer in seconds.
+constexpr long kConditioningMaxVertices = 250000;
+
 /// Extreme eigenvalues of a reduced Laplacian.
 struct Conditioning {
   double lambda_min = 0, lambda_max = 0, ratio = 0;

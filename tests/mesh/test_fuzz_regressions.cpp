@@ -1,0 +1,42 @@
+// Inputs found by the libFuzzer targets of tests/fuzz (scripts/hardening.sh), each once a crash or an
+// exception other than deform::Error; now a clear refusal naming the file.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "mesh/dmat_io.hpp"
+#include "mesh/mesh_io.hpp"
+#include "mesh/tgf_io.hpp"
+#include "test_helpers.hpp"
+
+using namespace deform;
+using deform_test::TempDir;
+
+namespace {
+// The message of the deform::Error that reading `path` throws ("" if it reads; any other exception
+// type escapes and fails the test).
+template <typename Read>
+std::string refusal(const Read& read) {
+  try {
+    read();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("fuzz finds: mesh headers announcing more elements than the file can hold are refused") {
+  TempDir t("fuzz_regressions");
+  // fuzz_off_reader: a face count of 2.2e11 reserved 2.7 TB before reading (bad_alloc / length_error)
+  const std::string off = t.write("huge.off", "OFF\n# tiny\n8 222222222222 0\n0 p 03 1 3 2\n");
+  CHECK_THAT(refusal([&] { read_mesh(off); }), Catch::Contains("huge.off"));
+  const std::string off2 = t.write("huge2.off", "OFF\n9223372036854775807 1 0\n0 0 0\n");
+  CHECK_THAT(refusal([&] { read_mesh(off2); }), Catch::Contains("huge2.off"));
+  // the same shape of header in PLY
+  const std::string ply = t.write("huge.ply",
+                                  "ply\nformat ascii 1.0\nelement vertex 4000000000000\nproperty float x\n"
+                                  "property float y\nproperty float z\nend_header\n0 0 0\n");
+  CHECK_THAT(refusal([&] { read_mesh(ply); }), Catch::Contains("huge.ply") && Catch::Contains("exceeds"));
+}
