@@ -32,12 +32,13 @@ if [ "${SKIP_FUZZ:-0}" != 1 ]; then
   corpus=build-fuzz/corpus findings=build-fuzz/findings
   rm -rf "$corpus"
   mkdir -p "$findings"
-  seed() {  # seed FORMAT FILES...: copies of the inputs into the format's corpus (at most 256 KB each)
+  seed() {  # seed FORMAT FILES...: copies of the inputs into the format's corpus (at most 4 MB each;
+            # libFuzzer reads the first -max_len bytes of larger ones)
     local fmt=$1
     shift
     mkdir -p "$corpus/$fmt"
     for f in "$@"; do
-      [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 262144 ] && cp "$f" "$corpus/$fmt/$(echo "$f" | tr / _)"
+      [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 4194304 ] && cp "$f" "$corpus/$fmt/$(echo "$f" | tr / _)"
     done
     return 0
   }

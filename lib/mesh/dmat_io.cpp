@@ -74,6 +74,12 @@ Eigen::MatrixXd read_dmat(const std::string& path) {
       throw InputError(path,
                        "DMAT header: first line must be `cols rows`, found extra " + quote_token(extra));
   }
+  // Each ASCII number takes at least two bytes (a digit and a separator): a header announcing more
+  // is refused before the allocation (a 3 x 2.4e11 header allocated 5.8 TB; found by tests/fuzz).
+  if (rows * cols > static_cast<long>(bytes.size() / 2) + 1)
+    throw InputError(path, "the header `" + std::to_string(cols) + " " + std::to_string(rows) + "` announces " +
+                               std::to_string(rows * cols) + " numbers, more than the file's " +
+                               std::to_string(bytes.size()) + " bytes can hold (truncated?)");
   Eigen::MatrixXd M(rows, cols);
   double* out = M.data();  // column-major, as the file
   const long n = rows * cols;

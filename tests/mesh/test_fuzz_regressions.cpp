@@ -40,3 +40,13 @@ TEST_CASE("fuzz finds: mesh headers announcing more elements than the file can h
                                   "property float y\nproperty float z\nend_header\n0 0 0\n");
   CHECK_THAT(refusal([&] { read_mesh(ply); }), Catch::Contains("huge.ply") && Catch::Contains("exceeds"));
 }
+
+TEST_CASE("fuzz finds: a DMAT header announcing more numbers than the file holds is refused") {
+  TempDir t("fuzz_regressions_dmat");
+  // fuzz_dmat_reader: `3 240817152871` allocated 5.8 TB (bad_alloc) before reading a number
+  const std::string dmat = t.write("huge.dmat", "3 240817152871\n0.5\n1\n");
+  CHECK_THAT(refusal([&] { read_dmat(dmat); }), Catch::Contains("huge.dmat") && Catch::Contains("truncated"));
+  // a header that fits the file still reads, and a short body is still reported as such
+  CHECK(read_dmat(t.write("ok.dmat", "2 1\n0.5\n1\n")).size() == 2);
+  CHECK_THAT(refusal([&] { read_dmat(t.write("short.dmat", "2 2\n0.5 1 2\n")); }), Catch::Contains("has 3 numbers"));
+}
