@@ -12,6 +12,8 @@ packages=(
   python3-jsonschema # tests: configs/*.json against configs/schema.json
   python3-numpy
   slurm-wlm munge    # tests/farm: a single-node Slurm cluster for scripts/farm/slurm-submit (docs/FARM.md)
+  clang-14           # scripts/hardening.sh: libFuzzer targets (tests/fuzz) and the ASan+UBSan test build
+  libclang-rt-14-dev # scripts/hardening.sh: clang's libFuzzer and sanitizer runtimes
 )
 missing=()
 for p in "${packages[@]}"; do

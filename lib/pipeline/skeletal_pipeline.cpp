@@ -38,6 +38,8 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   check_skeletal_rig(job, pre.in);  // the checks validate shares (job_checks.hpp)
   const SkeletalJob& s = job.skeletal;
   const auto t0 = std::chrono::steady_clock::now();
+  // Progress lines while the rig is built (fields on a cache miss, the factorization always).
+  const Heartbeat alive("skeletal precompute, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
   pre.options.cutoff = s.cutoff;
   pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   pre.options.root_bone = s.root;
