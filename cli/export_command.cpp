@@ -2,6 +2,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "pipeline/export_data.hpp"
+#include "pipeline/skeletal_anchors.hpp"
 
 namespace deform::cli {
 
@@ -13,8 +14,7 @@ int export_command(const std::string& job_file, const ExportOptions& options) {
   } else if (options.what == "coords") {
     export_coordinate_function(job, options.function, options.resolution, options.output);
   } else {
-    throw JobError(job.file, "", "export anchors: anchors exist for the context method (examples, thesis 2.4), "
-                                 "which this version does not provide");
+    export_anchors(job, cache, options.output);
   }
   log_info("wrote " + options.output);
   return kExitOk;

@@ -42,7 +42,9 @@ struct PoseKey {
 };
 
 struct ExampleSpec {
-  std::string mesh, pose;  ///< example mesh (rest connectivity) and its pose (DMAT quaternions)
+  std::string mesh;           ///< example mesh (rest connectivity, new positions)
+  std::string pose;           ///< its pose as a DMAT of #B quaternions; empty if `rotations` is given
+  Eigen::MatrixXd rotations;  ///< or inline: #B by 3 relative rotation vectors in DEGREES
 };
 
 struct SkeletalJob {
@@ -62,7 +64,8 @@ struct SkeletalJob {
   int first_frame = 1;                  ///< frame number of the DMAT's first pose
   std::vector<PoseKey> keys;
   std::vector<ExampleSpec> examples;    ///< context method (section 2.3.3)
-  double anchor_fraction = 0.02;        ///< compact examples (section 2.4)
+  double anchor_fraction = 0.02;        ///< compact examples (section 2.4): share of the faces as anchors
+  int anchor_count = 0;                 ///< or an exact anchor count (> 0 overrides the fraction)
 };
 
 /// A keyframe of a planar job: a target cage (cauchy-green, szego) or control-point targets (p2p, mls).

@@ -131,20 +131,39 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   if (auto ex = top.find("examples")) {
     for (const JsonValue& e : ex->elements()) {
       JsonObject eo(e);
-      s.examples.push_back({input_path(eo.get("mesh"), job), input_path(eo.get("pose"), job)});
+      ExampleSpec spec;
+      spec.mesh = input_path(eo.get("mesh"), job);
+      const JsonValue pose = eo.get("pose");
+      if (pose.is_string()) {
+        spec.pose = input_path(pose, job);
+      } else {
+        // Inline rotation vectors (degrees), one per bone: poses a quaternion DMAT cannot express.
+        const auto rows = pose.elements();
+        if (rows.empty()) pose.fail("expected a DMAT file or a list of rotation vectors, one per bone");
+        spec.rotations.resize(static_cast<Eigen::Index>(rows.size()), 3);
+        for (size_t i = 0; i < rows.size(); ++i) spec.rotations.row(static_cast<Eigen::Index>(i)) = vec3(rows[i]).transpose();
+      }
       eo.finish();
+      s.examples.push_back(std::move(spec));
     }
+    if (s.examples.empty()) ex->fail("expected at least one example");
   }
   if (auto an = top.find("anchors")) {
     JsonObject ao(*an);
-    s.anchor_fraction = ao.get_number("fraction", 0.02);
-    if (!(s.anchor_fraction > 0 && s.anchor_fraction <= 1)) ao.get("fraction").fail("expected a fraction in (0, 1]");
+    const auto fraction = ao.find("fraction");
+    const auto count = ao.find("count");
+    if (fraction && count) an->fail("give \"fraction\" or \"count\", not both");
+    if (fraction) {
+      s.anchor_fraction = fraction->as_number();
+      if (!(s.anchor_fraction > 0 && s.anchor_fraction <= 1)) fraction->fail("expected a fraction in (0, 1]");
+    }
+    if (count) {
+      s.anchor_count = count->as_int();
+      if (s.anchor_count < 1) count->fail("expected an anchor count >= 1");
+    }
     ao.finish();
   }
-  if (s.method == "context") {
-    if (s.examples.empty()) top.get("method").fail("the context method needs \"examples\"");
-    top.get("method").fail("the context method (examples and anchors, thesis 2.3.3-2.4) is not available in this version");
-  }
+  if (s.method == "context" && s.examples.empty()) top.get("method").fail("the context method needs \"examples\"");
 }
 
 }  // namespace deform

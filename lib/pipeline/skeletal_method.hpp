@@ -38,10 +38,13 @@ struct SkeletalMethod {
   std::function<SkeletalMethodUnit(const Job& job, const SkeletalPrecompute& pre, StageCache& cache, Stage last)> prepare;
 };
 
-/// Every skeletal method, in registry order (poisson, lbs, dqs).
+/// Every skeletal method, in registry order (poisson, lbs, dqs, context).
 const std::vector<SkeletalMethod>& skeletal_methods();
 
 /// The method named `name`. @throws JobError at /method for an unknown name (listing the known ones)
 const SkeletalMethod& find_skeletal_method(const Job& job, const std::string& name);
+
+/// The context method's unit (skeletal_context.cpp), registered under "context".
+SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompute& pre, StageCache& cache, Stage last);
 
 }  // namespace deform

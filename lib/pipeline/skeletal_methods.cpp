@@ -1,5 +1,5 @@
 // The skeletal method registry: Poisson stitching of blended rotations (thesis 2.3.2), the LBS and
-// DQS baselines on the same harmonic weights.
+// DQS baselines on the same harmonic weights, and the context method (2.3.3-2.4, skeletal_context.cpp).
 #include <memory>
 
 #include "core/error.hpp"
@@ -46,6 +46,7 @@ const std::vector<SkeletalMethod>& skeletal_methods() {
        [](const Job&, const SkeletalPrecompute& pre, StageCache&, Stage) { return prepare_blend(pre, false); }},
       {"dqs", "dual quaternion skinning with the harmonic weights (baseline)",
        [](const Job&, const SkeletalPrecompute& pre, StageCache&, Stage) { return prepare_blend(pre, true); }},
+      {"context", "examples blended by WPSD at anchor faces, then Poisson stitching (2.3.3-2.5)", prepare_context_method},
   };
   return methods;
 }

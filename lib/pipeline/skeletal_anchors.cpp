@@ -1,0 +1,222 @@
+#include "pipeline/skeletal_anchors.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <chrono>
+#include <cmath>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "mesh/dmat_io.hpp"
+#include "mesh/mesh_io.hpp"
+#include "skinning/anchor_selection.hpp"
+#include "skinning/example_encoding.hpp"
+#include "skinning/rotation_keys.hpp"
+#include "skinning/wpsd.hpp"
+
+namespace deform {
+namespace {
+
+struct LoadedExample {
+  Eigen::MatrixXd V;       // #V by 3
+  Eigen::MatrixXd rotvecs; // #B by 3 relative rotation vectors
+  std::vector<Eigen::Quaterniond> quats;
+};
+
+LoadedExample load_example(const Job& job, size_t index, const SkeletalInputs& in) {
+  const ExampleSpec& spec = job.skeletal.examples[index];
+  const std::string where = "/examples/" + std::to_string(index);
+  const int bones = in.skeleton.bone_count();
+  LoadedExample ex;
+  const TriMesh m = read_mesh(spec.mesh);
+  if (m.V.rows() != in.rest.V.rows())
+    throw InputError(spec.mesh, "the example has " + std::to_string(m.V.rows()) + " vertices; the rest mesh has " +
+                                    std::to_string(in.rest.V.rows()) + " (an example is the rest mesh moved)");
+  if (m.F.rows() != in.rest.F.rows() || m.F != in.rest.F)
+    throw InputError(spec.mesh, "the example's faces differ from the rest mesh's (an example must keep the rest "
+                                "connectivity, face by face)");
+  ex.V = m.V;
+  if (!spec.pose.empty()) {
+    const Eigen::MatrixXd rows = read_dmat(spec.pose);
+    const int frames = pose_frame_count(rows, bones, spec.pose);
+    if (frames != 1)
+      throw InputError(spec.pose, "an example pose is one quaternion per bone (" + std::to_string(bones) +
+                                      " rows); this file holds " + std::to_string(rows.rows()));
+    std::vector<int> normalised;
+    ex.quats = pose_frame(rows, bones, 0, &normalised, spec.pose);
+    ex.rotvecs.resize(bones, 3);
+    for (int b = 0; b < bones; ++b) ex.rotvecs.row(b) = rotation_vector_from_quaternion(ex.quats[b]).transpose();
+  } else {
+    if (static_cast<int>(spec.rotations.rows()) != bones)
+      throw JobError(job.file, where + "/pose", "gives " + std::to_string(spec.rotations.rows()) +
+                                                    " rotation vectors; the skeleton has " + std::to_string(bones) + " bones");
+    ex.rotvecs = spec.rotations * (M_PI / 180.0);  // the job gives degrees
+    ex.quats = quaternions_from_rotation_vectors(ex.rotvecs);
+  }
+  if (ex.rotvecs.cwiseAbs().maxCoeff() < 1e-6)
+    throw JobError(job.file, where + "/pose", "example " + std::to_string(index) +
+                                                  " is posed at the rest pose (every bone rotation below 1e-6 rad); the "
+                                                  "rest pose is already example 0, so this example adds nothing");
+  return ex;
+}
+
+Blob to_blob(const ContextAnchors& a) {
+  Blob b;
+  const int A = static_cast<int>(a.faces.size());
+  Eigen::MatrixXi faces(A, 2);
+  Eigen::MatrixXd err(A, 1);
+  for (int i = 0; i < A; ++i) faces(i, 0) = a.faces[i], faces(i, 1) = a.kind[i], err(i, 0) = a.error[i];
+  b.put("faces", faces);
+  b.put("error", err);
+  b.put("poses", a.poses);
+  b.put("values", a.values);
+  b.put("basis_offset", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.offset.data(), a.bases.offset.size())));
+  b.put("basis_index", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.bone.data(), a.bases.bone.size())));
+  b.put("basis_weight", Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(a.bases.weight.data(), a.bases.weight.size())));
+  Eigen::MatrixXd stats(1, 3);
+  stats << a.rotation_error, a.skew_error, a.rounds;
+  b.put("stats", stats);
+  return b;
+}
+
+ContextAnchors from_blob(const Blob& b) {
+  ContextAnchors a;
+  const Eigen::MatrixXi faces = b.get_i("faces");
+  const Eigen::MatrixXd err = b.get_d("error");
+  for (Eigen::Index i = 0; i < faces.rows(); ++i) {
+    a.faces.push_back(faces(i, 0));
+    a.kind.push_back(static_cast<char>(faces(i, 1)));
+    a.error.push_back(err(i, 0));
+  }
+  a.poses = b.get_d("poses");
+  a.examples = static_cast<int>(a.poses.rows());
+  a.values = b.get_d("values");
+  const Eigen::MatrixXi off = b.get_i("basis_offset"), idx = b.get_i("basis_index");
+  const Eigen::MatrixXd w = b.get_d("basis_weight");
+  a.bases.offset.assign(off.data(), off.data() + off.size());
+  a.bases.bone.assign(idx.data(), idx.data() + idx.size());
+  a.bases.weight.assign(w.data(), w.data() + w.size());
+  const Eigen::MatrixXd stats = b.get_d("stats");
+  a.rotation_error = stats(0, 0);
+  a.skew_error = stats(0, 1);
+  a.rounds = static_cast<int>(stats(0, 2));
+  return a;
+}
+
+/// Anchor values fitted in least squares through the truncated bases, min |U d_a - d| over all faces
+/// per example and column, rather than the anchor faces' own values (section 2.4 samples them). The
+/// examples' fields are not smooth at every face (the human's have folds where single faces turn by
+/// more than a radian); a sampled outlier would spread over its whole basis, the fit spreads the
+/// field's local average instead. With every face an anchor U = I and both agree.
+Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const std::vector<EncodedExample>& enc) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int m = 0; m < u.rows(); ++m)
+    for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) t.emplace_back(m, u.bone[e], u.weight[e]);
+  Eigen::SparseMatrix<double> U(u.rows(), anchors);
+  U.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> Ut = U.transpose();
+  const Eigen::SparseMatrix<double> M = Ut * U;
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+  if (ldlt.info() != Eigen::Success) throw RuntimeFailure("anchors: the least-squares fit of the anchor values failed");
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(enc.size()) * anchors, kEncodedColumns);
+  for (size_t j = 0; j < enc.size(); ++j)
+    values.middleRows(static_cast<Eigen::Index>(j) * anchors, anchors) = ldlt.solve(Ut * enc[j].values);
+  return values;
+}
+
+}  // namespace
+
+int anchor_budget(const Job& job, int faces) {
+  const SkeletalJob& s = job.skeletal;
+  const long n = s.anchor_count > 0 ? s.anchor_count : std::lround(s.anchor_fraction * faces);
+  return static_cast<int>(std::clamp<long>(n, 1, faces));
+}
+
+ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, const SkeletalDeformer& rig,
+                               StageCache& cache) {
+  const SkeletalJob& s = job.skeletal;
+  if (s.examples.empty()) throw JobError(job.file, "/examples", "the context method needs at least one example");
+  std::vector<LoadedExample> loaded;
+  for (size_t i = 0; i < s.examples.size(); ++i) loaded.push_back(load_example(job, i, pre.in));
+  const int faces = static_cast<int>(pre.in.rest.F.rows());
+  const int budget = anchor_budget(job, faces);
+  ContentHash key;
+  key.add(std::string_view("context-anchors-2"));
+  key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
+  key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
+  key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
+  key.add(static_cast<int64_t>(pre.in.skeleton.bone_count()));
+  key.add(s.cutoff);
+  key.add(static_cast<int64_t>(budget));
+  for (const LoadedExample& e : loaded) {
+    key.add(e.V.data(), sizeof(double) * e.V.size());
+    key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
+  }
+  double ms = 0;
+  const Blob blob = cache.get_or_compute("skeletal-anchors", key, [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    ContextAnchors a;
+    a.examples = static_cast<int>(loaded.size());
+    const int bones = pre.in.skeleton.bone_count();
+    a.poses.resize(a.examples, 3 * bones);
+    std::vector<EncodedExample> enc;
+    for (size_t i = 0; i < loaded.size(); ++i) {
+      a.poses.row(static_cast<Eigen::Index>(i)) = pose_row(loaded[i].rotvecs);
+      const auto R = rig.face_rotations(forward_kinematics(pre.in.skeleton, loaded[i].quats));
+      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh));
+    }
+    const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
+    const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget);
+    a.faces = sel.faces;
+    a.error = sel.error;
+    a.kind = sel.kind;
+    a.rotation_error = sel.final_rotation_error;
+    a.skew_error = sel.final_skew_error;
+    a.rounds = sel.rounds;
+    const int A = static_cast<int>(a.faces.size());
+    a.values.resize(static_cast<Eigen::Index>(a.examples) * A, kEncodedColumns);
+    for (int j = 0; j < a.examples; ++j)
+      for (int i = 0; i < A; ++i) a.values.row(static_cast<Eigen::Index>(j) * A + i) = enc[j].values.row(a.faces[i]);
+    if (A == faces) {  // every face an anchor: u_i = delta (no solve, no truncation)
+      a.bases.offset.assign(1, 0);
+      std::vector<int> where(faces);
+      for (int i = 0; i < A; ++i) where[a.faces[i]] = i;
+      for (int f = 0; f < faces; ++f) {
+        a.bases.bone.push_back(where[f]);
+        a.bases.weight.push_back(1.0);
+        a.bases.offset.push_back(f + 1);
+      }
+    } else {
+      a.bases = harmonic_bases(L, a.faces, s.cutoff);
+      a.values = fitted_anchor_values(a.bases, A, enc);
+    }
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return to_blob(a);
+  });
+  ContextAnchors a = from_blob(blob);
+  a.stage_ms = ms;
+  return a;
+}
+
+void export_anchors(const Job& job, StageCache& cache, const std::string& path) {
+  if (job.kind != "skeletal" || job.skeletal.method != "context")
+    throw JobError(job.file, "/method", "export anchors: anchors belong to the context method (examples, thesis 2.4); "
+                                        "this job's method is '" + (job.kind == "skeletal" ? job.skeletal.method : job.kind) + "'");
+  const SkeletalPrecompute pre = skeletal_precompute(job, cache);
+  const SkeletalDeformer rig(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W, pre.options, pre.source);
+  const ContextAnchors a = context_anchors(job, pre, rig, cache);
+  nlohmann::json j;
+  j["faces"] = a.faces;
+  j["error"] = a.error;
+  std::vector<std::string> kinds;
+  for (char k : a.kind) kinds.push_back(k == 's' ? "seed" : k == 'r' ? "rotation" : "skew");
+  j["kind"] = kinds;
+  j["face_count"] = pre.in.rest.F.rows();
+  j["examples"] = a.examples;
+  j["stored_scalars"] = 9L * a.examples * static_cast<long>(a.faces.size());
+  j["rotation_error"] = a.rotation_error;
+  j["skew_error"] = a.skew_error;
+  j["error_units"] = "rotation anchors: radians between reconstructed and true Q; skew anchors: Frobenius norm of S";
+  write_text_atomic(path, j.dump(1) + "\n");
+}
+
+}  // namespace deform

@@ -1,0 +1,45 @@
+#pragma once
+// The anchors stage of the context method (thesis 2.3.3-2.5): load and encode the examples, choose
+// the anchor faces, precompute the harmonic bases. Its own stage-cache entry ("skeletal-anchors"),
+// keyed by the rest mesh, handles, cut-off, the examples' contents and the anchor budget.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pipeline/skeletal_precompute.hpp"
+#include "skinning/skeletal_deformer.hpp"
+#include "skinning/sparse_weights.hpp"
+
+namespace deform {
+
+/// What the anchors stage stores: 9 x D x #A scalars plus the bases.
+struct ContextAnchors {
+  int examples = 0;             ///< D
+  Eigen::MatrixXd poses;        ///< D by 3#B example poses (relative rotation vectors, bone-major)
+  std::vector<int> faces;       ///< #A anchor faces
+  std::vector<double> error;    ///< #A error when chosen (radians / Frobenius; 0 for seeds)
+  std::vector<char> kind;       ///< #A 's' seed, 'r' rotation, 'k' skew
+  Eigen::MatrixXd values;       ///< D*#A by 9: example j's anchor i at row j*#A + i (example_encoding layout)
+  SparseWeights bases;          ///< #F rows of (anchor index, u_i(face)), truncated (section 2.5)
+  double rotation_error = 0;    ///< max reconstruction error of the rotations after selection (radians)
+  double skew_error = 0;        ///< same for S (Frobenius)
+  int rounds = 0;               ///< factorizations used by the selection
+  double stage_ms = 0;          ///< encode + select + bases (0 on a cache hit)
+};
+
+/// The anchor budget of a job: "count", or "fraction" of the faces (at least 1, at most #F).
+int anchor_budget(const Job& job, int faces);
+
+/// Run (or load from the cache) the anchors stage.
+///
+/// @param rig  the Poisson rig of the precompute (face rotations of the example poses)
+/// @throws JobError / InputError for bad examples (connectivity, vertex count, bone count, a pose equal
+///         to the rest pose, degenerate or inverted faces)
+ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, const SkeletalDeformer& rig,
+                               StageCache& cache);
+
+/// `deform export anchors`: the chosen faces with their errors and kinds, as JSON.
+void export_anchors(const Job& job, StageCache& cache, const std::string& path);
+
+}  // namespace deform

@@ -1,0 +1,285 @@
+#include "skinning/anchor_selection.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace deform {
+
+Eigen::MatrixXi dual_adjacency(const Eigen::MatrixXi& F) {
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edges;  // (a<b) -> (face, corner)
+  for (int f = 0; f < F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const int a = F(f, (c + 1) % 3), b = F(f, (c + 2) % 3);
+      edges[{std::min(a, b), std::max(a, b)}].push_back({f, c});
+    }
+  Eigen::MatrixXi adj = Eigen::MatrixXi::Constant(F.rows(), 3, -1);
+  for (const auto& e : edges)
+    if (e.second.size() == 2) {
+      adj(e.second[0].first, e.second[0].second) = e.second[1].first;
+      adj(e.second[1].first, e.second[1].second) = e.second[0].first;
+    }
+  return adj;
+}
+
+Eigen::SparseMatrix<double> dual_uniform_laplacian(const Eigen::MatrixXi& F) {
+  const Eigen::MatrixXi adj = dual_adjacency(F);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(F.rows() * 4);
+  for (int f = 0; f < F.rows(); ++f) {
+    int deg = 0;
+    for (int c = 0; c < 3; ++c)
+      if (adj(f, c) >= 0) t.emplace_back(f, adj(f, c), -1.0), ++deg;
+    t.emplace_back(f, f, double(deg));
+  }
+  Eigen::SparseMatrix<double> L(F.rows(), F.rows());
+  L.setFromTriplets(t.begin(), t.end());
+  return L;
+}
+
+namespace {
+
+/// The reduced system of eq. 2.5 for one anchor set, factored once for many right-hand sides.
+struct DualSystem {
+  std::vector<int> free_index;  // #F: index among free faces, -1 for anchors
+  std::vector<int> free_face;
+  Eigen::SparseMatrix<double> Lfa;  // free by #A (anchor order)
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+
+  DualSystem(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors) {
+    const int n = static_cast<int>(L.rows());
+    free_index.assign(n, 0);
+    std::vector<int> anchor_index(n, -1);
+    for (size_t i = 0; i < anchors.size(); ++i) anchor_index[anchors[i]] = static_cast<int>(i), free_index[anchors[i]] = -1;
+    for (int f = 0; f < n; ++f)
+      if (free_index[f] >= 0) free_index[f] = static_cast<int>(free_face.size()), free_face.push_back(f);
+    std::vector<Eigen::Triplet<double>> ff, fa;
+    for (int col = 0; col < n; ++col)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it) {
+        const int row = static_cast<int>(it.row());
+        if (free_index[row] < 0) continue;
+        if (free_index[col] >= 0) ff.emplace_back(free_index[row], free_index[col], it.value());
+        else fa.emplace_back(free_index[row], anchor_index[col], it.value());
+      }
+    const int nf = static_cast<int>(free_face.size());
+    Eigen::SparseMatrix<double> Lff(nf, nf);
+    Lff.setFromTriplets(ff.begin(), ff.end());
+    Lfa.resize(nf, static_cast<Eigen::Index>(anchors.size()));
+    Lfa.setFromTriplets(fa.begin(), fa.end());
+    if (nf > 0) {
+      ldlt.compute(Lff);
+      if (ldlt.info() != Eigen::Success)
+        throw RuntimeFailure("anchors: the dual-graph Laplace system is singular (a part of the mesh without anchor)");
+    }
+  }
+
+  /// #F by c: anchors keep their values, free faces solve eq. 2.5.
+  Eigen::MatrixXd interpolate(const std::vector<int>& anchors, const Eigen::MatrixXd& values) const {
+    Eigen::MatrixXd out(free_index.size(), values.cols());
+    for (size_t i = 0; i < anchors.size(); ++i) out.row(anchors[i]) = values.row(static_cast<Eigen::Index>(i));
+    if (free_face.empty()) return out;
+    const Eigen::MatrixXd x = ldlt.solve(-(Lfa * values));
+    for (size_t i = 0; i < free_face.size(); ++i) out.row(free_face[i]) = x.row(static_cast<Eigen::Index>(i));
+    return out;
+  }
+};
+
+/// Lower `dist` to the hop distance from `source` (BFS); INT_MAX stays where unreachable.
+void bfs_update(const Eigen::MatrixXi& adj, int source, std::vector<int>& dist) {
+  std::queue<int> q;
+  dist[source] = 0;
+  q.push(source);
+  while (!q.empty()) {
+    const int f = q.front();
+    q.pop();
+    for (int c = 0; c < 3; ++c) {
+      const int g = adj(f, c);
+      if (g >= 0 && dist[g] > dist[f] + 1) dist[g] = dist[f] + 1, q.push(g);
+    }
+  }
+}
+
+/// Faces within `radius` hops of `source` are marked (limited BFS).
+void mark_within(const Eigen::MatrixXi& adj, int source, int radius, std::vector<int>& stamp, int round) {
+  std::vector<int> frontier{source}, next;
+  stamp[source] = round;
+  for (int d = 0; d < radius && !frontier.empty(); ++d) {
+    next.clear();
+    for (int f : frontier)
+      for (int c = 0; c < 3; ++c) {
+        const int g = adj(f, c);
+        if (g >= 0 && stamp[g] != round) stamp[g] = round, next.push_back(g);
+      }
+    frontier.swap(next);
+  }
+}
+
+double rotation_angle_between(const double* a, const double* b) {
+  auto quat = [](const double* v) {
+    const Eigen::Vector3d r(v[0], v[1], v[2]);
+    const double t = r.norm();
+    return t > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(t, r / t)) : Eigen::Quaterniond::Identity();
+  };
+  return quat(a).angularDistance(quat(b));
+}
+
+double skew_distance(const double* a, const double* b) {
+  double s = 0;
+  for (int i = 0; i < 3; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  for (int i = 3; i < 6; ++i) s += 2 * (a[i] - b[i]) * (a[i] - b[i]);  // off-diagonals appear twice in S
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+Eigen::MatrixXd harmonic_interpolation(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors,
+                                       const Eigen::MatrixXd& values) {
+  return DualSystem(L, anchors).interpolate(anchors, values);
+}
+
+AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen::MatrixXi& adj,
+                               const std::vector<EncodedExample>& examples, int budget) {
+  const int n = static_cast<int>(L.rows());
+  const int D = static_cast<int>(examples.size());
+  budget = std::clamp(budget, 1, n);
+  AnchorSelection sel;
+  std::vector<char> is_anchor(n, 0);
+  auto add = [&](int f, double err, char kind) {
+    is_anchor[f] = 1;
+    sel.faces.push_back(f);
+    sel.error.push_back(err);
+    sel.kind.push_back(kind);
+  };
+  if (budget == n) {  // every face: the uncompressed reference, nothing to choose
+    for (int f = 0; f < n; ++f) add(f, 0.0, 's');
+    return sel;
+  }
+  // Seeds: farthest-point sampling in hops; an unreachable face (another dual component) is farthest.
+  const int seeds = std::min(budget, 16);
+  std::vector<int> dist(n, std::numeric_limits<int>::max());
+  int next = 0;
+  for (;;) {
+    add(next, 0.0, 's');
+    bfs_update(adj, next, dist);
+    const int far = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+    const bool unreached = dist[far] == std::numeric_limits<int>::max();
+    if (!unreached && static_cast<int>(sel.faces.size()) >= seeds) break;
+    if (dist[far] == 0) break;  // every face is a seed
+    next = far;
+  }
+  // Columns of the fields per phase: rotation (3 per example), skew (6 per example).
+  auto phase_values = [&](int first, int count) {
+    Eigen::MatrixXd v(n, count * D);
+    for (int j = 0; j < D; ++j) v.middleCols(j * count, count) = examples[j].values.middleCols(first, count);
+    return v;
+  };
+  const Eigen::MatrixXd rot = phase_values(kEncodedRotation, 3), skew = phase_values(kEncodedSkew, 6);
+  const int rotation_target = std::max(static_cast<int>(sel.faces.size()), (budget + static_cast<int>(sel.faces.size())) / 2);
+  std::vector<int> stamp(n, -1);
+  std::vector<double> err(n);
+  for (int phase = 0; phase < 2; ++phase) {
+    const Eigen::MatrixXd& full = phase == 0 ? rot : skew;
+    const int width = phase == 0 ? 3 : 6;
+    const int target = phase == 0 ? rotation_target : budget;
+    for (;;) {
+      const bool more = static_cast<int>(sel.faces.size()) < target;
+      Eigen::MatrixXd anchor_values(sel.faces.size(), full.cols());
+      for (size_t i = 0; i < sel.faces.size(); ++i) anchor_values.row(static_cast<Eigen::Index>(i)) = full.row(sel.faces[i]);
+      const DualSystem sys(L, sel.faces);
+      ++sel.rounds;
+      const Eigen::MatrixXd rec = sys.interpolate(sel.faces, anchor_values);
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = rec, T = full;
+      parallel_for(n, 2048, [&](long b, long e) {
+        for (long f = b; f < e; ++f) {
+          double worst = 0;
+          if (!is_anchor[f])
+            for (int j = 0; j < D; ++j) {
+              const double* a = R.row(f).data() + j * width;
+              const double* t = T.row(f).data() + j * width;
+              worst = std::max(worst, phase == 0 ? rotation_angle_between(a, t) : skew_distance(a, t));
+            }
+          err[f] = worst;
+        }
+      });
+      const double max_err = *std::max_element(err.begin(), err.end());
+      (phase == 0 ? sel.final_rotation_error : sel.final_skew_error) = max_err;
+      if (!more || max_err == 0) break;
+      const int have = static_cast<int>(sel.faces.size());
+      const int batch = std::min(target - have, std::max(1, have / 2));
+      const int radius = std::max(1, static_cast<int>(0.5 * std::sqrt(double(n) / (have + batch))));
+      std::vector<int> order(n);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return err[a] > err[b]; });
+      const int round = sel.rounds;
+      int added = 0;
+      for (int f : order) {
+        if (added == batch || err[f] == 0) break;
+        if (is_anchor[f] || stamp[f] == round) continue;
+        add(f, err[f], phase == 0 ? 'r' : 'k');
+        mark_within(adj, f, radius, stamp, round);
+        ++added;
+      }
+    }
+  }
+  return sel;
+}
+
+SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff) {
+  const int n = static_cast<int>(L.rows());
+  const int A = static_cast<int>(anchors.size());
+  std::vector<std::vector<std::pair<int, double>>> rows(n);
+  const DualSystem sys(L, anchors);
+  for (int i = 0; i < A; ++i) rows[anchors[i]].push_back({i, 1.0});
+  if (!sys.free_face.empty()) {
+    const int block = 32;
+    const int blocks = (A + block - 1) / block;
+    std::vector<std::vector<std::vector<std::pair<int, double>>>> parts(blocks);
+    parallel_tasks(blocks, [&](long b) {
+      const int first = static_cast<int>(b) * block, count = std::min(block, A - first);
+      const Eigen::MatrixXd rhs = -(sys.Lfa.middleCols(first, count) * Eigen::MatrixXd::Identity(count, count));
+      const Eigen::MatrixXd u = sys.ldlt.solve(rhs);
+      auto& part = parts[b];
+      part.resize(sys.free_face.size());
+      for (Eigen::Index c = 0; c < u.cols(); ++c)
+        for (Eigen::Index r = 0; r < u.rows(); ++r)
+          if (u(r, c) > 1e-6) part[r].push_back({first + static_cast<int>(c), u(r, c)});
+    });
+    for (auto& part : parts)
+      for (size_t r = 0; r < part.size(); ++r)
+        rows[sys.free_face[r]].insert(rows[sys.free_face[r]].end(), part[r].begin(), part[r].end());
+  }
+  SparseWeights w;
+  w.offset.assign(1, 0);
+  for (auto& row : rows) {
+    std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    double total = 0;
+    for (const auto& e : row) total += e.second;
+    size_t keep = row.size();
+    if (cutoff < 1) {
+      double s = 0;
+      for (keep = 0; keep < row.size();) {
+        s += row[keep].second;
+        ++keep;
+        if (s >= cutoff * total) break;
+      }
+    }
+    double kept = 0;
+    for (size_t i = 0; i < keep; ++i) kept += row[i].second;
+    for (size_t i = 0; i < keep; ++i) {
+      w.bone.push_back(row[i].first);
+      w.weight.push_back(row[i].second / kept);  // rescale to sum 1 (partition of unity)
+    }
+    w.offset.push_back(static_cast<int>(w.bone.size()));
+  }
+  return w;
+}
+
+}  // namespace deform

@@ -1,0 +1,193 @@
+// The context method through `deform` (thesis 2.3.3-2.4): reproduction of the human's examples at
+// their own poses (the method's defining property), the anchors stage and its export, and bad
+// examples refused with exit 2.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <algorithm>
+#include <set>
+
+#include "cli/cli_run.hpp"
+#include "mesh/dmat_io.hpp"
+#include "mesh/mesh_io.hpp"
+#include "mesh/write_mesh.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kHuman = DEFORM_DATA "/skinning/context-aware";
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("context-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+nlohmann::json human_context_job(const fs::path& dir, const std::string& poses, int examples = 4) {
+  nlohmann::json j;
+  j["kind"] = "skeletal";
+  j["rest"] = kHuman + "/rest.obj";
+  j["skeleton"] = kHuman + "/skeleton.tgf";
+  j["handles"] = kHuman + "/handles.dmat";
+  j["poses"]["dmat"] = poses;
+  j["method"] = "context";
+  j["examples"] = nlohmann::json::array();
+  for (int e = 0; e < examples; ++e)
+    j["examples"].push_back({{"mesh", kHuman + "/eg" + std::to_string(e) + ".obj"},
+                             {"pose", kHuman + "/eg" + std::to_string(e) + ".dmat"}});
+  j["output"]["mesh"] = (dir / "out" / "f.####.obj").string();
+  j["cache"] = (dir / "cache").string();
+  return j;
+}
+
+std::string write_job(const fs::path& dir, const nlohmann::json& j, const std::string& name = "job.json") {
+  const std::string p = (dir / name).string();
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+/// The four example poses stacked as frames 1..4.
+std::string stacked_example_poses(const fs::path& dir) {
+  std::vector<Eigen::MatrixXd> q;
+  Eigen::Index rows = 0;
+  for (int e = 0; e < 4; ++e) q.push_back(deform::read_dmat(kHuman + "/eg" + std::to_string(e) + ".dmat")), rows += q.back().rows();
+  Eigen::MatrixXd all(rows, 4);
+  Eigen::Index r = 0;
+  for (const auto& m : q) all.middleRows(r, m.rows()) = m, r += m.rows();
+  const std::string p = (dir / "examples.dmat").string();
+  deform::write_dmat(p, all);
+  return p;
+}
+
+/// RMS vertex distance after removing the mean translation, over the bounding-box diagonal.
+double rms_over_diagonal(const Eigen::MatrixXd& X, const Eigen::MatrixXd& E) {
+  Eigen::MatrixXd D = X - E;
+  D.rowwise() -= D.colwise().mean();
+  const double diag = (E.colwise().maxCoeff() - E.colwise().minCoeff()).norm();
+  return std::sqrt(D.squaredNorm() / double(E.rows())) / diag;
+}
+}  // namespace
+
+TEST_CASE("context with all examples and 100% anchors reproduces each example at its pose (deform run)") {
+  const fs::path dir = fresh("repro");
+  const std::string poses = stacked_example_poses(dir);
+  nlohmann::json j = human_context_job(dir, poses);
+  j["anchors"]["fraction"] = 1.0;
+  const CliResult r = run_deform("-q run " + write_job(dir, j));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  // Second oracle: Poisson stitching without examples at the same poses is far from the examples.
+  nlohmann::json p = j;
+  p["method"] = "poisson";
+  p.erase("examples");
+  p.erase("anchors");
+  p["output"]["mesh"] = (dir / "poisson" / "f.####.obj").string();
+  REQUIRE(run_deform("-q run " + write_job(dir, p, "poisson.json")).code == 0);
+  for (int e = 0; e < 4; ++e) {
+    char name[32];
+    std::snprintf(name, sizeof name, "f.%04d.obj", e + 1);
+    const Eigen::MatrixXd E = deform::read_mesh(kHuman + "/eg" + std::to_string(e) + ".obj").V;
+    const double context = rms_over_diagonal(deform::read_mesh((dir / "out" / name).string()).V, E);
+    const double poisson = rms_over_diagonal(deform::read_mesh((dir / "poisson" / name).string()).V, E);
+    WARN("example " << e << ": RMS / diagonal context " << context << ", poisson " << poisson);
+    CHECK(context < 1e-4);
+    CHECK(poisson > 10 * context);
+  }
+}
+
+TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the chosen faces with errors") {
+  const fs::path dir = fresh("anchors");
+  nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
+  j["anchors"]["fraction"] = 0.02;
+  const std::string job = write_job(dir, j);
+  const CliResult a = run_deform("-v anchors " + job);
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  CHECK(has(a.out, "cache store"));
+  CHECK(has(a.out, "skeletal-anchors"));
+  const CliResult b = run_deform("-v anchors " + job);
+  CHECK(b.code == 0);
+  CHECK_FALSE(has(b.out, "cache store"));
+  const std::string out = (dir / "anchors.json").string();
+  REQUIRE(run_deform("-q export anchors " + job + " -o " + out).code == 0);
+  const nlohmann::json x = nlohmann::json::parse(std::ifstream(out));
+  const auto faces = x["faces"].get<std::vector<int>>();
+  CHECK(faces.size() == 738);  // 2% of 36,902
+  CHECK(std::set<int>(faces.begin(), faces.end()).size() == faces.size());
+  CHECK(x["error"].size() == faces.size());
+  CHECK(x["stored_scalars"].get<long>() == 9L * 4 * 738);
+  const auto kinds = x["kind"].get<std::vector<std::string>>();
+  CHECK(std::count(kinds.begin(), kinds.end(), "rotation") > 100);
+  CHECK(std::count(kinds.begin(), kinds.end(), "skew") > 100);
+  // The solve reuses the cached stage and writes the frame.
+  const CliResult s = run_deform("-v run " + job);
+  CHECK(s.code == 0);
+  CHECK_FALSE(has(s.out, "cache store"));
+}
+
+TEST_CASE("bad examples are refused with exit 2 and a message naming the file") {
+  const fs::path dir = fresh("bad");
+  const deform::TriMesh rest = deform::read_mesh(kHuman + "/rest.obj");
+  auto run_with = [&](const nlohmann::json& example, const std::string& name, const std::string& command = "anchors") {
+    nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat", 0);
+    j["examples"] = nlohmann::json::array({example});
+    return run_deform("-q " + command + " " + write_job(dir, j, name + ".json"));
+  };
+  SECTION("different vertex count") {
+    const CliResult r = run_with({{"mesh", DEFORM_DATA "/skinning/hand/rest.obj"}, {"pose", kHuman + "/eg0.dmat"}}, "count");
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "hand/rest.obj"));
+    CHECK(has(r.out, "vertices"));
+  }
+  SECTION("different connectivity") {
+    Eigen::MatrixXi F = rest.F;
+    // Same surface, one face's corners listed from another corner: per-face data would not line up.
+    F.row(10) << rest.F(10, 1), rest.F(10, 2), rest.F(10, 0);
+    const std::string mesh = (dir / "flipped.obj").string();
+    deform::write_mesh(mesh, deform::read_mesh(kHuman + "/eg0.obj").V, F);
+    const CliResult r = run_with({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "connectivity");
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "flipped.obj"));
+    CHECK(has(r.out, "faces differ"));
+  }
+  SECTION("an example pose with the wrong bone count") {
+    const CliResult r = run_with({{"mesh", kHuman + "/eg0.obj"}, {"pose", DEFORM_DATA "/skinning/hand/pose_target.dmat"}}, "bones");
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "pose_target.dmat"));
+    CHECK(has(r.out, "28 bones"));
+  }
+  SECTION("an example at the rest pose") {
+    Eigen::MatrixXd q = Eigen::MatrixXd::Zero(28, 4);
+    q.col(3).setOnes();
+    const std::string pose = (dir / "identity.dmat").string();
+    deform::write_dmat(pose, q);
+    const CliResult r = run_with({{"mesh", kHuman + "/eg0.obj"}, {"pose", pose}}, "rest");
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "/examples/0/pose"));
+    CHECK(has(r.out, "rest pose"));
+  }
+  SECTION("degenerate example faces") {
+    Eigen::MatrixXd V = deform::read_mesh(kHuman + "/eg0.obj").V;
+    V.row(rest.F(5, 1)) = V.row(rest.F(5, 0));
+    const std::string mesh = (dir / "collapsed.obj").string();
+    deform::write_mesh(mesh, V, rest.F);
+    const CliResult r = run_with({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "degenerate");
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "collapsed.obj"));
+  }
+  SECTION("both a fraction and a count of anchors") {
+    nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat", 1);
+    j["anchors"] = {{"fraction", 0.02}, {"count", 10}};
+    const CliResult r = run_deform("-q validate " + write_job(dir, j, "both.json"));
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "/anchors"));
+  }
+  SECTION("no output file is left by a refused job") {
+    const CliResult r = run_with({{"mesh", DEFORM_DATA "/skinning/hand/rest.obj"}, {"pose", kHuman + "/eg0.dmat"}}, "nothing", "run");
+    CHECK(r.code == 2);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
