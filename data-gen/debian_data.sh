@@ -15,3 +15,7 @@ for m in armadillo; do
     rm -rf "$tmp"
   fi
 done
+# Synthetic skeletal cases with analytic answers (plain Python, no Debian data needed): the wave strip of
+# thesis Figure 2.6 and the bending arm (configs/wave-strip-*.json, configs/arm-*.json).
+[ -f "$dest/wave-strip/truth360.obj" ] || python3 "$top/data-gen/wave_strip.py" "$dest/wave-strip"
+[ -f "$dest/bending-arm/truth135.obj" ] || python3 "$top/data-gen/bending_arm.py" "$dest/bending-arm"

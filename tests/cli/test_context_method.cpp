@@ -191,3 +191,39 @@ TEST_CASE("bad examples are refused with exit 2 and a message naming the file") 
     CHECK_FALSE(fs::exists(dir / "out"));
   }
 }
+
+TEST_CASE("bending arm (data-gen): beyond the examples context follows the ground truth, poisson does not") {
+  const fs::path dir = fresh("arm");
+  REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string()).c_str()) == 0);
+  const std::string W = (dir / "data").string() + "/";
+  auto job = [&](const std::string& method) {
+    nlohmann::json j;
+    j["kind"] = "skeletal";
+    j["rest"] = W + "rest.obj";
+    j["skeleton"] = W + "skeleton.tgf";
+    j["handles"] = W + "handles.dmat";
+    j["root"] = 0;
+    j["method"] = method;
+    if (method == "context") {
+      j["examples"] = {{{"mesh", W + "example045.obj"}, {"pose", {{0, 0, 0}, {0, -45, 0}}}},
+                       {{"mesh", W + "example090.obj"}, {"pose", {{0, 0, 0}, {0, -90, 0}}}}};
+      j["anchors"]["fraction"] = 0.05;
+    }
+    j["poses"]["keys"] = {{{"frame", 1}, {"bones", {{"1", {0, -120, 0}}}}}, {{"frame", 2}, {"bones", {{"1", {0, -135, 0}}}}}};
+    j["output"]["mesh"] = (dir / method / "arm.####.obj").string();
+    j["cache"] = (dir / "cache").string();
+    return write_job(dir, j, method + ".json");
+  };
+  REQUIRE(run_deform("-q run " + job("context")).code == 0);
+  REQUIRE(run_deform("-q run " + job("poisson")).code == 0);
+  for (int f = 1; f <= 2; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "arm.%04d.obj", f);
+    const Eigen::MatrixXd T = deform::read_mesh(W + (f == 1 ? "truth120.obj" : "truth135.obj")).V;
+    const double context = rms_over_diagonal(deform::read_mesh((dir / "context" / name).string()).V, T);
+    const double poisson = rms_over_diagonal(deform::read_mesh((dir / "poisson" / name).string()).V, T);
+    WARN("arm at " << (f == 1 ? 120 : 135) << " degrees: RMS / diagonal context " << context << ", poisson " << poisson);
+    CHECK(context < 2e-3);
+    CHECK(poisson > 10 * context);
+  }
+}
