@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 
 #include "core/atomic_file.hpp"
@@ -140,7 +141,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   const int faces = static_cast<int>(pre.in.rest.F.rows());
   const int budget = anchor_budget(job, faces);
   ContentHash key;
-  key.add(std::string_view("context-anchors-2"));
+  key.add(std::string_view("context-anchors-3"));
   key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
   key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
   key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
@@ -151,7 +152,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     key.add(e.V.data(), sizeof(double) * e.V.size());
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
   }
-  double ms = 0;
+  double ms = 0, select_ms = 0, select_cpu_ms = 0;
   const Blob blob = cache.get_or_compute("skeletal-anchors", key, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     ContextAnchors a;
@@ -165,7 +166,11 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
       enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh));
     }
     const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
+    const std::clock_t c0 = std::clock();
+    const auto t1 = std::chrono::steady_clock::now();
     const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget);
+    select_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    select_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
     a.faces = sel.faces;
     a.error = sel.error;
     a.kind = sel.kind;
@@ -186,7 +191,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
         a.bases.offset.push_back(f + 1);
       }
     } else {
-      a.bases = harmonic_bases(L, a.faces, s.cutoff);
+      a.bases = harmonic_bases(L, a.faces, s.cutoff, kMaxBasisEntries);
       a.values = fitted_anchor_values(a.bases, A, enc);
     }
     ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -194,6 +199,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   });
   ContextAnchors a = from_blob(blob);
   a.stage_ms = ms;
+  a.select_ms = select_ms;
+  a.select_cpu_ms = select_cpu_ms;
   return a;
 }
 

@@ -26,6 +26,8 @@ struct ContextAnchors {
   double skew_error = 0;        ///< same for S (Frobenius)
   int rounds = 0;               ///< factorizations used by the selection
   double stage_ms = 0;          ///< encode + select + bases (0 on a cache hit)
+  double select_ms = 0;         ///< the greedy selection alone, wall clock (0 on a cache hit)
+  double select_cpu_ms = 0;     ///< same, process CPU time (all threads): the figure a loaded machine distorts least
 };
 
 /// The anchor budget of a job: "count", or "fraction" of the faces (at least 1, at most #F).

@@ -69,6 +69,8 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   s["anchor_rounds"] = an.rounds;
   s["anchor_basis_entries"] = an.bases.weight.size();
   s["anchors_ms"] = an.stage_ms;
+  s["anchor_select_ms"] = an.select_ms;
+  s["anchor_select_cpu_ms"] = an.select_cpu_ms;
   if (last != Stage::kSolve) return unit;
   unit.solve = [rt](const SkeletalFramePose& pose, nlohmann::json& report) {
     PoissonStats stats;

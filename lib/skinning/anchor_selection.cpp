@@ -232,7 +232,8 @@ AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen
   return sel;
 }
 
-SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff) {
+SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff,
+                             int max_entries) {
   const int n = static_cast<int>(L.rows());
   const int A = static_cast<int>(anchors.size());
   std::vector<std::vector<std::pair<int, double>>> rows(n);
@@ -271,6 +272,7 @@ SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::ve
         if (s >= cutoff * total) break;
       }
     }
+    if (max_entries > 0) keep = std::min(keep, static_cast<size_t>(max_entries));
     double kept = 0;
     for (size_t i = 0; i < keep; ++i) kept += row[i].second;
     for (size_t i = 0; i < keep; ++i) {

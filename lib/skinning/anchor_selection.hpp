@@ -59,14 +59,21 @@ Eigen::MatrixXi dual_adjacency(const Eigen::MatrixXi& F);
 Eigen::MatrixXd harmonic_interpolation(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors,
                                        const Eigen::MatrixXd& values);
 
+/// Most basis entries kept per face: the dual-graph bases are wide (on the human at 2% anchors a 0.95
+/// cut-off still keeps 38 per face, and the per-frame reconstruction cost follows), so the largest
+/// few carry the face; with least-squares anchor values the loss is small (docs/PERFORMANCE.md).
+constexpr int kMaxBasisEntries = 8;
+
 /// Harmonic bases u_i (section 2.5): L u_i = 0, u_i(c_j) = delta_ij, stored per face truncated like
-/// the joint influences (largest values up to `cutoff`, rescaled to 1; entries below 1e-6 dropped
-/// first). Row m lists (anchor index i into `anchors`, u_i(m)).
+/// the joint influences (largest values up to `cutoff`, at most `max_entries`, rescaled to 1; entries
+/// below 1e-6 dropped first). Row m lists (anchor index i into `anchors`, u_i(m)).
 ///
-/// @param L        #F by #F dual Laplacian
-/// @param anchors  #A faces (every dual component holds one)
-/// @param cutoff   in (0, 1]; 1 keeps every entry above the drop threshold
-/// @return         #F rows
-SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff);
+/// @param L            #F by #F dual Laplacian
+/// @param anchors      #A faces (every dual component holds one)
+/// @param cutoff       in (0, 1]; 1 keeps every entry above the drop threshold
+/// @param max_entries  cap per face; 0 = no cap
+/// @return             #F rows
+SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff,
+                             int max_entries = 0);
 
 }  // namespace deform

@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""Context method on the human (thesis 2.3.3-2.6), driven through `deform run` so that every figure is
+what a user gets. Prints markdown rows for docs/PERFORMANCE.md ("Context method" section):
+  - reproduction at the examples' poses with 100% anchors, pins "translation" and "root-handle"
+  - leave-one-out: 3 examples encoded, posed to the 4th's pose, error to the true 4th example, for
+    context (100% and 2% anchors) vs poisson vs lbs vs dqs
+  - compactness: RMS distance to the 100% result over 20 animation frames and the 4 example poses for
+    anchor fractions 0.5%, 1%, 2%, 5%; stored scalars 9 x examples x anchors; anchor-stage time per example
+  - per-frame cost: median solve_ms of context (2%) over poisson on the same frames, same run
+Errors are RMS vertex distances after removing the mean translation, over the bounding-box diagonal.
+
+  python3 scripts/bench/bench_context.py [build/deform] [workdir] [cost]   (cost: only the per-frame rows)
+"""
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DEFORM = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(TOP, "build", "deform")
+WORK = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else os.path.join(TOP, "out", "bench-context")
+H = os.path.join(TOP, "data", "skinning", "context-aware")
+
+
+def vertices(path):
+    with open(path) as f:
+        return [tuple(map(float, l.split()[1:4])) for l in f if l.startswith("v ")]
+
+
+def rms_over_diagonal(a, b):
+    n = len(b)
+    d = [(x[0] - y[0], x[1] - y[1], x[2] - y[2]) for x, y in zip(a, b)]
+    m = [sum(t[i] for t in d) / n for i in range(3)]
+    s = sum((t[0] - m[0]) ** 2 + (t[1] - m[1]) ** 2 + (t[2] - m[2]) ** 2 for t in d) / n
+    lo = [min(t[i] for t in b) for i in range(3)]
+    hi = [max(t[i] for t in b) for i in range(3)]
+    return math.sqrt(s) / math.sqrt(sum((hi[i] - lo[i]) ** 2 for i in range(3)))
+
+
+def read_dmat_rows(path):
+    tok = open(path).read().split()
+    c, r = int(tok[0]), int(tok[1])
+    v = list(map(float, tok[2:]))
+    return [[v[k * r + i] for k in range(c)] for i in range(r)]
+
+
+def write_dmat_rows(path, rows):
+    with open(path, "w") as f:
+        f.write("%d %d\n" % (len(rows[0]), len(rows)))
+        for k in range(len(rows[0])):
+            for row in rows:
+                f.write(repr(row[k]) + "\n")
+
+
+def run(name, poses, method, examples=(), anchors=None, pin="translation", frames=None, keep_cache=False):
+    d = os.path.join(WORK, name)
+    if keep_cache and os.path.isdir(d + "/cache"):
+        shutil.rmtree(d + "/f", ignore_errors=True)
+    else:
+        shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d, exist_ok=True)
+    job = {"kind": "skeletal", "rest": H + "/rest.obj", "skeleton": H + "/skeleton.tgf",
+           "handles": H + "/handles.dmat", "poses": {"dmat": poses}, "method": method, "pin": pin,
+           "output": {"mesh": d + "/f.####.obj", "report": d + "/report.json"}}
+    if method == "context":
+        job["examples"] = [{"mesh": "%s/eg%d.obj" % (H, e), "pose": "%s/eg%d.dmat" % (H, e)} for e in examples]
+        job["anchors"] = anchors
+    with open(d + "/job.json", "w") as f:
+        json.dump(job, f)
+    cmd = [DEFORM, "-q", "--threads", "1", "--cache", d + "/cache", "run", d + "/job.json"]
+    if frames:
+        cmd += ["--frames", frames]
+    subprocess.run(cmd, check=True)
+    with open(d + "/report.json") as f:
+        return d, json.load(f)
+
+
+def frame(d, i):
+    return vertices("%s/f.%04d.obj" % (d, i))
+
+
+def main():
+    os.makedirs(WORK, exist_ok=True)
+    if len(sys.argv) > 3 and sys.argv[3] == "cost":
+        cost(H + "/pose.dmat")
+        return
+    eg = [vertices("%s/eg%d.obj" % (H, e)) for e in range(4)]
+    stacked = os.path.join(WORK, "examples.dmat")
+    rows = []
+    for e in range(4):
+        rows += read_dmat_rows("%s/eg%d.dmat" % (H, e))
+    write_dmat_rows(stacked, rows)
+    print("### Reproduction at the example poses (all 4 examples, 100% anchors)\n")
+    print("| pin | eg0 | eg1 | eg2 | eg3 |\n|---|---|---|---|---|")
+    for pin in ("translation", "root-handle"):
+        d, _ = run("repro-" + pin, stacked, "context", range(4), {"fraction": 1.0}, pin)
+        print("| %s | %s |" % (pin, " | ".join("%.2g" % rms_over_diagonal(frame(d, e + 1), eg[e]) for e in range(4))))
+    print("\n### Leave-one-out (3 examples encoded, posed to the 4th example's pose)\n")
+    print("| held out | context 100% | context 2% | poisson | lbs | dqs |\n|---|---|---|---|---|---|")
+    for k in range(4):
+        others = [e for e in range(4) if e != k]
+        pose = "%s/eg%d.dmat" % (H, k)
+        cells = []
+        for name, method, anchors in (("c100", "context", {"fraction": 1.0}), ("c2", "context", {"fraction": 0.02}),
+                                      ("poisson", "poisson", None), ("lbs", "lbs", None), ("dqs", "dqs", None)):
+            d, _ = run("loo%d-%s" % (k, name), pose, method, others, anchors)
+            cells.append("%.3g" % rms_over_diagonal(frame(d, 1), eg[k]))
+        print("| eg%d | %s |" % (k, " | ".join(cells)))
+    print("\n### Compactness (4 examples; 20 animation frames 1-381x20)\n")
+    anim = H + "/pose.dmat"
+    frames = "1-381x20"
+    ref, ref_report = run("anim-100", anim, "context", range(4), {"fraction": 1.0}, frames=frames)
+    ids = [f["frame"] for f in ref_report["frames"]] if "frame" in ref_report["frames"][0] else list(range(1, 382, 20))
+    ref_frames = {i: frame(ref, i) for i in ids}
+    print("| anchors | count | stored scalars | RMS to 100% (max over frames) | anchor stage s/example (wall) | selection s/example (CPU) | per-frame solve ms (median) |")
+    print("|---|---|---|---|---|---|---|")
+    solve = {}
+    for frac in (0.005, 0.01, 0.02, 0.05):
+        d, rep = run("anim-%g" % frac, anim, "context", range(4), {"fraction": frac}, frames=frames)
+        err = max(rms_over_diagonal(frame(d, i), ref_frames[i]) for i in ids)
+        p = rep["precompute"]
+        solve[frac] = statistics.median(f["solve_ms"] for f in rep["frames"])
+        print("| %.1f%% | %d | %d | %.2e | %.2f | %.2f | %.2f |" % (100 * frac, p["anchors"], p["anchor_stored_scalars"], err,
+                                                               p["anchors_ms"] / 4000.0, p["anchor_select_cpu_ms"] / 4000.0,
+                                                               solve[frac]))
+    p = ref_report["precompute"]
+    print("| 100%% | %d | %d | 0 | %.2f | %.2f | %.2f |" % (p["anchors"], p["anchor_stored_scalars"], p["anchors_ms"] / 4000.0,
+                                                        p["anchor_select_cpu_ms"] / 4000.0,
+                                                        statistics.median(f["solve_ms"] for f in ref_report["frames"])))
+    cost(anim)
+
+
+def cost(anim):
+    """Per-frame solve time, poisson and context (2%) alternating 3 times on frames 1-394x4 (the anchors
+    stage is cached after the first context run, so only solves are timed)."""
+    print("\n### Per-frame cost (frames 1-394x4, one thread, alternating runs)\n")
+    ps, cs = [], []
+    for rep in range(3):
+        _, prep = run("cost-poisson", anim, "poisson", frames="1-394x4")
+        _, crep = run("cost-context", anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4", keep_cache=True)
+        ps.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
+        cs.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
+    p, c = statistics.median(ps), statistics.median(cs)
+    print("| poisson solve ms | context 2%% solve ms | ratio |\n|---|---|---|\n| %.2f | %.2f | %.2f |" % (p, c, c / p))
+
+
+if __name__ == "__main__":
+    main()
