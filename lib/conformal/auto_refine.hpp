@@ -19,7 +19,7 @@ struct RefinementReport {
   int pieces = 0;          ///< uniform pieces requested over the boundary
   int levels = 0;          ///< graded levels per corner (0 for uniform)
   int r = 0, p = 0, s = 0, k = 0;  ///< refined vertices, singular vertices, functions, samples
-  double residual = 0;     ///< relative arc-length RMS residual of the Dirichlet fit (largest column)
+  double residual = 0;     ///< largest relative boundary error of the Dirichlet fit (boundary_residual)
   double tolerance = 0;    ///< requested (automatic mode), 0 otherwise
   bool met = true;         ///< residual <= tolerance (always true outside automatic mode)
   std::string tried;       ///< automatic: "mode pieces levels s residual; ..." of every candidate

@@ -80,13 +80,12 @@ Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen
 
 double boundary_residual(const Eigen::MatrixXcd& C, const Eigen::VectorXd& weight, const Eigen::MatrixXcd& f,
                          const Eigen::MatrixXd& u) {
+  (void)weight;
   const Eigen::MatrixXd g = (C * f).real();
-  const double total = weight.sum();
   double worst = 0;
   for (long q = 0; q < u.cols(); ++q) {
     const double range = u.col(q).maxCoeff() - u.col(q).minCoeff();
-    const double rms = std::sqrt(weight.dot((g.col(q) - u.col(q)).cwiseAbs2()) / total);
-    worst = std::max(worst, rms / (range > 0 ? range : 1.0));
+    worst = std::max(worst, (g.col(q) - u.col(q)).cwiseAbs().maxCoeff() / (range > 0 ? range : 1.0));
   }
   return worst;
 }

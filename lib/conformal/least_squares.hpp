@@ -58,8 +58,11 @@ AntiderivativeSystem factor_boundary_fit(const Eigen::MatrixXcd& C, const Eigen:
 Eigen::VectorXcd antiderivative_solve(const AntiderivativeSystem& a, const Eigen::VectorXcd& fprime,
                                       double* residual = nullptr);
 
-/// Arc-length RMS of Re(C f) - u over the boundary, relative to the range of u (1 if u is constant):
-/// the residual of the Dirichlet fit that refinement is chosen by.
+/// Largest |Re(C f) - u| over the boundary samples, relative to the range of u (1 if u is constant):
+/// the residual of the Dirichlet fit that refinement is chosen by. By the maximum principle the
+/// error of the harmonic extension anywhere inside is at most the boundary's largest error, so this
+/// bounds the interior error (sampled: between samples near a corner it may be larger). Measured on
+/// the L-shape (x^2 data, range 4): residual 3.7e-6 with an error of 2.2e-8 at 0.99+0.99i.
 ///
 /// @param C       k by s coordinates at the samples
 /// @param weight  k arc-length weights

@@ -22,8 +22,8 @@ struct RefineOptions {
   double ratio = 0.35;
   /// boundary samples per piece (Gauss-Legendre nodes, strictly inside the piece)
   int samples = 8;
-  /// automatic: requested boundary residual (arc-length RMS of the Dirichlet fit, relative to the
-  /// data's range)
+  /// automatic: requested boundary residual (largest error of the Dirichlet fit at the samples,
+  /// relative to the data's range; it bounds the interior error by the maximum principle)
   double tolerance = 1e-6;
   /// automatic: largest number of basis functions s tried
   int max_functions = 1600;

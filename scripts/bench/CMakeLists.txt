@@ -5,6 +5,9 @@ foreach(_src ${_bench_src})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE deform_pipeline deform_diff)
+  if(TARGET deform_conformal)  # bench_conformal drives lib/conformal directly
+    target_link_libraries(${_name} PRIVATE deform_conformal)
+  endif()
   target_compile_definitions(${_name} PRIVATE DEFORM_DATA="${DEFORM_DATA_DIR}")
 endforeach()
 # Optional baseline: CGAL's ARAP (Surface_mesh_deformation) when libcgal-dev is installed.
