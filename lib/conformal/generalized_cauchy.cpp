@@ -107,28 +107,31 @@ void gc_row(const RefinedCage& rc, const PieceData& pd, double tol, int order, l
     const cd tau = -B[j] * pd.invE[j];
     if (std::norm(tau) > kSeriesRadius2) {
       // Horner in u = 1/tau: J = -sum M_n u^(n+1); dJ/dtau = sum (n+1) M_n u^(n+2)
-      const cd u = 1.0 / tau;
-      cd a0 = 0, ac = 0, a1 = 0;
-      if (order == 0) {
-        for (int q = kSeriesTerms - 1; q >= 0; --q) {
-          a0 = a0 * u + kMoments.m0[q];
-          ac = ac * u + kMoments.mc[q];
-          a1 = a1 * u + kMoments.m1[q];
-        }
-        row[c0] -= a0 * u;
-        row[cc] -= ac * u;
-        row[c1] -= a1 * u;
-      } else {
-        for (int q = kSeriesTerms - 1; q >= 0; --q) {
-          a0 = a0 * u + (q + 1.0) * kMoments.m0[q];
-          ac = ac * u + (q + 1.0) * kMoments.mc[q];
-          a1 = a1 * u + (q + 1.0) * kMoments.m1[q];
-        }
-        const cd f = u * u * pd.invE[j];
-        row[c0] += a0 * f;
-        row[cc] += ac * f;
-        row[c1] += a1 * f;
+      // u = 1/tau = conj(tau)/|tau|^2, and Horner in real arithmetic (std::complex products and
+      // quotients go through NaN-checking library calls; this loop is most of the precompute)
+      const double n2 = std::norm(tau), ur = tau.real() / n2, ui = -tau.imag() / n2;
+      // terms for |u|^(N+1) < 1e-17: (N+1) ln|tau| > 39.1; 18 at |tau| = 8, 8 at 100 (most pieces)
+      const int terms = n2 > 1e6 ? 6 : n2 > 1e4 ? 9 : n2 > 1e3 ? 12 : n2 > 256 ? 14 : kSeriesTerms;
+      double a0r = 0, a0i = 0, acr = 0, aci = 0, a1r = 0, a1i = 0;
+      const bool deriv = order != 0;
+      for (int q = terms - 1; q >= 0; --q) {
+        const double w = deriv ? q + 1.0 : 1.0;
+        double tr = a0r * ur - a0i * ui + w * kMoments.m0[q];
+        a0i = a0r * ui + a0i * ur;
+        a0r = tr;
+        tr = acr * ur - aci * ui + w * kMoments.mc[q];
+        aci = acr * ui + aci * ur;
+        acr = tr;
+        tr = a1r * ur - a1i * ui + w * kMoments.m1[q];
+        a1i = a1r * ui + a1i * ur;
+        a1r = tr;
       }
+      // order 0: J = -a u; order 1: dJ/dz = a u^2 / E
+      cd f = deriv ? cd(ur * ur - ui * ui, 2 * ur * ui) * pd.invE[j] : cd(-ur, -ui);
+      const double fr = f.real(), fi = f.imag();
+      row[c0] += cd(a0r * fr - a0i * fi, a0r * fi + a0i * fr);
+      row[cc] += cd(acr * fr - aci * fi, acr * fi + aci * fr);
+      row[c1] += cd(a1r * fr - a1i * fi, a1r * fi + a1i * fr);
       continue;
     }
     const cd lam(0.5 * (lb[k] - lb[j]), angle);
