@@ -74,14 +74,26 @@ Eigen::VectorXcd inside_points(const Cage& cage, long m) {
   return out;
 }
 
+/// Streaming read of the coordinate matrix (the per-frame product's memory floor): four independent
+/// accumulators per block so the sum vectorises, one slot per block (no shared cache lines).
 double stream_read(const Eigen::MatrixXcd& K) {
   const double* p = reinterpret_cast<const double*>(K.data());
-  const long count = 2 * K.size();
-  std::vector<double> part(thread_count() * 8, 0.0);
-  parallel_for(count / 4096 + 1, 1, [&](long b, long e) {
-    double s = 0;
-    for (long i = b * 4096; i < std::min(count, e * 4096); ++i) s += p[i];
-    part[(b * 8) % part.size()] += s;
+  const long count = 2 * K.size(), block = 1 << 16, blocks = (count + block - 1) / block;
+  std::vector<double> part(blocks * 8, 0.0);
+  parallel_for(blocks, 1, [&](long b, long e) {
+    for (long q = b; q < e; ++q) {
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+      const long i1 = std::min(count, (q + 1) * block);
+      long i = q * block;
+      for (; i + 4 <= i1; i += 4) {
+        s0 += p[i];
+        s1 += p[i + 1];
+        s2 += p[i + 2];
+        s3 += p[i + 3];
+      }
+      for (; i < i1; ++i) s0 += p[i];
+      part[q * 8] = (s0 + s1) + (s2 + s3);
+    }
   });
   double s = 0;
   for (double v : part) s += v;

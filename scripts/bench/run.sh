@@ -13,6 +13,11 @@ bench=build/scripts/bench
   echo "### Memory bandwidth and planar coordinates (bench_planar)"
   "$bench/bench_planar"
   echo
+  if [ -x "$bench/bench_conformal" ]; then
+    echo "### Conformal maps: precompute vs SVD, per frame, L-shape vs P1 FEM (bench_conformal)"
+    "$bench/bench_conformal"
+    echo
+  fi
   echo "### Raster: warp + EXR of a 2048 x 2048 frame (bench_raster)"
   "$bench/bench_raster" 5
   echo
