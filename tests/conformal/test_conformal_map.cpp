@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <limits>
 
 #include "conformal/angle_prescription.hpp"
 #include "conformal/boundary_quadrature.hpp"
@@ -153,6 +154,30 @@ TEST_CASE("rotational handles: every frame between keys is conformal and several
     CHECK(theta_err < 1e-3);
     CHECK(min_mod > 0);
   }
+}
+
+TEST_CASE("a finite tension bends a target edge outward into an arc and relaxes its corners") {
+  const Cage cage = square();
+  const Eigen::VectorXi all = all_vertices(cage);
+  const Eigen::VectorXd straight = theta_from_target_cage(cage, all, cage.z, Eigen::VectorXd());
+  Eigen::VectorXd tension = Eigen::VectorXd::Constant(4, std::numeric_limits<double>::infinity());
+  tension[0] = 0;  // edge 0 (bottom) relaxed
+  const Eigen::VectorXd bent = theta_from_target_cage(cage, all, cage.z, tension);
+  // beta = (pi/2 + pi/2) / (4 (1 + 0)) = pi/4 at both ends of edge 0, nothing elsewhere
+  CHECK(bent[1] == Approx(straight[1] - kPi / 4));  // theta^+ of vertex 0
+  CHECK(bent[2] == Approx(straight[2] + kPi / 4));  // theta^- of vertex 1
+  CHECK(bent[0] == Approx(straight[0]));
+  const Eigen::VectorXcd pts = inside_points(cage, 100, 1e-3);
+  Eigen::VectorXcd mid(pts.size() + 1);
+  mid << pts, cd(0, -1);
+  const ConformalPrecompute pre = build_conformal(cage, all, graded(32, 6), mid, cd(0, 0));
+  Placement pl;
+  const Eigen::VectorXcd c = conformal_coefficients(pre, bent, pl);
+  const Eigen::VectorXcd f = map_points(pre.coords, c);
+  const Eigen::VectorXcd f0 = map_points(pre.coords, conformal_coefficients(pre, straight, pl));
+  // the bottom edge's midpoint moves outward (down) relative to the straight map's image
+  CHECK(f[pts.size()].imag() < f0[pts.size()].imag() - 0.05);
+  CHECK(derivative_modulus(generalized_cauchy_d1(pre.refined, pts), c).minCoeff() > 0);
 }
 
 TEST_CASE("bad conformal inputs are refused with clear errors") {
