@@ -79,6 +79,34 @@ Blob to_blob(const ContextAnchors& a) {
   return b;
 }
 
+// Why a loaded anchors entry does not fit this job (a valid checksum says nothing of that), or "":
+// every index is used to address faces, anchors and encoded values, so each is bounded here.
+std::string anchors_mismatch(const Blob& b, int faces, int examples, int bones) {
+  for (const char* n : {"faces", "basis_offset", "basis_index"})
+    if (std::string m = b.mismatch<Eigen::MatrixXi>(n, -1, -1); !m.empty()) return m;
+  const int64_t A = b.rows("faces");
+  if (A < 1 || A > faces) return "faces: " + std::to_string(A) + " anchors for " + std::to_string(faces) + " faces";
+  if (std::string m = b.mismatch<Eigen::MatrixXi>("faces", A, 2); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("error", A, 1); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("poses", examples, 3 * bones); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("values", examples * A, kEncodedColumns); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("stats", 1, 3); !m.empty()) return m;
+  const Eigen::MatrixXi f = b.get_i("faces");
+  for (Eigen::Index i = 0; i < A; ++i)
+    if (f(i, 0) < 0 || f(i, 0) >= faces || (f(i, 1) != 's' && f(i, 1) != 'r' && f(i, 1) != 'k'))
+      return "faces: row " + std::to_string(i) + " is not a face index and kind";
+  const Eigen::MatrixXi off = b.get_i("basis_offset"), idx = b.get_i("basis_index");
+  const int64_t n = idx.size();
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("basis_weight", n, 1); !m.empty()) return m;
+  if (off.size() != faces + 1) return "basis_offset: " + std::to_string(off.size()) + " entries, expected " + std::to_string(faces + 1);
+  if (off(0) != 0 || off(off.size() - 1) != n) return "basis_offset: does not span basis_index";
+  for (Eigen::Index i = 1; i < off.size(); ++i)
+    if (off(i) < off(i - 1)) return "basis_offset: decreasing at face " + std::to_string(i - 1);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (idx(i) < 0 || idx(i) >= A) return "basis_index: entry " + std::to_string(i) + " is not an anchor";
+  return "";
+}
+
 ContextAnchors from_blob(const Blob& b) {
   ContextAnchors a;
   const Eigen::MatrixXi faces = b.get_i("faces");
@@ -153,7 +181,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
   }
   double ms = 0, select_ms = 0, select_cpu_ms = 0;
-  const Blob blob = cache.get_or_compute("skeletal-anchors", key, [&] {
+  const Blob blob = cache.get_or_compute(kSkeletalAnchorsStage, key, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     ContextAnchors a;
     a.examples = static_cast<int>(loaded.size());
@@ -196,6 +224,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     }
     ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return to_blob(a);
+  }, [&](const Blob& b) {
+    return anchors_mismatch(b, faces, static_cast<int>(loaded.size()), pre.in.skeleton.bone_count());
   });
   ContextAnchors a = from_blob(blob);
   a.stage_ms = ms;

@@ -24,4 +24,8 @@ inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 1};
 ///   1: first revision with per-stage keys.
 inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
 
+/// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
+///   1: first revision.
+inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 1};
+
 }  // namespace deform
