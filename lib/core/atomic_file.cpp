@@ -110,8 +110,16 @@ void write_file_atomic(const std::string& path, const std::function<void(const s
 bool write_file_atomic_if_absent(const std::string& path, const std::function<void(const std::string&)>& write) {
   bool existed = false;
   const int err = write_then_place(path, write, [&](const std::string& tmp) {
-    const int r = ::link(tmp.c_str(), path.c_str());
-    const int link_err = errno;
+    int r = ::link(tmp.c_str(), path.c_str());
+    int link_err = errno;
+    if (r != 0 && (link_err == EPERM || link_err == EOPNOTSUPP || link_err == EMLINK ||
+                   link_err == ENOSYS)) {
+      // A file system without hard links: fall back to rename (the last writer wins; the entries
+      // racing here are equal, so the result is the same).
+      r = std::rename(tmp.c_str(), path.c_str());
+      link_err = errno;
+      if (r == 0) return 0;
+    }
     ::unlink(tmp.c_str());
     if (r != 0 && link_err == EEXIST) {
       existed = true;

@@ -74,10 +74,9 @@ std::vector<int> parse_frame_spec(const std::string& spec) {
   return frames;
 }
 
-void check_frames_defined(const std::string& spec, const std::vector<int>& defined, const std::string& where) {
+void check_frames_defined(const std::string& spec, long long lo, long long hi, const std::string& where) {
   const std::vector<FrameRange> ranges = parse_frame_ranges(spec);
-  if (defined.empty()) throw Error(where + ": the job defines no frames", kExitBadJob);
-  const long long lo = defined.front(), hi = defined.back();
+  if (lo > hi) throw Error(where + ": the job defines no frames", kExitBadJob);
   std::vector<std::string> outside;
   long long count = 0;
   for (const FrameRange& r : ranges) {

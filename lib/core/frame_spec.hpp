@@ -30,10 +30,10 @@ std::vector<int> parse_frame_spec(const std::string& spec);
 /// them (as ranges, at most a few) and the job's frames.
 ///
 /// @param spec      a frame spec
-/// @param defined   the job's frames, ascending and contiguous (poses or keys define a span)
+/// @param lo, hi    the job's frames: the span lo..hi (poses or keys define a span); lo > hi = none
 /// @param where     prefix of the message (e.g. "--frames" or "JOB: /frames")
 /// @throws Error (exit 2)
-void check_frames_defined(const std::string& spec, const std::vector<int>& defined, const std::string& where);
+void check_frames_defined(const std::string& spec, long long lo, long long hi, const std::string& where);
 
 /// The shortest spec naming `frames` (ascending runs become `A-B`), e.g. {1,2,3,7} -> "1-3,7".
 std::string format_frame_spec(const std::vector<int>& frames);

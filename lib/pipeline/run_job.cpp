@@ -29,11 +29,11 @@ int RunSummary::exit_code() const {
 
 std::vector<int> resolve_frames(const Job& job, const RunOptions& options) {
   const std::string& spec = !options.frames.empty() ? options.frames : job.frames;
-  const std::vector<int> defined = job_frames(job);
-  if (spec.empty()) return defined;
+  if (spec.empty()) return job_frames(job);
   // Checked on the spec's ranges before expanding it: `1-10000000` on a 394-pose job is refused at
   // once instead of failing ten million frames one by one.
-  check_frames_defined(spec, defined, !options.frames.empty() ? "--frames" : job.file + ": /frames");
+  const auto [lo, hi] = job_frame_span(job);
+  check_frames_defined(spec, lo, hi, !options.frames.empty() ? "--frames" : job.file + ": /frames");
   return parse_frame_spec(spec);
 }
 

@@ -47,11 +47,11 @@ TEST_CASE("output patterns pad frames for #, @ and printf tokens") {
 }
 
 TEST_CASE("frames beyond the job's are refused from the spec's ranges, naming them, without expanding") {
-  const std::vector<int> job{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
-  CHECK_NOTHROW(check_frames_defined("1-10", job, "--frames"));
-  CHECK_NOTHROW(check_frames_defined("2,4-6x2,10", job, "--frames"));
+  const long long lo = 1, hi = 10;
+  CHECK_NOTHROW(check_frames_defined("1-10", lo, hi, "--frames"));
+  CHECK_NOTHROW(check_frames_defined("2,4-6x2,10", lo, hi, "--frames"));
   try {
-    check_frames_defined("1-100000000", job, "--frames");  // 1e8 frames: answered at once
+    check_frames_defined("1-100000000", lo, hi, "--frames");  // 1e8 frames: answered at once
     FAIL("accepted");
   } catch (const Error& e) {
     CHECK(e.exit_code() == kExitBadJob);
@@ -60,14 +60,14 @@ TEST_CASE("frames beyond the job's are refused from the spec's ranges, naming th
           "the job's frames are 1-10");
   }
   try {
-    check_frames_defined("-2-3,9-13x2,12", job, "job.json: /frames");
+    check_frames_defined("-2-3,9-13x2,12", lo, hi, "job.json: /frames");
     FAIL("accepted");
   } catch (const Error& e) {
     CHECK(std::string(e.what()) ==
           "job.json: /frames: frame spec '-2-3,9-13x2,12' names 6 frames the job does not define (-2-0, 11-13x2, 12); "
           "the job's frames are 1-10");
   }
-  CHECK_THROWS_AS(check_frames_defined("", job, "--frames"), Error);
+  CHECK_THROWS_AS(check_frames_defined("", lo, hi, "--frames"), Error);
   CHECK(format_frame_spec({1, 2, 3, 7, 9, 10}) == "1-3,7,9-10");
   CHECK(parse_frame_ranges("1-10x3").back().last == 10);
   CHECK(parse_frame_ranges("1-9x3").back().last == 7);
