@@ -2,6 +2,8 @@
 // A parsed, validated job file (DESIGN.md section 3; every field documented in configs/README.md and
 // configs/schema.json). Paths are absolute, resolved against the job file's folder.
 #include <Eigen/Core>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,28 +67,30 @@ struct SkeletalJob {
   double anchor_fraction = 0.02;        ///< compact examples (section 2.4)
 };
 
-/// A keyframe of a planar job: a target cage (cauchy-green, szego) or control-point targets (p2p, mls).
+/// A keyframe of a planar job: its frame. What the key holds (a target cage, control-point targets,
+/// handle rotations) belongs to the method and is read by its unit (pipeline/planar_method.hpp) from
+/// the key's object, `(*PlanarJob::json)["keys"][i]`.
 struct PlanarKey {
   int frame = 0;
-  Eigen::VectorXcd cage;      ///< target cage vertices, same count and order as the source cage
-  Eigen::VectorXcd controls;  ///< control-point targets
-  std::string json_path;
+  std::string json_path;  ///< e.g. "/keys/2"
 };
 
+/// The fields every planar job has. The method's own fields (control points, lambda, singular
+/// vertices, ...) and the contents of its keys are read by the method's unit from `json` when the job
+/// is prepared, validated or listed (make_planar_method), so that a method is one unit: its fields,
+/// keys, checks, precompute and per-frame map together.
 struct PlanarJob {
   std::string image;                 ///< source image; empty if only a mesh is deformed
   std::string mesh;                  ///< optional 2D OBJ (z = 0) mapped vertex by vertex
   Eigen::VectorXcd cage;             ///< cage vertices in pixel coordinates (as given; oriented later)
   std::string cage_obj;              ///< cage from an OBJ polyline instead
-  std::string method = "cauchy-green";  ///< cauchy-green | szego | p2p | mls
-  Eigen::VectorXcd controls;         ///< control points (p2p, mls)
-  double lambda = 1e-3;              ///< p2p smoothness weight
-  double alpha = 1.0;                ///< mls weight exponent
+  std::string method = "cauchy-green";  ///< a name of the planar method registry (planar_methods.cpp)
   double density = 8.0;              ///< triangulation: longest edge in pixels
-  int szego_samples = 16;            ///< boundary samples per cage edge for Szegő
   std::string precision = "double";  ///< coordinate matrix storage: double | float
   int supersamples = 4;              ///< antialiasing: samples per pixel side
-  std::vector<PlanarKey> keys;
+  std::vector<PlanarKey> keys;       ///< at least one, frames increasing
+  std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's fields
+  std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };
 
 struct Job {

@@ -58,6 +58,8 @@ class JsonObject {
   /// @throws JobError naming the first unknown field and the fields that are allowed
   void finish() const;
   const JsonValue& value() const { return v_; }
+  /// The fields taken so far (read or looked for).
+  const std::set<std::string>& taken() const { return taken_; }
 
  private:
   JsonValue v_;

@@ -107,10 +107,13 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
   if (job.kind == "skeletal") {
     if (!job.output.image.empty()) throw JobError(file, "/output/image", "a skeletal job writes meshes, not images");
     parse_skeletal(top, job);
+    top.finish();
   } else {
     parse_planar(top, job);
+    // The method's own fields are read, and the unknown ones refused, by its unit (make_planar_method).
+    job.planar.common_fields.assign(top.taken().begin(), top.taken().end());
+    job.planar.json = std::make_shared<const nlohmann::json>(j);
   }
-  top.finish();
   return job;
 }
 

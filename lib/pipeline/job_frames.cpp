@@ -1,4 +1,5 @@
 #include "mesh/dmat_io.hpp"
+#include "pipeline/planar_method.hpp"
 #include "pipeline/prepared_job.hpp"
 #include "pipeline/skeletal_inputs.hpp"
 
@@ -10,6 +11,7 @@ std::vector<int> job_frames(const Job& job) {
     const Eigen::MatrixXd rows = job.skeletal.pose_dmat.empty() ? Eigen::MatrixXd() : read_dmat(job.skeletal.pose_dmat);
     return skeletal_frames(job, skeleton, rows);
   }
+  make_planar_method(job);  // its fields are read (and typos refused) even when only frames are listed
   std::vector<int> frames;
   for (int f = job.planar.keys.front().frame; f <= job.planar.keys.back().frame; ++f) frames.push_back(f);
   return frames;

@@ -62,13 +62,10 @@ Eigen::VectorXcd read_cage_obj(const std::string& path) {
 PlanarInputs load_planar_inputs(const Job& job) {
   const PlanarJob& p = job.planar;
   PlanarInputs in;
+  in.method = make_planar_method(job);
   const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
   in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
-  if (!p.cage_obj.empty())
-    for (const PlanarKey& k : p.keys)
-      if (k.cage.size() && k.cage.size() != pts.size())
-        throw JobError(job.file, k.json_path + "/cage", "has " + std::to_string(k.cage.size()) +
-                                                            " vertices; the cage has " + std::to_string(pts.size()));
+  in.method->bind(in.cage);
   // Refuse a density that would make a coordinate matrix beyond memory before anyone waits for it:
   // a triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K.
   if (p.mesh.empty()) {
@@ -81,25 +78,13 @@ PlanarInputs load_planar_inputs(const Job& job) {
     for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
     const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
                             double(in.cage.z.size());
-    const double columns = (p.method == "p2p" || p.method == "mls") ? double(p.controls.size()) : double(in.cage.z.size());
+    const double columns = in.method->coordinate_columns();
     const double bytes = (estimate + std::min(estimate, 20000.0)) * columns * (p.precision == "float" ? 8.0 : 16.0);
     if (estimate > kMaxShapePoints || bytes > kMaxCoordinateBytes)
       throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
                                                std::to_string(static_cast<long long>(estimate)) +
                                                " points (a coordinate matrix of " + std::to_string(static_cast<long long>(bytes / 1e9)) +
                                                " GB); the limits are 2e7 points and 8 GB: use a larger density");
-  }
-  if (p.method == "p2p" || p.method == "mls") {
-    in.controls = p.controls;
-    const auto inside = inside_cage(in.cage, p.controls);
-    for (Eigen::Index i = 0; i < inside.size(); ++i)
-      if (!inside[i]) throw JobError(job.file, "/controls/" + std::to_string(i), "control point lies outside the cage");
-    // MLS fits a similarity (2 complex unknowns): refused here with the field named, not deep in mls.cpp.
-    if (p.method == "mls") {
-      bool distinct = false;
-      for (Eigen::Index i = 1; i < p.controls.size() && !distinct; ++i) distinct = p.controls[i] != p.controls[0];
-      if (!distinct) throw JobError(job.file, "/controls", "MLS needs at least 2 distinct control points");
-    }
   }
   if (!p.image.empty()) {
     in.image = read_image(p.image);
@@ -116,18 +101,6 @@ PlanarInputs load_planar_inputs(const Job& job) {
   if (!job.output.image.empty() && (in.out_width <= 0 || in.out_height <= 0))
     throw JobError(job.file, "/output/size", "an image output without a source image needs a size [width, height]");
   return in;
-}
-
-Eigen::VectorXcd planar_targets(const Job& job, const Cage& cage, int frame) {
-  const auto& keys = job.planar.keys;
-  const bool by_controls = job.planar.method == "p2p" || job.planar.method == "mls";
-  auto value = [&](const PlanarKey& k) { return by_controls ? k.controls : orient_like(cage, k.cage); };
-  if (frame <= keys.front().frame) return value(keys.front());
-  if (frame >= keys.back().frame) return value(keys.back());
-  size_t i = 1;
-  while (keys[i].frame < frame) ++i;
-  const double t = double(frame - keys[i - 1].frame) / double(keys[i].frame - keys[i - 1].frame);
-  return (1 - t) * value(keys[i - 1]) + t * value(keys[i]);
 }
 
 }  // namespace deform

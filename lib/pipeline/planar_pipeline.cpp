@@ -1,6 +1,7 @@
-// The planar pipeline (thesis chapter 3): precompute the coordinate matrix of the shape's points
-// (Cauchy-Green, with Szegő's correction matrix or the P2P solve matrix; or MLS), cached; per frame
-// one complex matrix-vector product maps every point, then the image is warped and written.
+// The planar pipeline (thesis chapters 3 and 4): the job's method (planar_method.hpp, whichever it is)
+// precomputes the coordinate matrix K of the shape's points, cached; per frame it maps its key to
+// coefficients c and one complex matrix-vector product K c maps every point, then the image is
+// warped and written.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,12 +15,7 @@
 #include "pipeline/planar_inputs.hpp"
 #include "pipeline/triangle_quality.hpp"
 #include "pipeline/prepared_job.hpp"
-#include "planar/cauchy_green.hpp"
 #include "planar/map_points.hpp"
-#include "planar/mls.hpp"
-#include "planar/p2p.hpp"
-#include "planar/szego.hpp"
-#include "planar/quality.hpp"
 #include "planar/triangulate_cage.hpp"
 #include "raster/exr_write.hpp"
 #include "raster/mip_sampler.hpp"
@@ -27,8 +23,6 @@
 
 namespace deform {
 namespace {
-
-constexpr Eigen::Index kDerivativeSamples = 20000;
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -40,16 +34,12 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   const PlanarJob& p = job.planar;
   auto in = std::make_shared<PlanarInputs>(load_planar_inputs(job));
   const auto t0 = std::chrono::steady_clock::now();
-  // Cache key: the oriented cage, the shape source, the method and every parameter of the matrices.
+  // Cache key: the oriented cage, the shape source, the precision and the method's own parameters.
   ContentHash key;
   key.add(in->cage.z.data(), sizeof(std::complex<double>) * in->cage.z.size());
-  key.add(std::string_view(p.method));
   key.add(std::string_view(p.precision));
   key.add(p.density);
-  key.add(p.lambda);
-  key.add(p.alpha);
-  key.add(static_cast<int64_t>(p.szego_samples));
-  key.add(in->controls.data(), sizeof(std::complex<double>) * in->controls.size());
+  in->method->hash(key);
   if (!p.mesh.empty()) key.add_file(p.mesh);
   const Blob blob = cache.get_or_compute("planar-coordinates", key, [&] {
     Blob b;
@@ -70,30 +60,9 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
     }
     b.put("points", Eigen::MatrixXcd(z));
     b.put("F", F);
-    Eigen::MatrixXcd K;
-    if (p.method == "mls") {
-      K = mls_coordinates(in->controls, z, p.alpha);
-      b.put("Kc", Eigen::MatrixXcd(mls_coordinates(in->controls, in->controls, p.alpha)));
-    } else {
-      K = cauchy_green(in->cage, z);
-      // |g'| figures: first-derivative coordinates at the points off the cage vertices (singular
-      // there), at most kDerivativeSamples of them spread evenly: the exact |g'| range of the
-      // holomorphic map, while folds of the written triangles are counted on every triangle.
-      const Eigen::VectorXi off = points_off_vertices(in->cage, z);
-      const Eigen::Index stride = std::max<Eigen::Index>(1, (off.size() + kDerivativeSamples - 1) / kDerivativeSamples);
-      Eigen::VectorXcd zo((off.size() + stride - 1) / stride);
-      for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = z[off[i * stride]];
-      b.put("D1", Eigen::MatrixXcd(cauchy_green_d1(in->cage, zo)));
-      if (p.method == "szego") b.put("M", szego_matrix(in->cage, p.szego_samples));
-      if (p.method == "p2p") {
-        b.put("P", p2p_matrix(in->cage, in->controls, p.lambda));
-        b.put("Kc", Eigen::MatrixXcd(cauchy_green(in->cage, in->controls)));
-      }
-    }
-    // Fold the per-method matrix into the coordinates: Szegő G = C M (n columns), P2P C N (p columns),
-    // so that a frame is one product with the targets alone.
-    if (b.has("M")) K = K * b.get_cd("M");
-    if (b.has("P")) K = K * b.get_cd("P");
+    // The method's coordinates with its per-method matrices folded in (Szegő K = C M, P2P K = C N),
+    // so that a frame is one product with the method's coefficients.
+    const Eigen::MatrixXcd K = in->method->precompute(z, b);
     if (p.precision == "float") b.put("K", Eigen::MatrixXcf(K.cast<std::complex<float>>()));
     else b.put("K", K);
     return b;
@@ -101,10 +70,9 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   struct State {
     Eigen::VectorXcd z;
     Eigen::MatrixXi F;
-    Eigen::MatrixXcd K, Kc, D1, M, P;
+    Eigen::MatrixXcd K;
     Eigen::MatrixXcf Kf;
     Eigen::MatrixXd uv;
-    std::shared_ptr<BoundaryFit> fit;  // cage methods: Cauchy-Green limits at boundary samples
     std::shared_ptr<MipPyramid> pyramid;
   };
   auto st = std::make_shared<State>();
@@ -112,16 +80,12 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   st->F = blob.get_i("F");
   if (p.precision == "float") st->Kf = blob.get_cf("K");
   else st->K = blob.get_cd("K");
-  if (blob.has("Kc")) st->Kc = blob.get_cd("Kc");
-  if (blob.has("D1")) st->D1 = blob.get_cd("D1");
-  if (p.method == "cauchy-green" || p.method == "szego") st->fit = std::make_shared<BoundaryFit>(make_boundary_fit(in->cage));
-  if (blob.has("M")) st->M = blob.get_cd("M");
-  if (blob.has("P")) st->P = blob.get_cd("P");
   st->uv.resize(st->z.size(), 2);
   st->uv.col(0) = st->z.real();
   st->uv.col(1) = st->z.imag();
   if (in->image && !job.output.image.empty()) st->pyramid = std::make_shared<MipPyramid>(build_mip_pyramid(*in->image));
   PreparedJob out;
+  in->method->load(blob, out.summary);
   out.summary["method"] = p.method;
   out.summary["cage_vertices"] = in->cage.z.size();
   out.summary["cage_was_clockwise"] = in->cage.was_clockwise;
@@ -135,18 +99,14 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
     const Job& job = *jp;
     const PlanarJob& p = job.planar;
     const auto t0 = std::chrono::steady_clock::now();
-    const Eigen::VectorXcd target = planar_targets(job, in->cage, frame);
-    // The coefficients c of g = sum_j k_j c_j: the target cage itself (Cauchy-Green), its Szegő
-    // correction c = M f (3.3.1), the P2P solve c = P q (3.3.2); MLS maps by the targets directly.
-    Eigen::VectorXcd c;
-    if (p.method == "cauchy-green" || p.method == "mls") c = target;
-    else if (p.method == "szego") c = st->M * target;
-    else c = st->P * target;
-    // One product of the effective coordinates (K, K M or K N: precomputed) with the frame's targets.
+    // The method's coefficients of the frame (its key interpolated its own way), and its figures.
+    nlohmann::json q;
+    const Eigen::VectorXcd c = in->method->coefficients(frame, q);
+    // One product of the precomputed coordinates with the frame's coefficients.
     const Eigen::VectorXcd w =
         p.precision == "float"
-            ? Eigen::VectorXcd(map_points(st->Kf, Eigen::VectorXcf(target.cast<std::complex<float>>())).cast<std::complex<double>>())
-            : map_points(st->K, target);
+            ? Eigen::VectorXcd(map_points(st->Kf, Eigen::VectorXcf(c.cast<std::complex<float>>())).cast<std::complex<double>>())
+            : map_points(st->K, c);
     nlohmann::json r;
     r["map_ms"] = ms_since(t0);
     if (!w.allFinite())
@@ -166,21 +126,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
     Eigen::MatrixXd xy(w.size(), 2);
     xy.col(0) = w.real();
     xy.col(1) = w.imag();
-    nlohmann::json q = triangle_quality(st->uv, xy, st->F);
-    if (st->fit) {  // distance of the mapped boundary to the target cage (Szegő's eq. 3.10 measure)
-      const FitError fe = fit_error(*st->fit, target, c);
-      q["fit_mean"] = fe.mean;
-      q["fit_max"] = fe.max;
-    } else {  // control points: how closely they meet their targets
-      const Eigen::ArrayXd d = (st->Kc * c - target).array().abs();
-      q["control_error_mean"] = d.mean();
-      q["control_error_max"] = d.maxCoeff();
-    }
-    if (st->D1.size() > 0) {  // exact |g'| of the holomorphic map at the shape points
-      const DerivativeRange dr = derivative_range(st->D1, c);
-      q["min_abs_derivative"] = dr.min;
-      q["max_abs_derivative"] = dr.max;
-    }
+    q.update(triangle_quality(st->uv, xy, st->F));
     r["quality"] = std::move(q);
     if (!job.output.mesh.empty()) {
       Eigen::MatrixXd V = Eigen::MatrixXd::Zero(w.size(), 3);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
@@ -54,11 +55,20 @@ TEST_CASE("a valid skeletal job parses into typed fields with resolved paths") {
   CHECK(job.cache_dir == kData + "/out/cache");
 }
 
-TEST_CASE("a valid planar job parses keys as complex points") {
+// The method's own fields and key contents are the method unit's (tests/pipeline/test_planar_method.cpp).
+TEST_CASE("a valid planar job parses the common fields and keeps the job object for its method") {
   const Job job = parse_job(planar_job().dump(), "job.json", kData);
   REQUIRE(job.planar.keys.size() == 2);
-  CHECK(job.planar.keys[1].cage[1] == std::complex<double>(120, 0));
+  CHECK(job.planar.keys[1].frame == 10);
+  CHECK(job.planar.keys[1].json_path == "/keys/1");
   CHECK(job.planar.cage.size() == 4);
+  CHECK(job.planar.cage[1] == std::complex<double>(100, 0));
+  CHECK(job.planar.method == "cauchy-green");
+  REQUIRE(job.planar.json);
+  CHECK((*job.planar.json)["keys"][1]["cage"][1][0] == 120);
+  const auto& common = job.planar.common_fields;
+  for (const char* f : {"kind", "cage", "method", "keys", "output", "density"})
+    CHECK(std::find(common.begin(), common.end(), f) != common.end());
 }
 
 TEST_CASE("each kind of job mistake names the file, the JSON path and what was expected") {
@@ -116,30 +126,15 @@ TEST_CASE("each kind of job mistake names the file, the JSON path and what was e
     j["output"]["mesh"] = "out/a.####.stl";
     CHECK(contains(error_of(j), "/output/mesh: expected a file ending in .obj or .ply"));
   }
-  SECTION("a point of the wrong length, deep in an array") {
+  SECTION("a cage point of the wrong length") {
     json j = planar_job();
-    j["keys"][1]["cage"][2] = {100, 100, 3};
-    CHECK(contains(error_of(j), "/keys/1/cage/2: expected 2 numbers, found 3"));
-  }
-  SECTION("a target cage with a different vertex count") {
-    json j = planar_job();
-    j["keys"][1]["cage"].erase(3);
-    CHECK(contains(error_of(j), "/keys/1/cage: has 3 vertices; the cage has 4"));
+    j["cage"]["points"][2] = {100, 100, 3};
+    CHECK(contains(error_of(j), "/cage/points/2: expected 2 numbers, found 3"));
   }
   SECTION("key frames out of order") {
     json j = planar_job();
     j["keys"][1]["frame"] = 1;
     CHECK(contains(error_of(j), "/keys/1/frame: key frames must increase"));
-  }
-  SECTION("NaN cannot be written in JSON, and null is not a number") {
-    json j = planar_job();
-    j["keys"][0]["cage"][0][0] = nullptr;
-    CHECK(contains(error_of(j), "/keys/0/cage/0/0: expected a number, found null"));
-  }
-  SECTION("p2p without control points") {
-    json j = planar_job();
-    j["method"] = "p2p";
-    CHECK(contains(error_of(j), "/controls: required field is missing"));
   }
   SECTION("a selector with both shapes") {
     json j = skeletal_job();

@@ -64,7 +64,7 @@ json planar_job(const std::string& method) {
       t.push_back({w.real(), w.imag()});
     }
     j["controls"] = c;
-    j["lambda"] = 1e-4;
+    if (method == "p2p") j["lambda"] = 1e-4;  // a field of p2p alone: refused as unknown for mls
     j["keys"] = {{{"frame", 1}, {"controls", c}}, {{"frame", 3}, {"controls", t}}};
   } else {
     j["keys"] = {{{"frame", 1}, {"cage", cage}}, {{"frame", 3}, {"cage", target}}};

@@ -1,0 +1,1 @@
+deform_module(diff DEPS deform_core deform_mesh deform_raster nlohmann_json::nlohmann_json)

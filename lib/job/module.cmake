@@ -1,0 +1,1 @@
+deform_module(job DEPS deform_core nlohmann_json::nlohmann_json)

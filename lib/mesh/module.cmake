@@ -1,0 +1,1 @@
+deform_module(mesh DEPS deform_core OpenMeshCore OpenMeshTools)

@@ -1,0 +1,1 @@
+deform_module(pipeline DEPS deform_core deform_mesh deform_skinning deform_planar deform_conformal deform_raster deform_job)

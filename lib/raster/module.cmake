@@ -1,0 +1,1 @@
+deform_module(raster DEPS deform_core OpenImageIO::OpenImageIO)
