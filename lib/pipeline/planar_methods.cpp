@@ -12,6 +12,9 @@ std::unique_ptr<PlanarMethod> make_cauchy_green_method(PlanarMethodFields& field
 std::unique_ptr<PlanarMethod> make_szego_method(PlanarMethodFields& fields);
 std::unique_ptr<PlanarMethod> make_p2p_method(PlanarMethodFields& fields);
 std::unique_ptr<PlanarMethod> make_mls_method(PlanarMethodFields& fields);
+std::unique_ptr<PlanarMethod> make_conformal_method(PlanarMethodFields& fields);
+std::unique_ptr<PlanarMethod> make_harmonic_method(PlanarMethodFields& fields);
+std::unique_ptr<PlanarMethod> make_riemann_method(PlanarMethodFields& fields);
 
 namespace {
 
@@ -26,6 +29,9 @@ const std::vector<Entry>& registry() {
       {"szego", make_szego_method},                // 3.3.1
       {"p2p", make_p2p_method},                    // 3.3.2
       {"mls", make_mls_method},                    // Appendix A (Schaefer et al. 2006)
+      {"conformal", make_conformal_method},        // chapter 4: angle prescription
+      {"harmonic", make_harmonic_method},          // 4.9
+      {"riemann", make_riemann_method},            // 4.10
   };
   return r;
 }

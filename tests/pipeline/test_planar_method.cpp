@@ -53,7 +53,7 @@ TEST_CASE("the registry names the four chapter-3 methods and refuses any other n
   for (const char* m : {"cauchy-green", "szego", "p2p", "mls"})
     CHECK(std::find(names.begin(), names.end(), m) != names.end());
   const std::string e = method_error(square_job("cauchy-gren"));
-  CHECK(contains(e, "job.json: /method: 'cauchy-gren' is not one of: cauchy-green, szego, p2p, mls"));
+  CHECK(contains(e, "job.json: /method: 'cauchy-gren' is not one of: cauchy-green, szego, p2p, mls, conformal, harmonic, riemann"));
 }
 
 TEST_CASE("a method reads its keys: target cages oriented like the cage, interpolated linearly") {

@@ -1,0 +1,90 @@
+// `"method": "riemann"` (thesis 4.10, eq. 4.9): the Riemann map of the cage interior onto the unit
+// disk, f(centre) = 0 and f'(centre) > 0. The map is fixed (keys hold only their frame); the shape is
+// drawn onto the disk of the cage's own area centred at the centre point, w = centre + R f(z), so an
+// image output shows the image warped onto that disk (the OBJ holds the same points: f = (w - centre) / R).
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "conformal/riemann_map.hpp"
+#include "core/error.hpp"
+#include "pipeline/planar_conformal_options.hpp"
+#include "pipeline/planar_method.hpp"
+#include "planar/boundary_samples.hpp"
+
+namespace deform {
+namespace {
+
+class RiemannMethod : public PlanarMethod {
+ public:
+  explicit RiemannMethod(PlanarMethodFields& f) : file_(f.job->file), opt_(read_refine_options(f)) {
+    const auto xy = f.top.get("centre").as_numbers(2);
+    centre_ = {xy[0], xy[1]};
+  }
+
+  void bind(const Cage& cage) override {
+    cage_ = cage;
+    if (!strictly_inside(cage, centre_)) {
+      std::ostringstream m;
+      m << "(" << centre_.real() << ", " << centre_.imag()
+        << ") is not inside the cage: the Riemann map sends its centre to 0 and needs it strictly inside";
+      throw JobError(file_, "/centre", m.str());
+    }
+    radius_ = std::sqrt(std::abs(signed_area(cage.z)) / M_PI);
+  }
+  double coordinate_columns() const override { return max_functions(opt_, static_cast<int>(cage_.z.size()), 0); }
+  void hash(ContentHash& key) const override {
+    key.add(std::string_view("riemann"));
+    key.add(centre_.real());
+    key.add(centre_.imag());
+    hash_refine_options(opt_, key);
+  }
+
+  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+    const RiemannSolution sol = solve_riemann(cage_, centre_, opt_);
+    // How closely the boundary lands on the unit circle, on samples other than the fitted ones.
+    const Eigen::VectorXcd fb = riemann_points(sol, sample_boundary(cage_, 24).w);
+    Eigen::MatrixXd off(1, 1);
+    off(0, 0) = (fb.array().abs() - 1).abs().maxCoeff();
+    cached.put("boundary_modulus_error", off);
+    put_report(cached, "refinement", sol.report);
+    Eigen::MatrixXcd K(points.size(), 2);  // w = R f + centre: two columns, two coefficients
+    K.col(0) = riemann_points(sol, points);
+    K.col(1).setOnes();
+    return K;
+  }
+  void load(const Blob& cached, nlohmann::json& summary) override {
+    summary["refinement"] = get_report(cached, "refinement");
+    summary["boundary_modulus_error"] = cached.get_d("boundary_modulus_error")(0, 0);
+    summary["disk"] = {{"centre", {centre_.real(), centre_.imag()}}, {"radius", radius_}};
+  }
+
+  Eigen::VectorXcd coefficients(int, nlohmann::json&) const override {
+    Eigen::VectorXcd c(2);
+    c << radius_, centre_;
+    return c;
+  }
+
+  int function_count() const override { return 1; }
+  std::string function_noun() const override { return "map (function 0 is the Riemann map itself)"; }
+  CoordinateField coordinate_field(int, std::complex<double> origin, double step, int w, int h) const override {
+    return field_on_grid(cage_, origin, step, w, h, [&](const Eigen::VectorXcd& pts) {
+      return riemann_points(solve_riemann(cage_, centre_, opt_), pts);
+    });
+  }
+
+ private:
+  std::string file_;
+  RefineOptions opt_;
+  std::complex<double> centre_;
+  Cage cage_;
+  double radius_ = 1;
+};
+
+}  // namespace
+
+std::unique_ptr<PlanarMethod> make_riemann_method(PlanarMethodFields& fields) {
+  return std::make_unique<RiemannMethod>(fields);
+}
+
+}  // namespace deform

@@ -1,0 +1,203 @@
+// Pipeline-level checks of the chapter-4 planar methods (conformal, harmonic, riemann) through the
+// deform executable: the reports' figures, the written frames, and the refusals of bad input.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/cli_run.hpp"
+#include "core/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "conformal-jobs" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& dir, const json& j) {
+  const std::string path = (dir / "job.json").string();
+  deform::write_text_atomic(path, j.dump(1));
+  return path;
+}
+
+json config(const std::string& name) {
+  return json::parse(deform::read_file_bytes((fs::path(DEFORM_SOURCE_DIR) / "configs" / (name + ".json")).string()));
+}
+
+// The config `name` run into `dir` (mesh and report only); its report.
+json run_config(const std::string& name, const fs::path& dir) {
+  json j = config(name);
+  if (j.contains("image"))
+    j["image"] = (fs::path(DEFORM_SOURCE_DIR) / "configs" / j["image"].get<std::string>()).lexically_normal().string();
+  j["output"] = {{"mesh", (dir / "f.####.obj").string()}, {"report", (dir / "report.json").string()}};
+  const CliResult r = run_deform("-q run " + write(dir, j));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  return json::parse(deform::read_file_bytes((dir / "report.json").string()));
+}
+
+std::vector<std::complex<double>> obj_points(const std::string& path) {
+  std::vector<std::complex<double>> v;
+  std::istringstream in(deform::read_file_bytes(path));
+  std::string tag;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    double x, y;
+    if ((ls >> tag >> x >> y) && tag == "v") v.emplace_back(x, y);
+  }
+  return v;
+}
+
+json square_handles_job(const fs::path& dir) {
+  return {{"kind", "planar"},
+          {"method", "conformal"},
+          {"cage", {{"points", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}}},
+          {"singular", {0, 1, 2, 3}},
+          {"anchor", {{"point", {200, 200}}}},
+          {"refine", {{"mode", "uniform"}, {"pieces", 32}}},
+          {"density", 25},
+          {"keys", {{{"frame", 1}, {"handles", json::array()}},
+                    {{"frame", 13}, {"handles", {{{"vertex", 0}, {"rotate", 1080}}, {{"vertex", 1}, {"rotate", 1080}},
+                                                 {{"vertex", 2}, {"rotate", 1080}}, {{"vertex", 3}, {"rotate", 1080}}}}}}},
+          {"output", {{"mesh", (dir / "sq.####.obj").string()}, {"report", (dir / "report.json").string()}}}};
+}
+
+}  // namespace
+
+// Thesis 4.3.3: keys blend theta linearly and unwrapped. Every corner of the square turned by 1080
+// degrees makes every frame a rotation about the anchor (a similarity: the same rotation on the
+// whole boundary), 90 degrees further each frame; were theta reduced modulo 2 pi, every frame would
+// be the identity. The rotation itself is the oracle.
+TEST_CASE("conformal: a key turning the handles by 3 full turns produces every intermediate rotation") {
+  const fs::path dir = fresh("three-turns");
+  const CliResult r = run_deform("-q run " + write(dir, square_handles_job(dir)));
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const auto source = obj_points((dir / "sq.0001.obj").string());
+  REQUIRE(source.size() > 20);
+  const std::complex<double> centre(200, 200);
+  for (int f = 1; f <= 13; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "sq.%04d.obj", f);
+    const auto w = obj_points((dir / name).string());
+    REQUIRE(w.size() == source.size());
+    const std::complex<double> turn = std::polar(1.0, M_PI / 2 * (f - 1));  // 1080 degrees over 12 frames
+    double worst = 0;
+    for (size_t i = 0; i < w.size(); ++i) worst = std::max(worst, std::abs(w[i] - (centre + turn * (source[i] - centre))));
+    INFO("frame " << f);
+    CHECK(worst < 1e-3);  // pixels, on a 200 px square
+  }
+  const json report = json::parse(deform::read_file_bytes((dir / "report.json").string()));
+  REQUIRE(report["frames"].size() == 13);
+  for (const json& fr : report["frames"]) {
+    CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0.99);
+    CHECK(fr["quality"]["folds"] == 0);
+  }
+}
+
+// Thesis 4.7.1: a corner turned and another opened; the mapped boundary follows the prescribed
+// directions on every edge (the report's per-edge deviation), and f' never vanishes.
+TEST_CASE("conformal: rotational handles on the square config meet the prescribed edge directions") {
+  const json report = run_config("square-handles-conformal", fresh("square-handles"));
+  for (const json& fr : report["frames"]) {
+    INFO("frame " << fr["frame"]);
+    CHECK(fr["quality"]["edge_direction_error_deg_max"].get<double>() < 0.5);
+    CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
+    CHECK(fr["quality"]["folds"] == 0);
+  }
+}
+
+// Figure 4.9: the sinusoidal bar onto a triangle, with harmonic and Cauchy-Green beside it. The
+// conformal map's figures are printed beside the others'; min |f'| > 0 in every frame is required.
+TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by side") {
+  const json conformal = run_config("bar-triangle-conformal", fresh("bar-conformal"));
+  const json harmonic = run_config("bar-triangle-harmonic", fresh("bar-harmonic"));
+  const json cauchy = run_config("bar-triangle-cauchy-green", fresh("bar-cauchy-green"));
+  for (const json& fr : conformal["frames"]) CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
+  const json& c = conformal["frames"].back()["quality"];
+  const json& h = harmonic["frames"].back()["quality"];
+  const json& g = cauchy["frames"].back()["quality"];
+  WARN("bar to triangle, last frame: conformal edge direction error max " << c["edge_direction_error_deg_max"]
+       << " deg, min |f'| " << c["min_abs_derivative"] << ", folds " << c["folds"] << ", distortion mean "
+       << c["conformal_distortion_mean"] << "; harmonic fit max " << h["fit_max"] << " px, distortion mean "
+       << h["conformal_distortion_mean"] << ", folds " << h["folds"] << "; cauchy-green fit max " << g["fit_max"]
+       << " px, min |g'| " << g["min_abs_derivative"] << ", folds " << g["folds"]);
+  // Harmonic coordinates interpolate the target cage (to the Dirichlet fit's residual); Cauchy-Green does not.
+  CHECK(h["fit_max"].get<double>() < 0.05);
+  CHECK(g["fit_max"].get<double>() > 10 * h["fit_max"].get<double>());
+}
+
+TEST_CASE("riemann: the horse silhouette lands on the disk of its area around the centre") {
+  const fs::path dir = fresh("riemann");
+  const json report = run_config("horse-riemann", dir);
+  const double radius = report["precompute"]["disk"]["radius"];
+  const std::complex<double> centre(report["precompute"]["disk"]["centre"][0].get<double>(),
+                                    report["precompute"]["disk"]["centre"][1].get<double>());
+  CHECK(report["precompute"]["boundary_modulus_error"].get<double>() < 1e-2);
+  const auto w = obj_points((dir / "f.0001.obj").string());
+  REQUIRE(w.size() > 100);
+  double outside = 0;
+  for (const auto& p : w) outside = std::max(outside, std::abs(p - centre) / radius - 1);
+  CHECK(outside < 1e-2);  // every point within the disk, up to the boundary residual
+}
+
+TEST_CASE("bad conformal and riemann input is refused with the JSON path and exit 2") {
+  const fs::path dir = fresh("bad");
+  const auto refused = [&](const json& j, const std::string& message) {
+    const CliResult r = run_deform("validate " + write(dir, j));
+    INFO(r.out);
+    CHECK(r.code == 2);
+    CHECK(has(r.out, message));
+  };
+  SECTION("a singular vertex index out of range") {
+    json j = square_handles_job(dir);
+    j["singular"] = {0, 1, 4};
+    j["keys"][1]["handles"] = {{{"vertex", 0}, {"rotate", 10}}};
+    refused(j, "/singular/2: vertex 4 is out of range: the cage has 4 vertices (0..3)");
+  }
+  SECTION("a repeated singular vertex") {
+    json j = square_handles_job(dir);
+    j["singular"] = {0, 2, 2};
+    j["keys"][1]["handles"] = {{{"vertex", 0}, {"rotate", 10}}};
+    refused(j, "/singular/2: vertex 2 is listed twice");
+  }
+  SECTION("a key with more handles (two angles each) than singular vertices") {
+    json j = square_handles_job(dir);
+    j["singular"] = {0, 1};
+    refused(j, "/keys/1/handles: has 4 handles (two angles each); there are 2 singular vertices");
+  }
+  SECTION("a handle at a vertex that is not singular") {
+    json j = square_handles_job(dir);
+    j["singular"] = {0, 1};
+    j["keys"][1]["handles"] = {{{"vertex", 3}, {"rotate", 10}}};
+    refused(j, "/keys/1/handles/0/vertex: vertex 3 is not singular");
+  }
+  SECTION("a target cage key with the wrong number of edge tensions") {
+    json j = config("bar-triangle-conformal");
+    j["keys"][1]["tension"] = {1, 2, 3};
+    j["output"] = {{"mesh", (dir / "b.####.obj").string()}};
+    refused(j, "/keys/1/tension: has 3 tensions; the cage has 34 edges");
+  }
+  SECTION("an anchor point outside the cage") {
+    json j = square_handles_job(dir);
+    j["anchor"]["point"] = {350, 200};
+    refused(j, "/anchor/point: (350, 200) is not inside the cage");
+  }
+  SECTION("a Riemann centre outside the cage") {
+    json j = config("horse-riemann");
+    j["image"] = (fs::path(DEFORM_SOURCE_DIR) / "configs" / j["image"].get<std::string>()).lexically_normal().string();
+    j["centre"] = {5, 5};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/centre: (5, 5) is not inside the cage");
+  }
+}
