@@ -35,8 +35,12 @@ json config(const std::string& name) {
 }
 
 // The config `name` run into `dir` (mesh and report only); its report.
-json run_config(const std::string& name, const fs::path& dir) {
+json run_config(const std::string& name, const fs::path& dir, const std::string& method = "") {
   json j = config(name);
+  if (!method.empty()) {  // the same job by another method (its own fields dropped)
+    j["method"] = method;
+    j.erase("refine");
+  }
   if (j.contains("image"))
     j["image"] = (fs::path(DEFORM_SOURCE_DIR) / "configs" / j["image"].get<std::string>()).lexically_normal().string();
   j["output"] = {{"mesh", (dir / "f.####.obj").string()}, {"report", (dir / "report.json").string()}};
@@ -122,7 +126,7 @@ TEST_CASE("conformal: rotational handles on the square config meet the prescribe
 TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by side") {
   const json conformal = run_config("bar-triangle-conformal", fresh("bar-conformal"));
   const json harmonic = run_config("bar-triangle-harmonic", fresh("bar-harmonic"));
-  const json cauchy = run_config("bar-triangle-cauchy-green", fresh("bar-cauchy-green"));
+  const json cauchy = run_config("bar-triangle-conformal", fresh("bar-cauchy-green"), "cauchy-green");
   for (const json& fr : conformal["frames"]) CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
   const json& c = conformal["frames"].back()["quality"];
   const json& h = harmonic["frames"].back()["quality"];
