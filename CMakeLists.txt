@@ -150,9 +150,10 @@ if(DEFORM_BUILD_TESTS)
   # tests/<folder>/*.cpp -> one executable test_<folder>, registered with ctest, for every folder of
   # tests/. A folder named after a module tests that module alone (links deform_<module>); any other
   # folder (cli, robustness) tests the whole tool: it links the pipeline and runs the deform executable.
+  # A folder with a CMakeLists.txt of its own (tests/fuzz: libFuzzer targets, no Catch2) builds itself.
   file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*)
   foreach(_dir ${_test_dirs})
-    if(NOT IS_DIRECTORY ${_dir})
+    if(NOT IS_DIRECTORY ${_dir} OR EXISTS ${_dir}/CMakeLists.txt)
       continue()
     endif()
     get_filename_component(m ${_dir} NAME)
