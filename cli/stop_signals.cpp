@@ -12,6 +12,17 @@
 #include "core/atomic_file.hpp"
 
 namespace deform::cli {
+namespace {
+
+pthread_t g_waiter;
+
+// Threads that shared libraries start before main (image and compression libraries' pools) do not
+// inherit the mask, and a signal the kernel hands to one of them was lost where the disposition was
+// SIG_IGN (a background job of a non-interactive shell ignores SIGINT): a run went on to exit 0.
+// The handler there forwards the signal to the waiting thread, which has it blocked and takes it.
+void forward_to_waiter(int sig) { pthread_kill(g_waiter, sig); }
+
+}  // namespace
 
 void install_stop_signals() {
   // Blocked before any other thread starts, so every worker inherits the mask and only the waiting
@@ -21,7 +32,7 @@ void install_stop_signals() {
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGINT);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread([set] {
+  std::thread waiter([set] {
     int sig = 0;
     if (sigwait(&set, &sig) != 0) return;
     remove_pending_temporaries();
@@ -29,7 +40,15 @@ void install_stop_signals() {
     std::fprintf(stderr, "deform: stopped by %s; temporaries removed, finished frames kept\n", name);
     std::fflush(stderr);
     ::_exit(128 + sig);
-  }).detach();
+  });
+  g_waiter = waiter.native_handle();
+  waiter.detach();
+  struct sigaction sa {};
+  sa.sa_handler = forward_to_waiter;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
 }
 
 }  // namespace deform::cli
