@@ -122,7 +122,8 @@ TEST_CASE("Cauchy-Green derivatives match finite differences of the coordinates"
     return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
   };
   CHECK(rel((Cp - Cm) / (2 * h), D1) < 1e-6);
-  CHECK(rel((D1p - D1m) / (2 * h), D2) < 1e-6);
+  // O((h/d)^2) too: below 1e-6 under g++ -O2, 1.8e-6 under clang -O1 (the sanitizer build); a wrong formula is O(1)
+  CHECK(rel((D1p - D1m) / (2 * h), D2) < 1e-5);
   CHECK(rel((D2p - D2m) / (2 * h), D3) < 2e-5);  // O((h/d)^2) with d >= 10 px to the cage
   CHECK(rel((Cp - 2 * C0 + Cm) / (h * h), D2) < 1e-4);  // the second difference, independently of D1
 }
