@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
@@ -53,9 +54,14 @@ std::vector<int> skeletal_frames(const Job& job, const Skeleton& skeleton, const
   std::vector<int> frames;
   if (!s.pose_dmat.empty()) {
     const int count = s.pose_ramp > 0 ? s.pose_ramp : pose_frame_count(pose_rows, skeleton.bone_count(), s.pose_dmat);
+    // The last frame must be an int too (first_frame 2147483647 overflowed: the sanitizer build found it).
+    if (count > 0 && int64_t(s.first_frame) + count - 1 > std::numeric_limits<int>::max())
+      throw JobError(job.file, "/poses/first_frame", "frame " + std::to_string(s.first_frame) + " plus " +
+                                                         std::to_string(count) + " poses runs past frame " +
+                                                         std::to_string(std::numeric_limits<int>::max()));
     for (int i = 0; i < count; ++i) frames.push_back(s.first_frame + i);
   } else {
-    for (int f = s.keys.front().frame; f <= s.keys.back().frame; ++f) frames.push_back(f);
+    for (int64_t f = s.keys.front().frame; f <= s.keys.back().frame; ++f) frames.push_back(static_cast<int>(f));
   }
   return frames;
 }
