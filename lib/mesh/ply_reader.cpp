@@ -1,6 +1,7 @@
 #include "mesh/ply_reader.hpp"
 
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 
 #include "core/error.hpp"
@@ -230,6 +231,12 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
         if (!(cnt >= 0))
           throw InputError(path,
                            "PLY list of " + e.name + " " + std::to_string(item) + " has a negative length");
+        // Each entry takes at least one byte, so a length beyond the file's size is corrupt; checked
+        // before the cast to long, which overflows for a float length such as 1e30 (found by tests/fuzz).
+        if (cnt > static_cast<double>(bytes.size()) || cnt != std::floor(cnt))
+          throw InputError(path, "PLY list of " + e.name + " " + std::to_string(item) + " has length " +
+                                     std::to_string(cnt) + ", not a whole number the file's " +
+                                     std::to_string(bytes.size()) + " bytes can hold (corrupt file?)");
         const long n = static_cast<long>(cnt);
         for (long k = 0; k < n; ++k) {
           const double v = body.value(p.type, is_face ? "a face" : "a list");

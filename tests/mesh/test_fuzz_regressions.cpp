@@ -50,3 +50,18 @@ TEST_CASE("fuzz finds: a DMAT header announcing more numbers than the file holds
   CHECK(read_dmat(t.write("ok.dmat", "2 1\n0.5\n1\n")).size() == 2);
   CHECK_THAT(refusal([&] { read_dmat(t.write("short.dmat", "2 2\n0.5 1 2\n")); }), Catch::Contains("has 3 numbers"));
 }
+
+TEST_CASE("fuzz finds: a PLY list length that is no whole number the file can hold is refused") {
+  TempDir t("fuzz_regressions_ply_list");
+  // fuzz_ply_reader (CI run of d753873): a face list whose count property is a float, 1e30, overflowed
+  // the cast to long (UBSan float-cast-overflow) before any entry was read
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list float int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string huge = t.write("huge_list.ply", header + "1e30 0 1 2\n");
+  CHECK_THAT(refusal([&] { read_mesh(huge); }), Catch::Contains("huge_list.ply") && Catch::Contains("length"));
+  const std::string frac = t.write("frac_list.ply", header + "2.5 0 1 2\n");
+  CHECK_THAT(refusal([&] { read_mesh(frac); }), Catch::Contains("frac_list.ply") && Catch::Contains("whole number"));
+  // the same file with a proper length reads
+  CHECK(read_mesh(t.write("ok_list.ply", header + "3 0 1 2\n")).F.rows() == 1);
+}
