@@ -217,6 +217,12 @@ PolygonSoup parse_ply(const std::string& path, const std::string& bytes) {
       nv = e.count;
       d.xyz.resize(3 * e.count);
     }
+    // Any element's item takes at least one byte per property, and one without properties reads
+    // nothing: an unknown element of 1e13 empty items spun for hours (found by tests/fuzz).
+    if (e.props.empty()) continue;
+    if (e.count > static_cast<long>(bytes.size()))
+      throw InputError(path, "PLY element " + e.name + " count " + std::to_string(e.count) + " exceeds what the file's " +
+                                 std::to_string(bytes.size()) + " bytes can hold (truncated or corrupt header?)");
     for (long item = 0; item < e.count; ++item) {
       for (size_t i = 0; i < e.props.size(); ++i) {
         const Property& p = e.props[i];

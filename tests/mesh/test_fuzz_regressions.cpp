@@ -65,3 +65,16 @@ TEST_CASE("fuzz finds: a PLY list length that is no whole number the file can ho
   // the same file with a proper length reads
   CHECK(read_mesh(t.write("ok_list.ply", header + "3 0 1 2\n")).F.rows() == 1);
 }
+
+TEST_CASE("fuzz finds: a PLY element of a huge count is refused or skipped at once, not looped over") {
+  TempDir t("fuzz_regressions_ply_count");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  // fuzz_ply_reader (timeout): an element "verte(" of 10942424502450 items without properties was
+  // iterated item by item; with a property it is more than the file can hold
+  const std::string empty = t.write("empty_items.ply", head + "element verte( 10942424502450\n" + face + body);
+  CHECK(read_mesh(empty).V.rows() == 3);
+  const std::string huge = t.write("huge_items.ply", head + "element extra 10942424502450\nproperty float w\n" + face + body);
+  CHECK_THAT(refusal([&] { read_mesh(huge); }), Catch::Contains("huge_items.ply") && Catch::Contains("exceeds"));
+}
