@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/memory_budget.hpp"
 #include "core/parallel.hpp"
 #include "core/version.hpp"
 
@@ -45,6 +46,13 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "print errors only (no progress)");
   app.add_flag("-v,--verbose", verbose, "print stage details and cache hits");
   app.add_option("--cache", cache_dir, "stage cache folder (default: the job's \"cache\", else out/cache)");
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "memory to plan for, e.g. 4G or 512M (default: half of the machine's or the cgroup's); a planar "
+                 "coordinate matrix beyond half of it is evaluated in blocks of points; outputs do not depend on it")
+      ->check([](const std::string& s) {
+        return parse_memory_size(s) > 0 ? std::string() : "'" + s + "' is no memory size such as 4G, 512M or 2000000000";
+      });
 
   std::string job_file;
   RunOptions run_opts;
@@ -136,6 +144,7 @@ int main(int argc, char** argv) {
       return kExitBadJob;
     }
   set_thread_count(threads);
+  if (!max_memory.empty()) set_memory_budget(parse_memory_size(max_memory));
   set_verbosity(quiet ? Verbosity::kQuiet : verbose ? Verbosity::kVerbose : Verbosity::kNormal);
   run_opts.cache_dir = cache_dir;
   exp_opts.cache_dir = cache_dir;

@@ -1,6 +1,7 @@
 #include "conformal/harmonic_coordinates.hpp"
 
 #include "conformal/generalized_cauchy.hpp"
+#include "core/row_blocked_product.hpp"
 
 namespace deform {
 
@@ -19,7 +20,8 @@ HarmonicPrecompute harmonic_coordinates(const Cage& cage, const RefineOptions& o
 }
 
 Eigen::MatrixXd harmonic_weights_at(const HarmonicPrecompute& pre, const Eigen::VectorXcd& points) {
-  return (generalized_cauchy(pre.refined, points) * pre.hilbert).real();
+  // in fixed row blocks: a point's weights do not depend on which points are evaluated with it
+  return row_blocked_product(generalized_cauchy(pre.refined, points), pre.hilbert).real();
 }
 
 }  // namespace deform

@@ -6,6 +6,7 @@
 
 #include "conformal/generalized_cauchy.hpp"
 #include "core/error.hpp"
+#include "core/row_blocked_product.hpp"
 
 namespace deform {
 
@@ -45,7 +46,8 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
 
 Eigen::VectorXcd riemann_from_coords(const RiemannSolution& sol, const Eigen::MatrixXcd& coords,
                                      const Eigen::VectorXcd& points) {
-  const Eigen::VectorXcd g = coords * sol.coefficients;
+  // in fixed row blocks: a point's value does not depend on which points are evaluated with it
+  const Eigen::VectorXcd g = row_blocked_product(coords, Eigen::MatrixXcd(sol.coefficients)).col(0);
   return (points.array() - sol.centre) * g.array().exp();
 }
 

@@ -3,17 +3,25 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/memory_budget.hpp"
 
 namespace deform {
 namespace {
 constexpr double kMaxShapePoints = 2e7;
-constexpr double kMaxCoordinateBytes = 8e9;
+
+std::string gigabytes(double bytes) {
+  char t[32];
+  if (bytes < 1e9) std::snprintf(t, sizeof t, "%.0f MB", bytes / 1e6);
+  else std::snprintf(t, sizeof t, "%.1f GB", bytes / 1e9);
+  return t;
+}
 }  // namespace
 
 Eigen::VectorXcd read_cage_obj(const std::string& path) {
@@ -66,26 +74,34 @@ PlanarInputs load_planar_inputs(const Job& job) {
   const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
   in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
   in.method->bind(in.cage);
-  // Refuse a density that would make a coordinate matrix beyond memory before anyone waits for it:
-  // a triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K.
+  // A triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K. Beyond
+  // memory, K is evaluated in blocks of points (prepare_planar, --max-memory); the points themselves,
+  // their triangles and the derivative samples are held whole, so their count is bounded here.
   if (p.mesh.empty()) {
-    // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density),
-    // and the |g'| check holds derivative coordinates of up to 20,000 points beside K: without both
-    // terms such a cage passed the check and was killed for memory (23 GB) instead of refused.
+    // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density).
     // The boundary is refined to the density too: a long thin cage (one vertex at x = 2e9) has few
     // interior points but 1e8 on its boundary, refused by the triangulation with no file named.
     double perimeter = 0;
     for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
-    const double estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
-                            double(in.cage.z.size());
-    const double columns = in.method->coordinate_columns();
-    const double bytes = (estimate + std::min(estimate, 20000.0)) * columns * (p.precision == "float" ? 8.0 : 16.0);
-    if (estimate > kMaxShapePoints || bytes > kMaxCoordinateBytes)
+    in.point_estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
+                        double(in.cage.z.size());
+    if (in.point_estimate > kMaxShapePoints)
       throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
-                                               std::to_string(static_cast<long long>(estimate)) +
-                                               " points (a coordinate matrix of " + std::to_string(static_cast<long long>(bytes / 1e9)) +
-                                               " GB); the limits are 2e7 points and 8 GB: use a larger density");
+                                               std::to_string(static_cast<long long>(in.point_estimate)) +
+                                               " points; the limit is 2e7 points: use a larger density");
   }
+  // What is held whole whatever the blocking: the derivative coordinates of up to 20,000 points and
+  // the method's matrices (Szego's M is n by n), each about s columns wide. A 20,000-vertex cage
+  // needs 13 GB of them; it once passed an estimate without them and was killed for memory.
+  const double columns = in.method->coordinate_columns();
+  const double samples = p.mesh.empty() ? std::min(in.point_estimate, 20000.0) : 20000.0;
+  const double held = (samples + columns) * columns * 16.0;
+  if (held > 0.5 * memory_budget())
+    throw JobError(job.file, "/cage", "a cage of " + std::to_string(in.cage.z.size()) + " vertices (" +
+                                          std::to_string(static_cast<long long>(columns)) +
+                                          " coordinate functions) needs about " + gigabytes(held) +
+                                          " of derivative samples and method matrices, more than half of --max-memory (" +
+                                          gigabytes(memory_budget()) + ")");
   if (!p.image.empty()) {
     in.image = read_image(p.image);
     const double w = in.image->width, h = in.image->height;

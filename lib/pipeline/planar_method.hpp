@@ -43,18 +43,26 @@ class PlanarMethod {
   /// @throws JobError naming the job file and the field
   virtual void bind(const Cage& cage) = 0;
 
-  /// Columns s of the coordinate matrix K, for refusing a job beyond memory before its precompute.
+  /// Columns s of the coordinate matrix K, for its memory estimate before the precompute.
   virtual double coordinate_columns() const = 0;
 
   /// Adds to `key` every parameter the precompute depends on beyond what the pipeline hashes (the
   /// cage, the shape, the precision): the method's name, its parameters, its control points.
   virtual void hash(ContentHash& key) const = 0;
 
-  /// The precompute, cached: the coordinates of the shape points and whatever the frames need.
+  /// The precompute, cached: whatever the frames need besides K (the method's matrices, the
+  /// derivative coordinates of a sample of the points for the |f'| figures).
   /// @param points  m shape points inside the cage or on it
   /// @param cached  receives the method's own matrices (any names but "points", "F", "K")
-  /// @return        K, m by s: the shape maps to K c
-  virtual Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const = 0;
+  virtual void precompute(const Eigen::VectorXcd& points, Blob& cached) const = 0;
+
+  /// K's rows at `points`, after load(): the shape maps to K c. The pipeline evaluates K with it,
+  /// whole (then cached), or a block of points at a time when K would pass --max-memory; a row may
+  /// depend on its point alone, so that both give the same bytes (tests/pipeline/test_planar_blocks).
+  /// Thread-safe.
+  /// @param points  b points inside the cage or on it
+  /// @return        b by s
+  virtual Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const = 0;
 
   /// Why a cached precompute does not fit this method and job, or "" if it does (a valid checksum says
   /// nothing of sizes: a wrong-sized entry crashed a run, another gave wrong frames). The pipeline has
@@ -65,7 +73,8 @@ class PlanarMethod {
   /// @param k_columns  the columns of K
   virtual std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const = 0;
 
-  /// Take the method's matrices back from the (possibly cached) precompute, once before the frames.
+  /// Take the method's matrices back from the (possibly cached) precompute, before the frames and
+  /// before coordinates().
   /// @param cached   what precompute put, possibly read back from the stage cache
   /// @param summary  receives the method's precompute figures for the report (refinement, residual)
   virtual void load(const Blob& cached, nlohmann::json& summary) = 0;

@@ -21,10 +21,10 @@ class CauchyGreenMethod : public PlanarMethod {
   double coordinate_columns() const override { return double(cage_.z.size()); }
   void hash(ContentHash& key) const override { key.add(std::string_view("cauchy-green")); }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+  void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     cached.put("D1", derivative_sample(cage_, points));
-    return cauchy_green(cage_, points);
   }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override { return cauchy_green(cage_, points); }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     if (k_columns != static_cast<int64_t>(cage_.z.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(cage_.z.size())) + " cage vertices";
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("D1", -1, static_cast<int64_t>(cage_.z.size())); !m.empty()) return m;

@@ -185,8 +185,9 @@ class ConformalMethod : public PlanarMethod {
     hash_refine_options(opt_, key);
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
-    ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, points, anchor_point_);
+  void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+    // The coordinates at the points come from coordinates() (pre.coords stays empty).
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
     // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
     // angle changes), at most kDerivativeSamples points spread evenly.
     const Eigen::VectorXi off = points_off_vertices(cage_, points);
@@ -202,9 +203,10 @@ class ConformalMethod : public PlanarMethod {
     Eigen::MatrixXi edge(q.w.size(), 1);
     for (Eigen::Index i = 0; i < q.w.size(); ++i) edge(i, 0) = pre.refined.edge[q.piece[i]];
     cached.put("edge.index", edge);
-    Eigen::MatrixXcd K = std::move(pre.coords);
     put_conformal_precompute(cached, "conformal.", pre);
-    return K;
+  }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
+    return generalized_cauchy(pre_.refined, points);
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";

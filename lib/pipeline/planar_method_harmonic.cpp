@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "conformal/harmonic_coordinates.hpp"
+#include "core/error.hpp"
 #include "pipeline/planar_conformal_options.hpp"
 #include "pipeline/planar_keys.hpp"
 #include "pipeline/planar_method.hpp"
@@ -31,19 +32,28 @@ class HarmonicMethod : public PlanarMethod {
     hash_refine_options(opt_, key);
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
-    const HarmonicPrecompute hp = harmonic_coordinates(cage_, opt_, points);
+  void precompute(const Eigen::VectorXcd&, Blob& cached) const override {
+    const HarmonicPrecompute hp = harmonic_coordinates(cage_, opt_, Eigen::VectorXcd());
     cached.put("Hb", Eigen::MatrixXd(harmonic_weights_at(hp, check_.w)));
+    put_refined_cage(cached, "harmonic.refined.", hp.refined);
+    cached.put("harmonic.hilbert", hp.hilbert);
     put_report(cached, "refinement", hp.report);
-    return hp.weights.cast<std::complex<double>>();
+  }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
+    return harmonic_weights_at(pre_, points).cast<std::complex<double>>();
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
     if (k_columns != static_cast<int64_t>(cage_.z.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(cage_.z.size())) + " cage vertices";
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("harmonic.hilbert", -1, static_cast<int64_t>(cage_.z.size())); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("Hb", -1, static_cast<int64_t>(cage_.z.size()));
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     Hb_ = cached.get_d("Hb");
+    pre_.refined = get_refined_cage(cached, "harmonic.refined.");
+    pre_.hilbert = cached.get_cd("harmonic.hilbert");
+    if (pre_.hilbert.rows() != pre_.refined.functions)
+      throw RuntimeFailure(file_ + ": the harmonic precompute's refined cage and coefficients disagree");
     summary["refinement"] = get_report(cached, "refinement");
   }
 
@@ -72,6 +82,7 @@ class HarmonicMethod : public PlanarMethod {
   Cage cage_;
   BoundarySamples check_;
   Eigen::MatrixXd Hb_;
+  HarmonicPrecompute pre_;  // refined cage and Hilbert coefficients, from load() (no weights)
 };
 
 }  // namespace

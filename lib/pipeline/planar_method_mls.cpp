@@ -32,8 +32,10 @@ class MlsMethod : public PlanarMethod {
     key.add(keys_.controls.data(), sizeof(std::complex<double>) * keys_.controls.size());
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+  void precompute(const Eigen::VectorXcd&, Blob& cached) const override {
     cached.put("Kc", Eigen::MatrixXcd(mls_coordinates(keys_.controls, keys_.controls, alpha_)));
+  }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
     return mls_coordinates(keys_.controls, points, alpha_);
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {

@@ -2,6 +2,7 @@
 // (K = C N, p columns), so a frame is one product with the p targets alone.
 #include <memory>
 
+#include "core/row_blocked_product.hpp"
 #include "pipeline/planar_holomorphic_figures.hpp"
 #include "pipeline/planar_keys.hpp"
 #include "pipeline/planar_method.hpp"
@@ -29,12 +30,14 @@ class P2PMethod : public PlanarMethod {
     key.add(keys_.controls.data(), sizeof(std::complex<double>) * keys_.controls.size());
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
-    const Eigen::MatrixXcd P = p2p_matrix(cage_, keys_.controls, lambda_);
+  void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     cached.put("D1", derivative_sample(cage_, points));
-    cached.put("P", P);
+    cached.put("P", p2p_matrix(cage_, keys_.controls, lambda_));
     cached.put("Kc", Eigen::MatrixXcd(cauchy_green(cage_, keys_.controls)));
-    return cauchy_green(cage_, points) * P;
+  }
+  // P folded in (K = C P), so that a frame is one product with the control targets.
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
+    return row_blocked_product(cauchy_green(cage_, points), P_);
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     if (k_columns != static_cast<int64_t>(keys_.controls.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(keys_.controls.size())) + " control points";

@@ -40,7 +40,7 @@ class RiemannMethod : public PlanarMethod {
     hash_refine_options(opt_, key);
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+  void precompute(const Eigen::VectorXcd&, Blob& cached) const override {
     const RiemannSolution sol = solve_riemann(cage_, centre_, opt_);
     // How closely the boundary lands on the unit circle, on samples other than the fitted ones.
     const Eigen::VectorXcd fb = riemann_points(sol, sample_boundary(cage_, 24).w);
@@ -48,19 +48,29 @@ class RiemannMethod : public PlanarMethod {
     off(0, 0) = (fb.array().abs() - 1).abs().maxCoeff();
     cached.put("boundary_modulus_error", off);
     put_report(cached, "refinement", sol.report);
+    put_refined_cage(cached, "riemann.refined.", sol.refined);
+    cached.put("riemann.coefficients", Eigen::MatrixXcd(sol.coefficients));
+  }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
     Eigen::MatrixXcd K(points.size(), 2);  // w = R f + centre: two columns, two coefficients
-    K.col(0) = riemann_points(sol, points);
+    K.col(0) = riemann_points(sol_, points);
     K.col(1).setOnes();
     return K;
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
     if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.coefficients", -1, 1); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("boundary_modulus_error", 1, 1);
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     summary["refinement"] = get_report(cached, "refinement");
     summary["boundary_modulus_error"] = cached.get_d("boundary_modulus_error")(0, 0);
+    sol_.refined = get_refined_cage(cached, "riemann.refined.");
+    sol_.centre = centre_;
+    sol_.coefficients = cached.get_cd("riemann.coefficients").col(0);
+    if (sol_.coefficients.size() != sol_.refined.functions)
+      throw RuntimeFailure(file_ + ": the Riemann precompute's refined cage and coefficients disagree");
     summary["disk"] = {{"centre", {centre_.real(), centre_.imag()}}, {"radius", radius_}};
   }
 
@@ -84,6 +94,7 @@ class RiemannMethod : public PlanarMethod {
   std::complex<double> centre_;
   Cage cage_;
   double radius_ = 1;
+  RiemannSolution sol_;  // from load()
 };
 
 }  // namespace

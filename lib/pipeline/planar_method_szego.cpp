@@ -2,6 +2,7 @@
 // c = M f. M is folded into the coordinates (K = C M), so a frame is one product with f alone.
 #include <memory>
 
+#include "core/row_blocked_product.hpp"
 #include "pipeline/planar_holomorphic_figures.hpp"
 #include "pipeline/planar_keys.hpp"
 #include "pipeline/planar_method.hpp"
@@ -33,11 +34,13 @@ class SzegoMethod : public PlanarMethod {
     key.add(static_cast<int64_t>(samples_));
   }
 
-  Eigen::MatrixXcd precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
-    const Eigen::MatrixXcd M = szego_matrix(cage_, samples_);
+  void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     cached.put("D1", derivative_sample(cage_, points));
-    cached.put("M", M);
-    return cauchy_green(cage_, points) * M;
+    cached.put("M", szego_matrix(cage_, samples_));
+  }
+  // M folded in (K = C M), so that a frame is one product with the target cage.
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
+    return row_blocked_product(cauchy_green(cage_, points), M_);
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     if (k_columns != static_cast<int64_t>(cage_.z.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(cage_.z.size())) + " cage vertices";

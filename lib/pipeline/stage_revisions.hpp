@@ -18,7 +18,10 @@ struct StageId {
 
 /// Planar coordinate matrices (Cauchy-Green K, |g'| samples D1, Szegő M, P2P P and Kc, MLS).
 ///   1: first revision with per-stage keys.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 1};
+///   2: K from the method's coordinates() (Szegő, P2P, harmonic, Riemann products in fixed row blocks,
+///      so that a blocked evaluation above --max-memory gives the same bytes); harmonic and Riemann
+///      store their refined cage and coefficients.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 2};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.

@@ -216,8 +216,12 @@ TEST_CASE("degenerate cages, targets and controls") {
   json big = with_cage(pts);
   big["density"] = 60;
   // Refused by the memory estimate (it once passed it and was killed for memory; the vertex-pair
-  // checks of make_cage took 7 s at 20,000 vertices).
-  add(base, cases, "a cage of 20000 points", big, {}, {2});
+  // checks of make_cage took 7 s at 20,000 vertices): its derivative samples and method matrices,
+  // held whole, need 13 GB, more than half of 16 GB (given, so that the case does not depend on the
+  // machine's memory). K itself would be evaluated in blocks.
+  add(base, cases, "a cage of 20000 points", big, {}, {2}, "--max-memory 16G run");
+  // and a --max-memory that is no size is a usage error
+  add(base, cases, "--max-memory 12Q", horse_job(), {}, {2}, "--max-memory 12Q run");
   add(base, cases, "a cage around the whole image", with_cage(json::array({{-10, -10}, {500, -10}, {500, 500}, {-10, 500}})), {}, {0, 2});
   run_cases(cases);
   CHECK(fs::exists(cases[far_target].outdir / "h.0001.obj"));
