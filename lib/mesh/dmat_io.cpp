@@ -34,18 +34,20 @@ Eigen::MatrixXd read_binary_body(const std::string& path, const std::string& byt
   if (sc.at_end() || sc.text()[sc.pos()] != '\n')
     throw InputError(path, "binary DMAT: second header line must be `cols rows`");
   const size_t begin = sc.pos() + 1;
+  const size_t held = (bytes.size() - begin) / sizeof(double);
+  // Compared by division: cols * rows of a corrupt header (100 x 5.6e17) overflows, and a wrapped
+  // product passed this check (found by tests/fuzz, UBSan).
+  if (rows > 0 && static_cast<size_t>(cols) > held / static_cast<size_t>(rows))
+    throw InputError(path, "binary DMAT: has " + std::to_string(held) + " numbers, the header announces " +
+                               std::to_string(cols) + " x " + std::to_string(rows));
   const size_t need = static_cast<size_t>(cols) * static_cast<size_t>(rows) * sizeof(double);
-  if (bytes.size() - begin < need)
-    throw InputError(path, "binary DMAT: has " + std::to_string((bytes.size() - begin) / 8) +
-                               " numbers, the header announces " + std::to_string(cols) + " x " +
-                               std::to_string(rows) + " = " + std::to_string(cols * rows));
   Eigen::MatrixXd M(rows, cols);
   if (need) std::memcpy(M.data(), bytes.data() + begin, need);  // Eigen is column-major too
-  for (long c = 0; c < cols; ++c)
-    for (long r = 0; r < rows; ++r)
-      if (!std::isfinite(M(r, c)))
-        throw InputError(path, "binary DMAT: entry (row " + std::to_string(r) + ", column " +
-                                   std::to_string(c) + ") is not finite");
+  // over the entries, not cols x rows loops: a 1e18 x 0 header would spin through empty columns
+  for (Eigen::Index i = 0; i < M.size(); ++i)
+    if (!std::isfinite(M.data()[i]))
+      throw InputError(path, "binary DMAT: entry (row " + std::to_string(i % rows) + ", column " +
+                                 std::to_string(i / rows) + ") is not finite");
   return M;
 }
 

@@ -78,3 +78,20 @@ TEST_CASE("fuzz finds: a PLY element of a huge count is refused or skipped at on
   const std::string huge = t.write("huge_items.ply", head + "element extra 10942424502450\nproperty float w\n" + face + body);
   CHECK_THAT(refusal([&] { read_mesh(huge); }), Catch::Contains("huge_items.ply") && Catch::Contains("exceeds"));
 }
+
+TEST_CASE("fuzz finds: a binary DMAT header whose product overflows is refused") {
+  TempDir t("fuzz_regressions_dmat_binary");
+  // fuzz_dmat_reader (UBSan mul-overflow): binary marker `0 0`, then `100 555555555555555555`: the
+  // size check multiplied the counts, and the wrapped product could pass it
+  const std::string big = t.write("overflow.dmat", "0 0\n100 555555555555555555\n" + std::string(64, '\0'));
+  CHECK_THAT(refusal([&] { read_dmat(big); }), Catch::Contains("overflow.dmat") && Catch::Contains("announces"));
+  // an empty matrix of many columns reads at once
+  CHECK(read_dmat(t.write("empty.dmat", "0 0\n1000000000000000000 0\n")).size() == 0);
+  // a proper binary DMAT still reads
+  std::string two = "0 0\n1 2\n";
+  const double v[2] = {1.5, -2.0};
+  two.append(reinterpret_cast<const char*>(v), sizeof v);
+  const Eigen::MatrixXd M = read_dmat(t.write("two.dmat", two));
+  CHECK(M.rows() == 2);
+  CHECK(M(1, 0) == -2.0);
+}
