@@ -3,9 +3,10 @@
 # clang-14 and libclang-rt-14-dev, and generates out/data):
 #   1. libFuzzer targets (tests/fuzz) for the job parser and the OBJ/OFF/PLY/DMAT/TGF readers, built
 #      with clang + ASan + UBSan in build-fuzz/, on a corpus made at run time from configs/, data/,
-#      out/data/ and the tiny seeds in tests/fuzz/seeds/. By default each runs FUZZ_RUNS (50000)
-#      inputs from the fixed seed FUZZ_SEED (1): the same inputs on every run, so CI checks the code and
-#      not its luck (a 60 s timed run failed CI on an input earlier runs never reached). FUZZ_SECONDS=N
+#      out/data/ and the tiny seeds in tests/fuzz/seeds/. By default each runs a fixed number of
+#      inputs (about 60 s of each target on 2 cores; FUZZ_RUNS overrides them all) from the fixed seed
+#      FUZZ_SEED (1): the same inputs on every run, so CI checks the code and not its luck (a 60 s
+#      timed run failed CI on an input earlier runs never reached). FUZZ_SECONDS=N
 #      instead explores for N s per target from a random seed: run that by hand, and turn what it finds
 #      into a test in tests/mesh/test_fuzz_regressions.cpp;
 #   2. the whole test suite built with ASan + UBSan at -O1 in build-sanitize/ (test executables and
@@ -18,12 +19,18 @@ cd "$(dirname "$0")/.."
 root=$PWD
 start=$SECONDS
 fuzz_seconds=${FUZZ_SECONDS:-}
-if [ -n "$fuzz_seconds" ]; then
-  fuzz_budget=(-max_total_time="$fuzz_seconds") budget_text="for $fuzz_seconds s"
-else
-  fuzz_budget=(-runs="${FUZZ_RUNS:-50000}" -seed="${FUZZ_SEED:-1}")
-  budget_text="for ${FUZZ_RUNS:-50000} runs from seed ${FUZZ_SEED:-1}"
-fi
+# inputs per target in CI: about 60 s each at the rates measured here under load (job parser 5,000/s,
+# OBJ 1,300/s, OFF 6,900/s, PLY 3,500/s, DMAT 3,400/s, TGF 4,000/s)
+declare -A fuzz_runs=([job_parser]=300000 [obj_reader]=80000 [off_reader]=400000 [ply_reader]=200000
+                      [dmat_reader]=200000 [tgf_reader]=240000)
+budget() {  # budget TARGET: the libFuzzer options that bound a run, and their description
+  if [ -n "$fuzz_seconds" ]; then
+    fuzz_budget=(-max_total_time="$fuzz_seconds") budget_text="for $fuzz_seconds s"
+  else
+    local runs=${FUZZ_RUNS:-${fuzz_runs[$1]}}
+    fuzz_budget=(-runs="$runs" -seed="${FUZZ_SEED:-1}") budget_text="for $runs runs from seed ${FUZZ_SEED:-1}"
+  fi
+}
 jobs=${JOBS:-2}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 cache=()
@@ -60,6 +67,7 @@ if [ "${SKIP_FUZZ:-0}" != 1 ]; then
   done
   for t in job:job_parser obj:obj_reader off:off_reader ply:ply_reader dmat:dmat_reader tgf:tgf_reader; do
     fmt=${t%%:*} exe=build-fuzz/tests/fuzz/fuzz_${t#*:}
+    budget "${t#*:}"
     echo "fuzzing ${t#*:} $budget_text ($(ls "$corpus/$fmt" | wc -l) corpus files)"
     if ! "$exe" "${fuzz_budget[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
          -artifact_prefix="$findings/${t#*:}-" -print_final_stats=1 "$corpus/$fmt" > "build-fuzz/${t#*:}.log" 2>&1; then

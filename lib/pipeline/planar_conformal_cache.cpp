@@ -61,4 +61,41 @@ ConformalPrecompute get_conformal_precompute(const Blob& b, const std::string& p
   return pre;
 }
 
+std::string conformal_precompute_mismatch(const Blob& b, const std::string& p, int n) {
+  std::string why = refined_cage_mismatch(b, p + "refined.", n);
+  if (!why.empty()) return why;
+  if (!(why = report_mismatch(b, p + "report")).empty()) return why;
+  const int64_t r = b.rows(p + "refined.z"), ps = b.rows(p + "refined.singular"), s = 2 * r + ps;
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "samples.w", -1, 1)).empty()) return why;
+  const int64_t k = b.rows(p + "samples.w");
+  if (k < 1) return "entry '" + p + "samples.w' has no samples";
+  for (const char* e : {"samples.weight", "samples.t"})
+    if (!(why = b.mismatch<Eigen::MatrixXd>(p + e, k, 1)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXi>(p + "samples.piece", k, 1)).empty()) return why;
+  const Eigen::MatrixXi piece = b.get_i(p + "samples.piece");
+  if (piece.minCoeff() < 0 || piece.maxCoeff() >= r) return "entry '" + p + "samples.piece' names a piece the cage does not have";
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "hilbert_at_samples", k, 2 * ps)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXi>(p + "method", 1, 1)).empty()) return why;
+  const int method = b.get_i(p + "method")(0, 0);
+  if (method != static_cast<int>(AntiderivativeMethod::derivative_fit) &&
+      method != static_cast<int>(AntiderivativeMethod::boundary_integral))
+    return "entry '" + p + "method' is no antiderivative method";
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.qr", -1, s)).empty()) return why;
+  const int64_t qr_rows = b.rows(p + "antiderivative.qr");
+  if (qr_rows != k && qr_rows != k + 1) return "entry '" + p + "antiderivative.qr' has " + std::to_string(qr_rows) + " rows for " + std::to_string(k) + " samples";
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.hcoeffs", s, 1)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXd>(p + "antiderivative.sqrt_weight", k, 1)).empty()) return why;
+  if (method == static_cast<int>(AntiderivativeMethod::boundary_integral)) {
+    if (k % r != 0) return "entry '" + p + "samples.w' holds no whole number of samples per piece";
+    if (!(why = b.mismatch<Eigen::MatrixXd>(p + "integration", k / r, k / r)).empty()) return why;
+  }
+  // one row of s at the anchor point, or empty (0 x 0) without one
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "anchor_coords", -1, -1)).empty()) return why;
+  const int64_t anchors = b.rows(p + "anchor_coords");
+  if (anchors > 1) return "entry '" + p + "anchor_coords' has more than one row";
+  if (anchors == 1 && !(why = b.mismatch<Eigen::MatrixXcd>(p + "anchor_coords", 1, s)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "anchor_derivs", anchors, anchors == 1 ? s : -1)).empty()) return why;
+  return b.mismatch<Eigen::MatrixXcd>(p + "vertex_coords", n, s);
+}
+
 }  // namespace deform

@@ -15,4 +15,8 @@ void put_conformal_precompute(Blob& blob, const std::string& prefix, const Confo
 /// The precompute back, without coords.
 ConformalPrecompute get_conformal_precompute(const Blob& blob, const std::string& prefix);
 
+/// Why the precompute stored under `prefix` cannot be one of an n-vertex cage, or "": each entry of
+/// its type, shape (k samples, s functions, p singular vertices, one anchor row or none) and finite.
+std::string conformal_precompute_mismatch(const Blob& blob, const std::string& prefix, int n);
+
 }  // namespace deform

@@ -67,6 +67,22 @@ nlohmann::json get_report(const Blob& blob, const std::string& name) {
   return nlohmann::json::parse(blob.get_text(name));
 }
 
+std::string report_mismatch(const Blob& blob, const std::string& name) {
+  try {
+    const nlohmann::json r = get_report(blob, name);
+    for (const char* f : {"mode", "pieces", "levels", "r", "p", "s", "k", "residual", "tolerance", "met", "tried"})
+      if (!r.contains(f)) return "entry '" + name + "' lacks '" + f + "'";
+    // the types get_conformal_precompute reads them as
+    (void)r["mode"].get<std::string>();
+    for (const char* f : {"pieces", "levels", "r", "p", "s", "k"}) (void)r[f].get<int>();
+    (void)r["residual"].get<double>();
+    (void)r["met"].get<bool>();
+  } catch (const std::exception& e) {
+    return "entry '" + name + "' is no refinement report (" + e.what() + ")";
+  }
+  return "";
+}
+
 void put_refined_cage(Blob& blob, const std::string& prefix, const RefinedCage& rc) {
   blob.put(prefix + "z", Eigen::MatrixXcd(rc.z));
   Eigen::MatrixXi layout(rc.z.size(), 5);
@@ -101,6 +117,29 @@ RefinedCage get_refined_cage(const Blob& blob, const std::string& prefix) {
   rc.functions = static_cast<int>(scalars(0, 0));
   rc.scale = scalars(0, 1);
   return rc;
+}
+
+std::string refined_cage_mismatch(const Blob& b, const std::string& p, int n) {
+  std::string why;
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "z", -1, 1)).empty()) return why;
+  const int64_t r = b.rows(p + "z");
+  if (r < 1) return "entry '" + p + "z' has no vertices";
+  if (!(why = b.mismatch<Eigen::MatrixXi>(p + "layout", r, 5)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXi>(p + "singular", -1, 2)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXd>(p + "scalars", 1, 2)).empty()) return why;
+  const int64_t ps = b.rows(p + "singular");
+  const Eigen::MatrixXd scalars = b.get_d(p + "scalars");
+  if (scalars(0, 0) != double(2 * r + ps) || !(scalars(0, 1) > 0)) return "entry '" + p + "scalars' does not fit the refined cage";
+  const int64_t s = 2 * r + ps;
+  const auto in = [](const Eigen::VectorXi& v, int64_t lo, int64_t hi) {
+    return v.size() == 0 || (v.minCoeff() >= lo && v.maxCoeff() < hi);
+  };
+  const Eigen::MatrixXi layout = b.get_i(p + "layout"), sing = b.get_i(p + "singular");
+  if (!in(layout.col(0), -1, n) || !in(layout.col(1), 0, n) || !in(layout.col(2), 0, s) || !in(layout.col(3), 0, s) ||
+      !in(layout.col(4), 0, s))
+    return "entry '" + p + "layout' has an index out of range";
+  if (!in(sing.col(0), 0, n) || !in(sing.col(1), 0, r)) return "entry '" + p + "singular' has an index out of range";
+  return "";
 }
 
 bool strictly_inside(const Cage& cage, std::complex<double> z) {

@@ -31,10 +31,17 @@ nlohmann::json refinement_json(const RefinementReport& r);
 /// Store / restore a refinement report in a cached blob (as JSON text under `name`).
 void put_report(Blob& blob, const std::string& name, const RefinementReport& r);
 nlohmann::json get_report(const Blob& blob, const std::string& name);
+/// Why the report under `name` is not one put_report wrote (absent, no JSON, a field missing), or "".
+std::string report_mismatch(const Blob& blob, const std::string& name);
 
 /// Store / restore a refined cage in a cached blob, entries prefixed by `prefix`.
 void put_refined_cage(Blob& blob, const std::string& prefix, const RefinedCage& rc);
 RefinedCage get_refined_cage(const Blob& blob, const std::string& prefix);
+
+/// Why the refined cage stored under `prefix` cannot be one of an n-vertex cage, or "": every entry
+/// present, of its type and shape, finite, indices in range, s = 2 r + p (a loaded entry's checksum
+/// says nothing of this; an index past the refined vertices would be read out of bounds).
+std::string refined_cage_mismatch(const Blob& blob, const std::string& prefix, int n);
 
 /// True if z lies inside the cage and farther than 1e-9 * cage_scale from its boundary.
 bool strictly_inside(const Cage& cage, std::complex<double> z);

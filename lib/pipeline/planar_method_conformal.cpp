@@ -217,6 +217,9 @@ class ConformalMethod : public PlanarMethod {
     if (std::string m = cached.mismatch<Eigen::MatrixXi>("edge.index", cached.rows("edge.D1"), -1); !m.empty()) return m;
     const Eigen::MatrixXi e = cached.get_i("edge.index");
     if (e.size() > 0 && (e.minCoeff() < 0 || e.maxCoeff() >= static_cast<int64_t>(cage_.z.size()))) return "entry 'edge.index' names an edge the cage does not have";
+    if (std::string m = conformal_precompute_mismatch(cached, "conformal.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
+    // K's columns are the refined cage's functions
+    if (k_columns != 2 * cached.rows("conformal.refined.z") + cached.rows("conformal.refined.singular")) return "K has " + std::to_string(k_columns) + " columns for the refined cage's functions";
     return "";
   }
   void load(const Blob& cached, nlohmann::json& summary) override {

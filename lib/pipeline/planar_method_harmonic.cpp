@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "conformal/harmonic_coordinates.hpp"
-#include "core/error.hpp"
 #include "pipeline/planar_conformal_options.hpp"
 #include "pipeline/planar_keys.hpp"
 #include "pipeline/planar_method.hpp"
@@ -45,15 +44,16 @@ class HarmonicMethod : public PlanarMethod {
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
     if (k_columns != static_cast<int64_t>(cage_.z.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(cage_.z.size())) + " cage vertices";
-    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("harmonic.hilbert", -1, static_cast<int64_t>(cage_.z.size())); !m.empty()) return m;
+    if (std::string m = refined_cage_mismatch(cached, "harmonic.refined.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
+    if (std::string m = report_mismatch(cached, "refinement"); !m.empty()) return m;
+    const int64_t s = 2 * cached.rows("harmonic.refined.z") + cached.rows("harmonic.refined.singular");
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("harmonic.hilbert", s, static_cast<int64_t>(cage_.z.size())); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("Hb", -1, static_cast<int64_t>(cage_.z.size()));
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     Hb_ = cached.get_d("Hb");
     pre_.refined = get_refined_cage(cached, "harmonic.refined.");
     pre_.hilbert = cached.get_cd("harmonic.hilbert");
-    if (pre_.hilbert.rows() != pre_.refined.functions)
-      throw RuntimeFailure(file_ + ": the harmonic precompute's refined cage and coefficients disagree");
     summary["refinement"] = get_report(cached, "refinement");
   }
 

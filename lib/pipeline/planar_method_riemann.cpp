@@ -60,7 +60,10 @@ class RiemannMethod : public PlanarMethod {
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
     if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
-    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.coefficients", -1, 1); !m.empty()) return m;
+    if (std::string m = refined_cage_mismatch(cached, "riemann.refined.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
+    if (std::string m = report_mismatch(cached, "refinement"); !m.empty()) return m;
+    const int64_t s = 2 * cached.rows("riemann.refined.z") + cached.rows("riemann.refined.singular");
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.coefficients", s, 1); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("boundary_modulus_error", 1, 1);
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
@@ -69,8 +72,6 @@ class RiemannMethod : public PlanarMethod {
     sol_.refined = get_refined_cage(cached, "riemann.refined.");
     sol_.centre = centre_;
     sol_.coefficients = cached.get_cd("riemann.coefficients").col(0);
-    if (sol_.coefficients.size() != sol_.refined.functions)
-      throw RuntimeFailure(file_ + ": the Riemann precompute's refined cage and coefficients disagree");
     summary["disk"] = {{"centre", {centre_.real(), centre_.imag()}}, {"radius", radius_}};
   }
 

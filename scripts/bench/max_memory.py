@@ -47,7 +47,7 @@ def make_job(d, mode, density):
            "density": density, "keys": [{"frame": 1, "cage": [target(z) for z in cage]}],
            "cache": f"{d}/cache-{mode}",
            "output": {"image": f"{d}/{mode}/f.####.exr", "mesh": f"{d}/{mode}/f.####.obj",
-                      "size": [8192, 8192], "half": True, "report": f"{d}/{mode}/report.json"}}
+                      "size": [8192, 8192], "pixel": "half", "report": f"{d}/{mode}/report.json"}}
     path = f"{d}/{mode}.json"
     with open(path, "w") as f:
         json.dump(job, f)
