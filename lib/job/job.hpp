@@ -68,6 +68,8 @@ struct SkeletalJob {
   std::vector<ExampleSpec> examples;    ///< context method (section 2.3.3)
   double anchor_fraction = 0.02;        ///< compact examples (section 2.4): share of the faces as anchors
   int anchor_count = 0;                 ///< or an exact anchor count (> 0 overrides the fraction)
+  double anchor_tolerance = 0;          ///< > 0: also stop at this relative field error (anchor_selection.hpp);
+                                        ///< given alone, the fraction becomes 1 (no budget but every face)
 };
 
 /// A keyframe of a planar job: its frame. What the key holds (a target cage, control-point targets,

@@ -161,6 +161,14 @@ void parse_skeletal(const JsonObject& top, Job& job) {
       s.anchor_count = count->as_int();
       if (s.anchor_count < 1) count->fail("expected an anchor count >= 1");
     }
+    // A tolerance on the relative RMS field error (relative_field_error, skinning/anchor_selection.hpp);
+    // with a budget the selection stops at whichever comes first, alone it may use every face.
+    if (const auto tolerance = ao.find("tolerance")) {
+      s.anchor_tolerance = tolerance->as_number();
+      if (!(s.anchor_tolerance > 0 && s.anchor_tolerance < 1))
+        tolerance->fail("expected a relative field error in (0, 1)");
+      if (!fraction && !count) s.anchor_fraction = 1.0;
+    }
     ao.finish();
   }
   if (s.method == "context" && s.examples.empty()) top.get("method").fail("the context method needs \"examples\"");

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <cstdio>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "skinning/anchor_selection.hpp"
@@ -73,8 +75,8 @@ Blob to_blob(const ContextAnchors& a) {
   b.put("basis_offset", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.offset.data(), a.bases.offset.size())));
   b.put("basis_index", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.bone.data(), a.bases.bone.size())));
   b.put("basis_weight", Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(a.bases.weight.data(), a.bases.weight.size())));
-  Eigen::MatrixXd stats(1, 3);
-  stats << a.rotation_error, a.skew_error, a.rounds;
+  Eigen::MatrixXd stats(1, 6);
+  stats << a.rotation_error, a.skew_error, a.rounds, a.field_error, a.stored_field_error, a.tolerance_met ? 1 : 0;
   b.put("stats", stats);
   return b;
 }
@@ -90,7 +92,7 @@ std::string anchors_mismatch(const Blob& b, int faces, int examples, int bones) 
   if (std::string m = b.mismatch<Eigen::MatrixXd>("error", A, 1); !m.empty()) return m;
   if (std::string m = b.mismatch<Eigen::MatrixXd>("poses", examples, 3 * bones); !m.empty()) return m;
   if (std::string m = b.mismatch<Eigen::MatrixXd>("values", examples * A, kEncodedColumns); !m.empty()) return m;
-  if (std::string m = b.mismatch<Eigen::MatrixXd>("stats", 1, 3); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("stats", 1, 6); !m.empty()) return m;
   const Eigen::MatrixXi f = b.get_i("faces");
   for (Eigen::Index i = 0; i < A; ++i)
     if (f(i, 0) < 0 || f(i, 0) >= faces || (f(i, 1) != 's' && f(i, 1) != 'r' && f(i, 1) != 'k'))
@@ -128,6 +130,9 @@ ContextAnchors from_blob(const Blob& b) {
   a.rotation_error = stats(0, 0);
   a.skew_error = stats(0, 1);
   a.rounds = static_cast<int>(stats(0, 2));
+  a.field_error = stats(0, 3);
+  a.stored_field_error = stats(0, 4);
+  a.tolerance_met = stats(0, 5) != 0;
   return a;
 }
 
@@ -176,6 +181,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   key.add(static_cast<int64_t>(pre.in.skeleton.bone_count()));
   key.add(s.cutoff);
   key.add(static_cast<int64_t>(budget));
+  key.add(s.anchor_tolerance);
   for (const LoadedExample& e : loaded) {
     key.add(e.V.data(), sizeof(double) * e.V.size());
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
@@ -196,7 +202,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
     const std::clock_t c0 = std::clock();
     const auto t1 = std::chrono::steady_clock::now();
-    const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget);
+    const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget, s.anchor_tolerance);
     select_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     select_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
     a.faces = sel.faces;
@@ -205,6 +211,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     a.rotation_error = sel.final_rotation_error;
     a.skew_error = sel.final_skew_error;
     a.rounds = sel.rounds;
+    a.field_error = sel.field_error;
+    a.tolerance_met = sel.tolerance_met;
     const int A = static_cast<int>(a.faces.size());
     a.values.resize(static_cast<Eigen::Index>(a.examples) * A, kEncodedColumns);
     for (int j = 0; j < a.examples; ++j)
@@ -221,6 +229,10 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     } else {
       a.bases = harmonic_bases(L, a.faces, s.cutoff, kMaxBasisEntries);
       a.values = fitted_anchor_values(a.bases, A, enc);
+      std::vector<Eigen::MatrixXd> rec;
+      for (int j = 0; j < a.examples; ++j)
+        rec.push_back(reconstruct_from_bases(a.bases, a.values.middleRows(static_cast<Eigen::Index>(j) * A, A)));
+      a.stored_field_error = relative_field_error(enc, rec);
     }
     ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return to_blob(a);
@@ -228,6 +240,15 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     return anchors_mismatch(b, faces, static_cast<int>(loaded.size()), pre.in.skeleton.bone_count());
   });
   ContextAnchors a = from_blob(blob);
+  char line[256];
+  std::snprintf(line, sizeof line, "anchors: %zu of %d faces (%.2f%%), relative field error %.3g (stored, truncated bases: %.3g)",
+                a.faces.size(), faces, 100.0 * double(a.faces.size()) / faces, a.field_error, a.stored_field_error);
+  log_info(line);
+  // On a cache hit as well: the job asked for an error the budget did not allow.
+  if (s.anchor_tolerance > 0 && !a.tolerance_met)
+    log_warning(job.file + ": /anchors/tolerance: " + std::to_string(a.faces.size()) + " anchors (the budget) reach a " +
+                "relative field error of " + std::to_string(a.field_error) + ", above the tolerance " +
+                std::to_string(s.anchor_tolerance) + "; raise the fraction or count to reach it");
   a.stage_ms = ms;
   a.select_ms = select_ms;
   a.select_cpu_ms = select_cpu_ms;
@@ -252,7 +273,14 @@ void export_anchors(const Job& job, StageCache& cache, const std::string& path) 
   j["stored_scalars"] = 9L * a.examples * static_cast<long>(a.faces.size());
   j["rotation_error"] = a.rotation_error;
   j["skew_error"] = a.skew_error;
-  j["error_units"] = "rotation anchors: radians between reconstructed and true Q; skew anchors: Frobenius norm of S";
+  j["field_error"] = a.field_error;
+  j["stored_field_error"] = a.stored_field_error;
+  if (job.skeletal.anchor_tolerance > 0) {
+    j["tolerance"] = job.skeletal.anchor_tolerance;
+    j["tolerance_met"] = a.tolerance_met;
+  }
+  j["error_units"] = "error: rotation anchors radians between reconstructed and true Q, skew anchors Frobenius norm "
+                     "of S; field_error: relative RMS of the 9 encoded scalars over faces and examples (anchors.tolerance)";
   write_text_atomic(path, j.dump(1) + "\n");
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The anchors stage of the context method (thesis 2.3.3-2.5): load and encode the examples, choose
 // the anchor faces, precompute the harmonic bases. Its own stage-cache entry ("skeletal-anchors"),
-// keyed by the rest mesh, handles, cut-off, the examples' contents and the anchor budget.
+// keyed by the rest mesh, handles, cut-off, the examples' contents, the anchor budget and tolerance.
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -25,12 +25,16 @@ struct ContextAnchors {
   double rotation_error = 0;    ///< max reconstruction error of the rotations after selection (radians)
   double skew_error = 0;        ///< same for S (Frobenius)
   int rounds = 0;               ///< factorizations used by the selection
+  double field_error = 0;       ///< relative_field_error of the selection's interpolation when it stopped
+  double stored_field_error = 0;///< same for what a frame uses: the truncated bases and fitted values
+  bool tolerance_met = false;   ///< the job's anchors.tolerance was given and field_error <= it
   double stage_ms = 0;          ///< encode + select + bases (0 on a cache hit)
   double select_ms = 0;         ///< the greedy selection alone, wall clock (0 on a cache hit)
   double select_cpu_ms = 0;     ///< same, process CPU time (all threads): the figure a loaded machine distorts least
 };
 
-/// The anchor budget of a job: "count", or "fraction" of the faces (at least 1, at most #F).
+/// The anchor budget of a job: "count", or "fraction" of the faces (at least 1, at most #F); a
+/// tolerance given alone leaves the fraction at 1 (parse_skeletal.cpp).
 int anchor_budget(const Job& job, int faces);
 
 /// Run (or load from the cache) the anchors stage.

@@ -67,6 +67,9 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   s["anchor_rotation_error"] = an.rotation_error;
   s["anchor_skew_error"] = an.skew_error;
   s["anchor_rounds"] = an.rounds;
+  s["anchor_field_error"] = an.field_error;
+  s["anchor_stored_field_error"] = an.stored_field_error;
+  if (job.skeletal.anchor_tolerance > 0) s["anchor_tolerance_met"] = an.tolerance_met;
   s["anchor_basis_entries"] = an.bases.weight.size();
   s["anchors_ms"] = an.stage_ms;
   s["anchor_select_ms"] = an.select_ms;

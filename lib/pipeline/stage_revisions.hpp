@@ -26,6 +26,7 @@ inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
 
 /// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
 ///   1: first revision.
-inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 1};
+///   2: stats hold the relative field errors (selection, stored) and whether a tolerance was met.
+inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 2};
 
 }  // namespace deform

@@ -145,8 +145,36 @@ Eigen::MatrixXd harmonic_interpolation(const Eigen::SparseMatrix<double>& L, con
   return DualSystem(L, anchors).interpolate(anchors, values);
 }
 
+namespace {
+/// |d|^2 of one face's scalars from `first` (an encoded column) on: S's off-diagonals count twice.
+double squared_field_norm(const double* d, int first, int width) {
+  double s = 0;
+  for (int c = 0; c < width; ++c) s += (first + c >= kEncodedSkew + 3 ? 2.0 : 1.0) * d[c] * d[c];
+  return s;
+}
+}  // namespace
+
+double relative_field_error(const std::vector<EncodedExample>& truth, const std::vector<Eigen::MatrixXd>& rec) {
+  const Eigen::Matrix<double, 1, 9> id = identity_encoding();
+  double num = 0, den = 0;
+  for (size_t j = 0; j < truth.size(); ++j)
+    for (Eigen::Index f = 0; f < truth[j].values.rows(); ++f) {
+      const Eigen::Matrix<double, 1, 9> e = rec[j].row(f) - truth[j].values.row(f), d = truth[j].values.row(f) - id;
+      num += squared_field_norm(e.data(), 0, kEncodedColumns);
+      den += squared_field_norm(d.data(), 0, kEncodedColumns);
+    }
+  return den > 0 ? std::sqrt(num / den) : 0.0;
+}
+
+Eigen::MatrixXd reconstruct_from_bases(const SparseWeights& u, const Eigen::MatrixXd& values) {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(u.rows(), values.cols());
+  for (int m = 0; m < u.rows(); ++m)
+    for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) out.row(m) += u.weight[e] * values.row(u.bone[e]);
+  return out;
+}
+
 AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen::MatrixXi& adj,
-                               const std::vector<EncodedExample>& examples, int budget) {
+                               const std::vector<EncodedExample>& examples, int budget, double tolerance) {
   const int n = static_cast<int>(L.rows());
   const int D = static_cast<int>(examples.size());
   budget = std::clamp(budget, 1, n);
@@ -158,7 +186,7 @@ AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen
     sel.error.push_back(err);
     sel.kind.push_back(kind);
   };
-  if (budget == n) {  // every face: the uncompressed reference, nothing to choose
+  if (budget == n && !(tolerance > 0)) {  // every face: the uncompressed reference, nothing to choose
     for (int f = 0; f < n; ++f) add(f, 0.0, 's');
     return sel;
   }
@@ -175,20 +203,30 @@ AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen
     if (dist[far] == 0) break;  // every face is a seed
     next = far;
   }
-  // Columns of the fields per phase: rotation (3 per example), skew (6 per example).
-  auto phase_values = [&](int first, int count) {
-    Eigen::MatrixXd v(n, count * D);
-    for (int j = 0; j < D; ++j) v.middleCols(j * count, count) = examples[j].values.middleCols(first, count);
-    return v;
-  };
-  const Eigen::MatrixXd rot = phase_values(kEncodedRotation, 3), skew = phase_values(kEncodedSkew, 6);
+  // Columns per example: rotation (3) in both phases, skew (6) added in the second, so that the
+  // second phase's error covers all 9 scalars (the measure a tolerance bounds).
+  Eigen::MatrixXd rot(n, 3 * D), all(n, 9 * D);
+  for (int j = 0; j < D; ++j) {
+    rot.middleCols(j * 3, 3) = examples[j].values.middleCols(kEncodedRotation, 3);
+    all.middleCols(j * 9, 9) = examples[j].values;
+  }
+  // Denominators of relative_field_error: the examples' distance from the rest pose (identity).
+  const Eigen::Matrix<double, 1, 9> id = identity_encoding();
+  double rot_den = 0, all_den = 0;
+  for (int f = 0; f < n; ++f)
+    for (int j = 0; j < D; ++j) {
+      const Eigen::Matrix<double, 1, 9> d = examples[j].values.row(f) - id;
+      rot_den += squared_field_norm(d.data(), 0, 3);
+      all_den += squared_field_norm(d.data(), 0, kEncodedColumns);
+    }
   const int rotation_target = std::max(static_cast<int>(sel.faces.size()), (budget + static_cast<int>(sel.faces.size())) / 2);
   std::vector<int> stamp(n, -1);
-  std::vector<double> err(n);
+  std::vector<double> err(n), sq(n);
   for (int phase = 0; phase < 2; ++phase) {
-    const Eigen::MatrixXd& full = phase == 0 ? rot : skew;
-    const int width = phase == 0 ? 3 : 6;
+    const Eigen::MatrixXd& full = phase == 0 ? rot : all;
+    const int width = phase == 0 ? 3 : 9;
     const int target = phase == 0 ? rotation_target : budget;
+    const double den = phase == 0 ? rot_den : all_den;
     for (;;) {
       const bool more = static_cast<int>(sel.faces.size()) < target;
       Eigen::MatrixXd anchor_values(sel.faces.size(), full.cols());
@@ -199,19 +237,31 @@ AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = rec, T = full;
       parallel_for(n, 2048, [&](long b, long e) {
         for (long f = b; f < e; ++f) {
-          double worst = 0;
+          double worst = 0, s = 0;
           if (!is_anchor[f])
             for (int j = 0; j < D; ++j) {
               const double* a = R.row(f).data() + j * width;
               const double* t = T.row(f).data() + j * width;
-              worst = std::max(worst, phase == 0 ? rotation_angle_between(a, t) : skew_distance(a, t));
+              // The phase ranks faces by its own part: rotation angle, then the skew's Frobenius norm.
+              worst = std::max(worst, phase == 0 ? rotation_angle_between(a, t) : skew_distance(a + 3, t + 3));
+              double diff[9];
+              for (int c = 0; c < width; ++c) diff[c] = a[c] - t[c];
+              s += squared_field_norm(diff, 0, width);
             }
           err[f] = worst;
+          sq[f] = s;
         }
       });
+      // Summed in face order, not per thread: the same error for any thread count.
+      double num = 0;
+      for (int f = 0; f < n; ++f) num += sq[f];
+      const double relative = den > 0 ? std::sqrt(num / den) : 0.0;
       const double max_err = *std::max_element(err.begin(), err.end());
       (phase == 0 ? sel.final_rotation_error : sel.final_skew_error) = max_err;
-      if (!more || max_err == 0) break;
+      if (phase == 1) sel.field_error = relative;
+      const bool tolerance_met = tolerance > 0 && relative <= tolerance;
+      if (phase == 1) sel.tolerance_met = tolerance_met;
+      if (!more || max_err == 0 || tolerance_met) break;
       const int have = static_cast<int>(sel.faces.size());
       const int batch = std::min(target - have, std::max(1, have / 2));
       const int radius = std::max(1, static_cast<int>(0.5 * std::sqrt(double(n) / (have + batch))));

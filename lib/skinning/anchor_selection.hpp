@@ -26,8 +26,25 @@ struct AnchorSelection {
   std::vector<char> kind;      ///< #A 's' seed, 'r' rotation anchor, 'k' skew anchor
   double final_rotation_error = 0;  ///< max over faces and examples after selection, radians
   double final_skew_error = 0;      ///< same for S, Frobenius norm
+  double field_error = 0;           ///< relative_field_error of the harmonic interpolation (eq. 2.5) of the
+                                    ///< anchors' own values when the selection stopped; 0 with every face
+  bool tolerance_met = false;       ///< a tolerance was given and field_error <= it
   int rounds = 0;                   ///< factorizations used
 };
+
+/// Relative RMS field error of reconstructed examples, the measure a selection tolerance bounds:
+///
+///   e = sqrt( sum_j sum_f |d'_j(f) - d_j(f)|^2 ) / sqrt( sum_j sum_f |d_j(f) - d_id|^2 )
+///
+/// over examples j and faces f, with d_j(f) the 9 encoded scalars of example j at face f (log Q in
+/// radians, S), d'_j(f) their reconstruction, d_id the identity encoding (the rest pose), and
+/// |d|^2 = |log Q|^2 + |S|_F^2 (S's off-diagonal entries counted twice). e = 0 reproduces the
+/// uncompressed (100% anchors) fields exactly; e = 1 is as far off as the rest pose is from the examples.
+///
+/// @param truth          D encoded examples (#F by 9)
+/// @param reconstructed  D reconstructions (#F by 9 each)
+/// @return               e (0 if every example equals the rest pose)
+double relative_field_error(const std::vector<EncodedExample>& truth, const std::vector<Eigen::MatrixXd>& reconstructed);
 
 /// Greedy selection (section 2.4): start from spread seeds (farthest-point on the dual graph, at least
 /// one per dual component), then rotation anchors (error: angle between the reconstructed and the true
@@ -36,13 +53,26 @@ struct AnchorSelection {
 /// of the worst faces, kept apart by a dual-graph radius matching the anchor spacing, so the whole
 /// selection costs about a dozen factorizations.
 ///
-/// @param L         #F by #F dual_uniform_laplacian
-/// @param adjacency F rows of up to 3 neighbour faces (-1 padded), from the same F
-/// @param examples  D encoded examples (#F by 9 each)
-/// @param budget    number of anchors, in [1, #F]; #F = every face
-/// @return          the selection
+/// With a tolerance the selection also stops once the relative_field_error of its interpolation is at
+/// most `tolerance` (the rotation phase once the rotation columns alone are; the skew phase on all 9),
+/// whichever of budget and tolerance comes first. A round adds up to half the anchors it has, so the
+/// count reached may pass the fewest that would meet the tolerance by up to that half.
+///
+/// @param L          #F by #F dual_uniform_laplacian
+/// @param adjacency  F rows of up to 3 neighbour faces (-1 padded), from the same F
+/// @param examples   D encoded examples (#F by 9 each)
+/// @param budget     most anchors, in [1, #F]; #F = every face
+/// @param tolerance  relative field error to stop at; 0 = none (the budget alone)
+/// @return           the selection
 AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen::MatrixXi& adjacency,
-                               const std::vector<EncodedExample>& examples, int budget);
+                               const std::vector<EncodedExample>& examples, int budget, double tolerance = 0);
+
+/// Fields of every face from anchor values through the (truncated) bases: d'(m) = sum_i u_i(m) d_i.
+///
+/// @param u       #F rows of (anchor index, weight) (harmonic_bases)
+/// @param values  #A by c anchor values
+/// @return        #F by c
+Eigen::MatrixXd reconstruct_from_bases(const SparseWeights& u, const Eigen::MatrixXd& values);
 
 /// Neighbour faces across each edge (-1 where the edge is a boundary or non-manifold).
 ///

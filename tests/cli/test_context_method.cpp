@@ -128,6 +128,42 @@ TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the
   CHECK_FALSE(has(s.out, "cache store"));
 }
 
+TEST_CASE("anchors.tolerance: stops before the budget within the tolerance; an unreachable one stops at the budget, warned") {
+  const fs::path dir = fresh("tolerance");
+  nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
+  // The human's example fields are rough (single faces of the folds turn by over a radian), so the
+  // relative field error at 2% is about 0.7 (docs/PERFORMANCE.md); 0.9 is met with fewer anchors.
+  j["anchors"] = {{"fraction", 0.02}, {"tolerance", 0.9}};
+  const std::string job = write_job(dir, j);
+  const CliResult a = run_deform("anchors " + job);
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  CHECK(has(a.out, "relative field error"));
+  CHECK_FALSE(has(a.out, "warning"));
+  const std::string out = (dir / "met.json").string();
+  REQUIRE(run_deform("-q export anchors " + job + " -o " + out).code == 0);
+  const nlohmann::json x = nlohmann::json::parse(std::ifstream(out));
+  CHECK(x["faces"].size() < 738);
+  CHECK(x["tolerance_met"] == true);
+  CHECK(x["field_error"].get<double>() <= 0.9);
+  CHECK(x["field_error"].get<double>() > 0);
+  j["anchors"]["tolerance"] = 0.01;
+  const std::string job2 = write_job(dir, j, "unreachable.json");
+  const CliResult b = run_deform("anchors " + job2);
+  INFO(b.out);
+  REQUIRE(b.code == 0);
+  CHECK(has(b.out, "warning"));
+  CHECK(has(b.out, "/anchors/tolerance"));
+  const std::string out2 = (dir / "unmet.json").string();
+  const CliResult e = run_deform("export anchors " + job2 + " -o " + out2);
+  CHECK(e.code == 0);
+  CHECK(has(e.out, "/anchors/tolerance"));  // warned again from the cached entry
+  const nlohmann::json y = nlohmann::json::parse(std::ifstream(out2));
+  CHECK(y["faces"].size() == 738);
+  CHECK(y["tolerance_met"] == false);
+  CHECK(y["field_error"].get<double>() > 0.01);
+}
+
 TEST_CASE("bad examples are refused with exit 2 and a message naming the file") {
   const fs::path dir = fresh("bad");
   const deform::TriMesh rest = deform::read_mesh(kHuman + "/rest.obj");

@@ -175,3 +175,21 @@ TEST_CASE("a missing generated input names the command that makes it (inputs_fro
   j["inputs_from"] = json::array({"x"});
   CHECK_THAT(error_of(j), Catch::Contains("/inputs_from"));
 }
+
+TEST_CASE("anchors.tolerance: kept with a budget, alone it lifts the budget to every face; outside (0, 1) refused") {
+  json j = skeletal_job();
+  j["method"] = "context";
+  j["examples"] = json::array({{{"mesh", "eg0.obj"}, {"pose", "eg0.dmat"}}});
+  j["anchors"] = {{"count", 50}, {"tolerance", 0.2}};
+  Job job = parse_job(j.dump(), "job.json", kData);
+  CHECK(job.skeletal.anchor_count == 50);
+  CHECK(job.skeletal.anchor_tolerance == 0.2);
+  j["anchors"] = {{"tolerance", 0.2}};
+  job = parse_job(j.dump(), "job.json", kData);
+  CHECK(job.skeletal.anchor_count == 0);
+  CHECK(job.skeletal.anchor_fraction == 1.0);
+  for (double bad : {0.0, 1.0, -0.1}) {
+    j["anchors"] = {{"fraction", 0.02}, {"tolerance", bad}};
+    CHECK(contains(error_of(j), "/anchors/tolerance"));
+  }
+}

@@ -202,3 +202,46 @@ TEST_CASE("greedy anchors: distinct faces, budget met, error falls with the budg
   const AnchorSelection all = select_anchors(L, adj, {e}, static_cast<int>(m.F.rows()));
   CHECK(all.faces.size() == static_cast<size_t>(m.F.rows()));
 }
+
+TEST_CASE("greedy anchors with a tolerance: stop before the budget at an error within it; unreachable = the budget") {
+  const TriMesh m = test::jittered_grid(20, 16, 0.3);
+  const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(m.F);
+  const Eigen::MatrixXi adj = dual_adjacency(m.F);
+  EncodedExample e;
+  e.values.resize(m.F.rows(), 9);
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Eigen::RowVector3d c = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3;
+    const double g = std::exp(-((c - Eigen::RowVector3d(0.3, 0.6, 0)).squaredNorm()) / 0.02);
+    e.values.row(f) << 0.4 * g, 0.1 * c.x(), 0, 1 + 0.3 * g, 1, 1 - 0.2 * g, 0.1 * g, 0, 0;
+  }
+  const int n = static_cast<int>(m.F.rows());
+  // The oracle: the same measure recomputed from the chosen faces through harmonic_interpolation.
+  auto error_of = [&](const std::vector<int>& faces) {
+    Eigen::MatrixXd values(faces.size(), 9);
+    for (size_t i = 0; i < faces.size(); ++i) values.row(static_cast<Eigen::Index>(i)) = e.values.row(faces[i]);
+    return relative_field_error({e}, {harmonic_interpolation(L, faces, values)});
+  };
+  const double tolerance = 0.05;
+  for (int budget : {n, 400}) {  // tolerance alone (every face allowed), and with a budget it does not reach
+    const AnchorSelection s = select_anchors(L, adj, {e}, budget, tolerance);
+    INFO("budget " << budget << ": " << s.faces.size() << " anchors, field error " << s.field_error);
+    CHECK(s.tolerance_met);
+    CHECK(static_cast<int>(s.faces.size()) < budget / 2);
+    CHECK(s.field_error <= tolerance);
+    CHECK(s.field_error == Approx(error_of(s.faces)).epsilon(1e-9));
+  }
+  // Budget first: 12 anchors cannot reach 1e-4; the selection stops at the budget and says so.
+  const AnchorSelection b = select_anchors(L, adj, {e}, 12, 1e-4);
+  CHECK(b.faces.size() == 12);
+  CHECK_FALSE(b.tolerance_met);
+  CHECK(b.field_error > 1e-4);
+  CHECK(b.field_error == Approx(error_of(b.faces)).epsilon(1e-9));
+  // Without a tolerance the budget alone decides, and the error is reported all the same.
+  const AnchorSelection c = select_anchors(L, adj, {e}, 12);
+  CHECK(c.faces == b.faces);
+  CHECK(c.field_error == Approx(b.field_error));
+  // relative_field_error: 0 for the truth itself, 1 for the rest pose (identity everywhere).
+  CHECK(relative_field_error({e}, {e.values}) == 0);
+  const Eigen::MatrixXd rest = identity_encoding().replicate(n, 1);
+  CHECK(relative_field_error({e}, {rest}) == Approx(1.0));
+}
