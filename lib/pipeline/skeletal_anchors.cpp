@@ -25,27 +25,46 @@ struct LoadedExample {
   std::vector<Eigen::Quaterniond> quats;
 };
 
+/// " (job.json: /examples/i/mesh)": which example a file's message is about (one file may serve several).
+std::string example_path(const Job& job, size_t index, const char* field) {
+  return " (" + job.file + ": /examples/" + std::to_string(index) + "/" + field + ")";
+}
+
+/// Runs `read`, adding the job's JSON path to an input error from the file it reads.
+template <class Read>
+auto at_example_path(const std::string& where, Read&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    throw InputError("", e.what() + where);
+  }
+}
+
 LoadedExample load_example(const Job& job, size_t index, const SkeletalInputs& in) {
   const ExampleSpec& spec = job.skeletal.examples[index];
   const std::string where = "/examples/" + std::to_string(index);
+  const std::string mesh_at = example_path(job, index, "mesh"), pose_at = example_path(job, index, "pose");
   const int bones = in.skeleton.bone_count();
   LoadedExample ex;
-  const TriMesh m = read_mesh(spec.mesh);
+  const TriMesh m = at_example_path(mesh_at, [&] { return read_mesh(spec.mesh); });
   if (m.V.rows() != in.rest.V.rows())
     throw InputError(spec.mesh, "the example has " + std::to_string(m.V.rows()) + " vertices; the rest mesh has " +
-                                    std::to_string(in.rest.V.rows()) + " (an example is the rest mesh moved)");
+                                    std::to_string(in.rest.V.rows()) + " (an example is the rest mesh moved)" + mesh_at);
   if (m.F.rows() != in.rest.F.rows() || m.F != in.rest.F)
     throw InputError(spec.mesh, "the example's faces differ from the rest mesh's (an example must keep the rest "
-                                "connectivity, face by face)");
+                                "connectivity, face by face)" + mesh_at);
   ex.V = m.V;
   if (!spec.pose.empty()) {
-    const Eigen::MatrixXd rows = read_dmat(spec.pose);
-    const int frames = pose_frame_count(rows, bones, spec.pose);
-    if (frames != 1)
-      throw InputError(spec.pose, "an example pose is one quaternion per bone (" + std::to_string(bones) +
-                                      " rows); this file holds " + std::to_string(rows.rows()));
-    std::vector<int> normalised;
-    ex.quats = pose_frame(rows, bones, 0, &normalised, spec.pose);
+    at_example_path(pose_at, [&] {
+      const Eigen::MatrixXd rows = read_dmat(spec.pose);
+      const int frames = pose_frame_count(rows, bones, spec.pose);
+      if (frames != 1)
+        throw InputError(spec.pose, "an example pose is one quaternion per bone (" + std::to_string(bones) +
+                                        " rows); this file holds " + std::to_string(rows.rows()));
+      std::vector<int> normalised;
+      ex.quats = pose_frame(rows, bones, 0, &normalised, spec.pose);
+      return 0;
+    });
     ex.rotvecs.resize(bones, 3);
     for (int b = 0; b < bones; ++b) ex.rotvecs.row(b) = rotation_vector_from_quaternion(ex.quats[b]).transpose();
   } else {
@@ -59,7 +78,17 @@ LoadedExample load_example(const Job& job, size_t index, const SkeletalInputs& i
     throw JobError(job.file, where + "/pose", "example " + std::to_string(index) +
                                                   " is posed at the rest pose (every bone rotation below 1e-6 rad); the "
                                                   "rest pose is already example 0, so this example adds nothing");
+  check_example_faces(ex.V, in.rest.F, spec.mesh, mesh_at);
   return ex;
+}
+
+/// Every example loaded and checked, in job order: the checks `validate` shares with the stage.
+std::vector<LoadedExample> load_examples(const Job& job, const SkeletalInputs& in) {
+  if (job.skeletal.examples.empty())
+    throw JobError(job.file, "/examples", "the context method needs at least one example");
+  std::vector<LoadedExample> loaded;
+  for (size_t i = 0; i < job.skeletal.examples.size(); ++i) loaded.push_back(load_example(job, i, in));
+  return loaded;
 }
 
 Blob to_blob(const ContextAnchors& a) {
@@ -159,6 +188,10 @@ Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const 
 
 }  // namespace
 
+int check_context_examples(const Job& job, const SkeletalInputs& in) {
+  return static_cast<int>(load_examples(job, in).size());
+}
+
 int anchor_budget(const Job& job, int faces) {
   const SkeletalJob& s = job.skeletal;
   const long n = s.anchor_count > 0 ? s.anchor_count : std::lround(s.anchor_fraction * faces);
@@ -168,9 +201,7 @@ int anchor_budget(const Job& job, int faces) {
 ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, const SkeletalDeformer& rig,
                                StageCache& cache) {
   const SkeletalJob& s = job.skeletal;
-  if (s.examples.empty()) throw JobError(job.file, "/examples", "the context method needs at least one example");
-  std::vector<LoadedExample> loaded;
-  for (size_t i = 0; i < s.examples.size(); ++i) loaded.push_back(load_example(job, i, pre.in));
+  const std::vector<LoadedExample> loaded = load_examples(job, pre.in);
   const int faces = static_cast<int>(pre.in.rest.F.rows());
   const int budget = anchor_budget(job, faces);
   ContentHash key;
@@ -197,7 +228,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     for (size_t i = 0; i < loaded.size(); ++i) {
       a.poses.row(static_cast<Eigen::Index>(i)) = pose_row(loaded[i].rotvecs);
       const auto R = rig.face_rotations(forward_kinematics(pre.in.skeleton, loaded[i].quats));
-      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh));
+      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh,
+                                   example_path(job, i, "mesh")));
     }
     const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
     const std::clock_t c0 = std::clock();

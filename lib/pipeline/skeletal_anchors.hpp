@@ -37,6 +37,15 @@ struct ContextAnchors {
 /// tolerance given alone leaves the fraction at 1 (parse_skeletal.cpp).
 int anchor_budget(const Job& job, int faces);
 
+/// Load and check every example as the anchors stage does (the same code): vertex count and faces
+/// against the rest mesh, the pose file and its bone count, a pose equal to the rest pose, degenerate
+/// example faces; messages name the file and the example's JSON path. `validate` calls it.
+///
+/// @param in  the job's loaded inputs (rest mesh, skeleton)
+/// @return    the number of examples
+/// @throws JobError / InputError (exit 2)
+int check_context_examples(const Job& job, const SkeletalInputs& in);
+
 /// Run (or load from the cache) the anchors stage.
 ///
 /// @param rig  the Poisson rig of the precompute (face rotations of the example poses)

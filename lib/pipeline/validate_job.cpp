@@ -7,6 +7,7 @@
 #include "pipeline/prepared_job.hpp"
 #include "pipeline/job_checks.hpp"
 #include "pipeline/run_job.hpp"
+#include "pipeline/skeletal_anchors.hpp"
 #include "pipeline/skeletal_inputs.hpp"
 #include "skinning/conditioning.hpp"
 #include "skinning/influence_fields.hpp"
@@ -33,6 +34,8 @@ nlohmann::json validate_job(const Job& job) {
     r["bones"] = in.skeleton.bone_count();
     const int root = check_skeletal_rig(job, in);
     r["root_bone"] = root;
+    // The examples as the anchors stage reads them, so that a bad example fails here and not in run.
+    if (job.skeletal.method == "context") r["examples"] = check_context_examples(job, in);
     // Conditioning of the stitching system with the root handle as its Dirichlet set (Spectra).
     if (in.rest.V.rows() > kConditioningMaxVertices) {
       r["conditioning"] = {{"skipped", "more than " + std::to_string(kConditioningMaxVertices) +

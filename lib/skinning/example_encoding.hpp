@@ -31,6 +31,17 @@ Eigen::Matrix<double, 1, 9> identity_encoding();
 /// @return   false if det(T) <= 0 (an inverted or flattened face)
 bool polar_decomposition(const Eigen::Matrix3d& T, Eigen::Matrix3d& Q, Eigen::Matrix3d& S);
 
+/// Refuse an example whose faces cannot be encoded: a degenerate (zero-area or non-finite) face, whose
+/// deformation gradient would divide by zero. encode_example runs it first; `validate` runs it alone.
+///
+/// @param example  #V by 3 example positions
+/// @param F        #F by 3 faces (the rest connectivity)
+/// @param source   the example file, for error messages
+/// @param where    appended to a message, e.g. " (job.json: /examples/0/mesh)"; may be empty
+/// @throws InputError naming the first such face
+void check_example_faces(const Eigen::MatrixXd& example, const Eigen::MatrixXi& F, const std::string& source,
+                         const std::string& where = "");
+
 /// Encode one example (section 2.3.3): A_f = R(f)^T T_f, T_f the deformation gradient from the rest
 /// face to the example face (two edges and the normal), then A_f = Q_f S_f.
 ///
@@ -39,11 +50,13 @@ bool polar_decomposition(const Eigen::Matrix3d& T, Eigen::Matrix3d& Q, Eigen::Ma
 /// @param F          #F by 3 faces
 /// @param rotations  #F blended face rotations R(f) of the example's pose (SkeletalDeformer::face_rotations)
 /// @param source     the example file, for error messages
+/// @param where      appended to a message (the job's JSON path of the example); may be empty
 /// @return           the encoding
 /// @throws InputError for a degenerate (zero-area) example face or an inverted one (det T <= 0),
 ///         naming the face
 EncodedExample encode_example(const Eigen::MatrixXd& rest, const Eigen::MatrixXd& example, const Eigen::MatrixXi& F,
-                              const std::vector<Eigen::Matrix3d>& rotations, const std::string& source);
+                              const std::vector<Eigen::Matrix3d>& rotations, const std::string& source,
+                              const std::string& where = "");
 
 /// The matrix A = exp(log Q) S of one row of 9 scalars (eq. 2.4 after blending).
 ///

@@ -164,19 +164,27 @@ TEST_CASE("anchors.tolerance: stops before the budget within the tolerance; an u
   CHECK(y["field_error"].get<double>() > 0.01);
 }
 
-TEST_CASE("bad examples are refused with exit 2 and a message naming the file") {
+TEST_CASE("bad examples are refused alike by validate and anchors: exit 2, naming the file and the JSON path") {
   const fs::path dir = fresh("bad");
   const deform::TriMesh rest = deform::read_mesh(kHuman + "/rest.obj");
-  auto run_with = [&](const nlohmann::json& example, const std::string& name, const std::string& command = "anchors") {
+  auto run_with = [&](const nlohmann::json& example, const std::string& name, const std::string& command) {
     nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat", 0);
-    j["examples"] = nlohmann::json::array({example});
+    j["examples"] = nlohmann::json::array({{{"mesh", kHuman + "/eg2.obj"}, {"pose", kHuman + "/eg2.dmat"}}, example});
     return run_deform("-q " + command + " " + write_job(dir, j, name + ".json"));
   };
+  // `validate` goes through the anchors stage's loading and checks: the same message, before any work.
+  auto refused = [&](const nlohmann::json& example, const std::string& name, const std::vector<std::string>& parts) {
+    const CliResult v = run_with(example, name, "validate"), a = run_with(example, name, "anchors");
+    INFO("validate: " << v.out << "anchors: " << a.out);
+    CHECK(v.code == 2);
+    CHECK(a.code == 2);
+    CHECK(v.out == a.out);
+    CHECK(has(v.out, "/examples/1/"));
+    for (const std::string& p : parts) CHECK(has(v.out, p));
+  };
   SECTION("different vertex count") {
-    const CliResult r = run_with({{"mesh", DEFORM_DATA "/skinning/hand/rest.obj"}, {"pose", kHuman + "/eg0.dmat"}}, "count");
-    CHECK(r.code == 2);
-    CHECK(has(r.out, "hand/rest.obj"));
-    CHECK(has(r.out, "vertices"));
+    refused({{"mesh", DEFORM_DATA "/skinning/hand/rest.obj"}, {"pose", kHuman + "/eg0.dmat"}}, "count",
+            {"hand/rest.obj", "vertices", "/examples/1/mesh"});
   }
   SECTION("different connectivity") {
     Eigen::MatrixXi F = rest.F;
@@ -184,35 +192,34 @@ TEST_CASE("bad examples are refused with exit 2 and a message naming the file") 
     F.row(10) << rest.F(10, 1), rest.F(10, 2), rest.F(10, 0);
     const std::string mesh = (dir / "flipped.obj").string();
     deform::write_mesh(mesh, deform::read_mesh(kHuman + "/eg0.obj").V, F);
-    const CliResult r = run_with({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "connectivity");
-    CHECK(r.code == 2);
-    CHECK(has(r.out, "flipped.obj"));
-    CHECK(has(r.out, "faces differ"));
+    refused({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "connectivity", {"flipped.obj", "faces differ", "/examples/1/mesh"});
   }
   SECTION("an example pose with the wrong bone count") {
-    const CliResult r = run_with({{"mesh", kHuman + "/eg0.obj"}, {"pose", DEFORM_DATA "/skinning/hand/pose_target.dmat"}}, "bones");
-    CHECK(r.code == 2);
-    CHECK(has(r.out, "pose_target.dmat"));
-    CHECK(has(r.out, "28 bones"));
+    refused({{"mesh", kHuman + "/eg0.obj"}, {"pose", DEFORM_DATA "/skinning/hand/pose_target.dmat"}}, "bones",
+            {"pose_target.dmat", "28 bones", "/examples/1/pose"});
+  }
+  SECTION("inline rotation vectors with the wrong bone count") {
+    refused({{"mesh", kHuman + "/eg0.obj"}, {"pose", {{0, 0, 10}, {0, 0, 0}}}}, "inline", {"/examples/1/pose", "28 bones"});
   }
   SECTION("an example at the rest pose") {
     Eigen::MatrixXd q = Eigen::MatrixXd::Zero(28, 4);
     q.col(3).setOnes();
     const std::string pose = (dir / "identity.dmat").string();
     deform::write_dmat(pose, q);
-    const CliResult r = run_with({{"mesh", kHuman + "/eg0.obj"}, {"pose", pose}}, "rest");
-    CHECK(r.code == 2);
-    CHECK(has(r.out, "/examples/0/pose"));
-    CHECK(has(r.out, "rest pose"));
+    refused({{"mesh", kHuman + "/eg0.obj"}, {"pose", pose}}, "rest", {"/examples/1/pose", "rest pose"});
   }
   SECTION("degenerate example faces") {
     Eigen::MatrixXd V = deform::read_mesh(kHuman + "/eg0.obj").V;
     V.row(rest.F(5, 1)) = V.row(rest.F(5, 0));
     const std::string mesh = (dir / "collapsed.obj").string();
     deform::write_mesh(mesh, V, rest.F);
-    const CliResult r = run_with({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "degenerate");
-    CHECK(r.code == 2);
-    CHECK(has(r.out, "collapsed.obj"));
+    refused({{"mesh", mesh}, {"pose", kHuman + "/eg0.dmat"}}, "degenerate", {"collapsed.obj", "degenerate", "/examples/1/mesh"});
+  }
+  SECTION("a missing example mesh or pose file") {
+    refused({{"mesh", (dir / "nowhere.obj").string()}, {"pose", kHuman + "/eg0.dmat"}}, "missing-mesh",
+            {"nowhere.obj", "/examples/1/mesh"});
+    refused({{"mesh", kHuman + "/eg0.obj"}, {"pose", (dir / "nowhere.dmat").string()}}, "missing-pose",
+            {"nowhere.dmat", "/examples/1/pose"});
   }
   SECTION("both a fraction and a count of anchors") {
     nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat", 1);
@@ -225,6 +232,12 @@ TEST_CASE("bad examples are refused with exit 2 and a message naming the file") 
     const CliResult r = run_with({{"mesh", DEFORM_DATA "/skinning/hand/rest.obj"}, {"pose", kHuman + "/eg0.dmat"}}, "nothing", "run");
     CHECK(r.code == 2);
     CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  SECTION("good examples validate (exit 0) and are counted") {
+    nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
+    const CliResult r = run_deform("validate " + write_job(dir, j, "good.json"));
+    CHECK(r.code == 0);
+    CHECK(has(r.out, "\"examples\": 4"));
   }
 }
 
