@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "pipeline/skeletal_anchors.hpp"
 #include "pipeline/skeletal_method.hpp"
+#include "skinning/anchor_selection.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/influence_fields.hpp"
 #include "skinning/wpsd.hpp"
@@ -17,25 +18,37 @@ struct ContextRuntime {
   std::shared_ptr<const SkeletalDeformer> rig;
   ContextAnchors anchors;
   WpsdModel wpsd;  // rows: anchors
+  /// #F by 9D: example j's fields at every face through the bases, d'_j = sum_i u_i d_ij (section 2.5),
+  /// columns 9j..9j+8; made at prepare time from the 9 x D x #A stored scalars (not cached).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> example_fields;
 
-  /// Per-face A_m (eq. 2.4 at the anchors, then d' = sum u_i d_i of section 2.5) composed with R(f).
+  /// Per-face A_m (eq. 2.4) composed with R(f). The WPSD weights are computed at the anchors only
+  /// (section 2.4) and spread to every face through the same harmonic bases, w(m) = sum_i u_i(m) a_i,
+  /// a smooth field since they follow the influences; each face then blends its own reconstructed
+  /// example fields with them. Blending at the anchors and spreading the blend instead (sum_i u_i a_i
+  /// d_i) weights the fitted anchor values one by one: they are least-squares coefficients, not samples
+  /// of a smooth field, and their cancellation breaks when neighbouring anchors get different weights
+  /// (on the human at 2% anchors 3.0e-3 of the diagonal from the 100% result over the animation,
+  /// against 1.5e-3 this way; at the example poses both are the same).
   std::vector<Eigen::Matrix3d> gradients(const SkeletalFramePose& pose) const {
-    const int A = static_cast<int>(anchors.faces.size()), D = anchors.examples;
-    const Eigen::MatrixXd a = wpsd_weights(wpsd, pose.relative_rotvecs);  // A by D+1
-    // Blend: log Q and S linearly with the weights, the rest pose (identity) as example 0.
-    Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor> blended(A, 9);
-    const Eigen::Matrix<double, 1, 9> id = identity_encoding();
-    for (int i = 0; i < A; ++i) {
-      Eigen::Matrix<double, 1, 9> v = a(i, 0) * id;
-      for (int j = 0; j < D; ++j) v += a(i, j + 1) * anchors.values.row(static_cast<Eigen::Index>(j) * A + i);
-      blended.row(i) = v;
-    }
+    const int D = anchors.examples;
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a =
+        wpsd_weights(wpsd, pose.relative_rotvecs);  // #A by D+1
     std::vector<Eigen::Matrix3d> S = rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
     const SparseWeights& u = anchors.bases;
+    const Eigen::Matrix<double, 1, 9> id = identity_encoding();
     parallel_for(static_cast<long>(S.size()), 2048, [&](long begin, long end) {
+      std::vector<double> w(static_cast<size_t>(D) + 1);
       for (long m = begin; m < end; ++m) {
-        Eigen::Matrix<double, 1, 9> d = Eigen::Matrix<double, 1, 9>::Zero();
-        for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) d += u.weight[e] * blended.row(u.bone[e]);
+        std::fill(w.begin(), w.end(), 0.0);
+        for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) {
+          const double* ai = a.row(u.bone[e]).data();
+          for (int j = 0; j <= D; ++j) w[j] += u.weight[e] * ai[j];
+        }
+        // Blend: log Q and S linearly with the weights, the rest pose (identity) as example 0.
+        Eigen::Matrix<double, 1, 9> d = w[0] * id;
+        const double* f = example_fields.row(m).data();
+        for (int j = 0; j < D; ++j) d += w[j + 1] * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * j);
         S[m] = S[m] * decode_transform(d.data());
       }
     });
@@ -59,6 +72,11 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   Eigen::MatrixXd Ha(static_cast<Eigen::Index>(an.faces.size()), H.cols());
   for (size_t i = 0; i < an.faces.size(); ++i) Ha.row(static_cast<Eigen::Index>(i)) = H.row(an.faces[i]);
   rt->wpsd = wpsd_model(joint_influences(Ha, pre.in.skeleton.bone_parent), an.poses);
+  const int A = static_cast<int>(an.faces.size());
+  rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);
+  for (int j = 0; j < an.examples; ++j)
+    rt->example_fields.middleCols(9 * j, 9) =
+        reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A));
   nlohmann::json& s = unit.summary;
   s["examples"] = an.examples;
   s["anchors"] = an.faces.size();

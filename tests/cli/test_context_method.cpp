@@ -98,6 +98,34 @@ TEST_CASE("context with all examples and 100% anchors reproduces each example at
   }
 }
 
+TEST_CASE("2% anchors stay close to the 100% result at animation poses far from the examples (Figure 2.7)") {
+  // Frames 41 and 361 of the animation were the farthest of 20 sampled frames: blending at the anchors
+  // and spreading the blend gave 2.2e-3 and 3.0e-3 of the diagonal there; spreading the anchors' WPSD
+  // weights and blending per face gives 1.3e-3 and 1.5e-3 (docs/PERFORMANCE.md). Poisson without
+  // examples is the second oracle: the examples must matter far more than the compression.
+  const fs::path dir = fresh("compact");
+  nlohmann::json j = human_context_job(dir, kHuman + "/pose.dmat");
+  j["anchors"]["fraction"] = 1.0;
+  REQUIRE(run_deform("-q run --frames 41,361 " + write_job(dir, j, "full.json")).code == 0);
+  j["anchors"]["fraction"] = 0.02;
+  j["output"]["mesh"] = (dir / "compact" / "f.####.obj").string();
+  REQUIRE(run_deform("-q run --frames 41,361 " + write_job(dir, j, "compact.json")).code == 0);
+  nlohmann::json p = j;
+  p["method"] = "poisson";
+  p.erase("examples");
+  p.erase("anchors");
+  p["output"]["mesh"] = (dir / "poisson" / "f.####.obj").string();
+  REQUIRE(run_deform("-q run --frames 41,361 " + write_job(dir, p, "poisson.json")).code == 0);
+  for (const char* name : {"f.0041.obj", "f.0361.obj"}) {
+    const Eigen::MatrixXd full = deform::read_mesh((dir / "out" / name).string()).V;
+    const double compact = rms_over_diagonal(deform::read_mesh((dir / "compact" / name).string()).V, full);
+    const double poisson = rms_over_diagonal(deform::read_mesh((dir / "poisson" / name).string()).V, full);
+    WARN(name << ": RMS / diagonal to 100% anchors: 2% " << compact << ", poisson " << poisson);
+    CHECK(compact < 1.6e-3);
+    CHECK(poisson > 3 * compact);
+  }
+}
+
 TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the chosen faces with errors") {
   const fs::path dir = fresh("anchors");
   nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
