@@ -18,8 +18,9 @@ struct ContextRuntime {
   std::shared_ptr<const SkeletalDeformer> rig;
   ContextAnchors anchors;
   WpsdModel wpsd;  // rows: anchors
-  /// #F by 9D: example j's fields at every face through the bases, d'_j = sum_i u_i d_ij (section 2.5),
-  /// columns 9j..9j+8; made at prepare time from the 9 x D x #A stored scalars (not cached).
+  /// #F by 9D: example j's fields at every face through the bases less the identity, d'_j - id with
+  /// d'_j = sum_i u_i d_ij (section 2.5), columns 9j..9j+8; made at prepare time from the 9 x D x #A
+  /// stored scalars (not cached).
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> example_fields;
 
   /// Per-face A_m (eq. 2.4) composed with R(f). The WPSD weights are computed at the anchors only
@@ -37,18 +38,18 @@ struct ContextRuntime {
     std::vector<Eigen::Matrix3d> S = rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
     const SparseWeights& u = anchors.bases;
     const Eigen::Matrix<double, 1, 9> id = identity_encoding();
+    const int stride = D + 1;
     parallel_for(static_cast<long>(S.size()), 2048, [&](long begin, long end) {
-      std::vector<double> w(static_cast<size_t>(D) + 1);
       for (long m = begin; m < end; ++m) {
-        std::fill(w.begin(), w.end(), 0.0);
-        for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) {
-          const double* ai = a.row(u.bone[e]).data();
-          for (int j = 0; j <= D; ++j) w[j] += u.weight[e] * ai[j];
-        }
-        // Blend: log Q and S linearly with the weights, the rest pose (identity) as example 0.
-        Eigen::Matrix<double, 1, 9> d = w[0] * id;
+        // The weights sum to 1 (WPSD rows, bases rescaled to 1), so the rest pose's share is implicit:
+        // d = id + sum_j w_j(m) (d'_j(m) - id). Each w_j is summed in a register (example-major loop).
+        Eigen::Matrix<double, 1, 9> d = id;
         const double* f = example_fields.row(m).data();
-        for (int j = 0; j < D; ++j) d += w[j + 1] * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * j);
+        for (int j = 1; j <= D; ++j) {
+          double w = 0;
+          for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) w += u.weight[e] * a.data()[u.bone[e] * stride + j];
+          d += w * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * (j - 1));
+        }
         S[m] = S[m] * decode_transform(d.data());
       }
     });
@@ -76,7 +77,8 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);
   for (int j = 0; j < an.examples; ++j)
     rt->example_fields.middleCols(9 * j, 9) =
-        reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A));
+        reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A)).rowwise() -
+        identity_encoding();
   nlohmann::json& s = unit.summary;
   s["examples"] = an.examples;
   s["anchors"] = an.faces.size();

@@ -245,3 +245,15 @@ TEST_CASE("greedy anchors with a tolerance: stop before the budget at an error w
   const Eigen::MatrixXd rest = identity_encoding().replicate(n, 1);
   CHECK(relative_field_error({e}, {rest}) == Approx(1.0));
 }
+
+TEST_CASE("decode_transform: Rodrigues' formula agrees with Eigen's angle-axis rotation times S") {
+  Eigen::Matrix3d S;
+  S << 1.1, 0.05, -0.02, 0.05, 0.9, 0.03, -0.02, 0.03, 1.2;
+  for (const Eigen::Vector3d& r : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1e-9, -2e-9, 0), Eigen::Vector3d(0.3, -0.2, 0.1),
+                                  Eigen::Vector3d(2.0, 1.5, -1.0), Eigen::Vector3d(0, 0, M_PI)}) {
+    const double v[9] = {r.x(), r.y(), r.z(), S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
+    const double t = r.norm();
+    const Eigen::Matrix3d Q = t > 0 ? Eigen::AngleAxisd(t, r / t).toRotationMatrix() : Eigen::Matrix3d::Identity();
+    CHECK((decode_transform(v) - Q * S).norm() < 1e-14);
+  }
+}
