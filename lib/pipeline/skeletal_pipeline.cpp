@@ -2,6 +2,7 @@
 // cached), then the job's method from the registry (skeletal_method.hpp) solves each frame after
 // forward kinematics.
 #include <chrono>
+#include <ctime>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -19,6 +20,14 @@ namespace deform {
 namespace {
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// CPU time of the calling thread, ms: with --threads 1 the whole solve runs here, and unlike wall
+/// time it does not grow when other processes take the cores (benchmarks on a shared machine).
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * double(ts.tv_sec) + 1e-6 * double(ts.tv_nsec);
 }
 
 InfluenceFields fields_from_cache(const Eigen::MatrixXd& W, const Eigen::VectorXi& handles, int bones) {
@@ -113,6 +122,7 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
   out.solve_frame = [pre, unit, jp](int frame) {
     const Job& job = *jp;
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_ms();
     std::vector<std::string> warnings;
     SkeletalFramePose pose;
     const auto relative = frame_rotations(job, pre->in, frame, &warnings, &pose.relative_rotvecs);
@@ -129,6 +139,7 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
     const Eigen::MatrixXd X = unit->solve(pose, r);
     if (!X.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the solve produced non-finite positions");
     r["solve_ms"] = ms_since(t0);
+    r["solve_thread_cpu_ms"] = thread_cpu_ms() - cpu0;
     const auto t1 = std::chrono::steady_clock::now();
     write_mesh(expand_frame_pattern(job.output.mesh, frame), X, pre->in.rest.F);
     r["write_ms"] = ms_since(t1);

@@ -134,18 +134,27 @@ def main():
     cost(anim)
 
 
-def cost(anim):
-    """Per-frame solve time, poisson and context (2%) alternating 3 times on frames 1-394x4 (the anchors
-    stage is cached after the first context run, so only solves are timed)."""
-    print("\n### Per-frame cost (frames 1-394x4, one thread, alternating runs)\n")
-    ps, cs = [], []
-    for rep in range(3):
+def cost(anim, reps=5):
+    """Per-frame solve cost, poisson and context (2%) alternating `reps` times on frames 1-394x4 (the
+    anchors stage is cached after the first context run, so only solves are timed). The machine is
+    shared and its load drifts: wall-clock medians are printed, but the ratio is taken from the
+    solving thread's CPU time (`solve_thread_cpu_ms`; --threads 1 runs the whole solve on it), median
+    over frames per run, then the median of the per-pair ratios (with their range)."""
+    print("\n### Per-frame cost (frames 1-394x4, one thread, %d alternating pairs)\n" % reps)
+    pw, cw, pc, cc, ratios = [], [], [], [], []
+    for rep in range(reps):
         _, prep = run("cost-poisson", anim, "poisson", frames="1-394x4")
         _, crep = run("cost-context", anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4", keep_cache=True)
-        ps.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
-        cs.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
-    p, c = statistics.median(ps), statistics.median(cs)
-    print("| poisson solve ms | context 2%% solve ms | ratio |\n|---|---|---|\n| %.2f | %.2f | %.2f |" % (p, c, c / p))
+        pw.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
+        cw.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
+        pc.append(statistics.median(f["solve_thread_cpu_ms"] for f in prep["frames"]))
+        cc.append(statistics.median(f["solve_thread_cpu_ms"] for f in crep["frames"]))
+        ratios.append(cc[-1] / pc[-1])
+    print("| poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range |")
+    print("|---|---|---|---|")
+    print("| %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f |" % (statistics.median(pw), statistics.median(pc), statistics.median(cw),
+                                                            statistics.median(cc), statistics.median(ratios),
+                                                            min(ratios), max(ratios)))
 
 
 if __name__ == "__main__":
