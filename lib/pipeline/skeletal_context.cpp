@@ -1,6 +1,6 @@
 // The context method (thesis 2.3.3-2.5): the Poisson rig of 2.3.2, the examples encoded at anchor
-// faces (anchors stage, skeletal_anchors.hpp), and per frame WPSD weights at the anchors, the
-// blend of eq. 2.4, reconstruction through the harmonic bases and one Poisson stitch (eq. 2.3).
+// faces (anchors stage, skeletal_anchors.hpp), and per frame WPSD weights at the anchors, spread
+// through the harmonic bases, the per-face blend of eq. 2.4 and one Poisson stitch (eq. 2.3).
 #include <memory>
 
 #include "core/parallel.hpp"
@@ -73,12 +73,6 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   Eigen::MatrixXd Ha(static_cast<Eigen::Index>(an.faces.size()), H.cols());
   for (size_t i = 0; i < an.faces.size(); ++i) Ha.row(static_cast<Eigen::Index>(i)) = H.row(an.faces[i]);
   rt->wpsd = wpsd_model(joint_influences(Ha, pre.in.skeleton.bone_parent), an.poses);
-  const int A = static_cast<int>(an.faces.size());
-  rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);
-  for (int j = 0; j < an.examples; ++j)
-    rt->example_fields.middleCols(9 * j, 9) =
-        reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A)).rowwise() -
-        identity_encoding();
   nlohmann::json& s = unit.summary;
   s["examples"] = an.examples;
   s["anchors"] = an.faces.size();
@@ -95,6 +89,12 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   s["anchor_select_ms"] = an.select_ms;
   s["anchor_select_cpu_ms"] = an.select_cpu_ms;
   if (last != Stage::kSolve) return unit;
+  const int A = static_cast<int>(an.faces.size());
+  rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);
+  for (int j = 0; j < an.examples; ++j)
+    rt->example_fields.middleCols(9 * j, 9) =
+        reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A)).rowwise() -
+        identity_encoding();
   unit.solve = [rt](const SkeletalFramePose& pose, nlohmann::json& report) {
     PoissonStats stats;
     Eigen::MatrixXd X = rt->rig->stitch(rt->gradients(pose), pose.transforms, &stats);
