@@ -4,9 +4,11 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <cstdio>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "skinning/anchor_selection.hpp"
@@ -23,27 +25,46 @@ struct LoadedExample {
   std::vector<Eigen::Quaterniond> quats;
 };
 
+/// " (job.json: /examples/i/mesh)": which example a file's message is about (one file may serve several).
+std::string example_path(const Job& job, size_t index, const char* field) {
+  return " (" + job.file + ": /examples/" + std::to_string(index) + "/" + field + ")";
+}
+
+/// Runs `read`, adding the job's JSON path to an input error from the file it reads.
+template <class Read>
+auto at_example_path(const std::string& where, Read&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    throw InputError("", e.what() + where);
+  }
+}
+
 LoadedExample load_example(const Job& job, size_t index, const SkeletalInputs& in) {
   const ExampleSpec& spec = job.skeletal.examples[index];
   const std::string where = "/examples/" + std::to_string(index);
+  const std::string mesh_at = example_path(job, index, "mesh"), pose_at = example_path(job, index, "pose");
   const int bones = in.skeleton.bone_count();
   LoadedExample ex;
-  const TriMesh m = read_mesh(spec.mesh);
+  const TriMesh m = at_example_path(mesh_at, [&] { return read_mesh(spec.mesh); });
   if (m.V.rows() != in.rest.V.rows())
     throw InputError(spec.mesh, "the example has " + std::to_string(m.V.rows()) + " vertices; the rest mesh has " +
-                                    std::to_string(in.rest.V.rows()) + " (an example is the rest mesh moved)");
+                                    std::to_string(in.rest.V.rows()) + " (an example is the rest mesh moved)" + mesh_at);
   if (m.F.rows() != in.rest.F.rows() || m.F != in.rest.F)
     throw InputError(spec.mesh, "the example's faces differ from the rest mesh's (an example must keep the rest "
-                                "connectivity, face by face)");
+                                "connectivity, face by face)" + mesh_at);
   ex.V = m.V;
   if (!spec.pose.empty()) {
-    const Eigen::MatrixXd rows = read_dmat(spec.pose);
-    const int frames = pose_frame_count(rows, bones, spec.pose);
-    if (frames != 1)
-      throw InputError(spec.pose, "an example pose is one quaternion per bone (" + std::to_string(bones) +
-                                      " rows); this file holds " + std::to_string(rows.rows()));
-    std::vector<int> normalised;
-    ex.quats = pose_frame(rows, bones, 0, &normalised, spec.pose);
+    at_example_path(pose_at, [&] {
+      const Eigen::MatrixXd rows = read_dmat(spec.pose);
+      const int frames = pose_frame_count(rows, bones, spec.pose);
+      if (frames != 1)
+        throw InputError(spec.pose, "an example pose is one quaternion per bone (" + std::to_string(bones) +
+                                        " rows); this file holds " + std::to_string(rows.rows()));
+      std::vector<int> normalised;
+      ex.quats = pose_frame(rows, bones, 0, &normalised, spec.pose);
+      return 0;
+    });
     ex.rotvecs.resize(bones, 3);
     for (int b = 0; b < bones; ++b) ex.rotvecs.row(b) = rotation_vector_from_quaternion(ex.quats[b]).transpose();
   } else {
@@ -57,7 +78,17 @@ LoadedExample load_example(const Job& job, size_t index, const SkeletalInputs& i
     throw JobError(job.file, where + "/pose", "example " + std::to_string(index) +
                                                   " is posed at the rest pose (every bone rotation below 1e-6 rad); the "
                                                   "rest pose is already example 0, so this example adds nothing");
+  check_example_faces(ex.V, in.rest.F, spec.mesh, mesh_at);
   return ex;
+}
+
+/// Every example loaded and checked, in job order: the checks `validate` shares with the stage.
+std::vector<LoadedExample> load_examples(const Job& job, const SkeletalInputs& in) {
+  if (job.skeletal.examples.empty())
+    throw JobError(job.file, "/examples", "the context method needs at least one example");
+  std::vector<LoadedExample> loaded;
+  for (size_t i = 0; i < job.skeletal.examples.size(); ++i) loaded.push_back(load_example(job, i, in));
+  return loaded;
 }
 
 Blob to_blob(const ContextAnchors& a) {
@@ -73,8 +104,8 @@ Blob to_blob(const ContextAnchors& a) {
   b.put("basis_offset", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.offset.data(), a.bases.offset.size())));
   b.put("basis_index", Eigen::MatrixXi(Eigen::Map<const Eigen::VectorXi>(a.bases.bone.data(), a.bases.bone.size())));
   b.put("basis_weight", Eigen::MatrixXd(Eigen::Map<const Eigen::VectorXd>(a.bases.weight.data(), a.bases.weight.size())));
-  Eigen::MatrixXd stats(1, 3);
-  stats << a.rotation_error, a.skew_error, a.rounds;
+  Eigen::MatrixXd stats(1, 6);
+  stats << a.rotation_error, a.skew_error, a.rounds, a.field_error, a.stored_field_error, a.tolerance_met ? 1 : 0;
   b.put("stats", stats);
   return b;
 }
@@ -90,7 +121,7 @@ std::string anchors_mismatch(const Blob& b, int faces, int examples, int bones) 
   if (std::string m = b.mismatch<Eigen::MatrixXd>("error", A, 1); !m.empty()) return m;
   if (std::string m = b.mismatch<Eigen::MatrixXd>("poses", examples, 3 * bones); !m.empty()) return m;
   if (std::string m = b.mismatch<Eigen::MatrixXd>("values", examples * A, kEncodedColumns); !m.empty()) return m;
-  if (std::string m = b.mismatch<Eigen::MatrixXd>("stats", 1, 3); !m.empty()) return m;
+  if (std::string m = b.mismatch<Eigen::MatrixXd>("stats", 1, 6); !m.empty()) return m;
   const Eigen::MatrixXi f = b.get_i("faces");
   for (Eigen::Index i = 0; i < A; ++i)
     if (f(i, 0) < 0 || f(i, 0) >= faces || (f(i, 1) != 's' && f(i, 1) != 'r' && f(i, 1) != 'k'))
@@ -128,6 +159,9 @@ ContextAnchors from_blob(const Blob& b) {
   a.rotation_error = stats(0, 0);
   a.skew_error = stats(0, 1);
   a.rounds = static_cast<int>(stats(0, 2));
+  a.field_error = stats(0, 3);
+  a.stored_field_error = stats(0, 4);
+  a.tolerance_met = stats(0, 5) != 0;
   return a;
 }
 
@@ -154,6 +188,10 @@ Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const 
 
 }  // namespace
 
+int check_context_examples(const Job& job, const SkeletalInputs& in) {
+  return static_cast<int>(load_examples(job, in).size());
+}
+
 int anchor_budget(const Job& job, int faces) {
   const SkeletalJob& s = job.skeletal;
   const long n = s.anchor_count > 0 ? s.anchor_count : std::lround(s.anchor_fraction * faces);
@@ -163,9 +201,7 @@ int anchor_budget(const Job& job, int faces) {
 ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, const SkeletalDeformer& rig,
                                StageCache& cache) {
   const SkeletalJob& s = job.skeletal;
-  if (s.examples.empty()) throw JobError(job.file, "/examples", "the context method needs at least one example");
-  std::vector<LoadedExample> loaded;
-  for (size_t i = 0; i < s.examples.size(); ++i) loaded.push_back(load_example(job, i, pre.in));
+  const std::vector<LoadedExample> loaded = load_examples(job, pre.in);
   const int faces = static_cast<int>(pre.in.rest.F.rows());
   const int budget = anchor_budget(job, faces);
   ContentHash key;
@@ -176,6 +212,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   key.add(static_cast<int64_t>(pre.in.skeleton.bone_count()));
   key.add(s.cutoff);
   key.add(static_cast<int64_t>(budget));
+  key.add(s.anchor_tolerance);
   for (const LoadedExample& e : loaded) {
     key.add(e.V.data(), sizeof(double) * e.V.size());
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
@@ -191,12 +228,13 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     for (size_t i = 0; i < loaded.size(); ++i) {
       a.poses.row(static_cast<Eigen::Index>(i)) = pose_row(loaded[i].rotvecs);
       const auto R = rig.face_rotations(forward_kinematics(pre.in.skeleton, loaded[i].quats));
-      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh));
+      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh,
+                                   example_path(job, i, "mesh")));
     }
     const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
     const std::clock_t c0 = std::clock();
     const auto t1 = std::chrono::steady_clock::now();
-    const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget);
+    const AnchorSelection sel = select_anchors(L, dual_adjacency(pre.in.rest.F), enc, budget, s.anchor_tolerance);
     select_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     select_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
     a.faces = sel.faces;
@@ -205,6 +243,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     a.rotation_error = sel.final_rotation_error;
     a.skew_error = sel.final_skew_error;
     a.rounds = sel.rounds;
+    a.field_error = sel.field_error;
+    a.tolerance_met = sel.tolerance_met;
     const int A = static_cast<int>(a.faces.size());
     a.values.resize(static_cast<Eigen::Index>(a.examples) * A, kEncodedColumns);
     for (int j = 0; j < a.examples; ++j)
@@ -221,6 +261,10 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     } else {
       a.bases = harmonic_bases(L, a.faces, s.cutoff, kMaxBasisEntries);
       a.values = fitted_anchor_values(a.bases, A, enc);
+      std::vector<Eigen::MatrixXd> rec;
+      for (int j = 0; j < a.examples; ++j)
+        rec.push_back(reconstruct_from_bases(a.bases, a.values.middleRows(static_cast<Eigen::Index>(j) * A, A)));
+      a.stored_field_error = relative_field_error(enc, rec);
     }
     ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return to_blob(a);
@@ -228,6 +272,15 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     return anchors_mismatch(b, faces, static_cast<int>(loaded.size()), pre.in.skeleton.bone_count());
   });
   ContextAnchors a = from_blob(blob);
+  char line[256];
+  std::snprintf(line, sizeof line, "anchors: %zu of %d faces (%.2f%%), relative field error %.3g (stored, truncated bases: %.3g)",
+                a.faces.size(), faces, 100.0 * double(a.faces.size()) / faces, a.field_error, a.stored_field_error);
+  log_info(line);
+  // On a cache hit as well: the job asked for an error the budget did not allow.
+  if (s.anchor_tolerance > 0 && !a.tolerance_met)
+    log_warning(job.file + ": /anchors/tolerance: " + std::to_string(a.faces.size()) + " anchors (the budget) reach a " +
+                "relative field error of " + std::to_string(a.field_error) + ", above the tolerance " +
+                std::to_string(s.anchor_tolerance) + "; raise the fraction or count to reach it");
   a.stage_ms = ms;
   a.select_ms = select_ms;
   a.select_cpu_ms = select_cpu_ms;
@@ -252,7 +305,14 @@ void export_anchors(const Job& job, StageCache& cache, const std::string& path) 
   j["stored_scalars"] = 9L * a.examples * static_cast<long>(a.faces.size());
   j["rotation_error"] = a.rotation_error;
   j["skew_error"] = a.skew_error;
-  j["error_units"] = "rotation anchors: radians between reconstructed and true Q; skew anchors: Frobenius norm of S";
+  j["field_error"] = a.field_error;
+  j["stored_field_error"] = a.stored_field_error;
+  if (job.skeletal.anchor_tolerance > 0) {
+    j["tolerance"] = job.skeletal.anchor_tolerance;
+    j["tolerance_met"] = a.tolerance_met;
+  }
+  j["error_units"] = "error: rotation anchors radians between reconstructed and true Q, skew anchors Frobenius norm "
+                     "of S; field_error: relative RMS of the 9 encoded scalars over faces and examples (anchors.tolerance)";
   write_text_atomic(path, j.dump(1) + "\n");
 }
 

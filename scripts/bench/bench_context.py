@@ -115,36 +115,46 @@ def main():
     ref, ref_report = run("anim-100", anim, "context", range(4), {"fraction": 1.0}, frames=frames)
     ids = [f["frame"] for f in ref_report["frames"]] if "frame" in ref_report["frames"][0] else list(range(1, 382, 20))
     ref_frames = {i: frame(ref, i) for i in ids}
-    print("| anchors | count | stored scalars | RMS to 100% (max over frames) | anchor stage s/example (wall) | selection s/example (CPU) | per-frame solve ms (median) |")
-    print("|---|---|---|---|---|---|---|")
+    print("| anchors | count | stored scalars | RMS to 100% (max over frames) | RMS to 100% (median) | anchor stage s/example (wall) | selection s/example (CPU) | per-frame solve ms (median) |")
+    print("|---|---|---|---|---|---|---|---|")
     solve = {}
     for frac in (0.005, 0.01, 0.02, 0.05):
         d, rep = run("anim-%g" % frac, anim, "context", range(4), {"fraction": frac}, frames=frames)
-        err = max(rms_over_diagonal(frame(d, i), ref_frames[i]) for i in ids)
+        errs = [rms_over_diagonal(frame(d, i), ref_frames[i]) for i in ids]
         p = rep["precompute"]
         solve[frac] = statistics.median(f["solve_ms"] for f in rep["frames"])
-        print("| %.1f%% | %d | %d | %.2e | %.2f | %.2f | %.2f |" % (100 * frac, p["anchors"], p["anchor_stored_scalars"], err,
+        print("| %.1f%% | %d | %d | %.2e | %.2e | %.2f | %.2f | %.2f |" % (100 * frac, p["anchors"], p["anchor_stored_scalars"],
+                                                                     max(errs), statistics.median(errs),
                                                                p["anchors_ms"] / 4000.0, p["anchor_select_cpu_ms"] / 4000.0,
                                                                solve[frac]))
     p = ref_report["precompute"]
-    print("| 100%% | %d | %d | 0 | %.2f | %.2f | %.2f |" % (p["anchors"], p["anchor_stored_scalars"], p["anchors_ms"] / 4000.0,
+    print("| 100%% | %d | %d | 0 | 0 | %.2f | %.2f | %.2f |" % (p["anchors"], p["anchor_stored_scalars"], p["anchors_ms"] / 4000.0,
                                                         p["anchor_select_cpu_ms"] / 4000.0,
                                                         statistics.median(f["solve_ms"] for f in ref_report["frames"])))
     cost(anim)
 
 
-def cost(anim):
-    """Per-frame solve time, poisson and context (2%) alternating 3 times on frames 1-394x4 (the anchors
-    stage is cached after the first context run, so only solves are timed)."""
-    print("\n### Per-frame cost (frames 1-394x4, one thread, alternating runs)\n")
-    ps, cs = [], []
-    for rep in range(3):
+def cost(anim, reps=5):
+    """Per-frame solve cost, poisson and context (2%) alternating `reps` times on frames 1-394x4 (the
+    anchors stage is cached after the first context run, so only solves are timed). The machine is
+    shared and its load drifts: wall-clock medians are printed, but the ratio is taken from the
+    solving thread's CPU time (`solve_thread_cpu_ms`; --threads 1 runs the whole solve on it), median
+    over frames per run, then the median of the per-pair ratios (with their range)."""
+    print("\n### Per-frame cost (frames 1-394x4, one thread, %d alternating pairs)\n" % reps)
+    pw, cw, pc, cc, ratios = [], [], [], [], []
+    for rep in range(reps):
         _, prep = run("cost-poisson", anim, "poisson", frames="1-394x4")
         _, crep = run("cost-context", anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4", keep_cache=True)
-        ps.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
-        cs.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
-    p, c = statistics.median(ps), statistics.median(cs)
-    print("| poisson solve ms | context 2%% solve ms | ratio |\n|---|---|---|\n| %.2f | %.2f | %.2f |" % (p, c, c / p))
+        pw.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
+        cw.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
+        pc.append(statistics.median(f["solve_thread_cpu_ms"] for f in prep["frames"]))
+        cc.append(statistics.median(f["solve_thread_cpu_ms"] for f in crep["frames"]))
+        ratios.append(cc[-1] / pc[-1])
+    print("| poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range |")
+    print("|---|---|---|---|")
+    print("| %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f |" % (statistics.median(pw), statistics.median(pc), statistics.median(cw),
+                                                            statistics.median(cc), statistics.median(ratios),
+                                                            min(ratios), max(ratios)))
 
 
 if __name__ == "__main__":
