@@ -4,15 +4,15 @@
 
 #include "core/error.hpp"
 #include "pipeline/skeletal_method.hpp"
+#include "pipeline/skeletal_poisson_rig.hpp"
 #include "skinning/blend_skinning.hpp"
 #include "skinning/skeletal_deformer.hpp"
 
 namespace deform {
 namespace {
 
-SkeletalMethodUnit prepare_poisson(const Job&, const SkeletalPrecompute& pre, StageCache&, Stage) {
-  auto rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
-                                                      pre.options, pre.source);
+SkeletalMethodUnit prepare_poisson(const Job&, const SkeletalPrecompute& pre, StageCache& cache, Stage) {
+  const std::shared_ptr<const SkeletalDeformer> rig = skeletal_poisson_rig(pre, cache);
   SkeletalMethodUnit unit;
   unit.summary["factor_nonzeros"] = rig->stitcher().factor_nonzeros();
   unit.solve = [rig](const SkeletalFramePose& pose, nlohmann::json& report) {

@@ -24,6 +24,11 @@ inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 1};
 ///   1: first revision with per-stage keys.
 inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
 
+/// Skeletal Poisson factor (eq. 2.3): the reduced cotangent Laplacian L_ff, L_fp and the LDLT
+/// factor of L_ff (permutation, strictly lower L, 1/D), keyed by rest mesh, pins and pin mode.
+///   1: first revision.
+inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 1};
+
 /// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
 ///   1: first revision.
 inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 1};

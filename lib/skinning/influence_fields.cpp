@@ -80,12 +80,23 @@ InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<
 
 Eigen::MatrixXd face_averages(const Eigen::MatrixXi& F, const Eigen::MatrixXd& W) {
   Eigen::MatrixXd H(F.rows(), W.cols());
-  for (long f = 0; f < F.rows(); ++f) H.row(f) = (W.row(F(f, 0)) + W.row(F(f, 1)) + W.row(F(f, 2))) / 3.0;
+  // Column by column: W and H are column-major, so each pass reads one field and writes one column
+  // contiguously (row by row strode through both). Same sums in the same order.
+  for (long k = 0; k < W.cols(); ++k) {
+    const double* w = W.col(k).data();
+    double* h = H.col(k).data();
+    for (long f = 0; f < F.rows(); ++f) h[f] = (w[F(f, 0)] + w[F(f, 1)] + w[F(f, 2)]) / 3.0;
+  }
   return H;
 }
 
 SparseWeights face_fields(const Eigen::MatrixXi& F, const Eigen::MatrixXd& W, double cutoff) {
-  return truncate_weights(face_averages(F, W), cutoff);
+  // The averages of face_averages, row by row into the truncation (same sums, same order).
+  return truncate_rows(F.rows(), static_cast<int>(W.cols()),
+                       [&](long f, double* h) {
+                         for (long k = 0; k < W.cols(); ++k) h[k] = (W(F(f, 0), k) + W(F(f, 1), k) + W(F(f, 2), k)) / 3.0;
+                       },
+                       cutoff);
 }
 
 int default_root_bone(const Eigen::VectorXi& bone_parent, const Eigen::VectorXi& handles) {

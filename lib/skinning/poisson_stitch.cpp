@@ -13,10 +13,25 @@ namespace deform {
 PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L,
                                  const std::vector<int>& pins, PinMode mode, const std::string& source)
     : rest_V_(rest.V), F_(rest.F), pins_(pins), mode_(mode) {
+  set_up(rest, source);
+  if (L.rows() != nv_ || L.cols() != nv_) throw InputError(source, "the Laplacian does not match the mesh");
+  factor_laplacian(L);
+}
+
+PoissonStitcher::PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins,
+                                 PinMode mode, const std::string& source)
+    : rest_V_(rest.V), F_(rest.F), pins_(pins), mode_(mode), f_(std::move(factor)) {
+  set_up(rest, source);
+  const std::string misfit = factor_misfit();
+  if (!misfit.empty()) throw RuntimeFailure("the Poisson factor does not fit the mesh and pins: " + misfit);
+}
+
+void PoissonStitcher::set_up(const TriMesh& rest, const std::string& source) {
   check_faces(rest, source);
   nv_ = static_cast<int>(rest.V.rows());
   const long nf = rest.F.rows();
-  if (L.rows() != nv_ || L.cols() != nv_) throw InputError(source, "the Laplacian does not match the mesh");
+  const std::vector<int>& pins = pins_;
+  const PinMode mode = mode_;
   if (pins.empty()) throw InputError(source, "the Poisson stitching needs at least one pinned vertex");
   std::vector<char> is_pin(nv_, 0);
   for (int p : pins) {
@@ -50,8 +65,6 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
       free_index_[v] = nfree_++;
       free_vertex_.push_back(v);
     }
-  std::vector<int> fixed_index(nv_, -1);
-  for (size_t k = 0; k < fixed_.size(); ++k) fixed_index[fixed_[k]] = static_cast<int>(k);
 
   // Area-weighted corner gradients: A_f grad(phi_c) = (n x e_c) / 2 with e_c the edge opposite c
   // (counter-clockwise), n the unit normal. The sum over c of A_f grad(phi_c) (S row) is the
@@ -72,7 +85,11 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
   std::vector<int> fill(corner_offset_.begin(), corner_offset_.end() - 1);
   for (long f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c) corner_[fill[rest.F(f, c)]++] = static_cast<int>(3 * f + c);
+}
 
+void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L) {
+  std::vector<int> fixed_index(nv_, -1);
+  for (size_t k = 0; k < fixed_.size(); ++k) fixed_index[fixed_[k]] = static_cast<int>(k);
   // Reduced blocks.
   std::vector<Eigen::Triplet<double>> tff, tfp;
   tff.reserve(L.nonZeros());
@@ -85,37 +102,90 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
       else
         tfp.emplace_back(free_index_[i], fixed_index[j], it.value());
     }
-  Lff_.resize(nfree_, nfree_);
-  Lff_.setFromTriplets(tff.begin(), tff.end());
-  Lfp_.resize(nfree_, static_cast<int>(fixed_.size()));
-  Lfp_.setFromTriplets(tfp.begin(), tfp.end());
+  f_.Lff.resize(nfree_, nfree_);
+  f_.Lff.setFromTriplets(tff.begin(), tff.end());
+  f_.Lfp.resize(nfree_, static_cast<int>(fixed_.size()));
+  f_.Lfp.setFromTriplets(tfp.begin(), tfp.end());
 
+  f_.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
   if (nfree_ > 0) {
-    Eigen::SparseMatrix<double> A = Lff_;  // column-major copy for the factorization
+    Eigen::SparseMatrix<double> A = f_.Lff;  // column-major copy for the factorization
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
     if (ldlt.info() != Eigen::Success)
       throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored");
     const auto& Lm = ldlt.matrixL().nestedExpression();
-    lcol_.assign(nfree_ + 1, 0);
-    lrow_.reserve(Lm.nonZeros());
-    lval_.reserve(Lm.nonZeros());
+    std::vector<int> lcol(nfree_ + 1, 0), lrow;
+    std::vector<double> lval;
+    lrow.reserve(Lm.nonZeros());
+    lval.reserve(Lm.nonZeros());
     for (int j = 0; j < nfree_; ++j) {
       for (std::remove_reference_t<decltype(Lm)>::InnerIterator it(Lm, j); it; ++it)
         if (it.row() > j) {
-          lrow_.push_back(static_cast<int>(it.row()));
-          lval_.push_back(it.value());
+          lrow.push_back(static_cast<int>(it.row()));
+          lval.push_back(it.value());
         }
-      lcol_[j + 1] = static_cast<int>(lrow_.size());
+      lcol[j + 1] = static_cast<int>(lrow.size());
     }
+    f_.lcol = Eigen::Map<const Eigen::VectorXi>(lcol.data(), static_cast<Eigen::Index>(lcol.size()));
+    f_.lrow = Eigen::Map<const Eigen::VectorXi>(lrow.data(), static_cast<Eigen::Index>(lrow.size()));
+    f_.lval = Eigen::Map<const Eigen::VectorXd>(lval.data(), static_cast<Eigen::Index>(lval.size()));
     const Eigen::VectorXd D = ldlt.vectorD();  // returns a copy: once, not per entry
-    dinv_.resize(nfree_);
-    for (int j = 0; j < nfree_; ++j) dinv_[j] = 1.0 / D(j);
-    perm_.resize(nfree_);
+    f_.dinv.resize(nfree_);
+    for (int j = 0; j < nfree_; ++j) f_.dinv(j) = 1.0 / D(j);
+    f_.perm.resize(nfree_);
     if (ldlt.permutationP().size() == nfree_)
-      for (int i = 0; i < nfree_; ++i) perm_[i] = ldlt.permutationP().indices()(i);
+      for (int i = 0; i < nfree_; ++i) f_.perm(i) = ldlt.permutationP().indices()(i);
     else
-      for (int i = 0; i < nfree_; ++i) perm_[i] = i;
+      for (int i = 0; i < nfree_; ++i) f_.perm(i) = i;
   }
+}
+
+namespace {
+/// Why a compressed-row block does not fit rows by cols, or "".
+std::string block_misfit(const char* name, const Eigen::SparseMatrix<double, Eigen::RowMajor>& M, long rows, long cols) {
+  const std::string n(name);
+  if (M.rows() != rows || M.cols() != cols)
+    return n + " is " + std::to_string(M.rows()) + " x " + std::to_string(M.cols()) + ", expected " +
+           std::to_string(rows) + " x " + std::to_string(cols);
+  if (!M.isCompressed()) return n + " is not compressed";
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* value = M.valuePtr();
+  if (outer[0] != 0 || outer[rows] != M.nonZeros()) return n + " has inconsistent row starts";
+  for (long r = 0; r < rows; ++r) {
+    if (outer[r + 1] < outer[r]) return n + " has decreasing row starts";
+    for (int p = outer[r]; p < outer[r + 1]; ++p) {
+      if (inner[p] < 0 || inner[p] >= cols) return n + " has a column index out of range";
+      if (!std::isfinite(value[p])) return n + " holds a non-finite value";
+    }
+  }
+  return "";
+}
+}  // namespace
+
+std::string PoissonStitcher::factor_misfit() const {
+  const long n = nfree_;
+  std::string why = block_misfit("L_ff", f_.Lff, n, n);
+  if (why.empty()) why = block_misfit("L_fp", f_.Lfp, n, static_cast<long>(fixed_.size()));
+  if (!why.empty()) return why;
+  if (f_.perm.size() != n || f_.dinv.size() != n || f_.lcol.size() != n + 1)
+    return "the factor's size does not match " + std::to_string(n) + " free vertices";
+  std::vector<char> seen(n, 0);
+  for (long i = 0; i < n; ++i) {
+    const int p = f_.perm(i);
+    if (p < 0 || p >= n || seen[p]) return "the permutation is not one";
+    seen[p] = 1;
+  }
+  if (!f_.dinv.allFinite()) return "D holds a non-finite value";
+  const long nnz = f_.lrow.size();
+  if (f_.lval.size() != nnz || f_.lcol(0) != 0 || f_.lcol(n) != nnz) return "the factor's column starts do not match its entries";
+  for (long j = 0; j < n; ++j) {
+    if (f_.lcol(j + 1) < f_.lcol(j)) return "the factor has decreasing column starts";
+    for (int p = f_.lcol(j); p < f_.lcol(j + 1); ++p)
+      if (f_.lrow(p) <= j || f_.lrow(p) >= n) return "the factor has an entry outside its strictly lower triangle";
+  }
+  if (!f_.lval.allFinite()) return "the factor holds a non-finite value";
+  return "";
 }
 
 Eigen::MatrixXd PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S) const {
@@ -151,24 +221,24 @@ void PoissonStitcher::back_substitute(RowMatrix3& y) const {
   const int n = nfree_;
   for (int j = 0; j < n; ++j) {
     const double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
-    for (int p = lcol_[j]; p < lcol_[j + 1]; ++p) {
-      double* r = Y + 3 * lrow_[p];
-      const double l = lval_[p];
+    for (int p = f_.lcol[j]; p < f_.lcol[j + 1]; ++p) {
+      double* r = Y + 3 * f_.lrow[p];
+      const double l = f_.lval[p];
       r[0] -= l * a;
       r[1] -= l * b;
       r[2] -= l * c;
     }
   }
   for (int j = 0; j < n; ++j) {
-    Y[3 * j] *= dinv_[j];
-    Y[3 * j + 1] *= dinv_[j];
-    Y[3 * j + 2] *= dinv_[j];
+    Y[3 * j] *= f_.dinv[j];
+    Y[3 * j + 1] *= f_.dinv[j];
+    Y[3 * j + 2] *= f_.dinv[j];
   }
   for (int j = n - 1; j >= 0; --j) {
     double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
-    for (int p = lcol_[j]; p < lcol_[j + 1]; ++p) {
-      const double* r = Y + 3 * lrow_[p];
-      const double l = lval_[p];
+    for (int p = f_.lcol[j]; p < f_.lcol[j + 1]; ++p) {
+      const double* r = Y + 3 * f_.lrow[p];
+      const double l = f_.lval[p];
       a -= l * r[0];
       b -= l * r[1];
       c -= l * r[2];
@@ -195,20 +265,20 @@ Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, co
     xp.setZero();
   RowMatrix3 rhs(nfree_, 3);
   for (int k = 0; k < nfree_; ++k) rhs.row(k) = b.row(free_vertex_[k]);
-  if (mode_ == PinMode::kRootHandle) rhs.noalias() -= Lfp_ * xp;
+  if (mode_ == PinMode::kRootHandle) rhs.noalias() -= f_.Lfp * xp;
 
   RowMatrix3 y(nfree_, 3);
-  for (int i = 0; i < nfree_; ++i) y.row(perm_[i]) = rhs.row(i);
+  for (int i = 0; i < nfree_; ++i) y.row(f_.perm[i]) = rhs.row(i);
   back_substitute(y);
   Eigen::MatrixXd X(nv_, 3);
-  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = y.row(perm_[i]);
+  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = y.row(f_.perm[i]);
   for (size_t k = 0; k < fixed_.size(); ++k) X.row(fixed_[k]) = xp.row(k);
 
   if (stats) {
     RowMatrix3 xf(nfree_, 3);
     for (int i = 0; i < nfree_; ++i) xf.row(i) = X.row(free_vertex_[i]);
     const double nb = rhs.norm();
-    stats->relative_residual = nb > 0 ? (Lff_ * xf - rhs).norm() / nb : (Lff_ * xf - rhs).norm();
+    stats->relative_residual = nb > 0 ? (f_.Lff * xf - rhs).norm() / nb : (f_.Lff * xf - rhs).norm();
   }
 
   if (mode_ == PinMode::kTranslation) {

@@ -27,6 +27,20 @@ struct PoissonStats {
   double relative_residual = 0;  ///< |L_ff x_f - b_f| / |b_f| (Frobenius over 3 columns); 0 if b_f = 0
 };
 
+/// The reduced Poisson system of a PoissonStitcher and its factor, as plain arrays: what the stage
+/// cache stores so that a farm task restores the stitcher without assembling the Laplacian or
+/// factoring it (the factorization was most of a warm skeletal task's setup).
+struct PoissonFactor {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Lff;  ///< nfree by nfree: L restricted to the free vertices
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Lfp;  ///< nfree by #fixed: coupling to the fixed vertices
+  /// P L_ff P^T = L D L^T (SimplicialLDLT, AMD ordering):
+  Eigen::VectorXi perm;  ///< nfree: P as indices, row i of L_ff goes to perm(i)
+  Eigen::VectorXi lcol;  ///< nfree+1: column starts of the strictly lower part of L
+  Eigen::VectorXi lrow;  ///< #nnz: row of each entry (greater than its column)
+  Eigen::VectorXd lval;  ///< #nnz: value of each entry
+  Eigen::VectorXd dinv;  ///< nfree: 1 / D
+};
+
 /// The factored Poisson system of one rest mesh and pin set.
 class PoissonStitcher {
  public:
@@ -43,6 +57,16 @@ class PoissonStitcher {
   /// @throws RuntimeFailure if the factorization fails
   PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L, const std::vector<int>& pins,
                   PinMode mode, const std::string& source = {});
+
+  /// Restore a stitcher from the factor of an earlier one with the same rest mesh, pins and mode
+  /// (factor()): no Laplacian, no factorization; the per-corner gradients are rebuilt.
+  ///
+  /// @param factor  moved in; its shapes, indices and values are checked against the mesh and pins
+  /// @throws InputError as the first constructor
+  /// @throws RuntimeFailure if `factor` does not fit (a wrong size, an index out of range, a
+  ///         non-finite value, perm no permutation); the message says what
+  PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins, PinMode mode,
+                  const std::string& source = {});
 
   /// Solve eq. 2.3 for one frame.
   ///
@@ -69,10 +93,17 @@ class PoissonStitcher {
 
   const std::vector<int>& pins() const { return pins_; }
   PinMode mode() const { return mode_; }
-  long factor_nonzeros() const { return static_cast<long>(lval_.size()); }
+  long factor_nonzeros() const { return static_cast<long>(f_.lval.size()); }
+  /// The reduced system and its factor, to store (the second constructor restores from it).
+  const PoissonFactor& factor() const { return f_; }
 
  private:
   using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  /// Everything but the reduced blocks and the factor: checks, pins, components, corner gradients.
+  void set_up(const TriMesh& rest, const std::string& source);
+  void factor_laplacian(const Eigen::SparseMatrix<double>& L);
+  /// Why f_ does not fit this mesh and pin set, or "".
+  std::string factor_misfit() const;
   void back_substitute(RowMatrix3& y) const;
 
   Eigen::MatrixXd rest_V_;
@@ -86,13 +117,11 @@ class PoissonStitcher {
   // each corner 3f+c with its area-weighted gradient grad_[3f+c].
   std::vector<int> corner_offset_, corner_;
   std::vector<Eigen::Vector3d> grad_;
-  // Reduced system: L_ff (for the residual), L_fp coupling to Dirichlet pins (root-handle mode).
-  Eigen::SparseMatrix<double, Eigen::RowMajor> Lff_, Lfp_;
   std::vector<int> fixed_;  // vertices held fixed: all pins, or one per component
-  // LDLT factor P L_ff P^T = L D L^T copied into plain CSC arrays so one pass over L serves all
-  // 3 columns (Eigen's sparse triangular solve walks the factor once per column).
-  std::vector<int> perm_, lcol_, lrow_;
-  std::vector<double> lval_, dinv_;
+  // Reduced system: L_ff (for the residual), L_fp coupling to Dirichlet pins (root-handle mode), and
+  // the LDLT factor copied into plain CSC arrays so one pass over L serves all 3 columns (Eigen's
+  // sparse triangular solve walks the factor once per column).
+  PoissonFactor f_;
   // Translation mode: component of each vertex, pins per component.
   Eigen::VectorXi comp_;
   std::vector<std::vector<int>> comp_pins_;  // indices into pins_

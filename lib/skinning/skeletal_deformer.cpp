@@ -36,23 +36,37 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
                                    const Eigen::MatrixXd& W, const SkinningOptions& options, const std::string& source)
     : rest_(rest),
       skeleton_(skeleton),
-      L_(cotangent_laplacian(rest, source)),
       fields_(cached_fields(rest, skeleton, handles, W, source)),
       face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
       vertex_weights_(truncate_weights(fields_.W, 1.0)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, L_, handle_vertices(handles, root_bone_), options.pin, source) {}
+      stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
-                                   const SkinningOptions& options, const std::string& source)
+                                   const Eigen::MatrixXd& W, PoissonFactor factor, const SkinningOptions& options,
+                                   const std::string& source)
     : rest_(rest),
       skeleton_(skeleton),
-      L_(cotangent_laplacian(rest, source)),
-      fields_(influence_fields(rest, L_, handles, skeleton.bone_count(), source)),
+      fields_(cached_fields(rest, skeleton, handles, W, source)),
       face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
       vertex_weights_(truncate_weights(fields_.W, 1.0)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, L_, handle_vertices(handles, root_bone_), options.pin, source) {}
+      stitcher_(rest, std::move(factor), handle_vertices(handles, root_bone_), options.pin, source) {}
+
+SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                                   const SkinningOptions& options, const std::string& source)
+    : SkeletalDeformer(rest, skeleton, handles, cotangent_laplacian(rest, source), options, source) {}
+
+SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                                   const Eigen::SparseMatrix<double>& L, const SkinningOptions& options,
+                                   const std::string& source)
+    : rest_(rest),
+      skeleton_(skeleton),
+      fields_(influence_fields(rest, L, handles, skeleton.bone_count(), source)),
+      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      vertex_weights_(truncate_weights(fields_.W, 1.0)),
+      root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
+      stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source) {}
 
 std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {

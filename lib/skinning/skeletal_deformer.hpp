@@ -1,6 +1,7 @@
 #pragma once
 // The whole skeletal pipeline of thesis section 2.3.2 behind one object: precompute once per rest
-// mesh (Laplacian, harmonic fields, truncation, Poisson factor), then pose per frame.
+// mesh (Laplacian, harmonic fields, truncation, Poisson factor), then pose per frame. The fields and
+// the factor can come from a cache instead (the pipeline's stage cache).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -40,6 +41,17 @@ class SkeletalDeformer {
   SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                    const Eigen::MatrixXd& W, const SkinningOptions& options = {}, const std::string& source = {});
 
+  /// Same, with the fields and the Poisson factor of an earlier rig of the same inputs (the stage
+  /// cache's): no Laplacian and no factorization.
+  ///
+  /// @param W       #V by #B vertex fields
+  /// @param factor  stitcher().factor() of a rig with the same mesh, pins (root bone's handle) and pin mode
+  /// @throws InputError as above
+  /// @throws RuntimeFailure if `factor` does not fit (PoissonStitcher)
+  SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                   const Eigen::MatrixXd& W, PoissonFactor factor, const SkinningOptions& options = {},
+                   const std::string& source = {});
+
   /// Per-face blended rotations R(f) of a pose (section 2.3.2), the S of eq. 2.3 without examples.
   ///
   /// @param transforms  #B absolute bone transforms (forward_kinematics)
@@ -73,7 +85,6 @@ class SkeletalDeformer {
 
   const TriMesh& rest() const { return rest_; }
   const Skeleton& skeleton() const { return skeleton_; }
-  const Eigen::SparseMatrix<double>& laplacian() const { return L_; }
   const InfluenceFields& fields() const { return fields_; }  ///< W: #V by #B, bones without handle
   const SparseWeights& face_weights() const { return face_weights_; }
   const SparseWeights& vertex_weights() const { return vertex_weights_; }
@@ -83,11 +94,14 @@ class SkeletalDeformer {
  private:
   TriMesh rest_;
   Skeleton skeleton_;
-  Eigen::SparseMatrix<double> L_;
   InfluenceFields fields_;
   SparseWeights face_weights_, vertex_weights_;
   int root_bone_;
   PoissonStitcher stitcher_;
+
+  /// The field-solving constructor's body, with the Laplacian computed once for fields and stitcher.
+  SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                   const Eigen::SparseMatrix<double>& L, const SkinningOptions& options, const std::string& source);
 };
 
 }  // namespace deform

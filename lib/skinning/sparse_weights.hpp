@@ -2,6 +2,7 @@
 // Per-element weight lists (face fields h_k, vertex weights w_k, later anchor bases u_i), stored
 // compressed by row: most faces feel one to three bones (thesis section 2.5).
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 namespace deform {
@@ -27,5 +28,15 @@ struct SparseWeights {
 /// @param cutoff  in (0, 1]; values above 1 act as 1
 /// @return        the truncated rows
 SparseWeights truncate_weights(const Eigen::MatrixXd& W, double cutoff);
+
+/// The same truncation of rows produced on the fly, so no dense #rows by #B matrix is built (its
+/// fresh pages cost more than the work on this kind of machine).
+///
+/// @param rows      number of rows
+/// @param cols      #B weights per row
+/// @param fill_row  fill_row(r, out) writes row r's #B weights to out[0 .. cols)
+/// @param cutoff    as in truncate_weights
+/// @return          identical to truncate_weights of the dense matrix of those rows
+SparseWeights truncate_rows(long rows, int cols, const std::function<void(long, double*)>& fill_row, double cutoff);
 
 }  // namespace deform

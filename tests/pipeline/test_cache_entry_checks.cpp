@@ -53,11 +53,13 @@ json skeletal_job() {
           {"method", "poisson"}, {"root", 1}, {"cache", "cache"}, {"output", {{"mesh", "out/c.####.obj"}}}};
 }
 
-// Rewrites the job's only cache file through `edit`, keeping the checksum valid.
-void tamper(const fs::path& cache_dir, const std::function<void(Blob&)>& edit) {
+// Rewrites the job's cache file of one stage (named by its prefix, e.g. "skeletal-fields") through
+// `edit`, keeping the checksum valid.
+void tamper(const fs::path& cache_dir, const std::string& stage, const std::function<void(Blob&)>& edit) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(cache_dir))
-    if (e.path().extension() == ".deformcache") files.push_back(e.path());
+    if (e.path().extension() == ".deformcache" && e.path().filename().string().rfind(stage + "-", 0) == 0)
+      files.push_back(e.path());
   REQUIRE(files.size() == 1);
   Blob b;
   REQUIRE(b.deserialize(read_file_bytes(files[0].string())));
@@ -70,23 +72,28 @@ std::vector<std::string> frames(const fs::path& dir, const std::string& stem) {
           read_file_bytes((dir / ("out/" + stem + ".0002.obj")).string())};
 }
 
-// Runs the job once (cold), tampers with the entry, reruns: the rerun must notice and recompute.
-void check_recomputed(const json& j, const std::string& stem, const std::function<void(Blob&)>& edit) {
+// Runs the job once (cold), tampers with one stage's entry, reruns: the rerun must notice and
+// recompute that stage (the other stages' entries stay hits).
+void check_recomputed(const json& j, const std::string& stem, const std::string& stage,
+                      const std::function<void(Blob&)>& edit) {
   const fs::path dir = fresh_dir("cache-entry-checks");
   const Job job = write_and_load(dir, j);
-  REQUIRE(run_job(job, {}).frames_written == 2);
+  const RunSummary cold = run_job(job, {});
+  REQUIRE(cold.frames_written == 2);
+  const int stages = cold.cache.misses;
   const auto clean = frames(dir, stem);
-  tamper(dir / "cache", edit);
+  tamper(dir / "cache", stage, edit);
   fs::remove_all(dir / "out");
   const RunSummary s = run_job(job, {});
   CHECK(s.frames_written == 2);
-  CHECK(s.cache.hits == 0);
+  CHECK(s.cache.hits == stages - 1);
   CHECK(s.cache.mismatched == 1);
   CHECK(s.exit_code() == kExitOk);
   CHECK(frames(dir, stem) == clean);
   // The recomputed entry was stored again and is now a plain hit.
   const RunSummary again = run_job(job, {});
-  CHECK(again.cache.hits == 1);
+  CHECK(again.cache.hits == stages);
+  CHECK(again.cache.mismatched == 0);
   CHECK(frames(dir, stem) == clean);
 }
 }  // namespace
@@ -94,36 +101,36 @@ void check_recomputed(const json& j, const std::string& stem, const std::functio
 TEST_CASE("planar cache entries that do not fit the job are recomputed, not used") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   SECTION("face indices beyond the points (crashed with SIGSEGV)") {
-    check_recomputed(planar_job(), "p", [](Blob& b) {
+    check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) {
       Eigen::MatrixXi F = b.get_i("F");
       F(0, 0) = 1 << 28;
       b.put("F", F);
     });
   }
   SECTION("coordinates with one column too few (gave wrong frames, exit 0)") {
-    check_recomputed(planar_job(), "p", [](Blob& b) {
+    check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) {
       Eigen::MatrixXcd K = b.get_cd("K");
       b.put("K", Eigen::MatrixXcd(K.leftCols(K.cols() - 1)));
     });
   }
   SECTION("coordinates for fewer points than the entry lists") {
-    check_recomputed(planar_job(), "p", [](Blob& b) {
+    check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) {
       Eigen::MatrixXcd K = b.get_cd("K");
       b.put("K", Eigen::MatrixXcd(K.topRows(K.rows() / 2)));
     });
   }
   SECTION("a NaN coordinate") {
-    check_recomputed(planar_job(), "p", [&](Blob& b) {
+    check_recomputed(planar_job(), "p", "planar-coordinates", [&](Blob& b) {
       Eigen::MatrixXcd K = b.get_cd("K");
       K(0, 0) = {nan, 0};
       b.put("K", K);
     });
   }
   SECTION("the coordinates stored in single precision for a double job") {
-    check_recomputed(planar_job(), "p", [](Blob& b) { b.put("K", Eigen::MatrixXcf(b.get_cd("K").cast<std::complex<float>>())); });
+    check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) { b.put("K", Eigen::MatrixXcf(b.get_cd("K").cast<std::complex<float>>())); });
   }
   SECTION("a missing entry") {
-    check_recomputed(planar_job(), "p", [](Blob& b) {
+    check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
       c.put("points", b.get_cd("points"));
       c.put("F", b.get_i("F"));
@@ -134,19 +141,79 @@ TEST_CASE("planar cache entries that do not fit the job are recomputed, not used
 
 TEST_CASE("skeletal cache entries that do not fit the job are recomputed, not used") {
   SECTION("fields for fewer vertices") {
-    check_recomputed(skeletal_job(), "c", [](Blob& b) {
+    check_recomputed(skeletal_job(), "c", "skeletal-fields", [](Blob& b) {
       Eigen::MatrixXd W = b.get_d("W");
       b.put("W", Eigen::MatrixXd(W.topRows(W.rows() - 3)));
     });
   }
   SECTION("an infinite weight") {
-    check_recomputed(skeletal_job(), "c", [](Blob& b) {
+    check_recomputed(skeletal_job(), "c", "skeletal-fields", [](Blob& b) {
       Eigen::MatrixXd W = b.get_d("W");
       W(5, 0) = std::numeric_limits<double>::infinity();
       b.put("W", W);
     });
   }
   SECTION("the fields as integers") {
-    check_recomputed(skeletal_job(), "c", [](Blob& b) { b.put("W", Eigen::MatrixXi(b.get_d("W").cast<int>())); });
+    check_recomputed(skeletal_job(), "c", "skeletal-fields", [](Blob& b) { b.put("W", Eigen::MatrixXi(b.get_d("W").cast<int>())); });
+  }
+}
+
+// The Poisson factor entry (kSkeletalPoissonStage): indices out of range would write outside the
+// solve's arrays, a NaN would give NaN frames; each must be caught by the stitcher's checks.
+TEST_CASE("a skeletal Poisson factor entry that does not fit is recomputed, not used") {
+  const std::string stage = "skeletal-poisson";
+  const auto edit_int = [](const std::string& name, const std::function<void(Eigen::MatrixXi&)>& f) {
+    return [=](Blob& b) {
+      Eigen::MatrixXi m = b.get_i(name);
+      f(m);
+      b.put(name, m);
+    };
+  };
+  SECTION("a factor row index beyond the free vertices") {
+    check_recomputed(skeletal_job(), "c", stage, edit_int("lrow", [](Eigen::MatrixXi& m) { m(0, 0) = 1 << 28; }));
+  }
+  SECTION("a factor row index above the diagonal") {
+    check_recomputed(skeletal_job(), "c", stage, edit_int("lrow", [](Eigen::MatrixXi& m) { m(0, 0) = 0; }));
+  }
+  SECTION("a permutation that repeats an index") {
+    check_recomputed(skeletal_job(), "c", stage, edit_int("perm", [](Eigen::MatrixXi& m) { m(1, 0) = m(0, 0); }));
+  }
+  SECTION("a Laplacian column index beyond its block") {
+    check_recomputed(skeletal_job(), "c", stage, edit_int("Lfp_inner", [](Eigen::MatrixXi& m) { m(0, 0) = -1; }));
+  }
+  SECTION("row starts of the wrong length") {
+    check_recomputed(skeletal_job(), "c", stage, [](Blob& b) {
+      const Eigen::MatrixXi m = b.get_i("Lff_outer");
+      b.put("Lff_outer", Eigen::MatrixXi(m.topRows(m.rows() - 1)));
+    });
+  }
+  SECTION("a negative block shape") {
+    check_recomputed(skeletal_job(), "c", stage, edit_int("Lff_shape", [](Eigen::MatrixXi& m) { m(0, 0) = -5; }));
+  }
+  SECTION("a NaN in the factor") {
+    check_recomputed(skeletal_job(), "c", stage, [](Blob& b) {
+      Eigen::MatrixXd m = b.get_d("lval");
+      m(3, 0) = std::numeric_limits<double>::quiet_NaN();
+      b.put("lval", m);
+    });
+  }
+  SECTION("1/D for one vertex too few") {
+    check_recomputed(skeletal_job(), "c", stage, [](Blob& b) {
+      const Eigen::MatrixXd m = b.get_d("dinv");
+      b.put("dinv", Eigen::MatrixXd(m.topRows(m.rows() - 1)));
+    });
+  }
+  SECTION("the factor stored as floats") {
+    check_recomputed(skeletal_job(), "c", stage,
+                     [](Blob& b) { b.put("lval", Eigen::MatrixXf(b.get_d("lval").cast<float>())); });
+  }
+  SECTION("a missing entry (1/D)") {
+    check_recomputed(skeletal_job(), "c", stage, [](Blob& b) {
+      Blob c;
+      for (const char* name : {"Lff_shape", "Lff_outer", "Lff_inner", "Lfp_shape", "Lfp_outer", "Lfp_inner", "perm", "lcol", "lrow"})
+        c.put(name, b.get_i(name));
+      for (const char* name : {"Lff_value", "Lfp_value", "lval"}) c.put(name, b.get_d(name));
+      b = c;
+    });
   }
 }

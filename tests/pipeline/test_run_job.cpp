@@ -114,12 +114,12 @@ TEST_CASE("outputs are byte-identical for any thread count; the cache and --skip
   const Job job = write_and_load(dir, j);
   set_thread_count(1);
   RunSummary s1 = run_job(job, {});
-  CHECK(s1.cache.misses == 1);
+  CHECK(s1.cache.misses == 2);  // the fields and the Poisson factor
   std::vector<std::string> first;
   for (int f = 1; f <= 4; ++f) first.push_back(read_file_bytes((dir / ("out/cyl.000" + std::to_string(f) + ".obj")).string()));
   set_thread_count(2);
   RunSummary s2 = run_job(job, {});
-  CHECK(s2.cache.hits == 1);  // the fields come from the first run's cache
+  CHECK(s2.cache.hits == 2);  // the fields and the factor come from the first run's cache
   for (int f = 1; f <= 4; ++f)
     CHECK(read_file_bytes((dir / ("out/cyl.000" + std::to_string(f) + ".obj")).string()) == first[static_cast<size_t>(f - 1)]);
   RunOptions skip;
