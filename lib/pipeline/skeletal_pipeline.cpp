@@ -21,7 +21,7 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-InfluenceFields fields_from_cache(const Eigen::MatrixXd& W, const Eigen::VectorXi& handles, int bones) {
+InfluenceFields fields_from_cache(const Eigen::Map<const Eigen::MatrixXd>& W, const Eigen::VectorXi& handles, int bones) {
   InfluenceFields f;
   f.W = W;
   for (int b = 0; b < bones; ++b)
@@ -70,7 +70,8 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
       },
       [&](const Blob& b) { return b.mismatch<Eigen::MatrixXd>("W", vertices, bones); });
   if (!solved) {
-    const Eigen::MatrixXd W = blob.get_d("W");
+    // One copy, from the mapped entry into the fields (each fresh page is a costly fault here).
+    const auto W = blob.view<Eigen::MatrixXd>("W");
     if (W.rows() != pre.in.rest.V.rows() || W.cols() != bones)
       throw InputError(pre.source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
                                        std::to_string(W.cols()) + "; the rig needs " +

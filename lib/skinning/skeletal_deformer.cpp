@@ -38,7 +38,6 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       skeleton_(skeleton),
       fields_(cached_fields(rest, skeleton, handles, W, source)),
       face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
-      vertex_weights_(truncate_weights(fields_.W, 1.0)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source) {}
 
@@ -49,7 +48,6 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       skeleton_(skeleton),
       fields_(cached_fields(rest, skeleton, handles, W, source)),
       face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
-      vertex_weights_(truncate_weights(fields_.W, 1.0)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, std::move(factor), handle_vertices(handles, root_bone_), options.pin, source) {}
 
@@ -64,7 +62,6 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       skeleton_(skeleton),
       fields_(influence_fields(rest, L, handles, skeleton.bone_count(), source)),
       face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
-      vertex_weights_(truncate_weights(fields_.W, 1.0)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source) {}
 
@@ -87,11 +84,11 @@ Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, Poisson
 }
 
 Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms) const {
-  return linear_blend_skinning(rest_.V, vertex_weights_, transforms);
+  return linear_blend_skinning(rest_.V, truncate_weights(fields_.W, 1.0), transforms);
 }
 
 Eigen::MatrixXd SkeletalDeformer::dual_quaternion(const BoneTransforms& transforms) const {
-  return dual_quaternion_skinning(rest_.V, vertex_weights_, transforms);
+  return dual_quaternion_skinning(rest_.V, truncate_weights(fields_.W, 1.0), transforms);
 }
 
 }  // namespace deform

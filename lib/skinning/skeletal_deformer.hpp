@@ -79,7 +79,9 @@ class SkeletalDeformer {
   Eigen::MatrixXd stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
                          PoissonStats* stats = nullptr) const;
 
-  /// Baselines with the same harmonic (untruncated) vertex weights.
+  /// Baselines with the same harmonic (untruncated) vertex weights, truncated per call: the Poisson
+  /// rig never needs them, and a farm task should not pay for them (the pipeline's LBS and DQS
+  /// methods keep their own).
   Eigen::MatrixXd linear_blend(const BoneTransforms& transforms) const;
   Eigen::MatrixXd dual_quaternion(const BoneTransforms& transforms) const;
 
@@ -87,7 +89,6 @@ class SkeletalDeformer {
   const Skeleton& skeleton() const { return skeleton_; }
   const InfluenceFields& fields() const { return fields_; }  ///< W: #V by #B, bones without handle
   const SparseWeights& face_weights() const { return face_weights_; }
-  const SparseWeights& vertex_weights() const { return vertex_weights_; }
   const PoissonStitcher& stitcher() const { return stitcher_; }
   int root_bone() const { return root_bone_; }
 
@@ -95,7 +96,7 @@ class SkeletalDeformer {
   TriMesh rest_;
   Skeleton skeleton_;
   InfluenceFields fields_;
-  SparseWeights face_weights_, vertex_weights_;
+  SparseWeights face_weights_;
   int root_bone_;
   PoissonStitcher stitcher_;
 
