@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 
 namespace deform {
 namespace {
@@ -94,6 +95,8 @@ std::shared_ptr<const SkeletalDeformer> skeletal_poisson_rig(const SkeletalPreco
   cache.get_or_compute(
       kSkeletalPoissonStage, key,
       [&] {
+        // Progress lines while factoring (minutes at 2M vertices; docs/PERFORMANCE.md).
+        const Heartbeat alive("skeletal Poisson factorization, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
         rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
                                                        pre.options, pre.source);
         return factor_blob(rig->stitcher().factor());

@@ -1,8 +1,6 @@
 #include "skinning/sparse_weights.hpp"
 
-#include <algorithm>
 #include <functional>
-#include <numeric>
 
 #include "core/error.hpp"
 

@@ -10,7 +10,10 @@
 // Correctness beside the timings: each backend's solution of L_ff x = L_ff x_true (x_true the vertex
 // positions) against x_true, and the two backends' solutions against each other.
 //
-// Usage: bench_poisson_scale [--max-vertices N] [--repeat N]
+// Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod]
+// CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
+// measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
+// at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -181,9 +184,11 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   long max_vertices = 2100000;
   int repeat = 3;
+  int first_backend = 0, last_backend = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--max-vertices")) max_vertices = std::atol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--backend")) first_backend = last_backend = std::strcmp(argv[i + 1], "ldlt") ? 1 : 0;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {
@@ -205,7 +210,7 @@ int main(int argc, char** argv) {
   for (const TriMesh& m : meshes) {
     if (m.V.rows() > max_vertices) break;
     const int runs = m.V.rows() <= 500000 ? repeat : 1;
-    for (int backend = 0; backend < 2; ++backend) {
+    for (int backend = first_backend; backend <= last_backend; ++backend) {
       std::vector<double> lap, red, fac, sol, mem;
       Result last;
       for (int k = 0; k < runs; ++k) {
