@@ -140,8 +140,72 @@ Eigen::MatrixXd gauss_integration(int per_piece) {
   return I * Vinv;
 }
 
+Eigen::MatrixXd singular_integration(int per_piece, double ga, double gb) {
+  std::vector<double> x, w, gx, gw;
+  gauss_legendre(per_piece, x, w);
+  gauss_legendre(10, gx, gw);
+  const int n = per_piece;
+  // l_g(t) = prod_{h != g} (t - x_h) / (x_g - x_h)
+  const auto lagrange = [&](double t, std::vector<double>& l) {
+    for (int g = 0; g < n; ++g) {
+      double v = 1;
+      for (int h = 0; h < n; ++h)
+        if (h != g) v *= (t - x[h]) / (x[g] - x[h]);
+      l[g] = v;
+    }
+  };
+  std::vector<double> l(n);
+  // int over [a, b] of omega l_g by a 10-point rule (omega smooth there), added to row. The
+  // interval is given by its distances from the singular end it may lie next to (u from 0, or from 1
+  // when from_end): 1 - 2^-59 rounds to 1, so omega's factor at that end takes the distance itself.
+  const auto add_plain = [&](double u0, double u1, bool from_end, Eigen::Ref<Eigen::RowVectorXd> row) {
+    for (size_t i = 0; i < gx.size(); ++i) {
+      const double u = u0 + gx[i] * (u1 - u0);  // distance from 0 (or from 1)
+      const double t = from_end ? 1 - u : u, rest = from_end ? u : 1 - u;
+      lagrange(t, l);
+      const double w = gw[i] * (u1 - u0) * std::pow(from_end ? rest : t, from_end ? gb : ga) *
+                       std::pow(from_end ? t : rest, from_end ? ga : gb);
+      for (int g = 0; g < n; ++g) row[g] += w * l[g];
+    }
+  };
+  constexpr int kLevels = 60;
+  // [a, b] with a singular end: geometric pieces toward it, and the last 2^-60 of it in closed form
+  // (omega ~ s^gamma there, l_g and the other factor constant to first order)
+  const auto add_graded = [&](double a, double b, bool toward_a, double gamma, Eigen::Ref<Eigen::RowVectorXd> row) {
+    const double len = b - a;
+    double far = 1;
+    for (int level = 0; level < kLevels; ++level) {
+      const double near = far * 0.5;
+      if (toward_a)
+        add_plain(a + near * len, a + far * len, false, row);
+      else
+        add_plain((1 - b) + near * len, (1 - b) + far * len, true, row);  // b = 1
+      far = near;
+    }
+    const double eps = far * len;
+    lagrange(toward_a ? a : b, l);
+    const double tail = std::pow(eps, gamma + 1) / (gamma + 1);
+    for (int g = 0; g < n; ++g) row[g] += tail * l[g];
+  };
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> seg =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(n + 1, n);  // row i: int over [x_{i-1}, x_i], x_{-1} = 0, x_n = 1
+  for (int i = 0; i <= n; ++i) {
+    const double a = i == 0 ? 0 : x[i - 1], b = i == n ? 1 : x[i];
+    if (i == 0 && ga != 0)
+      add_graded(a, b, true, ga, seg.row(i));
+    else if (i == n && gb != 0)
+      add_graded(a, b, false, gb, seg.row(i));
+    else
+      add_plain(a, b, false, seg.row(i));
+  }
+  Eigen::MatrixXd M(n + 1, n);
+  M.row(0) = seg.row(0);
+  for (int i = 1; i <= n; ++i) M.row(i) = M.row(i - 1) + seg.row(i);
+  return M;
+}
+
 Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::MatrixXd& W,
-                                         const Eigen::VectorXcd& fprime) {
+                                         const Eigen::VectorXcd& fprime, const Eigen::VectorXd& exponent) {
   const long r = rc.z.size(), per = W.rows(), k = q.w.size();
   std::vector<double> x, wt;
   gauss_legendre(static_cast<int>(per), x, wt);
@@ -153,13 +217,26 @@ Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQ
     const std::complex<double> E = rc.z[(j + 1) % r] - rc.z[j];
     const double len = std::abs(E);
     const auto fp = fprime.segment(j * per, per);
+    const double ga = exponent.size() == r ? exponent[j] : 0, gb = exponent.size() == r ? exponent[(j + 1) % r] : 0;
     std::complex<double> total = 0;
-    for (long i = 0; i < per; ++i) {
-      std::complex<double> acc = 0;
-      for (long g = 0; g < per; ++g) acc += W(i, g) * fp[g];
-      f[j * per + i] = start + E * acc;
-      pos[j * per + i] = arc + x[i] * len;
-      total += wt[i] * fp[i];
+    if (ga != 0 || gb != 0) {
+      // product integration: f' = omega h, h = f' / omega interpolated at the nodes
+      const Eigen::MatrixXd M = singular_integration(static_cast<int>(per), ga, gb);
+      Eigen::VectorXcd h(per);
+      for (long g = 0; g < per; ++g) h[g] = fp[g] / (std::pow(x[g], ga) * std::pow(1 - x[g], gb));
+      for (long i = 0; i < per; ++i) {
+        f[j * per + i] = start + E * (M.row(i) * h)(0, 0);
+        pos[j * per + i] = arc + x[i] * len;
+      }
+      total = (M.row(per) * h)(0, 0);
+    } else {
+      for (long i = 0; i < per; ++i) {
+        std::complex<double> acc = 0;
+        for (long g = 0; g < per; ++g) acc += W(i, g) * fp[g];
+        f[j * per + i] = start + E * acc;
+        pos[j * per + i] = arc + x[i] * len;
+        total += wt[i] * fp[i];
+      }
     }
     start += E * total;
     arc += len;

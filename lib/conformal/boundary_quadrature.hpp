@@ -61,12 +61,35 @@ Eigen::MatrixXd gauss_integration(int per_piece);
 /// < per_piece in each piece). The closure error of the loop (zero for an exact holomorphic f') is
 /// removed in proportion to arc length.
 ///
-/// @param rc      refined cage
-/// @param q       samples (per_piece = q.w.size() / r per piece, in piece order)
-/// @param W       gauss_integration(per_piece)
-/// @param fprime  k derivative values at the samples
-/// @return        k values
+/// At a corner whose angle the map changes, f' is not polynomial but a power: f' ~ |w - z_j|^gamma_j
+/// (gamma = beta / alpha - 1 for a corner of interior angle alpha mapped to beta, thesis 4.3.1). A
+/// polynomial rule on the piece touching it is then badly wrong (measured on the bar-to-triangle
+/// apex, gamma = -0.64: 12% of that piece's integral, a closure error of 1% of the perimeter that
+/// the fit then spread over the whole boundary as a tilt of every edge). Given the exponents, such a
+/// piece is integrated by product integration instead: f' = omega h with the weight omega(t) =
+/// t^gamma_a (1 - t)^gamma_b integrated exactly (to rounding) and h = f' / omega interpolated by the
+/// polynomial through the samples.
+///
+/// @param rc        refined cage
+/// @param q         samples (per_piece = q.w.size() / r per piece, in piece order)
+/// @param W         gauss_integration(per_piece)
+/// @param fprime    k derivative values at the samples
+/// @param exponent  r exponents gamma_j of f' at the refined vertices (> -1; 0 where f' is regular),
+///                  or empty (all regular)
+/// @return          k values
 Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::MatrixXd& W,
-                                         const Eigen::VectorXcd& fprime);
+                                         const Eigen::VectorXcd& fprime,
+                                         const Eigen::VectorXd& exponent = Eigen::VectorXd());
+
+/// Integration matrix of a piece with the singular weight omega(t) = t^ga (1 - t)^gb (ga, gb > -1):
+/// M(i, g) = int_0^{x_i} omega(t) l_g(t) dt for i < per_piece, and row per_piece the integral to 1;
+/// l_g the Lagrange polynomials of the Gauss-Legendre nodes x of sample_pieces. Composite
+/// Gauss-Legendre graded geometrically toward a singular end (down to 2^-60 of the piece, the rest
+/// in closed form), so exact to rounding for a polynomial h.
+///
+/// @param per_piece  nodes per piece
+/// @param ga, gb     exponents at the piece's start and end
+/// @return           (per_piece + 1) by per_piece
+Eigen::MatrixXd singular_integration(int per_piece, double ga, double gb);
 
 }  // namespace deform

@@ -23,6 +23,25 @@ bool strictly_inside(const Cage& cage, cd z) {
   }
   return true;
 }
+/// The exponent gamma of f' ~ |w - z_j|^gamma at every refined vertex: at singular vertex i, of
+/// interior angle alpha (pi minus the turning angle, in (0, 2 pi)), theta jumps by theta^+ - theta^-,
+/// which turns the image's boundary further by that much: the image angle is beta = alpha - (theta^+ -
+/// theta^-), and f ~ (z - z_j)^(beta / alpha) there (thesis 4.3.1), so gamma = beta / alpha - 1. Zero at
+/// regular vertices. Kept above -1 (beta > 0), where f' stays integrable.
+Eigen::VectorXd corner_exponents(const RefinedCage& rc, const Eigen::VectorXd& theta) {
+  const long r = rc.z.size();
+  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(r);
+  for (long i = 0; i < rc.vertex_of.size(); ++i) {
+    const long j = rc.vertex_of[i];
+    const cd in = rc.z[j] - rc.z[(j + r - 1) % r], out = rc.z[(j + 1) % r] - rc.z[j];
+    const double alpha = M_PI - std::arg(out / in);
+    const double jump = theta[2 * i + 1] - theta[2 * i];
+    gamma[j] = std::max(-jump / alpha, -1 + 1e-6);
+    if (std::abs(gamma[j]) < 1e-12) gamma[j] = 0;
+  }
+  return gamma;
+}
+
 }  // namespace
 
 ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& singular_in, const RefineOptions& opt,
@@ -48,7 +67,20 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
   if (method == AntiderivativeMethod::derivative_fit) {
     pre.antiderivative = factor_antiderivative(generalized_cauchy_d1(pre.refined, b.samples.w), b.samples.weight);
   } else {
-    pre.antiderivative = factor_boundary_fit(b.coords, b.samples.weight);
+    // Every piece weighs the same in the fit of f (the samples' Gauss weights without the piece's
+    // length): with arc-length weights the tiny graded pieces at a corner count for nothing, their
+    // values are left free, and f' = (value error) / (piece length) there had any direction (measured
+    // on the bar-to-triangle corners: 88 degrees off at a sample next to the corner). The Dirichlet
+    // fit of theta keeps its arc-length weights (4.5): it is data, not a derivative, that it must match.
+    Eigen::VectorXd wfit = b.samples.weight;
+    {
+      const long r = pre.refined.z.size(), per = wfit.size() / r;
+      for (long i = 0; i < wfit.size(); ++i) {
+        const long j = i / per;
+        wfit[i] /= std::abs(pre.refined.z[(j + 1) % r] - pre.refined.z[j]);
+      }
+    }
+    pre.antiderivative = factor_boundary_fit(b.coords, wfit);
     pre.integration = gauss_integration(static_cast<int>(b.samples.w.size() / pre.refined.z.size()));
   }
   pre.samples = std::move(b.samples);
@@ -82,7 +114,9 @@ Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Ei
       pre.method == AntiderivativeMethod::derivative_fit
           ? antiderivative_solve(pre.antiderivative, fprime, residual)
           : antiderivative_solve(pre.antiderivative,
-                                 integrate_along_boundary(pre.refined, pre.samples, pre.integration, fprime), residual);
+                                 integrate_along_boundary(pre.refined, pre.samples, pre.integration, fprime,
+                                                          corner_exponents(pre.refined, theta)),
+                                 residual);
   double lambda;
   cd shift;
   if (placement.mode == Placement::Mode::anchor) {
