@@ -68,8 +68,13 @@ def main():
            "keys": [{"frame": 1, "cage": cage}, {"frame": args.frames, "cage": target}],
            "output": {"mesh": f"../out/bar-triangle-{args.method}/bar.####.obj",
                       "report": f"../out/bar-triangle-{args.method}/report.json"}}
-    if args.method != "cauchy-green":
-        job["refine"] = {"mode": "uniform", "pieces": 136}  # fixed: the automatic search costs a minute here
+    # Fixed refinement (the automatic search costs a minute here). The conformal map grades toward the
+    # corners the target changes (the bar's corners, two of them flattened onto the triangle's sides,
+    # and the apex: f' ~ r^gamma there); 136 uniform pieces alone left the image edges bent and folded.
+    if args.method == "conformal":
+        job["refine"] = {"mode": "graded", "pieces": 136, "levels": 8}
+    elif args.method != "cauchy-green":
+        job["refine"] = {"mode": "uniform", "pieces": 136}
     json.dump(job, sys.stdout, indent=1)
     sys.stdout.write("\n")
 

@@ -1,5 +1,6 @@
 #include "conformal/angle_prescription.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -94,6 +95,22 @@ Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& 
     theta[2 * i + 1] = rot[v] - beta[v];  // start of the outgoing edge
   }
   return theta;
+}
+
+std::vector<int> changed_corners(const Cage& cage, const Eigen::VectorXi& singular,
+                                 const std::vector<Eigen::VectorXd>& keys, double threshold) {
+  const long n = cage.z.size();
+  std::vector<int> corners;
+  for (long i = 0; i < singular.size(); ++i) {
+    const long v = singular[i];
+    const cd in = cage.z[v] - cage.z[(v + n - 1) % n], out = cage.z[(v + 1) % n] - cage.z[v];
+    const double alpha = M_PI - std::arg(out / in);
+    double worst = 0;
+    for (const Eigen::VectorXd& th : keys)
+      if (th.size() == 2 * singular.size()) worst = std::max(worst, std::abs(th[2 * i + 1] - th[2 * i]) / alpha);
+    if (worst > threshold) corners.push_back(static_cast<int>(v));
+  }
+  return corners;
 }
 
 }  // namespace deform

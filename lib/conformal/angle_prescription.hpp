@@ -53,4 +53,18 @@ Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& 
                                        const Eigen::VectorXcd& target, const Eigen::VectorXd& tension,
                                        const std::string& where = "");
 
+/// The singular vertices where some key changes the corner angle by more than `threshold` of itself:
+/// there f' ~ r^gamma, gamma = -(theta^+ - theta^-) / alpha (alpha the interior angle, thesis 4.3.1),
+/// which uniform pieces cannot follow, so graded refinement belongs there (RefineOptions::corners).
+/// The default 0.1 leaves to the uniform pieces a corner opened or closed by a tenth of its angle at
+/// most (the bar-to-triangle sinusoid's vertices: |gamma| <= 0.055; its bar corners and apex: 0.23
+/// to 1.43).
+///
+/// @param cage      n vertices, counter-clockwise
+/// @param singular  p singular vertex indices (ascending)
+/// @param keys      per key, 2p angles (theta_from_handles / theta_from_target_cage)
+/// @return          cage vertex indices, ascending (possibly empty)
+std::vector<int> changed_corners(const Cage& cage, const Eigen::VectorXi& singular,
+                                 const std::vector<Eigen::VectorXd>& keys, double threshold = 0.1);
+
 }  // namespace deform

@@ -12,7 +12,7 @@ namespace {
 BoundarySystem solve_on(const Cage& cage, const Eigen::VectorXi& singular, RefineOptions::Mode mode, int pieces,
                         int levels, const RefineOptions& opt, const BoundaryData& data) {
   BoundarySystem b;
-  b.refined = refine_cage(cage, singular, mode, pieces, levels, opt.ratio);
+  b.refined = refine_cage(cage, singular, mode, pieces, levels, opt.ratio, opt.corners);
   b.samples = sample_pieces(b.refined, opt.samples);
   b.coords = generalized_cauchy(b.refined, b.samples.w);
   b.hilbert = factor_hilbert(b.coords, b.samples.weight);
@@ -47,7 +47,7 @@ BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& si
     const int pieces = mult * n;
     for (int levels : {0, 4, 8, 12}) {
       const auto mode = levels == 0 ? RefineOptions::Mode::uniform : RefineOptions::Mode::graded;
-      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, levels, opt.ratio);
+      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, levels, opt.ratio, opt.corners);
       if (rc.functions <= opt.max_functions) cand.push_back({mode, pieces, levels, rc.functions});
     }
   }

@@ -69,9 +69,10 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
   } else {
     // Every piece weighs the same in the fit of f (the samples' Gauss weights without the piece's
     // length): with arc-length weights the tiny graded pieces at a corner count for nothing, their
-    // values are left free, and f' = (value error) / (piece length) there had any direction (measured
-    // on the bar-to-triangle corners: 88 degrees off at a sample next to the corner). The Dirichlet
-    // fit of theta keeps its arc-length weights (4.5): it is data, not a derivative, that it must match.
+    // values are left free, and f' = (value error) / (piece length) there may point anywhere
+    // (tests/conformal/test_bar_triangle.cpp: with both this and the corner quadrature undone, 4.1
+    // degrees of direction error on the edges and a mapped point 30% of its edge off the line). The
+    // Dirichlet fit of theta keeps its arc-length weights (4.5).
     Eigen::VectorXd wfit = b.samples.weight;
     {
       const long r = pre.refined.z.size(), per = wfit.size() / r;

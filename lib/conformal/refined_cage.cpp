@@ -41,13 +41,17 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 }
 
 RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular_in, RefineOptions::Mode mode, int pieces,
-                        int levels, double ratio) {
+                        int levels, double ratio, const std::vector<int>& corners) {
   const long n = cage.z.size();
   const Eigen::VectorXi singular = check_singular(cage, singular_in, "");
   std::vector<char> is_sing(n, 0), corner(n, 0);
   for (long i = 0; i < singular.size(); ++i) is_sing[singular[i]] = 1;
   const bool graded = mode == RefineOptions::Mode::graded && levels > 0;
-  for (long v = 0; v < n; ++v) corner[v] = is_sing[v] || std::abs(turning(cage.z, v)) > 15.0 * kPi / 180;
+  if (corners.empty())
+    for (long v = 0; v < n; ++v) corner[v] = is_sing[v] || std::abs(turning(cage.z, v)) > 15.0 * kPi / 180;
+  else
+    for (int v : corners)
+      if (v >= 0 && v < n) corner[v] = 1;
   if (!(ratio > 0 && ratio < 1)) ratio = 0.35;
   if (pieces <= 0) pieces = static_cast<int>(4 * n);
 

@@ -5,6 +5,7 @@
 // s = 2 r + p functions.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "planar/cage.hpp"
 
@@ -27,6 +28,10 @@ struct RefineOptions {
   double tolerance = 1e-6;
   /// automatic: largest number of basis functions s tried
   int max_functions = 1600;
+  /// graded: the cage vertices to grade toward; empty: every singular vertex and every vertex where
+  /// the boundary turns by more than 15 degrees. A caller that knows where the map is singular (a
+  /// target cage: the corners whose angle the keys change) grades only there, keeping s small.
+  std::vector<int> corners;
 };
 
 /// The refined cage and its basis layout.
@@ -68,9 +73,11 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 /// @param pieces    about this many uniform pieces over the boundary (0: 4 n)
 /// @param levels    graded levels per corner (ignored for uniform)
 /// @param ratio     graded ratio in (0, 1)
+/// @param corners   graded: the vertices to grade toward (indices outside [0, n) ignored); empty: the
+///                  default corners above
 /// @return          r >= n vertices and the basis layout, s = 2 r + p
 /// @throws InputError("", ...) for a bad singular list
 RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular, RefineOptions::Mode mode, int pieces,
-                        int levels, double ratio);
+                        int levels, double ratio, const std::vector<int>& corners = {});
 
 }  // namespace deform

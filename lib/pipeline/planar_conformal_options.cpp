@@ -43,6 +43,8 @@ void hash_refine_options(const RefineOptions& opt, ContentHash& key) {
   key.add(static_cast<int64_t>(opt.samples));
   key.add(opt.tolerance);
   key.add(static_cast<int64_t>(opt.max_functions));
+  key.add(static_cast<int64_t>(opt.corners.size()));
+  for (int v : opt.corners) key.add(static_cast<int64_t>(v));
 }
 
 double max_functions(const RefineOptions& opt, int n, int p) {

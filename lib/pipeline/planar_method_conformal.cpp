@@ -151,6 +151,7 @@ class ConformalMethod : public PlanarMethod {
         if (k > 0) th += (2 * M_PI) * ((theta_[k - 1] - th) / (2 * M_PI)).array().round().matrix();
         theta_.push_back(th);
       }
+      grade_changed_corners();
     } else {
       for (const HandleKey& hk : handle_keys_) {
         std::vector<RotationalHandle> handles;
@@ -195,8 +196,29 @@ class ConformalMethod : public PlanarMethod {
     for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = points[off[i * stride]];
     cached.put("D1", generalized_cauchy_d1(pre.refined, zo));
     // Edge directions: f' at 4 samples per piece (not the fit's own), theta prescribed there, and the
-    // original edge each sample lies on.
-    const BoundaryQuadrature q = sample_pieces(pre.refined, 4);
+    // original edge each sample lies on; only samples in the middle 90% of their edge. Within the end
+    // 5%, at a corner the map flattens, f' vanishes like a power of the distance and its direction is
+    // that of the discretisation's error, not of theta (bar to triangle: f' ~ r^1.43 at the bar's
+    // top-left corner); tests/conformal/test_bar_triangle.cpp checks the positions there.
+    const BoundaryQuadrature all = sample_pieces(pre.refined, 4);
+    std::vector<Eigen::Index> keep;
+    const long n = cage_.z.size();
+    for (Eigen::Index i = 0; i < all.w.size(); ++i) {
+      const int e = pre.refined.edge[all.piece[i]];
+      const double t = std::real((all.w[i] - cage_.z[e]) / (cage_.z[(e + 1) % n] - cage_.z[e]));
+      if (t >= 0.05 && t <= 0.95) keep.push_back(i);
+    }
+    BoundaryQuadrature q;
+    q.w.resize(keep.size());
+    q.weight.resize(keep.size());
+    q.piece.resize(keep.size());
+    q.t.resize(keep.size());
+    for (size_t i = 0; i < keep.size(); ++i) {
+      q.w[i] = all.w[keep[i]];
+      q.weight[i] = all.weight[keep[i]];
+      q.piece[i] = all.piece[keep[i]];
+      q.t[i] = all.t[keep[i]];
+    }
     cached.put("edge.D1", generalized_cauchy_d1(pre.refined, q.w));
     cached.put("edge.S", theta_sampling(pre.refined, q));
     Eigen::MatrixXi edge(q.w.size(), 1);
@@ -284,6 +306,14 @@ class ConformalMethod : public PlanarMethod {
   }
 
  private:
+  // Graded refinement toward the corners whose angle some key changes (changed_corners): a target
+  // cage makes every vertex singular, and grading toward all of them multiplies s (34 vertices x 2 x
+  // 8 levels on the bar-to-triangle cage: s = 1402 and 24 s of precompute) where five need it.
+  void grade_changed_corners() {
+    if (opt_.mode == RefineOptions::Mode::uniform || !opt_.corners.empty()) return;
+    opt_.corners = changed_corners(cage_, singular_, theta_);
+  }
+
   // Angle prescription errors of 9b's library name no field: name the key.
   template <class F>
   Eigen::VectorXd prescribe(F&& f, const std::string& at) const {

@@ -18,7 +18,8 @@ struct StageId {
 
 /// Planar coordinate matrices (Cauchy-Green K, |g'| samples D1, Szegő M, P2P P and Kc, MLS).
 ///   1: first revision with per-stage keys.
-///   2: conformal: the antiderivative's boundary fit weighs every piece equally (not by arc length).
+///   2: conformal: the antiderivative's boundary fit weighs every piece equally (not by arc length);
+///      grading toward the corners the keys change; edge-direction samples in the middle 90% of edges.
 inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 2};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).

@@ -127,7 +127,17 @@ TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by
   const json conformal = run_config("bar-triangle-conformal", fresh("bar-conformal"));
   const json harmonic = run_config("bar-triangle-harmonic", fresh("bar-harmonic"));
   const json cauchy = run_config("bar-triangle-conformal", fresh("bar-cauchy-green"), "cauchy-green");
-  for (const json& fr : conformal["frames"]) CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
+  for (const json& fr : conformal["frames"]) {
+    INFO("frame " << fr["frame"]);
+    CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
+    CHECK(fr["quality"]["folds"] == 0);  // 8 at the last frame before the corner-aware quadrature of f'
+    // every edge not into the bar's two flattened corners (0 and 16: edges 33, 0, 15, 16) is straight
+    // with its prescribed direction (tests/conformal/test_bar_triangle.cpp: 0.83 degrees at worst)
+    const std::vector<double> dev = fr["quality"]["edge_direction_error_deg"].get<std::vector<double>>();
+    REQUIRE(dev.size() == 34);
+    for (size_t e = 0; e < dev.size(); ++e)
+      if (e != 33 && e != 0 && e != 15 && e != 16) CHECK(dev[e] < 1.0);
+  }
   const json& c = conformal["frames"].back()["quality"];
   const json& h = harmonic["frames"].back()["quality"];
   const json& g = cauchy["frames"].back()["quality"];
