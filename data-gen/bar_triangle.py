@@ -6,6 +6,8 @@ harmonic coordinates follow the cage but shear, Cauchy-Green follows neither the
 their directions. Writes a deform planar job (mesh output) to stdout.
 
   data-gen/bar_triangle.py --method conformal > configs/bar-triangle-conformal.json
+  data-gen/bar_triangle.py --method harmonic > configs/bar-triangle-harmonic.json
+  data-gen/bar_triangle.py --method cauchy-green > configs/bar-triangle-cauchy-green.json
 """
 import argparse
 import json

@@ -41,6 +41,7 @@ class CauchyGreenMethod : public PlanarMethod {
     // Distance of the mapped boundary to the target cage (Szegő's eq. 3.10 measure), exact |g'|.
     const FitError fe = fit_error(fit_, target, target);
     quality["fit_mean"] = fe.mean;
+    quality["fit_rms"] = fe.rms;
     quality["fit_max"] = fe.max;
     add_derivative_range(D1_, target, quality);
     return target;

@@ -56,6 +56,7 @@ class SzegoMethod : public PlanarMethod {
     const Eigen::VectorXcd c = M_ * target;  // the virtual polygon u = M f (eq. 3.11)
     const FitError fe = fit_error(fit_, target, c);
     quality["fit_mean"] = fe.mean;
+    quality["fit_rms"] = fe.rms;
     quality["fit_max"] = fe.max;
     add_derivative_range(D1_, c, quality);
     return target;

@@ -23,6 +23,7 @@ FitError fit_error(const BoundaryFit& fit, const Eigen::VectorXcd& target, const
   FitError e;
   e.max = d.maxCoeff();
   e.mean = d.dot(fit.samples.length) / fit.samples.length.sum();
+  e.rms = std::sqrt(d.cwiseAbs2().dot(fit.samples.length) / fit.samples.length.sum());
   return e;
 }
 

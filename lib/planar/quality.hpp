@@ -22,6 +22,7 @@ BoundaryFit make_boundary_fit(const Cage& cage, double per_edge = 24);
 /// Distance between the mapped boundary and the target cage, in the cage's units (pixels).
 struct FitError {
   double mean = 0;  ///< arc-length-weighted mean over the source boundary
+  double rms = 0;   ///< arc-length-weighted root mean square: the L2 error Szegő's eq. 3.10 minimizes
   double max = 0;   ///< largest sample distance
 };
 

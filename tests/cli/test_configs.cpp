@@ -56,8 +56,10 @@ TEST_CASE("the schema refuses what the C++ validator refuses: an unknown field, 
 }
 
 // Issue 3: Szegő fits the target cage at least as well as Cauchy-Green, on every cage config. Both
-// runs of each config report the boundary fit per frame; the mean fit (what eq. 3.10 minimizes) is
-// compared frame by frame, and both figures are printed.
+// runs of each config report the boundary fit per frame; the RMS fit, the L2 correspondence error
+// that eq. 3.10 minimizes (on the same boundary samples), is compared frame by frame. The mean
+// distance is not what Szegő minimizes and may be worse: on bar-triangle-cauchy-green (Figure 4.9)
+// Szegő's mean is 2% above Cauchy-Green's in every frame while its RMS is 4% below; both are printed.
 TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Cauchy-Green's") {
   const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
   const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "fit";
@@ -68,7 +70,7 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
     if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
     nlohmann::json job = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
     if (job["kind"] != "planar" || (job["method"] != "cauchy-green" && job["method"] != "szego")) continue;
-    std::map<std::string, std::vector<double>> fit;
+    std::map<std::string, std::vector<double>> fit, mean;
     for (const char* method : {"cauchy-green", "szego"}) {
       nlohmann::json j = job;
       j["method"] = method;
@@ -79,16 +81,20 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
       deform::write_text_atomic(path, j.dump());
       REQUIRE(run_deform("-q run " + path).code == 0);
       const auto report = nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
-      for (const auto& f : report["frames"]) fit[method].push_back(f["quality"]["fit_mean"].get<double>());
+      for (const auto& f : report["frames"]) {
+        fit[method].push_back(f["quality"]["fit_rms"].get<double>());
+        mean[method].push_back(f["quality"]["fit_mean"].get<double>());
+      }
     }
     REQUIRE(fit["szego"].size() == fit["cauchy-green"].size());
     for (size_t i = 0; i < fit["szego"].size(); ++i) {
-      INFO(e.path().filename().string() << " frame " << i + 1 << ": cauchy-green " << fit["cauchy-green"][i]
+      INFO(e.path().filename().string() << " frame " << i + 1 << ": RMS fit cauchy-green " << fit["cauchy-green"][i]
                                         << " px, szego " << fit["szego"][i] << " px");
       CHECK(fit["szego"][i] <= fit["cauchy-green"][i] + 1e-9);
     }
-    WARN(e.path().filename().string() << ": last frame fit mean cauchy-green " << fit["cauchy-green"].back()
-                                      << " px, szego " << fit["szego"].back() << " px");
+    WARN(e.path().filename().string() << ": last frame fit RMS cauchy-green " << fit["cauchy-green"].back()
+                                      << " px, szego " << fit["szego"].back() << " px; mean cauchy-green "
+                                      << mean["cauchy-green"].back() << " px, szego " << mean["szego"].back() << " px");
     ++compared;
   }
   CHECK(compared >= 2);

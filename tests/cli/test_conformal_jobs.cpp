@@ -126,7 +126,7 @@ TEST_CASE("conformal: rotational handles on the square config meet the prescribe
 TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by side") {
   const json conformal = run_config("bar-triangle-conformal", fresh("bar-conformal"));
   const json harmonic = run_config("bar-triangle-harmonic", fresh("bar-harmonic"));
-  const json cauchy = run_config("bar-triangle-conformal", fresh("bar-cauchy-green"), "cauchy-green");
+  const json cauchy = run_config("bar-triangle-cauchy-green", fresh("bar-cauchy-green"));
   for (const json& fr : conformal["frames"]) {
     INFO("frame " << fr["frame"]);
     CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
