@@ -21,7 +21,9 @@ struct StageId {
 ///   2: K from the method's coordinates() (Szegő, P2P, harmonic, Riemann products in fixed row blocks,
 ///      so that a blocked evaluation above --max-memory gives the same bytes); harmonic and Riemann
 ///      store their refined cage and coefficients.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 2};
+///   3: conformal: the antiderivative's boundary fit weighs every piece equally (not by arc length);
+///      grading toward the corners the keys change; edge-direction samples in the middle 90% of edges.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 3};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.
