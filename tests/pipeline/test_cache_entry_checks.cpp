@@ -232,43 +232,43 @@ TEST_CASE("chapter-4 cache entries that do not fit the job are recomputed, not u
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   SECTION("conformal: a refined-cage basis index past the functions (would be read out of bounds)") {
-    check_recomputed(with("conformal"), "p", [](Blob& b) {
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) {
       Eigen::MatrixXi layout = b.get_i("conformal.refined.layout");
       layout(0, 4) = 1 << 20;
       b.put("conformal.refined.layout", layout);
     });
   }
   SECTION("conformal: a boundary sample on a piece the cage does not have") {
-    check_recomputed(with("conformal"), "p", [](Blob& b) {
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) {
       Eigen::MatrixXi piece = b.get_i("conformal.samples.piece");
       piece(0, 0) = -3;
       b.put("conformal.samples.piece", piece);
     });
   }
   SECTION("conformal: Hilbert coordinates one column short") {
-    check_recomputed(with("conformal"), "p", [](Blob& b) {
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) {
       const Eigen::MatrixXcd H = b.get_cd("conformal.hilbert_at_samples");
       b.put("conformal.hilbert_at_samples", Eigen::MatrixXcd(H.leftCols(H.cols() - 1)));
     });
   }
   SECTION("conformal: a refinement report that is no JSON") {
-    check_recomputed(with("conformal"), "p", [](Blob& b) { b.put("conformal.report", std::string("{\"mode\": ")); });
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) { b.put("conformal.report", std::string("{\"mode\": ")); });
   }
   SECTION("harmonic: Hilbert coefficients for another refinement") {
-    check_recomputed(with("harmonic"), "p", [](Blob& b) {
+    check_recomputed(with("harmonic"), "p", "planar-coordinates", [](Blob& b) {
       const Eigen::MatrixXcd H = b.get_cd("harmonic.hilbert");
       b.put("harmonic.hilbert", Eigen::MatrixXcd(H.topRows(H.rows() - 2)));
     });
   }
   SECTION("riemann: a NaN coefficient") {
-    check_recomputed(with("riemann"), "p", [&](Blob& b) {
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [&](Blob& b) {
       Eigen::MatrixXcd c = b.get_cd("riemann.coefficients");
       c(0, 0) = {nan, 0};
       b.put("riemann.coefficients", c);
     });
   }
   SECTION("riemann: the refined cage missing") {
-    check_recomputed(with("riemann"), "p", [](Blob& b) {
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
       for (const char* e : {"points", "F", "K", "boundary_modulus_error", "refinement", "riemann.coefficients"}) {
         if (std::string(e) == "refinement") c.put(e, b.get_text(e));
