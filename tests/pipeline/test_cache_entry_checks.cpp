@@ -12,27 +12,16 @@
 #include "core/atomic_file.hpp"
 #include "core/blob.hpp"
 #include "pipeline/run_job.hpp"
+#include "pipeline_fixtures.hpp"
 
 using namespace deform;
 using nlohmann::json;
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
+using deform_test::kCyl;
+using deform_test::write_and_load;
 
 namespace {
-const std::string kCyl = DEFORM_DATA "/skinning/cylinder";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-Job write_and_load(const fs::path& dir, const json& j) {
-  const std::string path = (dir / "job.json").string();
-  write_text_atomic(path, j.dump(2));
-  return load_job(path);
-}
-
 json planar_job() {
   json cage = json::array(), target = json::array();
   const std::complex<double> a(0.8, 0.35), b(12.5, -4.0);

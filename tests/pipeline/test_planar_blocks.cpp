@@ -10,13 +10,13 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.hpp"
 #include "core/blob.hpp"
 #include "core/memory_budget.hpp"
 #include "core/row_blocked_product.hpp"
 #include "pipeline/planar_inputs.hpp"
 #include "pipeline/planar_method.hpp"
 #include "pipeline/run_job.hpp"
+#include "pipeline_fixtures.hpp"
 
 using namespace deform;
 using nlohmann::json;
@@ -90,23 +90,19 @@ TEST_CASE("every planar method's coordinates of a block of points are the rows o
 TEST_CASE("a planar run above --max-memory evaluates K in blocks and writes the frames of a whole-K run") {
   for (const std::string method : {"szego", "conformal"}) {
     INFO(method);
-    const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("planar_blocks_" + method);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = deform_test::fresh_dir("planar_blocks_" + method);
     json j = job_of(method);
     j["density"] = 0.7;  // about 33,000 points
     std::string reports[2], frames[2];
     for (int blocked = 0; blocked < 2; ++blocked) {
       j["output"]["mesh"] = "out" + std::to_string(blocked) + "/p.####.obj";
       j["output"]["report"] = "out" + std::to_string(blocked) + "/report.json";
-      const std::string path = (dir / "job.json").string();
-      write_text_atomic(path, j.dump(2));
       // K of 33,000 points by 4 (szego) or ~130 (conformal) columns is 2 MB or 70 MB: a 3 MB budget
       // blocks the first, 64 MB the second, and leaves the derivative samples room.
       set_memory_budget(blocked ? (method == "szego" ? 3e6 : 64e6) : 0);
       RunOptions o;
       o.cache_dir = (dir / ("cache" + std::to_string(blocked))).string();
-      const RunSummary s = run_job(load_job(path), o);
+      const RunSummary s = run_job(deform_test::write_and_load(dir, j), o);
       set_memory_budget(0);
       CHECK(s.frames_failed == 0);
       reports[blocked] = file_bytes(dir / ("out" + std::to_string(blocked)) / "report.json");
