@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -111,29 +112,57 @@ std::string Blob::mismatch_of(const std::string& name, char type, int64_t rows, 
   return "";
 }
 
-std::string Blob::serialize() const {
-  size_t total = 16;
-  for (const auto& [name, e] : entries_) total = padded(total + 8 + name.size() + 1 + 24) + e.bytes;
-  std::string s;
-  s.reserve(total + 8);
-  append(s, kMagic, 8);
+template <typename Sink>
+void Blob::emit(Sink& sink) const {
+  static const char zeros[kAlign] = {};
+  size_t offset = 0;
+  auto put = [&](const void* p, size_t n) {
+    if (n) sink(p, n);
+    offset += n;
+  };
+  put(kMagic, 8);
   const int64_t count = static_cast<int64_t>(entries_.size());
-  append(s, &count, 8);
+  put(&count, 8);
   for (const auto& [name, e] : entries_) {
     const int64_t len = static_cast<int64_t>(name.size());
-    append(s, &len, 8);
-    s += name;
-    s.push_back(e.type);
-    append(s, &e.rows, 8);
-    append(s, &e.cols, 8);
+    put(&len, 8);
+    put(name.data(), name.size());
+    put(&e.type, 1);
+    put(&e.rows, 8);
+    put(&e.cols, 8);
     const int64_t bytes = static_cast<int64_t>(e.bytes);
-    append(s, &bytes, 8);
-    s.append(padded(s.size()) - s.size(), '\0');
-    append(s, e.data, e.bytes);
+    put(&bytes, 8);
+    put(zeros, padded(offset) - offset);
+    put(e.data, e.bytes);
   }
+}
+
+std::string Blob::serialize() const {
+  std::string s;
+  auto sink = [&s](const void* p, size_t n) { append(s, p, n); };
+  emit(sink);
   const uint64_t sum = hash_bytes(s.data(), s.size());
   append(s, &sum, 8);
   return s;
+}
+
+void Blob::write_file(const std::string& path) const {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw RuntimeFailure("cannot write " + path + ": " + std::strerror(errno));
+  ContentHash sum;
+  int err = 0;  // the first failure's errno: later calls would overwrite it
+  auto write = [&](const void* p, size_t n) {
+    if (err == 0 && std::fwrite(p, 1, n, f) != n) err = errno ? errno : EIO;
+  };
+  auto sink = [&](const void* p, size_t n) {
+    sum.add(p, n);
+    write(p, n);
+  };
+  emit(sink);
+  const uint64_t value = sum.value();
+  write(&value, 8);
+  if (std::fclose(f) != 0 && err == 0) err = errno ? errno : EIO;
+  if (err) throw RuntimeFailure("cannot write " + path + ": " + std::strerror(err));
 }
 
 bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage) {

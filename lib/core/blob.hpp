@@ -36,6 +36,13 @@ class Blob {
   void put(const std::string& name, const Eigen::MatrixXcd& m) { put_matrix(name, m); }
   void put(const std::string& name, const Eigen::MatrixXcf& m) { put_matrix(name, m); }
   void put(const std::string& name, const std::string& text);
+  /// Take `m` over without copying it (a computed coordinate matrix can be most of memory): the
+  /// entry's storage is the matrix itself.
+  void put(const std::string& name, Eigen::MatrixXd&& m) { adopt_matrix(name, std::move(m)); }
+  void put(const std::string& name, Eigen::MatrixXf&& m) { adopt_matrix(name, std::move(m)); }
+  void put(const std::string& name, Eigen::MatrixXi&& m) { adopt_matrix(name, std::move(m)); }
+  void put(const std::string& name, Eigen::MatrixXcd&& m) { adopt_matrix(name, std::move(m)); }
+  void put(const std::string& name, Eigen::MatrixXcf&& m) { adopt_matrix(name, std::move(m)); }
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
 
@@ -65,6 +72,9 @@ class Blob {
   int64_t rows(const std::string& name) const;
 
   std::string serialize() const;
+  /// Write the bytes serialize() returns to `path`, streamed entry by entry (no second copy of the
+  /// entries in memory). @throws RuntimeFailure naming the file if it cannot be written
+  void write_file(const std::string& path) const;
   /// @return false (and leaves the blob empty) if the bytes are not a complete, intact blob
   bool deserialize(const std::string& bytes);
   /// Map the file read-only and check it: kMissing if there is no such file, kUnreadable if it
@@ -88,6 +98,21 @@ class Blob {
   void put_matrix(const std::string& name, const M& m) {
     put_bytes(name, BlobType<M>::code, m.rows(), m.cols(), m.data(), sizeof(typename M::Scalar) * m.size());
   }
+  template <typename M>
+  void adopt_matrix(const std::string& name, M m) {
+    auto owned = std::make_shared<const M>(std::move(m));
+    Entry e;
+    e.type = BlobType<M>::code;
+    e.rows = owned->rows();
+    e.cols = owned->cols();
+    e.bytes = sizeof(typename M::Scalar) * static_cast<size_t>(owned->size());
+    e.data = reinterpret_cast<const char*>(owned->data());
+    e.storage = std::move(owned);
+    entries_[name] = std::move(e);
+  }
+  /// The file layout, fed piece by piece to `sink(const void*, size_t)` (serialize, write_file).
+  template <typename Sink>
+  void emit(Sink& sink) const;
   bool parse(const char* p, size_t size, const std::shared_ptr<const void>& storage);
 };
 

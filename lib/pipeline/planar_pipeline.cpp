@@ -121,9 +121,9 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
       shape << static_cast<int>(z.size()), static_cast<int>(in->method->coordinates(z.head(std::min<Eigen::Index>(1, z.size()))).cols());
       b.put("K.shape", shape);
     } else {
-      const Eigen::MatrixXcd K = in->method->coordinates(z);
-      if (single) b.put("K", Eigen::MatrixXcf(K.cast<std::complex<float>>()));
-      else b.put("K", K);
+      // Moved into the entry, not copied: K is most of the precompute's memory.
+      if (single) b.put("K", Eigen::MatrixXcf(in->method->coordinates(z).cast<std::complex<float>>()));
+      else b.put("K", in->method->coordinates(z));
     }
     return b;
   }, [&](const Blob& b) { return planar_entry_mismatch(b, *in->method, single, blocked); });

@@ -60,11 +60,13 @@ Blob StageCache::get_or_compute(const StageId& stage, const ContentHash& key, co
   // tasks racing on one entry both compute it; the first to place it wins, the other keeps its file.
   // A failed store (a full disk, a directory in the way) costs the next task a recompute, not this
   // run its result.
+  // Streamed: a serialized copy of a multi-GB coordinate matrix would double the precompute's peak.
+  const auto store = [&blob](const std::string& tmp) { blob.write_file(tmp); };
   try {
     if (replace) {
-      write_text_atomic(file, blob.serialize());
+      write_file_atomic(file, store);
       log_verbose("cache store: " + file);
-    } else if (write_text_atomic_if_absent(file, blob.serialize())) {
+    } else if (write_file_atomic_if_absent(file, store)) {
       log_verbose("cache store: " + file);
     } else {
       log_verbose("cache: another task stored " + file + " first; kept");

@@ -70,7 +70,7 @@ TEST_CASE("every planar method's coordinates of a block of points are the rows o
   Eigen::VectorXcd z(1500);
   for (Eigen::Index i = 0; i < z.size(); ++i)
     z[i] = {100.0 * double((i * 37) % 101) / 100.0, 100.0 * double((i * 53) % 97) / 96.0};
-  for (const std::string method : planar_method_names()) {
+  for (const std::string& method : planar_method_names()) {
     INFO(method);
     PlanarInputs in = load_planar_inputs(parse_job(job_of(method).dump(), "job.json", "."));
     Blob cached;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "pipeline/stage_cache.hpp"
 
 using namespace deform;
@@ -40,6 +41,36 @@ TEST_CASE("a blob round-trips every entry type exactly") {
   CHECK(r.get_f("f") == b.get_f("f"));
   CHECK(r.get_text("note") == "fields");
   CHECK_THROWS(r.get_i("W"));  // wrong type
+}
+
+TEST_CASE("a blob takes a moved matrix over without copying it, and streams the file serialize() describes") {
+  Eigen::MatrixXcd K = Eigen::MatrixXcd::Constant(5, 3, {0.5, -1.0 / 7});
+  K(4, 2) = {2.0, 3.0};
+  const std::complex<double>* storage = K.data();
+  Blob b = make_blob(0.3);
+  b.put("K", std::move(K));
+  b.put("odd", Eigen::MatrixXf(Eigen::MatrixXf::Constant(1, 3, 0.5f)));  // 12 bytes: padding follows
+  b.put("empty", Eigen::MatrixXd(0, 4));
+  CHECK(b.view<Eigen::MatrixXcd>("K").data() == storage);  // the moved buffer is the entry
+  CHECK(b.view<Eigen::MatrixXcd>("K")(4, 2) == std::complex<double>(2.0, 3.0));
+
+  const fs::path dir = fresh_dir("blob-stream");
+  const std::string file = (dir / "entry.bin").string();
+  b.write_file(file);
+  CHECK(read_file_bytes(file) == b.serialize());  // byte for byte, checksum included
+  Blob r;
+  REQUIRE(r.load_file(file) == BlobLoad::kOk);
+  CHECK(r.get_cd("K") == b.get_cd("K"));
+  CHECK(r.get_d("empty").cols() == 4);
+
+  // A folder in the way: the error names the file and says why.
+  try {
+    b.write_file(dir.string());
+    FAIL("writing onto a folder succeeded");
+  } catch (const RuntimeFailure& e) {
+    CHECK(std::string(e.what()).find(dir.string()) != std::string::npos);
+    CHECK(std::string(e.what()).find("Is a directory") != std::string::npos);
+  }
 }
 
 TEST_CASE("the stage cache computes on a miss, reuses on a hit, and keys on content") {
