@@ -11,6 +11,7 @@
 #include "core/log.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
+#include "pipeline/skeletal_poisson_rig.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/rotation_keys.hpp"
@@ -292,8 +293,7 @@ void export_anchors(const Job& job, StageCache& cache, const std::string& path) 
     throw JobError(job.file, "/method", "export anchors: anchors belong to the context method (examples, thesis 2.4); "
                                         "this job's method is '" + (job.kind == "skeletal" ? job.skeletal.method : job.kind) + "'");
   const SkeletalPrecompute pre = skeletal_precompute(job, cache);
-  const SkeletalDeformer rig(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W, pre.options, pre.source);
-  const ContextAnchors a = context_anchors(job, pre, rig, cache);
+  const ContextAnchors a = context_anchors(job, pre, *skeletal_poisson_rig(pre, cache), cache);
   nlohmann::json j;
   j["faces"] = a.faces;
   j["error"] = a.error;

@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "pipeline/skeletal_anchors.hpp"
 #include "pipeline/skeletal_method.hpp"
+#include "pipeline/skeletal_poisson_rig.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/influence_fields.hpp"
@@ -61,8 +62,8 @@ struct ContextRuntime {
 
 SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompute& pre, StageCache& cache, Stage last) {
   auto rt = std::make_shared<ContextRuntime>();
-  rt->rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
-                                                     pre.options, pre.source);
+  // The Poisson rig's factor from the stage cache, as the poisson method: a warm task does not refactor.
+  rt->rig = skeletal_poisson_rig(pre, cache);
   SkeletalMethodUnit unit;
   unit.summary["factor_nonzeros"] = rt->rig->stitcher().factor_nonzeros();
   if (last == Stage::kPrecompute) return unit;

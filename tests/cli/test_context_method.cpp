@@ -154,6 +154,8 @@ TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the
   const CliResult s = run_deform("-v run " + job);
   CHECK(s.code == 0);
   CHECK_FALSE(has(s.out, "cache store"));
+  // The Poisson factor is the poisson method's cached entry, not refactored per task.
+  CHECK(has(s.out, "cache hit: " + (dir / "cache").string() + "/skeletal-poisson-"));
 }
 
 TEST_CASE("anchors.tolerance: stops before the budget within the tolerance; an unreachable one stops at the budget, warned") {
