@@ -1,6 +1,7 @@
 // The context method (thesis 2.3.3-2.5): the Poisson rig of 2.3.2, the examples encoded at anchor
 // faces (anchors stage, skeletal_anchors.hpp), and per frame WPSD weights at the anchors, spread
 // through the harmonic bases, the per-face blend of eq. 2.4 and one Poisson stitch (eq. 2.3).
+#include <algorithm>
 #include <memory>
 
 #include "core/parallel.hpp"
@@ -14,6 +15,10 @@
 
 namespace deform {
 namespace {
+
+/// Examples whose weights one pass over a face's basis entries sums at once (independent sums in
+/// registers; summing one example after the other made each a chain of dependent additions).
+constexpr int kWeightChunk = 4;
 
 struct ContextRuntime {
   std::shared_ptr<const SkeletalDeformer> rig;
@@ -34,24 +39,36 @@ struct ContextRuntime {
   /// against 1.5e-3 this way; at the example poses both are the same).
   std::vector<Eigen::Matrix3d> gradients(const SkeletalFramePose& pose) const {
     const int D = anchors.examples;
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> a =
-        wpsd_weights(wpsd, pose.relative_rotvecs);  // #A by D+1
+    const int A = static_cast<int>(anchors.faces.size());
+    const int chunks = (D + kWeightChunk - 1) / kWeightChunk, padded = chunks * kWeightChunk;
+    const Eigen::MatrixXd a = wpsd_weights(wpsd, pose.relative_rotvecs);  // #A by D+1
+    // The examples' weights per anchor, padded to whole chunks (zeros) so that the per-face gather
+    // below runs kWeightChunk independent sums in registers; column 0 (the rest pose) is implicit.
+    std::vector<double> aw(static_cast<size_t>(A) * padded, 0.0);
+    for (int i = 0; i < A; ++i)
+      for (int j = 0; j < D; ++j) aw[static_cast<size_t>(i) * padded + j] = a(i, j + 1);
     std::vector<Eigen::Matrix3d> S = rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
     const SparseWeights& u = anchors.bases;
     const Eigen::Matrix<double, 1, 9> id = identity_encoding();
-    const int stride = D + 1;
     parallel_for(static_cast<long>(S.size()), 2048, [&](long begin, long end) {
       for (long m = begin; m < end; ++m) {
-        // The weights sum to 1 (WPSD rows, bases rescaled to 1), so the rest pose's share is implicit:
-        // d = id + sum_j w_j(m) (d'_j(m) - id). Each w_j is summed in a register (example-major loop).
-        Eigen::Matrix<double, 1, 9> d = id;
+        const int e0 = u.offset[m], e1 = u.offset[m + 1];
         const double* f = example_fields.row(m).data();
-        for (int j = 1; j <= D; ++j) {
-          double w = 0;
-          for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) w += u.weight[e] * a.data()[u.bone[e] * stride + j];
-          d += w * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * (j - 1));
+        // The weights sum to 1 (WPSD rows, bases rescaled to 1), so the rest pose's share is implicit:
+        // d = id + sum_j w_j(m) (d'_j(m) - id), w_j(m) = sum_i u_i(m) a_ij.
+        Eigen::Matrix<double, 1, 9> d = id;
+        for (int c = 0; c < chunks; ++c) {
+          const int j0 = c * kWeightChunk;
+          double acc[kWeightChunk] = {};
+          for (int e = e0; e < e1; ++e) {
+            const double* row = aw.data() + static_cast<size_t>(u.bone[e]) * padded + j0;
+            const double ue = u.weight[e];
+            for (int k = 0; k < kWeightChunk; ++k) acc[k] += ue * row[k];
+          }
+          const int jn = std::min(kWeightChunk, D - j0);
+          for (int k = 0; k < jn; ++k) d += acc[k] * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * (j0 + k));
         }
-        S[m] = S[m] * decode_transform(d.data());
+        S[m] = rotation_times_decoded(S[m], d.data());
       }
     });
     return S;

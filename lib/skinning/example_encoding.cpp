@@ -55,21 +55,4 @@ EncodedExample encode_example(const Eigen::MatrixXd& rest, const Eigen::MatrixXd
   return e;
 }
 
-Eigen::Matrix3d decode_transform(const double* v) {
-  // Rodrigues' formula Q = c I + s [k]x + (1 - c) k k^T (once per face and frame: written out, the
-  // generic AngleAxis conversion costs about as much again).
-  const double angle = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();
-  if (angle > 0) {
-    const double s = std::sin(angle), c = std::cos(angle), t = 1 - c;
-    const double x = v[0] / angle, y = v[1] / angle, z = v[2] / angle;
-    Q << c + t * x * x, t * x * y - s * z, t * x * z + s * y,  //
-        t * x * y + s * z, c + t * y * y, t * y * z - s * x,    //
-        t * x * z - s * y, t * y * z + s * x, c + t * z * z;
-  }
-  Eigen::Matrix3d S;
-  S << v[3], v[6], v[7], v[6], v[4], v[8], v[7], v[8], v[5];
-  return Q * S;
-}
-
 }  // namespace deform

@@ -4,6 +4,7 @@
 // face and split it by polar decomposition T = Q S; Q is kept as a rotation vector (log space) and
 // the symmetric S by its 6 independent entries: 9 scalars per face.
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -58,9 +59,71 @@ EncodedExample encode_example(const Eigen::MatrixXd& rest, const Eigen::MatrixXd
                               const std::vector<Eigen::Matrix3d>& rotations, const std::string& source,
                               const std::string& where = "");
 
+/// Rodrigues' formula with the unnormalised axis v, exp([v]x) = I + a [v]x + b (v v^T - t^2 I), at
+/// t^2 = |v|^2: a = sin(t)/t and b = (1 - cos(t))/t^2. Most blended faces turn by well under 0.5 rad
+/// (the human's fields: RMS 0.085 rad); there a and b are even series in t^2, truncated where the
+/// next term is below 1e-19 (t^16/17!) and evaluated pairwise (Estrin's scheme, a short dependency
+/// chain), so no square root, division or sine is needed; valid for t^2 < kRodriguesSeriesLimit.
+EIGEN_ALWAYS_INLINE void rodrigues_series(double t2, double& a, double& b) {
+  const double x2 = t2 * t2, x4 = x2 * x2;
+  // Constants as products: a division by a literal is not turned into a multiplication.
+  a = (1 - t2 * (1.0 / 6)) + x2 * ((1.0 / 120) - t2 * (1.0 / 5040)) +
+      x4 * (((1.0 / 362880) - t2 * (1.0 / 39916800)) + x2 * ((1.0 / 6227020800) - t2 * (1.0 / 1307674368000)));
+  b = (0.5 - t2 * (1.0 / 24)) + x2 * ((1.0 / 720) - t2 * (1.0 / 40320)) +
+      x4 * (((1.0 / 3628800) - t2 * (1.0 / 479001600)) + x2 * ((1.0 / 87178291200) - t2 * (1.0 / 20922789888000)));
+}
+
+/// t^2 below which rodrigues_series is used (t = 0.5 rad).
+constexpr double kRodriguesSeriesLimit = 0.25;
+
+/// a and b of Rodrigues' formula for any t^2: rodrigues_series below kRodriguesSeriesLimit, else
+/// the closed form.
+EIGEN_ALWAYS_INLINE void rodrigues_coefficients(double t2, double& a, double& b) {
+  if (t2 < kRodriguesSeriesLimit) {
+    rodrigues_series(t2, a, b);
+  } else {
+    const double t = std::sqrt(t2);
+    a = std::sin(t) / t;
+    b = (1 - std::cos(t)) / t2;
+  }
+}
+
+/// R A with A = exp(log Q) S decoded from one row of 9 scalars (eq. 2.4 after blending), composed
+/// with a rotation R (the skeletal R(f) of the face). Forced inline and written out in scalars: the
+/// context method runs it for every face in every frame, and at -O2 Eigen's 3x3 products were not
+/// inlined there and loops went through memory.
+///
+/// @param R  3x3 (identity for A alone)
+/// @param v  9 scalars in the EncodedExample layout
+EIGEN_ALWAYS_INLINE Eigen::Matrix3d rotation_times_decoded(const Eigen::Matrix3d& R, const double* v) {
+  const double x = v[0], y = v[1], z = v[2];
+  const double t2 = x * x + y * y + z * z;
+  double a, b;
+  rodrigues_coefficients(t2, a, b);
+  const double Q[3][3] = {{1 + b * (x * x - t2), b * x * y - a * z, b * x * z + a * y},
+                          {b * x * y + a * z, 1 + b * (y * y - t2), b * y * z - a * x},
+                          {b * x * z - a * y, b * y * z + a * x, 1 + b * (z * z - t2)}};
+  const auto row_times = [](const double* r, const double (&B)[3][3], double* out) {
+    out[0] = r[0] * B[0][0] + r[1] * B[1][0] + r[2] * B[2][0];
+    out[1] = r[0] * B[0][1] + r[1] * B[1][1] + r[2] * B[2][1];
+    out[2] = r[0] * B[0][2] + r[1] * B[1][2] + r[2] * B[2][2];
+  };
+  // S symmetric: xx yy zz xy xz yz at v[3..8].
+  const double S[3][3] = {{v[3], v[6], v[7]}, {v[6], v[4], v[8]}, {v[7], v[8], v[5]}};
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r) {
+    const double Rr[3] = {R(r, 0), R(r, 1), R(r, 2)};
+    double RQr[3], Mr[3];
+    row_times(Rr, Q, RQr);
+    row_times(RQr, S, Mr);
+    M(r, 0) = Mr[0], M(r, 1) = Mr[1], M(r, 2) = Mr[2];
+  }
+  return M;
+}
+
 /// The matrix A = exp(log Q) S of one row of 9 scalars (eq. 2.4 after blending).
 ///
 /// @param v  9 scalars in the EncodedExample layout
-Eigen::Matrix3d decode_transform(const double* v);
+inline Eigen::Matrix3d decode_transform(const double* v) { return rotation_times_decoded(Eigen::Matrix3d::Identity(), v); }
 
 }  // namespace deform

@@ -250,6 +250,8 @@ TEST_CASE("decode_transform: Rodrigues' formula agrees with Eigen's angle-axis r
   Eigen::Matrix3d S;
   S << 1.1, 0.05, -0.02, 0.05, 0.9, 0.03, -0.02, 0.03, 1.2;
   for (const Eigen::Vector3d& r : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1e-9, -2e-9, 0), Eigen::Vector3d(0.3, -0.2, 0.1),
+                                  // either side of the switch from the series to the closed form (|r| = 0.5)
+                                  Eigen::Vector3d(0.3, 0.3999, 0), Eigen::Vector3d(-0.3, 0, 0.4001),
                                   Eigen::Vector3d(2.0, 1.5, -1.0), Eigen::Vector3d(0, 0, M_PI)}) {
     const double v[9] = {r.x(), r.y(), r.z(), S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
     const double t = r.norm();
