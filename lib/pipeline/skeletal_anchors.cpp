@@ -171,13 +171,28 @@ ContextAnchors from_blob(const Blob& b) {
 /// examples' fields are not smooth at every face (the human's have folds where single faces turn by
 /// more than a radian); a sampled outlier would spread over its whole basis, the fit spreads the
 /// field's local average instead. With every face an anchor U = I and both agree.
-Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const std::vector<EncodedExample>& enc) {
+///
+/// The squares are weighted by face area, sum_f area_f |(U d_a)(f) - d(f)|^2: the norm in which the
+/// Poisson stitch (eq. 2.3) weighs a face's gradient, so the fit spends its freedom where the
+/// vertices feel it. On the human at 2% anchors this took the distance to the 100% result over the
+/// animation from 1.47e-3 to 1.18e-3 of the diagonal (max; median 1.09e-3 to 0.94e-3; area^2:
+/// 1.25e-3, docs/PERFORMANCE.md).
+///
+/// @param u          #F rows of the truncated bases
+/// @param anchors    #A
+/// @param enc        D encoded examples (#F by 9)
+/// @param face_area  #F rest face areas
+/// @return           D*#A by 9 (example j's anchor i at row j*#A + i)
+Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const std::vector<EncodedExample>& enc,
+                                     const Eigen::VectorXd& face_area) {
   std::vector<Eigen::Triplet<double>> t;
   for (int m = 0; m < u.rows(); ++m)
     for (int e = u.offset[m]; e < u.offset[m + 1]; ++e) t.emplace_back(m, u.bone[e], u.weight[e]);
   Eigen::SparseMatrix<double> U(u.rows(), anchors);
   U.setFromTriplets(t.begin(), t.end());
-  const Eigen::SparseMatrix<double> Ut = U.transpose();
+  // Scaled to mean 1: the normal equations keep the magnitude of the unweighted ones.
+  const Eigen::VectorXd w = face_area / face_area.mean();
+  const Eigen::SparseMatrix<double> Ut = U.transpose() * w.asDiagonal();
   const Eigen::SparseMatrix<double> M = Ut * U;
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
   if (ldlt.info() != Eigen::Success) throw RuntimeFailure("anchors: the least-squares fit of the anchor values failed");
@@ -261,7 +276,15 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
       }
     } else {
       a.bases = harmonic_bases(L, a.faces, s.cutoff, kMaxBasisEntries);
-      a.values = fitted_anchor_values(a.bases, A, enc);
+      const Eigen::MatrixXd& V = pre.in.rest.V;
+      const Eigen::MatrixXi& F = pre.in.rest.F;
+      Eigen::VectorXd area(faces);
+      for (int f = 0; f < faces; ++f) {
+        const Eigen::Vector3d e1 = (V.row(F(f, 1)) - V.row(F(f, 0))).transpose();
+        const Eigen::Vector3d e2 = (V.row(F(f, 2)) - V.row(F(f, 0))).transpose();
+        area(f) = 0.5 * e1.cross(e2).norm();  // > 0: the rig refuses degenerate rest faces
+      }
+      a.values = fitted_anchor_values(a.bases, A, enc, area);
       std::vector<Eigen::MatrixXd> rec;
       for (int j = 0; j < a.examples; ++j)
         rec.push_back(reconstruct_from_bases(a.bases, a.values.middleRows(static_cast<Eigen::Index>(j) * A, A)));

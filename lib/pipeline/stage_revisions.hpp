@@ -37,6 +37,7 @@ inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 1};
 /// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
 ///   1: first revision.
 ///   2: stats hold the relative field errors (selection, stored) and whether a tolerance was met.
-inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 2};
+///   3: anchor values fitted in area-weighted least squares (the Poisson stitch's norm).
+inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 3};
 
 }  // namespace deform
