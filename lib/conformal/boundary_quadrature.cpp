@@ -1,6 +1,7 @@
 #include "conformal/boundary_quadrature.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace deform {
@@ -140,68 +141,130 @@ Eigen::MatrixXd gauss_integration(int per_piece) {
   return I * Vinv;
 }
 
-Eigen::MatrixXd singular_integration(int per_piece, double ga, double gb) {
-  std::vector<double> x, w, gx, gw;
-  gauss_legendre(per_piece, x, w);
-  gauss_legendre(10, gx, gw);
-  const int n = per_piece;
-  // l_g(t) = prod_{h != g} (t - x_h) / (x_g - x_h)
-  const auto lagrange = [&](double t, std::vector<double>& l) {
-    for (int g = 0; g < n; ++g) {
-      double v = 1;
-      for (int h = 0; h < n; ++h)
-        if (h != g) v *= (t - x[h]) / (x[g] - x[h]);
-      l[g] = v;
+namespace {
+
+/// The fixed part of singular_integration for one number of nodes: the quadrature points of every
+/// interval between the nodes (and of the two end intervals graded toward their singular end) with
+/// the Lagrange values there. Only the weight omega depends on the exponents, so a frame builds this
+/// once and every changed piece then costs O(points n), without a pow or a Lagrange product per point.
+struct ProductRule {
+  int n = 0;
+  std::vector<double> x;        ///< the n Gauss-Legendre nodes
+  std::vector<double> base;     ///< per point: its Gauss weight times its interval's length
+  std::vector<double> log_t;    ///< log of its distance from 0
+  std::vector<double> log_rest; ///< log of its distance from 1 (from the distance itself near 1)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> L;  ///< points x n: l_g(t)
+  std::vector<long> plain;      ///< n + 2 offsets: interval i's plain points are [plain[i], plain[i+1])
+  long graded_a[2], graded_b[2];  ///< point ranges of interval 0 graded toward 0, interval n toward 1
+  Eigen::RowVectorXd l_at_0, l_at_1;  ///< l_g(0), l_g(1) for the closed-form tails
+  double eps_a = 0, eps_b = 0;  ///< the tails' lengths (2^-60 of the end interval)
+};
+
+constexpr int kRulePoints = 10;  // Gauss-Legendre points per interval (omega smooth there)
+constexpr int kLevels = 60;      // geometric levels toward a singular end, the rest in closed form
+
+ProductRule product_rule(int per_piece) {
+  ProductRule R;
+  const int n = R.n = per_piece;
+  std::vector<double> w, gx, gw;
+  gauss_legendre(n, R.x, w);
+  gauss_legendre(kRulePoints, gx, gw);
+  const std::vector<double>& x = R.x;
+  // l_g(t) = prod_{h != g} (t - x_h) / (x_g - x_h), in the first barycentric form ell(t) lambda_g /
+  // (t - x_g), ell(t) = prod_h (t - x_h), lambda_g = 1 / prod_{h != g} (x_g - x_h): O(n) per point
+  // (backward stable like the product form, Higham 2004)
+  std::vector<double> lambda(n);
+  for (int g = 0; g < n; ++g) {
+    double v = 1;
+    for (int h = 0; h < n; ++h)
+      if (h != g) v *= x[g] - x[h];
+    lambda[g] = 1 / v;
+  }
+  std::vector<double> rows;  // L, row-major, grown per point
+  const auto lagrange = [&](double t, double* l) {
+    double ell = 1;
+    int at = -1;
+    for (int h = 0; h < n; ++h) {
+      ell *= t - x[h];
+      if (t == x[h]) at = h;
+    }
+    for (int g = 0; g < n; ++g) l[g] = at >= 0 ? (g == at ? 1 : 0) : ell * lambda[g] / (t - x[g]);
+  };
+  // the points of [u0, u1], given by distances from the end they may lie next to (u from 0, or from 1
+  // when from_end): 1 - 2^-59 rounds to 1, so the log at that end takes the distance itself
+  const auto add = [&](double u0, double u1, bool from_end) {
+    for (int i = 0; i < kRulePoints; ++i) {
+      const double u = u0 + gx[i] * (u1 - u0);
+      const double t = from_end ? 1 - u : u;
+      R.base.push_back(gw[i] * (u1 - u0));
+      R.log_t.push_back(from_end ? std::log1p(-u) : std::log(u));
+      R.log_rest.push_back(from_end ? std::log(u) : std::log1p(-u));
+      rows.resize(rows.size() + n);
+      lagrange(t, rows.data() + rows.size() - n);
     }
   };
-  std::vector<double> l(n);
-  // int over [a, b] of omega l_g by a 10-point rule (omega smooth there), added to row. The
-  // interval is given by its distances from the singular end it may lie next to (u from 0, or from 1
-  // when from_end): 1 - 2^-59 rounds to 1, so omega's factor at that end takes the distance itself.
-  const auto add_plain = [&](double u0, double u1, bool from_end, Eigen::Ref<Eigen::RowVectorXd> row) {
-    for (size_t i = 0; i < gx.size(); ++i) {
-      const double u = u0 + gx[i] * (u1 - u0);  // distance from 0 (or from 1)
-      const double t = from_end ? 1 - u : u, rest = from_end ? u : 1 - u;
-      lagrange(t, l);
-      const double w = gw[i] * (u1 - u0) * std::pow(from_end ? rest : t, from_end ? gb : ga) *
-                       std::pow(from_end ? t : rest, from_end ? ga : gb);
-      for (int g = 0; g < n; ++g) row[g] += w * l[g];
-    }
-  };
-  constexpr int kLevels = 60;
-  // [a, b] with a singular end: geometric pieces toward it, and the last 2^-60 of it in closed form
-  // (omega ~ s^gamma there, l_g and the other factor constant to first order)
-  const auto add_graded = [&](double a, double b, bool toward_a, double gamma, Eigen::Ref<Eigen::RowVectorXd> row) {
+  const auto count = [&] { return static_cast<long>(R.base.size()); };
+  for (int i = 0; i <= n; ++i) {  // interval i: [x_{i-1}, x_i], x_{-1} = 0, x_n = 1
+    R.plain.push_back(count());
+    add(i == 0 ? 0 : x[i - 1], i == n ? 1 : x[i], false);
+  }
+  R.plain.push_back(count());
+  // [a, b] with a singular end: geometric pieces toward it
+  const auto graded = [&](double a, double b, bool toward_a, long range[2]) {
+    range[0] = count();
     const double len = b - a;
     double far = 1;
     for (int level = 0; level < kLevels; ++level) {
       const double near = far * 0.5;
       if (toward_a)
-        add_plain(a + near * len, a + far * len, false, row);
+        add(a + near * len, a + far * len, false);
       else
-        add_plain((1 - b) + near * len, (1 - b) + far * len, true, row);  // b = 1
+        add((1 - b) + near * len, (1 - b) + far * len, true);  // b = 1
       far = near;
     }
-    const double eps = far * len;
-    lagrange(toward_a ? a : b, l);
-    const double tail = std::pow(eps, gamma + 1) / (gamma + 1);
-    for (int g = 0; g < n; ++g) row[g] += tail * l[g];
+    range[1] = count();
+    return far * len;
   };
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> seg =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(n + 1, n);  // row i: int over [x_{i-1}, x_i], x_{-1} = 0, x_n = 1
+  R.eps_a = graded(0, x[0], true, R.graded_a);
+  R.eps_b = graded(x[n - 1], 1, false, R.graded_b);
+  R.L = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), count(), n);
+  R.l_at_0.resize(n);
+  R.l_at_1.resize(n);
+  lagrange(0, R.l_at_0.data());
+  lagrange(1, R.l_at_1.data());
+  return R;
+}
+
+/// singular_integration on a prebuilt rule.
+Eigen::MatrixXd product_integration(const ProductRule& R, double ga, double gb) {
+  const int n = R.n;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n);  // row i: int over [0, x_i], row n to 1
+  Eigen::RowVectorXd seg(n);
+  // int of omega l_g over the points [p0, p1): sum of base * omega * L (omega smooth there)
+  const auto sum = [&](long p0, long p1) {
+    seg.setZero();
+    for (long p = p0; p < p1; ++p) seg += (R.base[p] * std::exp(ga * R.log_t[p] + gb * R.log_rest[p])) * R.L.row(p);
+  };
   for (int i = 0; i <= n; ++i) {
-    const double a = i == 0 ? 0 : x[i - 1], b = i == n ? 1 : x[i];
-    if (i == 0 && ga != 0)
-      add_graded(a, b, true, ga, seg.row(i));
-    else if (i == n && gb != 0)
-      add_graded(a, b, false, gb, seg.row(i));
-    else
-      add_plain(a, b, false, seg.row(i));
+    if (i == 0 && ga != 0) {
+      sum(R.graded_a[0], R.graded_a[1]);
+      // the last 2^-60 in closed form: omega ~ t^ga there, l_g and (1 - t)^gb constant to first order
+      seg += (std::pow(R.eps_a, ga + 1) / (ga + 1)) * R.l_at_0;
+    } else if (i == n && gb != 0) {
+      sum(R.graded_b[0], R.graded_b[1]);
+      seg += (std::pow(R.eps_b, gb + 1) / (gb + 1)) * R.l_at_1;
+    } else {
+      sum(R.plain[i], R.plain[i + 1]);
+    }
+    M.row(i) = i == 0 ? seg : Eigen::RowVectorXd(M.row(i - 1) + seg);
   }
-  Eigen::MatrixXd M(n + 1, n);
-  M.row(0) = seg.row(0);
-  for (int i = 1; i <= n; ++i) M.row(i) = M.row(i - 1) + seg.row(i);
   return M;
+}
+
+}  // namespace
+
+Eigen::MatrixXd singular_integration(int per_piece, double ga, double gb) {
+  return product_integration(product_rule(per_piece), ga, gb);
 }
 
 Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::MatrixXd& W,
@@ -209,6 +272,7 @@ Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQ
   const long r = rc.z.size(), per = W.rows(), k = q.w.size();
   std::vector<double> x, wt;
   gauss_legendre(static_cast<int>(per), x, wt);
+  std::optional<ProductRule> rule;  // built at the first changed corner, shared by all pieces
   Eigen::VectorXcd f(k);
   Eigen::VectorXd pos(k);
   std::complex<double> start = 0;
@@ -221,7 +285,8 @@ Eigen::VectorXcd integrate_along_boundary(const RefinedCage& rc, const BoundaryQ
     std::complex<double> total = 0;
     if (ga != 0 || gb != 0) {
       // product integration: f' = omega h, h = f' / omega interpolated at the nodes
-      const Eigen::MatrixXd M = singular_integration(static_cast<int>(per), ga, gb);
+      if (!rule) rule = product_rule(static_cast<int>(per));
+      const Eigen::MatrixXd M = product_integration(*rule, ga, gb);
       Eigen::VectorXcd h(per);
       for (long g = 0; g < per; ++g) h[g] = fp[g] / (std::pow(x[g], ga) * std::pow(1 - x[g], gb));
       for (long i = 0; i < per; ++i) {

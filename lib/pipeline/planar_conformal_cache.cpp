@@ -19,8 +19,8 @@ void put_conformal_precompute(Blob& b, const std::string& p, const ConformalPrec
   Eigen::MatrixXi method(1, 1);
   method(0, 0) = static_cast<int>(pre.method);
   b.put(p + "method", method);
-  b.put(p + "antiderivative.qr", pre.antiderivative.qr);
-  b.put(p + "antiderivative.hcoeffs", Eigen::MatrixXcd(pre.antiderivative.hcoeffs));
+  b.put(p + "antiderivative.q", pre.antiderivative.q);
+  b.put(p + "antiderivative.r", pre.antiderivative.r);
   b.put(p + "antiderivative.sqrt_weight", column(pre.antiderivative.sqrt_weight));
   b.put(p + "integration", pre.integration);
   b.put(p + "anchor_coords", pre.anchor_coords);
@@ -38,8 +38,8 @@ ConformalPrecompute get_conformal_precompute(const Blob& b, const std::string& p
   pre.samples.t = b.get_d(p + "samples.t").col(0);
   pre.hilbert_at_samples = b.get_cd(p + "hilbert_at_samples");
   pre.method = static_cast<AntiderivativeMethod>(b.get_i(p + "method")(0, 0));
-  pre.antiderivative.qr = b.get_cd(p + "antiderivative.qr");
-  pre.antiderivative.hcoeffs = b.get_cd(p + "antiderivative.hcoeffs").col(0);
+  pre.antiderivative.q = b.get_cd(p + "antiderivative.q");
+  pre.antiderivative.r = b.get_cd(p + "antiderivative.r");
   pre.antiderivative.sqrt_weight = b.get_d(p + "antiderivative.sqrt_weight").col(0);
   pre.integration = b.get_d(p + "integration");
   pre.anchor_coords = b.get_cd(p + "anchor_coords");
@@ -80,10 +80,10 @@ std::string conformal_precompute_mismatch(const Blob& b, const std::string& p, i
   if (method != static_cast<int>(AntiderivativeMethod::derivative_fit) &&
       method != static_cast<int>(AntiderivativeMethod::boundary_integral))
     return "entry '" + p + "method' is no antiderivative method";
-  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.qr", -1, s)).empty()) return why;
-  const int64_t qr_rows = b.rows(p + "antiderivative.qr");
-  if (qr_rows != k && qr_rows != k + 1) return "entry '" + p + "antiderivative.qr' has " + std::to_string(qr_rows) + " rows for " + std::to_string(k) + " samples";
-  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.hcoeffs", s, 1)).empty()) return why;
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.q", -1, s)).empty()) return why;
+  const int64_t q_rows = b.rows(p + "antiderivative.q");
+  if (q_rows != k && q_rows != k + 1) return "entry '" + p + "antiderivative.q' has " + std::to_string(q_rows) + " rows for " + std::to_string(k) + " samples";
+  if (!(why = b.mismatch<Eigen::MatrixXcd>(p + "antiderivative.r", s, s)).empty()) return why;
   if (!(why = b.mismatch<Eigen::MatrixXd>(p + "antiderivative.sqrt_weight", k, 1)).empty()) return why;
   if (method == static_cast<int>(AntiderivativeMethod::boundary_integral)) {
     if (k % r != 0) return "entry '" + p + "samples.w' holds no whole number of samples per piece";

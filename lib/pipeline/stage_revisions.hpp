@@ -23,7 +23,9 @@ struct StageId {
 ///      store their refined cage and coefficients.
 ///   3: conformal: the antiderivative's boundary fit weighs every piece equally (not by arc length);
 ///      grading toward the corners the keys change; edge-direction samples in the middle 90% of edges.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 3};
+///   4: conformal: the antiderivative system stores Q's columns and R (entries antiderivative.q, .r)
+///      instead of Householder reflectors.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 4};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.

@@ -3,8 +3,10 @@
 //              Householder QR (ours) beside the SVD of the same Hilbert matrix (the thesis's method:
 //              "up to 15 seconds" with MKL);
 //  frame:      per frame from angles to m = 250,000 mapped points (theta -> Hilbert coordinates at the
-//              samples -> exp -> antiderivative solve -> one complex mat-vec), beside a streaming read
-//              of the coordinate matrix (the memory-bandwidth floor);
+//              samples -> exp -> integration along the boundary -> antiderivative solve -> one complex
+//              mat-vec), each part on its own, beside a streaming read of the coordinate matrix on the
+//              same threads (the memory-bandwidth floor of the product), with CPU times and the load;
+//  coefficients: the angles -> coefficients step alone on a tiny shape (to profile it);
 //  lshape:     the L-shape Dirichlet problem (DESIGN.md section 8) beside P1 finite elements on CGAL
 //              triangulations (Eigen sparse LDLT), accuracy at 0.99+0.99i and time.
 // Prints markdown table rows with medians.
@@ -34,6 +36,45 @@ using cd = std::complex<double>;
 namespace {
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double median(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+/// Medians of wall and process CPU time (all threads) over repeats.
+struct Timing {
+  double wall, cpu;
+};
+template <class F>
+Timing timed(int repeats, F&& f) {
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < repeats; ++r) {
+    const double w0 = now(), c0 = cpu_now();
+    f();
+    cpu.push_back(cpu_now() - c0);
+    wall.push_back(now() - w0);
+  }
+  return {median(wall), median(cpu)};
+}
+
+/// The 1-minute load average (the machine is shared: a loaded run's wall times are inflated).
+std::string load_average() {
+  double l = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = -1;
+    std::fclose(f);
+  }
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", l);
+  return b;
+}
 
 template <class F>
 double median_time(int repeats, F&& f) {
@@ -207,8 +248,9 @@ int main(int argc, char** argv) {
                 static_cast<long>(A.rows()), static_cast<long>(A.cols()), t_svd, t_qr, t_svd / t_qr);
   }
 
-  if (want("frame")) {
-    const long m = 250000;
+  if (want("frame") || want("coefficients")) {
+    // "coefficients": the angles -> coefficients step alone, on a tiny shape (for a profiler)
+    const long m = want("frame") ? 250000 : 16;
     const Eigen::VectorXcd pts = inside_points(cage, m);
     const double t0 = now();
     const ConformalPrecompute pre = build_conformal(cage, singular, opt, pts, cage.z.mean());
@@ -220,22 +262,55 @@ int main(int argc, char** argv) {
     pl.target = cage.z.mean();
     int frame = 0;
     Eigen::VectorXcd c, f;
-    const double t_coef = median_time(21, [&] {
-      c = conformal_coefficients(pre, (0.05 * (frame++ % 20)) * theta1, pl);
-    });
-    const double t_frame = median_time(21, [&] {
-      c = conformal_coefficients(pre, (0.05 * (frame++ % 20)) * theta1, pl);
-      f = map_points(pre.coords, c);
-    });
+    double residual = 0;
+    // every frame blends the angles anew, as the pipeline does (4.3.3): all 6 corners change, so the
+    // 12 pieces next to them take the product integration of f' ~ r^gamma
+    const auto coefficients = [&] {
+      // the pipeline asks for the antiderivative fit's residual every frame (a second pass over Q)
+      c = conformal_coefficients(pre, (0.05 * (1 + frame++ % 20)) * theta1, pl, &residual);
+    };
+    const int repeats = want("frame") ? 21 : 201;
+    Timing coef = timed(repeats, coefficients);
+    std::printf("| conformal per frame: angles -> coefficients | s=%d k=%d | %.2f ms | %.2f ms CPU (median); target: a few ms |\n",
+                pre.refined.functions, static_cast<int>(pre.samples.w.size()), 1e3 * coef.wall, 1e3 * coef.cpu);
+    if (!want("frame")) return 0;
+    // The product's floor: a streaming read of the same matrix on the same threads, measured between
+    // the products (interleaved runs, so a load change on the shared machine hits both alike).
+    const double gb = 16.0 * pre.coords.size() / 1e9;
+    std::vector<double> t_product, t_read, t_frame, cpu_frame;
     volatile double sink = 0;
-    const double t_read = median_time(21, [&] { sink = sink + stream_read(pre.coords); });
+    for (int r = 0; r < 21; ++r) {
+      double a = now();
+      f = map_points(pre.coords, c);
+      t_product.push_back(now() - a);
+      a = now();
+      sink = sink + stream_read(pre.coords);
+      t_read.push_back(now() - a);
+      const Timing one = timed(1, [&] {
+        coefficients();
+        f = map_points(pre.coords, c);
+      });
+      t_frame.push_back(one.wall);
+      cpu_frame.push_back(one.cpu);
+    }
+    const double product = median(t_product), read = median(t_read), whole = median(t_frame);
+    set_thread_count(1);
+    const Timing product1 = timed(11, [&] { f = map_points(pre.coords, c); });
+    const Timing read1 = timed(11, [&] { sink = sink + stream_read(pre.coords); });
+    set_thread_count(threads);
     std::printf("| conformal precompute with the shape's coordinates | m=%ld s=%d | %.3f s | %d threads |\n", m,
                 pre.refined.functions, t_pre, threads);
-    std::printf("| conformal per frame: angles -> coefficients | s=%d k=%d | %.4f s | |\n", pre.refined.functions,
-                static_cast<int>(pre.samples.w.size()), t_coef);
-    std::printf("| conformal per frame: angles -> m mapped points | m=%ld s=%d | %.4f s | %d threads; %.2fx a streaming read "
-                "of the coordinates (%.4f s); target under 60 ms |\n",
-                m, pre.refined.functions, t_frame, threads, t_frame / t_read, t_read);
+    std::printf("| conformal per frame: m x s complex product (map_points) | m=%ld s=%d (%.2f GB) | %.2f ms | %d threads, "
+                "%.1f GB/s; %.2fx the streaming-read floor of the same matrix (%.2f ms, %.1f GB/s) |\n",
+                m, pre.refined.functions, gb, 1e3 * product, threads, gb / product, product / read, 1e3 * read, gb / read);
+    std::printf("| conformal per frame: m x s complex product, 1 thread | m=%ld s=%d | %.2f ms | %.2fx the 1-thread "
+                "streaming read (%.2f ms); 2 threads are %.2fx faster |\n",
+                m, pre.refined.functions, 1e3 * product1.wall, product1.wall / read1.wall, 1e3 * read1.wall,
+                product1.wall / product);
+    std::printf("| conformal per frame: angles -> m mapped points | m=%ld s=%d | %.2f ms | %d threads, %.2f ms CPU; "
+                "floor = coefficients + streaming read = %.2f ms (%.2fx it); target under 60 ms; load average %s |\n",
+                m, pre.refined.functions, 1e3 * whole, threads, 1e3 * median(cpu_frame), 1e3 * (coef.wall + read),
+                whole / (coef.wall + read), load_average().c_str());
   }
 
   if (want("lshape")) {
