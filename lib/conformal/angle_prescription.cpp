@@ -113,4 +113,21 @@ std::vector<int> changed_corners(const Cage& cage, const Eigen::VectorXi& singul
   return corners;
 }
 
+std::vector<double> vanishing_exponents(const Cage& cage, const Eigen::VectorXi& singular,
+                                        const std::vector<Eigen::VectorXd>& keys, double threshold) {
+  const long n = cage.z.size();
+  std::vector<double> gamma(static_cast<size_t>(n), 0.0);
+  for (long i = 0; i < singular.size(); ++i) {
+    const long v = singular[i];
+    const cd in = cage.z[v] - cage.z[(v + n - 1) % n], out = cage.z[(v + 1) % n] - cage.z[v];
+    const double alpha = M_PI - std::arg(out / in);
+    for (const Eigen::VectorXd& th : keys)
+      if (th.size() == 2 * singular.size())
+        gamma[static_cast<size_t>(v)] = std::max(gamma[static_cast<size_t>(v)], -(th[2 * i + 1] - th[2 * i]) / alpha);
+  }
+  for (double& g : gamma)
+    if (!(g > threshold)) g = 0;
+  return gamma;
+}
+
 }  // namespace deform

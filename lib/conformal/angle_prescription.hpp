@@ -67,4 +67,19 @@ Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& 
 std::vector<int> changed_corners(const Cage& cage, const Eigen::VectorXi& singular,
                                  const std::vector<Eigen::VectorXd>& keys, double threshold = 0.1);
 
+/// Per cage vertex, the largest exponent gamma > 0 of f' ~ r^gamma that some key gives there: the
+/// corners a key opens (a bar corner flattened onto a triangle's side: gamma = 1.43), where f'
+/// vanishes and its direction, the image edge's, is only as good as the fit relative to |f'|
+/// (RefineOptions::vanishing, build_conformal). In-between frames blend theta, so their exponents
+/// lie between the keys' (4.3.3).
+///
+/// @param cage      n vertices, counter-clockwise
+/// @param singular  p singular vertex indices (ascending)
+/// @param keys      per key, 2p angles
+/// @param threshold smallest exponent counted (as changed_corners: the sinusoid's vertices of the bar
+///                  reach 0.055, and weighing all of them up costs the other edges accuracy)
+/// @return          n exponents, 0 where f' does not vanish by more than r^threshold in any key
+std::vector<double> vanishing_exponents(const Cage& cage, const Eigen::VectorXi& singular,
+                                        const std::vector<Eigen::VectorXd>& keys, double threshold = 0.1);
+
 }  // namespace deform

@@ -32,6 +32,10 @@ struct RefineOptions {
   /// the boundary turns by more than 15 degrees. A caller that knows where the map is singular (a
   /// target cage: the corners whose angle the keys change) grades only there, keeping s small.
   std::vector<int> corners;
+  /// conformal maps: per cage vertex, the exponent gamma > 0 of f' ~ r^gamma where a key makes f'
+  /// vanish (vanishing_exponents); the antiderivative's fit weighs its samples near such a corner up
+  /// (build_conformal). Empty or 0: none.
+  std::vector<double> vanishing;
 };
 
 /// The refined cage and its basis layout.

@@ -45,6 +45,8 @@ void hash_refine_options(const RefineOptions& opt, ContentHash& key) {
   key.add(static_cast<int64_t>(opt.max_functions));
   key.add(static_cast<int64_t>(opt.corners.size()));
   for (int v : opt.corners) key.add(static_cast<int64_t>(v));
+  key.add(static_cast<int64_t>(opt.vanishing.size()));
+  for (double g : opt.vanishing) key.add(g);
 }
 
 double max_functions(const RefineOptions& opt, int n, int p) {

@@ -170,6 +170,8 @@ class ConformalMethod : public PlanarMethod {
                                    hk.paths.empty() ? "/keys" : hk.paths.front()));
       }
     }
+    // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
+    opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
   }
 
   double coordinate_columns() const override {

@@ -24,7 +24,8 @@ struct StageId {
 ///   3: conformal: the antiderivative's boundary fit weighs every piece equally (not by arc length);
 ///      grading toward the corners the keys change; edge-direction samples in the middle 90% of edges.
 ///   4: conformal: the antiderivative system stores Q's columns and R (entries antiderivative.q, .r)
-///      instead of Householder reflectors.
+///      instead of Householder reflectors; its fit weighs up the samples near corners a key opens
+///      (f' vanishes there: RefineOptions::vanishing).
 inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 4};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).

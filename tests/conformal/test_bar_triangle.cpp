@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "conformal/angle_prescription.hpp"
 #include "conformal/boundary_quadrature.hpp"
@@ -74,6 +75,16 @@ TEST_CASE("bar to triangle (Figure 4.9): straight image edges with the prescribe
   opt.levels = 8;
   opt.corners = changed_corners(cage, all, {Eigen::VectorXd::Zero(2 * n), key});
   CHECK(opt.corners == std::vector<int>{0, 8, 16, 17, 33});
+  // The two corners the key opens (f' ~ r^1.43 and r^0.70 vanishes there): the antiderivative's fit
+  // weighs their neighbourhoods up, as the conformal method does (BAR_UNWEIGHTED=1 leaves it out, to
+  // see the test fail: 77 degrees on edge 0).
+  if (!std::getenv("BAR_UNWEIGHTED")) opt.vanishing = vanishing_exponents(cage, all, {Eigen::VectorXd::Zero(2 * n), key});
+  {
+    std::vector<int> opened;
+    for (long v = 0; v < n; ++v)
+      if (opt.vanishing.size() == size_t(n) && opt.vanishing[v] > 0.1) opened.push_back(static_cast<int>(v));
+    if (!std::getenv("BAR_UNWEIGHTED")) CHECK(opened == std::vector<int>{0, 16});
+  }
   // Edge points away from the ends (5% of the edge each side: within it, at the two flattened
   // corners, f' vanishes like r^1.43 and its direction is that of the fit's error, not of theta;
   // the positions there are checked below), and interior points.
@@ -93,10 +104,9 @@ TEST_CASE("bar to triangle (Figure 4.9): straight image edges with the prescribe
   const Eigen::MatrixXcd D_edge = generalized_cauchy_d1(pre.refined, edge);
   const Eigen::MatrixXcd D_inner = generalized_cauchy_d1(pre.refined, inner);
   // The bar's top corners 0 and 16 become straight points of the triangle's sides: f' vanishes
-  // there (gamma = 1.43 and 0.70), and on the edges into them its direction near the corner is the
-  // fit's error (edge 0, 26 px long: 77 degrees at 5% of it from the corner in the last frame); their
-  // straightness is checked by position instead, as for every edge.
-  const auto touches_flattened = [&](long e) { return e == 33 || e == 0 || e == 15 || e == 16; };
+  // there (gamma = 1.43 and 0.70). Without the fit's weights toward them, its direction on the edges
+  // into them near the corner is the fit's error (edge 0, 26 px long: 77 degrees at 5% of it from the
+  // corner in the last frame); with them, every edge is checked alike.
   double worst_direction = 0, worst_offset = 0, min_modulus = 1e300;
   for (int frame = 1; frame <= 8; ++frame) {
     const double mu = (frame - 1) / 7.0;
@@ -125,11 +135,10 @@ TEST_CASE("bar to triangle (Figure 4.9): straight image edges with the prescribe
     }
     const double modulus = std::min((D_inner * c).cwiseAbs().minCoeff(), fp.cwiseAbs().minCoeff());
     double frame_direction = 0;
-    for (long e = 0; e < n; ++e)
-      if (!touches_flattened(e)) frame_direction = std::max(frame_direction, deviation[e] * 180 / kPi);
+    for (long e = 0; e < n; ++e) frame_direction = std::max(frame_direction, deviation[e] * 180 / kPi);
     const double frame_offset = *std::max_element(offset.begin(), offset.end());
     std::printf("bar to triangle frame %d: max edge direction deviation %.3g deg, max offset from the line %.3g of the"
-                " edge, min |f'| %.3g (edges not into the flattened corners 0, 16)\n", frame, frame_direction,
+                " edge, min |f'| %.3g (all 34 edges)\n", frame, frame_direction,
                 frame_offset, modulus);
     if (frame == 8) {
       std::printf("  per edge (deg):");
@@ -145,14 +154,16 @@ TEST_CASE("bar to triangle (Figure 4.9): straight image edges with the prescribe
     min_modulus = std::min(min_modulus, modulus);
   }
   // Tolerances from what the discretisation reaches (136 uniform pieces, 8 graded levels at the
-  // five corners, s = 474): the direction of f' is within 0.83 degrees of theta on every other edge
-  // in the last frame (the worst, next to the apex and the flattened corners; 0.1 degrees along the
-  // base), and no mapped edge point is farther than 0.8% of its edge's length from the prescribed
-  // line. Without the corner-aware quadrature of f' and the equal-weight fit (conformal_map.cpp), the
-  // same refinement gave 4.1 degrees and a point 30% of its edge off the line; the configs' former
-  // 136 uniform pieces, 8 folds. min |f'| > 0 at interior and edge points.
+  // five corners, s = 474): the direction of f' is within 0.76 degrees of theta on every edge in
+  // every frame, the four into the flattened corners included (the worst, edge 14 next to corner 16
+  // and edge 0 into corner 0 in the last frame; 0.1 degrees along the base), and no mapped edge point
+  // is farther than 0.61% of its edge's length from the prescribed line. Without the fit's weights
+  // toward the opened corners (BAR_UNWEIGHTED=1), edge 0 is 77 degrees off 5% of it from corner 0;
+  // without the corner-aware quadrature of f' and the equal-weight fit (conformal_map.cpp) the other
+  // edges reached 4.1 degrees and a point 30% of its edge off the line; the configs' former 136
+  // uniform pieces, 8 folds. min |f'| > 0 at interior and edge points.
   CHECK(worst_direction < 1.0);
-  CHECK(worst_offset < 1e-2);
+  CHECK(worst_offset < 8e-3);
   CHECK(min_modulus > 0);
 }
 
