@@ -304,8 +304,8 @@ int main(int argc, char** argv) {
                 "%.1f GB/s; %.2fx the streaming-read floor of the same matrix (%.2f ms, %.1f GB/s) |\n",
                 m, pre.refined.functions, gb, 1e3 * product, threads, gb / product, product / read, 1e3 * read, gb / read);
     std::printf("| conformal per frame: m x s complex product, 1 thread | m=%ld s=%d | %.2f ms | %.2fx the 1-thread "
-                "streaming read (%.2f ms); 2 threads are %.2fx faster |\n",
-                m, pre.refined.functions, 1e3 * product1.wall, product1.wall / read1.wall, 1e3 * read1.wall,
+                "streaming read (%.2f ms); speed-up of %d threads over 1: %.2fx |\n",
+                m, pre.refined.functions, 1e3 * product1.wall, product1.wall / read1.wall, 1e3 * read1.wall, threads,
                 product1.wall / product);
     std::printf("| conformal per frame: angles -> m mapped points | m=%ld s=%d | %.2f ms | %d threads, %.2f ms CPU; "
                 "floor = coefficients + streaming read = %.2f ms (%.2fx it); target under 60 ms; load average %s |\n",
