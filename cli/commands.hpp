@@ -35,6 +35,11 @@ int plan_command(const std::string& job_file, PlanOptions options, bool json);
 /// `deform report merge -o OUT REPORT...`: per-chunk reports combined into one.
 int report_merge_command(const std::string& output, const std::vector<std::string>& inputs);
 
+/// Back the heap's large blocks with transparent huge pages where the kernel offers them (one
+/// fault per 2 MB instead of per 4 KB; cli/huge_page_heap.cpp says why). Call at the start of
+/// main(); harmless where THP is off. Outputs do not depend on it.
+void use_huge_page_heap();
+
 /// Block SIGTERM/SIGINT in every thread and handle them on one thread: remove the temporaries being
 /// written, exit 128 + signal. Call first in main(), before any thread starts.
 void install_stop_signals();

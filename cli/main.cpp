@@ -30,6 +30,7 @@ int with_stdout_checked(int code) {
 
 int main(int argc, char** argv) {
   cli::install_stop_signals();
+  cli::use_huge_page_heap();
   CLI::App app{"deform: detail-preserving shape deformation (Weber 2010) as a batch pipeline.\n"
                "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed (if all did: their code),\n"
                "128+N stopped by signal N (143 SIGTERM, 130 SIGINT; temporaries removed);\n"

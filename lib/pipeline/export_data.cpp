@@ -15,7 +15,7 @@ namespace deform {
 
 void export_weights(const Job& job, StageCache& cache, const std::string& path) {
   if (job.kind != "skeletal") throw JobError(job.file, "/kind", "weights exist for skeletal jobs only");
-  write_dmat(path, skeletal_precompute(job, cache).fields.W);
+  write_dmat(path, skeletal_precompute(job, cache).fields->W);
 }
 
 void export_coordinate_function(const Job& job, int function, int resolution, const std::string& path) {

@@ -292,7 +292,7 @@ void export_anchors(const Job& job, StageCache& cache, const std::string& path) 
     throw JobError(job.file, "/method", "export anchors: anchors belong to the context method (examples, thesis 2.4); "
                                         "this job's method is '" + (job.kind == "skeletal" ? job.skeletal.method : job.kind) + "'");
   const SkeletalPrecompute pre = skeletal_precompute(job, cache);
-  const SkeletalDeformer rig(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W, pre.options, pre.source);
+  const SkeletalDeformer rig(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields, pre.options, pre.source);
   const ContextAnchors a = context_anchors(job, pre, rig, cache);
   nlohmann::json j;
   j["faces"] = a.faces;

@@ -61,7 +61,7 @@ struct ContextRuntime {
 
 SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompute& pre, StageCache& cache, Stage last) {
   auto rt = std::make_shared<ContextRuntime>();
-  rt->rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
+  rt->rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields,
                                                      pre.options, pre.source);
   SkeletalMethodUnit unit;
   unit.summary["factor_nonzeros"] = rt->rig->stitcher().factor_nonzeros();
@@ -69,7 +69,7 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   rt->anchors = context_anchors(job, pre, *rt->rig, cache);
   const ContextAnchors& an = rt->anchors;
   // WPSD on the anchors only (section 2.4: the per-frame pose-space work is on anchors).
-  const Eigen::MatrixXd H = face_averages(pre.in.rest.F, pre.fields.W);
+  const Eigen::MatrixXd H = face_averages(pre.in.rest.F, pre.fields->W);
   Eigen::MatrixXd Ha(static_cast<Eigen::Index>(an.faces.size()), H.cols());
   for (size_t i = 0; i < an.faces.size(); ++i) Ha.row(static_cast<Eigen::Index>(i)) = H.row(an.faces[i]);
   rt->wpsd = wpsd_model(joint_influences(Ha, pre.in.skeleton.bone_parent), an.poses);

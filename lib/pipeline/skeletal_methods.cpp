@@ -27,7 +27,7 @@ SkeletalMethodUnit prepare_poisson(const Job&, const SkeletalPrecompute& pre, St
 
 /// LBS and DQS use the untruncated vertex weights only: no Poisson factor, no face fields.
 SkeletalMethodUnit prepare_blend(const SkeletalPrecompute& pre, bool dual_quaternion) {
-  auto weights = std::make_shared<const SparseWeights>(truncate_weights(pre.fields.W, 1.0));
+  auto weights = std::make_shared<const SparseWeights>(truncate_weights(pre.fields->W, 1.0));
   const Eigen::MatrixXd* V = &pre.in.rest.V;
   SkeletalMethodUnit unit;
   unit.solve = [weights, V, dual_quaternion](const SkeletalFramePose& pose, nlohmann::json&) {

@@ -70,22 +70,22 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   const Blob blob = cache.get_or_compute(
       kSkeletalFieldsStage, key,
       [&] {
-        pre.fields = influence_fields(pre.in.rest, cotangent_laplacian(pre.in.rest, pre.source), pre.in.handles,
-                                      bones, pre.source);
+        pre.fields = std::make_shared<const InfluenceFields>(influence_fields(
+            pre.in.rest, cotangent_laplacian(pre.in.rest, pre.source), pre.in.handles, bones, pre.source));
         solved = true;
         Blob b;
-        b.put("W", pre.fields.W);
+        b.put("W", pre.fields->W);
         return b;
       },
       [&](const Blob& b) { return b.mismatch<Eigen::MatrixXd>("W", vertices, bones); });
   if (!solved) {
-    // One copy, from the mapped entry into the fields (each fresh page is a costly fault here).
+    // One copy, from the mapped entry into the fields that every rig then shares.
     const auto W = blob.view<Eigen::MatrixXd>("W");
     if (W.rows() != pre.in.rest.V.rows() || W.cols() != bones)
       throw InputError(pre.source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
                                        std::to_string(W.cols()) + "; the rig needs " +
                                        std::to_string(pre.in.rest.V.rows()) + " by " + std::to_string(bones));
-    pre.fields = fields_from_cache(W, pre.in.handles, bones);
+    pre.fields = std::make_shared<const InfluenceFields>(fields_from_cache(W, pre.in.handles, bones));
   }
   if (s.root >= 0) {
     if (!(pre.in.handles.array() == s.root).any())
@@ -114,9 +114,9 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
   out.summary["cutoff"] = s.cutoff;
   out.summary["precompute_ms"] = pre->precompute_ms + ms_since(t0);
   for (auto it = unit->summary.begin(); it != unit->summary.end(); ++it) out.summary[it.key()] = it.value();
-  out.summary["bones_without_handle"] = pre->fields.bones_without_handle;
-  if (!pre->fields.bones_without_handle.empty())
-    log_info("note: " + std::to_string(pre->fields.bones_without_handle.size()) +
+  out.summary["bones_without_handle"] = pre->fields->bones_without_handle;
+  if (!pre->fields->bones_without_handle.empty())
+    log_info("note: " + std::to_string(pre->fields->bones_without_handle.size()) +
              " bones have no handle and get zero influence (listed in the report)");
   if (last != Stage::kSolve) return out;
   const Job* jp = &job;

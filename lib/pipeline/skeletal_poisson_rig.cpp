@@ -1,6 +1,7 @@
 #include "pipeline/skeletal_poisson_rig.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -8,31 +9,27 @@
 namespace deform {
 namespace {
 
-Eigen::MatrixXi int_column(const int* data, long size) {
-  return Eigen::Map<const Eigen::MatrixXi>(data, size, 1);
-}
-Eigen::MatrixXd double_column(const double* data, long size) {
-  return Eigen::Map<const Eigen::MatrixXd>(data, size, 1);
-}
+Eigen::MatrixXi int_column(const ArrayView<int>& a) { return Eigen::Map<const Eigen::MatrixXi>(a.data, a.size, 1); }
+Eigen::MatrixXd double_column(const ArrayView<double>& a) { return Eigen::Map<const Eigen::MatrixXd>(a.data, a.size, 1); }
 
-void put_block(Blob& b, const std::string& name, const Eigen::SparseMatrix<double, Eigen::RowMajor>& M) {
+void put_block(Blob& b, const std::string& name, const SparseRowView& M) {
   Eigen::MatrixXi shape(1, 2);
-  shape << static_cast<int>(M.rows()), static_cast<int>(M.cols());
+  shape << static_cast<int>(M.rows), static_cast<int>(M.cols);
   b.put(name + "_shape", shape);
-  b.put(name + "_outer", int_column(M.outerIndexPtr(), M.rows() + 1));
-  b.put(name + "_inner", int_column(M.innerIndexPtr(), M.nonZeros()));
-  b.put(name + "_value", double_column(M.valuePtr(), M.nonZeros()));
+  b.put(name + "_outer", int_column(M.outer));
+  b.put(name + "_inner", int_column(M.inner));
+  b.put(name + "_value", double_column(M.value));
 }
 
-Blob factor_blob(const PoissonFactor& f) {
+Blob factor_blob(const PoissonFactorView& f) {
   Blob b;
   put_block(b, "Lff", f.Lff);
   put_block(b, "Lfp", f.Lfp);
-  b.put("perm", Eigen::MatrixXi(f.perm));
-  b.put("lcol", Eigen::MatrixXi(f.lcol));
-  b.put("lrow", Eigen::MatrixXi(f.lrow));
-  b.put("lval", Eigen::MatrixXd(f.lval));
-  b.put("dinv", Eigen::MatrixXd(f.dinv));
+  b.put("perm", int_column(f.perm));
+  b.put("lcol", int_column(f.lcol));
+  b.put("lrow", int_column(f.lrow));
+  b.put("lval", double_column(f.lval));
+  b.put("dinv", double_column(f.dinv));
   return b;
 }
 
@@ -41,42 +38,39 @@ void require(const std::string& misfit) {
   if (!misfit.empty()) throw RuntimeFailure(misfit);
 }
 
-/// One copy from the mapped entry (a view) into the matrix the stitcher keeps. Index ranges and
-/// values are the stitcher's checks; here only what the copy itself needs (consistent lengths).
-Eigen::SparseMatrix<double, Eigen::RowMajor> load_block(const Blob& b, const std::string& name) {
+template <typename Stored>
+ArrayView<typename Stored::Scalar> column_view(const Blob& b, const std::string& name, int64_t rows = -1) {
+  require(b.mismatch<Stored>(name, rows, 1));
+  const auto m = b.view<Stored>(name);
+  return {m.data(), static_cast<long>(m.rows())};
+}
+
+/// A view into the mapped entry (no copy). Index ranges and values are the stitcher's checks; here
+/// only the layout (types, consistent lengths).
+SparseRowView view_block(const Blob& b, const std::string& name) {
   require(b.mismatch<Eigen::MatrixXi>(name + "_shape", 1, 2));
   const auto shape = b.view<Eigen::MatrixXi>(name + "_shape");
-  const long rows = shape(0, 0), cols = shape(0, 1);
-  if (rows < 0 || cols < 0) throw RuntimeFailure("entry '" + name + "_shape' is negative");
-  require(b.mismatch<Eigen::MatrixXi>(name + "_outer", rows + 1, 1));
-  require(b.mismatch<Eigen::MatrixXi>(name + "_inner", -1, 1));
-  require(b.mismatch<Eigen::MatrixXd>(name + "_value", b.rows(name + "_inner"), 1));
-  const auto outer = b.view<Eigen::MatrixXi>(name + "_outer");
-  const auto inner = b.view<Eigen::MatrixXi>(name + "_inner");
-  const auto value = b.view<Eigen::MatrixXd>(name + "_value");
-  Eigen::SparseMatrix<double, Eigen::RowMajor> M(rows, cols);
-  M.resizeNonZeros(inner.rows());
-  std::copy(outer.data(), outer.data() + outer.size(), M.outerIndexPtr());
-  std::copy(inner.data(), inner.data() + inner.size(), M.innerIndexPtr());
-  std::copy(value.data(), value.data() + value.size(), M.valuePtr());
+  SparseRowView M;
+  M.rows = shape(0, 0);
+  M.cols = shape(0, 1);
+  if (M.rows < 0 || M.cols < 0) throw RuntimeFailure("entry '" + name + "_shape' is negative");
+  M.outer = column_view<Eigen::MatrixXi>(b, name + "_outer", M.rows + 1);
+  M.inner = column_view<Eigen::MatrixXi>(b, name + "_inner");
+  M.value = column_view<Eigen::MatrixXd>(b, name + "_value", M.inner.size);
   return M;
 }
 
-template <typename Vector, typename Stored>
-Vector load_column(const Blob& b, const std::string& name) {
-  require(b.mismatch<Stored>(name, -1, 1));
-  return b.view<Stored>(name).col(0);
-}
-
-PoissonFactor load_factor(const Blob& b) {
-  PoissonFactor f;
-  f.Lff = load_block(b, "Lff");
-  f.Lfp = load_block(b, "Lfp");
-  f.perm = load_column<Eigen::VectorXi, Eigen::MatrixXi>(b, "perm");
-  f.lcol = load_column<Eigen::VectorXi, Eigen::MatrixXi>(b, "lcol");
-  f.lrow = load_column<Eigen::VectorXi, Eigen::MatrixXi>(b, "lrow");
-  f.lval = load_column<Eigen::VectorXd, Eigen::MatrixXd>(b, "lval");
-  f.dinv = load_column<Eigen::VectorXd, Eigen::MatrixXd>(b, "dinv");
+/// The factor as views into the entry, which the views keep alive (a Blob copy shares its mapping).
+PoissonFactorView view_factor(const Blob& b) {
+  PoissonFactorView f;
+  f.Lff = view_block(b, "Lff");
+  f.Lfp = view_block(b, "Lfp");
+  f.perm = column_view<Eigen::MatrixXi>(b, "perm");
+  f.lcol = column_view<Eigen::MatrixXi>(b, "lcol");
+  f.lrow = column_view<Eigen::MatrixXi>(b, "lrow");
+  f.lval = column_view<Eigen::MatrixXd>(b, "lval");
+  f.dinv = column_view<Eigen::MatrixXd>(b, "dinv");
+  f.owner = std::make_shared<const Blob>(b);
   return f;
 }
 
@@ -97,7 +91,7 @@ std::shared_ptr<const SkeletalDeformer> skeletal_poisson_rig(const SkeletalPreco
       [&] {
         // Progress lines while factoring (minutes at 2M vertices; docs/PERFORMANCE.md).
         const Heartbeat alive("skeletal Poisson factorization, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
-        rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
+        rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields,
                                                        pre.options, pre.source);
         return factor_blob(rig->stitcher().factor());
       },
@@ -106,8 +100,8 @@ std::shared_ptr<const SkeletalDeformer> skeletal_poisson_rig(const SkeletalPreco
       // (InputError) propagates as from a fresh factorization.
       [&](const Blob& b) -> std::string {
         try {
-          rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields.W,
-                                                         load_factor(b), pre.options, pre.source);
+          rig = std::make_shared<const SkeletalDeformer>(pre.in.rest, pre.in.skeleton, pre.in.handles, pre.fields,
+                                                         view_factor(b), pre.options, pre.source);
           return "";
         } catch (const RuntimeFailure& e) {
           rig.reset();

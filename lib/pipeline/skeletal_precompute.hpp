@@ -13,7 +13,8 @@ namespace deform {
 
 struct SkeletalPrecompute {
   SkeletalInputs in;
-  InfluenceFields fields;  ///< W: #V by #B vertex fields, bones without handle
+  /// W: #V by #B vertex fields, bones without handle; shared with the rigs built on it (no copy of W)
+  std::shared_ptr<const InfluenceFields> fields;
   SkinningOptions options; ///< cut-off, pin mode, requested root bone
   int root_bone = -1;      ///< the bone the Poisson pins follow (validated)
   std::string source;      ///< name for error messages about the handles

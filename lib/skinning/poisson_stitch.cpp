@@ -1,6 +1,7 @@
 #include "skinning/poisson_stitch.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -19,6 +20,10 @@ PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<
 }
 
 PoissonStitcher::PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins,
+                                 PinMode mode, const std::string& source)
+    : PoissonStitcher(rest, view_of(std::make_shared<const PoissonFactor>(std::move(factor))), pins, mode, source) {}
+
+PoissonStitcher::PoissonStitcher(const TriMesh& rest, PoissonFactorView factor, const std::vector<int>& pins,
                                  PinMode mode, const std::string& source)
     : rest_V_(rest.V), F_(rest.F), pins_(pins), mode_(mode), f_(std::move(factor)) {
   set_up(rest, source);
@@ -102,14 +107,16 @@ void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L) {
       else
         tfp.emplace_back(free_index_[i], fixed_index[j], it.value());
     }
-  f_.Lff.resize(nfree_, nfree_);
-  f_.Lff.setFromTriplets(tff.begin(), tff.end());
-  f_.Lfp.resize(nfree_, static_cast<int>(fixed_.size()));
-  f_.Lfp.setFromTriplets(tfp.begin(), tfp.end());
+  auto owned = std::make_shared<PoissonFactor>();
+  PoissonFactor& f = *owned;
+  f.Lff.resize(nfree_, nfree_);
+  f.Lff.setFromTriplets(tff.begin(), tff.end());
+  f.Lfp.resize(nfree_, static_cast<int>(fixed_.size()));
+  f.Lfp.setFromTriplets(tfp.begin(), tfp.end());
 
-  f_.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
+  f.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
   if (nfree_ > 0) {
-    Eigen::SparseMatrix<double> A = f_.Lff;  // column-major copy for the factorization
+    Eigen::SparseMatrix<double> A = f.Lff;  // column-major copy for the factorization
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
     if (ldlt.info() != Eigen::Success)
       throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored");
@@ -126,32 +133,53 @@ void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L) {
         }
       lcol[j + 1] = static_cast<int>(lrow.size());
     }
-    f_.lcol = Eigen::Map<const Eigen::VectorXi>(lcol.data(), static_cast<Eigen::Index>(lcol.size()));
-    f_.lrow = Eigen::Map<const Eigen::VectorXi>(lrow.data(), static_cast<Eigen::Index>(lrow.size()));
-    f_.lval = Eigen::Map<const Eigen::VectorXd>(lval.data(), static_cast<Eigen::Index>(lval.size()));
+    f.lcol = Eigen::Map<const Eigen::VectorXi>(lcol.data(), static_cast<Eigen::Index>(lcol.size()));
+    f.lrow = Eigen::Map<const Eigen::VectorXi>(lrow.data(), static_cast<Eigen::Index>(lrow.size()));
+    f.lval = Eigen::Map<const Eigen::VectorXd>(lval.data(), static_cast<Eigen::Index>(lval.size()));
     const Eigen::VectorXd D = ldlt.vectorD();  // returns a copy: once, not per entry
-    f_.dinv.resize(nfree_);
-    for (int j = 0; j < nfree_; ++j) f_.dinv(j) = 1.0 / D(j);
-    f_.perm.resize(nfree_);
+    f.dinv.resize(nfree_);
+    for (int j = 0; j < nfree_; ++j) f.dinv(j) = 1.0 / D(j);
+    f.perm.resize(nfree_);
     if (ldlt.permutationP().size() == nfree_)
-      for (int i = 0; i < nfree_; ++i) f_.perm(i) = ldlt.permutationP().indices()(i);
+      for (int i = 0; i < nfree_; ++i) f.perm(i) = ldlt.permutationP().indices()(i);
     else
-      for (int i = 0; i < nfree_; ++i) f_.perm(i) = i;
+      for (int i = 0; i < nfree_; ++i) f.perm(i) = i;
   }
+  f.Lff.makeCompressed();
+  f.Lfp.makeCompressed();
+  f_ = view_of(std::move(owned));
 }
 
 namespace {
+template <typename T>
+ArrayView<T> view_of_vector(const Eigen::Matrix<T, Eigen::Dynamic, 1>& v) {
+  return {v.data(), static_cast<long>(v.size())};
+}
+SparseRowView view_of_block(const Eigen::SparseMatrix<double, Eigen::RowMajor>& M) {
+  // Compressed (setFromTriplets, makeCompressed): outer has rows+1 starts, no gaps.
+  return {M.rows(), M.cols(), {M.outerIndexPtr(), M.rows() + 1}, {M.innerIndexPtr(), M.nonZeros()},
+          {M.valuePtr(), M.nonZeros()}};
+}
+Eigen::SparseMatrix<double, Eigen::RowMajor> copy_of_block(const SparseRowView& v) {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> M(v.rows, v.cols);
+  M.resizeNonZeros(v.inner.size);
+  std::copy(v.outer.data, v.outer.data + v.outer.size, M.outerIndexPtr());
+  std::copy(v.inner.data, v.inner.data + v.inner.size, M.innerIndexPtr());
+  std::copy(v.value.data, v.value.data + v.value.size, M.valuePtr());
+  return M;
+}
+
 /// Why a compressed-row block does not fit rows by cols, or "".
-std::string block_misfit(const char* name, const Eigen::SparseMatrix<double, Eigen::RowMajor>& M, long rows, long cols) {
+std::string block_misfit(const char* name, const SparseRowView& M, long rows, long cols) {
   const std::string n(name);
-  if (M.rows() != rows || M.cols() != cols)
-    return n + " is " + std::to_string(M.rows()) + " x " + std::to_string(M.cols()) + ", expected " +
+  if (M.rows != rows || M.cols != cols)
+    return n + " is " + std::to_string(M.rows) + " x " + std::to_string(M.cols) + ", expected " +
            std::to_string(rows) + " x " + std::to_string(cols);
-  if (!M.isCompressed()) return n + " is not compressed";
-  const int* outer = M.outerIndexPtr();
-  const int* inner = M.innerIndexPtr();
-  const double* value = M.valuePtr();
-  if (outer[0] != 0 || outer[rows] != M.nonZeros()) return n + " has inconsistent row starts";
+  if (M.outer.size != rows + 1 || M.value.size != M.inner.size) return n + " has inconsistent array lengths";
+  const int* outer = M.outer.data;
+  const int* inner = M.inner.data;
+  const double* value = M.value.data;
+  if (outer[0] != 0 || outer[rows] != M.inner.size) return n + " has inconsistent row starts";
   for (long r = 0; r < rows; ++r) {
     if (outer[r + 1] < outer[r]) return n + " has decreasing row starts";
     for (int p = outer[r]; p < outer[r + 1]; ++p) {
@@ -163,28 +191,54 @@ std::string block_misfit(const char* name, const Eigen::SparseMatrix<double, Eig
 }
 }  // namespace
 
+PoissonFactorView view_of(std::shared_ptr<const PoissonFactor> factor) {
+  const PoissonFactor& f = *factor;
+  PoissonFactorView v;
+  v.Lff = view_of_block(f.Lff);
+  v.Lfp = view_of_block(f.Lfp);
+  v.perm = view_of_vector(f.perm);
+  v.lcol = view_of_vector(f.lcol);
+  v.lrow = view_of_vector(f.lrow);
+  v.lval = view_of_vector(f.lval);
+  v.dinv = view_of_vector(f.dinv);
+  v.owner = std::move(factor);
+  return v;
+}
+
+PoissonFactor copy_of(const PoissonFactorView& v) {
+  PoissonFactor f;
+  f.Lff = copy_of_block(v.Lff);
+  f.Lfp = copy_of_block(v.Lfp);
+  f.perm = v.perm.vector();
+  f.lcol = v.lcol.vector();
+  f.lrow = v.lrow.vector();
+  f.lval = v.lval.vector();
+  f.dinv = v.dinv.vector();
+  return f;
+}
+
 std::string PoissonStitcher::factor_misfit() const {
   const long n = nfree_;
   std::string why = block_misfit("L_ff", f_.Lff, n, n);
   if (why.empty()) why = block_misfit("L_fp", f_.Lfp, n, static_cast<long>(fixed_.size()));
   if (!why.empty()) return why;
-  if (f_.perm.size() != n || f_.dinv.size() != n || f_.lcol.size() != n + 1)
+  if (f_.perm.size != n || f_.dinv.size != n || f_.lcol.size != n + 1)
     return "the factor's size does not match " + std::to_string(n) + " free vertices";
   std::vector<char> seen(n, 0);
   for (long i = 0; i < n; ++i) {
-    const int p = f_.perm(i);
+    const int p = f_.perm[i];
     if (p < 0 || p >= n || seen[p]) return "the permutation is not one";
     seen[p] = 1;
   }
-  if (!f_.dinv.allFinite()) return "D holds a non-finite value";
-  const long nnz = f_.lrow.size();
-  if (f_.lval.size() != nnz || f_.lcol(0) != 0 || f_.lcol(n) != nnz) return "the factor's column starts do not match its entries";
+  if (!f_.dinv.vector().allFinite()) return "D holds a non-finite value";
+  const long nnz = f_.lrow.size;
+  if (f_.lval.size != nnz || f_.lcol[0] != 0 || f_.lcol[n] != nnz) return "the factor's column starts do not match its entries";
   for (long j = 0; j < n; ++j) {
-    if (f_.lcol(j + 1) < f_.lcol(j)) return "the factor has decreasing column starts";
-    for (int p = f_.lcol(j); p < f_.lcol(j + 1); ++p)
-      if (f_.lrow(p) <= j || f_.lrow(p) >= n) return "the factor has an entry outside its strictly lower triangle";
+    if (f_.lcol[j + 1] < f_.lcol[j]) return "the factor has decreasing column starts";
+    for (int p = f_.lcol[j]; p < f_.lcol[j + 1]; ++p)
+      if (f_.lrow[p] <= j || f_.lrow[p] >= n) return "the factor has an entry outside its strictly lower triangle";
   }
-  if (!f_.lval.allFinite()) return "the factor holds a non-finite value";
+  if (!f_.lval.vector().allFinite()) return "the factor holds a non-finite value";
   return "";
 }
 
@@ -265,7 +319,7 @@ Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, co
     xp.setZero();
   RowMatrix3 rhs(nfree_, 3);
   for (int k = 0; k < nfree_; ++k) rhs.row(k) = b.row(free_vertex_[k]);
-  if (mode_ == PinMode::kRootHandle) rhs.noalias() -= f_.Lfp * xp;
+  if (mode_ == PinMode::kRootHandle) rhs.noalias() -= f_.Lfp.matrix() * xp;
 
   RowMatrix3 y(nfree_, 3);
   for (int i = 0; i < nfree_; ++i) y.row(f_.perm[i]) = rhs.row(i);
@@ -278,7 +332,8 @@ Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, co
     RowMatrix3 xf(nfree_, 3);
     for (int i = 0; i < nfree_; ++i) xf.row(i) = X.row(free_vertex_[i]);
     const double nb = rhs.norm();
-    stats->relative_residual = nb > 0 ? (f_.Lff * xf - rhs).norm() / nb : (f_.Lff * xf - rhs).norm();
+    const double r = (f_.Lff.matrix() * xf - rhs).norm();
+    stats->relative_residual = nb > 0 ? r / nb : r;
   }
 
   if (mode_ == PinMode::kTranslation) {

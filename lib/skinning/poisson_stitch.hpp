@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,41 @@ struct PoissonFactor {
   Eigen::VectorXd dinv;  ///< nfree: 1 / D
 };
 
+/// A read-only run of `size` values that something else owns (a mapped cache entry, a PoissonFactor).
+template <typename T>
+struct ArrayView {
+  const T* data = nullptr;
+  long size = 0;
+  const T& operator[](long i) const { return data[i]; }
+  Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>> vector() const { return {data, size}; }
+};
+
+/// A read-only compressed-row sparse matrix over arrays that something else owns.
+struct SparseRowView {
+  long rows = 0, cols = 0;
+  ArrayView<int> outer;    ///< rows+1 row starts
+  ArrayView<int> inner;    ///< #nnz column indices
+  ArrayView<double> value; ///< #nnz values
+  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> matrix() const {
+    return {rows, cols, inner.size, outer.data, inner.data, value.data};
+  }
+};
+
+/// The arrays of a PoissonFactor as views, with the owner that keeps them alive: the stitcher solves
+/// from views so that a factor restored from the stage cache is used in place in the mapped entry
+/// (no copy into fresh pages; each fresh page is a costly fault on a farm VM, docs/PERFORMANCE.md).
+struct PoissonFactorView {
+  SparseRowView Lff, Lfp;
+  ArrayView<int> perm, lcol, lrow;
+  ArrayView<double> lval, dinv;
+  std::shared_ptr<const void> owner;  ///< keeps the arrays alive (a PoissonFactor, a mapped blob)
+};
+
+/// Views into `factor`, which the result keeps alive.
+PoissonFactorView view_of(std::shared_ptr<const PoissonFactor> factor);
+/// A copy of the viewed arrays (e.g. to edit a factor in a test).
+PoissonFactor copy_of(const PoissonFactorView& view);
+
 /// The factored Poisson system of one rest mesh and pin set.
 class PoissonStitcher {
  public:
@@ -68,6 +104,11 @@ class PoissonStitcher {
   PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins, PinMode mode,
                   const std::string& source = {});
 
+  /// Same, solving from views into a factor kept alive by `factor.owner` (a mapped cache entry):
+  /// nothing is copied. Checked as above.
+  PoissonStitcher(const TriMesh& rest, PoissonFactorView factor, const std::vector<int>& pins, PinMode mode,
+                  const std::string& source = {});
+
   /// Solve eq. 2.3 for one frame.
   ///
   /// @param S            #F deformation gradients (3x3 each; rotations R(f) for pure skinning,
@@ -93,9 +134,9 @@ class PoissonStitcher {
 
   const std::vector<int>& pins() const { return pins_; }
   PinMode mode() const { return mode_; }
-  long factor_nonzeros() const { return static_cast<long>(f_.lval.size()); }
-  /// The reduced system and its factor, to store (the second constructor restores from it).
-  const PoissonFactor& factor() const { return f_; }
+  long factor_nonzeros() const { return f_.lval.size; }
+  /// The reduced system and its factor, to store (the second and third constructors restore from it).
+  const PoissonFactorView& factor() const { return f_; }
 
  private:
   using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -120,8 +161,9 @@ class PoissonStitcher {
   std::vector<int> fixed_;  // vertices held fixed: all pins, or one per component
   // Reduced system: L_ff (for the residual), L_fp coupling to Dirichlet pins (root-handle mode), and
   // the LDLT factor copied into plain CSC arrays so one pass over L serves all 3 columns (Eigen's
-  // sparse triangular solve walks the factor once per column).
-  PoissonFactor f_;
+  // sparse triangular solve walks the factor once per column). Views: into the stitcher's own
+  // PoissonFactor when it factored, into the cache entry when restored.
+  PoissonFactorView f_;
   // Translation mode: component of each vertex, pins per component.
   Eigen::VectorXi comp_;
   std::vector<std::vector<int>> comp_pins_;  // indices into pins_

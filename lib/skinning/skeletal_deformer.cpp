@@ -16,12 +16,7 @@ int pick_root(const Skeleton& s, const Eigen::VectorXi& handles, int requested, 
     throw InputError(source, "root bone " + std::to_string(requested) + " has no handle vertex to pin");
   return requested;
 }
-InfluenceFields cached_fields(const TriMesh& rest, const Skeleton& s, const Eigen::VectorXi& handles,
-                              const Eigen::MatrixXd& W, const std::string& source) {
-  if (W.rows() != rest.V.rows() || W.cols() != s.bone_count())
-    throw InputError(source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
-                                 std::to_string(W.cols()) + "; the rig needs " + std::to_string(rest.V.rows()) +
-                                 " by " + std::to_string(s.bone_count()));
+InfluenceFields cached_fields(const Skeleton& s, const Eigen::VectorXi& handles, const Eigen::MatrixXd& W) {
   InfluenceFields f;
   f.W = W;
   for (int b = 0; b < s.bone_count(); ++b)
@@ -30,24 +25,40 @@ InfluenceFields cached_fields(const TriMesh& rest, const Skeleton& s, const Eige
   f.max_value = W.size() ? W.maxCoeff() : 0;
   return f;
 }
+/// `fields`, after checking that W fits the mesh and skeleton.
+std::shared_ptr<const InfluenceFields> checked(std::shared_ptr<const InfluenceFields> fields, const TriMesh& rest,
+                                               const Skeleton& s, const std::string& source) {
+  const Eigen::MatrixXd& W = fields->W;
+  if (W.rows() != rest.V.rows() || W.cols() != s.bone_count())
+    throw InputError(source, "cached influence fields are " + std::to_string(W.rows()) + " by " +
+                                 std::to_string(W.cols()) + "; the rig needs " + std::to_string(rest.V.rows()) +
+                                 " by " + std::to_string(s.bone_count()));
+  return fields;
+}
 }  // namespace
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    const Eigen::MatrixXd& W, const SkinningOptions& options, const std::string& source)
+    : SkeletalDeformer(rest, skeleton, handles, std::make_shared<const InfluenceFields>(cached_fields(skeleton, handles, W)),
+                       options, source) {}
+
+SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                                   std::shared_ptr<const InfluenceFields> fields, const SkinningOptions& options,
+                                   const std::string& source)
     : rest_(rest),
       skeleton_(skeleton),
-      fields_(cached_fields(rest, skeleton, handles, W, source)),
-      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      fields_(checked(std::move(fields), rest, skeleton, source)),
+      face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
-                                   const Eigen::MatrixXd& W, PoissonFactor factor, const SkinningOptions& options,
-                                   const std::string& source)
+                                   std::shared_ptr<const InfluenceFields> fields, PoissonFactorView factor,
+                                   const SkinningOptions& options, const std::string& source)
     : rest_(rest),
       skeleton_(skeleton),
-      fields_(cached_fields(rest, skeleton, handles, W, source)),
-      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      fields_(checked(std::move(fields), rest, skeleton, source)),
+      face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, std::move(factor), handle_vertices(handles, root_bone_), options.pin, source) {}
 
@@ -60,8 +71,8 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
                                    const std::string& source)
     : rest_(rest),
       skeleton_(skeleton),
-      fields_(influence_fields(rest, L, handles, skeleton.bone_count(), source)),
-      face_weights_(face_fields(rest.F, fields_.W, options.cutoff)),
+      fields_(std::make_shared<const InfluenceFields>(influence_fields(rest, L, handles, skeleton.bone_count(), source))),
+      face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
       stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source) {}
 
@@ -84,11 +95,11 @@ Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, Poisson
 }
 
 Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms) const {
-  return linear_blend_skinning(rest_.V, truncate_weights(fields_.W, 1.0), transforms);
+  return linear_blend_skinning(rest_.V, truncate_weights(fields_->W, 1.0), transforms);
 }
 
 Eigen::MatrixXd SkeletalDeformer::dual_quaternion(const BoneTransforms& transforms) const {
-  return dual_quaternion_skinning(rest_.V, truncate_weights(fields_.W, 1.0), transforms);
+  return dual_quaternion_skinning(rest_.V, truncate_weights(fields_->W, 1.0), transforms);
 }
 
 }  // namespace deform

@@ -3,6 +3,7 @@
 // mesh (Laplacian, harmonic fields, truncation, Poisson factor), then pose per frame. The fields and
 // the factor can come from a cache instead (the pipeline's stage cache).
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,16 +42,25 @@ class SkeletalDeformer {
   SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                    const Eigen::MatrixXd& W, const SkinningOptions& options = {}, const std::string& source = {});
 
-  /// Same, with the fields and the Poisson factor of an earlier rig of the same inputs (the stage
-  /// cache's): no Laplacian and no factorization.
+  /// Same, sharing fields computed or loaded by the caller (no copy of W).
   ///
-  /// @param W       #V by #B vertex fields
-  /// @param factor  stitcher().factor() of a rig with the same mesh, pins (root bone's handle) and pin mode
+  /// @param fields  fields.W #V by #B vertex fields, kept alive by the rig
+  /// @throws InputError if W's size does not match the mesh and skeleton
+  SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
+                   std::shared_ptr<const InfluenceFields> fields, const SkinningOptions& options = {},
+                   const std::string& source = {});
+
+  /// Same, with the Poisson factor of an earlier rig of the same inputs (the stage cache's, used in
+  /// place): no Laplacian and no factorization.
+  ///
+  /// @param fields  as above
+  /// @param factor  stitcher().factor() of a rig with the same mesh, pins (root bone's handle) and
+  ///                pin mode, or views into its cache entry
   /// @throws InputError as above
   /// @throws RuntimeFailure if `factor` does not fit (PoissonStitcher)
   SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
-                   const Eigen::MatrixXd& W, PoissonFactor factor, const SkinningOptions& options = {},
-                   const std::string& source = {});
+                   std::shared_ptr<const InfluenceFields> fields, PoissonFactorView factor,
+                   const SkinningOptions& options = {}, const std::string& source = {});
 
   /// Per-face blended rotations R(f) of a pose (section 2.3.2), the S of eq. 2.3 without examples.
   ///
@@ -87,7 +97,7 @@ class SkeletalDeformer {
 
   const TriMesh& rest() const { return rest_; }
   const Skeleton& skeleton() const { return skeleton_; }
-  const InfluenceFields& fields() const { return fields_; }  ///< W: #V by #B, bones without handle
+  const InfluenceFields& fields() const { return *fields_; }  ///< W: #V by #B, bones without handle
   const SparseWeights& face_weights() const { return face_weights_; }
   const PoissonStitcher& stitcher() const { return stitcher_; }
   int root_bone() const { return root_bone_; }
@@ -95,7 +105,7 @@ class SkeletalDeformer {
  private:
   TriMesh rest_;
   Skeleton skeleton_;
-  InfluenceFields fields_;
+  std::shared_ptr<const InfluenceFields> fields_;  // shared with the pipeline's precompute
   SparseWeights face_weights_;
   int root_bone_;
   PoissonStitcher stitcher_;

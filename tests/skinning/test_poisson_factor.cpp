@@ -65,12 +65,15 @@ TEST_CASE("a stitcher restored from its factor solves bit for bit as the one tha
   const std::vector<int> pins = {0, 1, 2, 3};
   for (PinMode mode : {PinMode::kRootHandle, PinMode::kTranslation}) {
     const PoissonStitcher fresh(m, L, pins, mode);
-    const PoissonStitcher restored(m, PoissonFactor(fresh.factor()), pins, mode);
+    const PoissonStitcher restored(m, copy_of(fresh.factor()), pins, mode);
+    const PoissonStitcher viewing(m, fresh.factor(), pins, mode);  // views into fresh's arrays, no copy
+    CHECK(viewing.factor().lval.data == fresh.factor().lval.data);
     Eigen::MatrixXd targets(4, 3);
     for (int k = 0; k < 4; ++k) targets.row(k) = m.V.row(pins[k]) + Eigen::RowVector3d(0.1, -0.2, 0.3);
     PoissonStats a, b;
     const Eigen::MatrixXd Xa = fresh.solve(S, targets, &a), Xb = restored.solve(S, targets, &b);
     CHECK(Xa.cwiseNotEqual(Xb).count() == 0);
+    CHECK(viewing.solve(S, targets).cwiseNotEqual(Xa).count() == 0);
     CHECK(a.relative_residual == b.relative_residual);
     CHECK(a.relative_residual < 1e-10);
     CHECK(restored.factor_nonzeros() == fresh.factor_nonzeros());
@@ -82,7 +85,7 @@ TEST_CASE("a factor that does not fit the mesh and pins is refused with the reas
   const auto L = cotangent_laplacian(m);
   const PoissonStitcher fresh(m, L, {0, 1}, PinMode::kRootHandle);
   const auto refused = [&](const std::function<void(PoissonFactor&)>& edit, const std::string& why) {
-    PoissonFactor f = fresh.factor();
+    PoissonFactor f = copy_of(fresh.factor());
     edit(f);
     CHECK_THROWS_WITH(PoissonStitcher(m, std::move(f), {0, 1}, PinMode::kRootHandle), Catch::Contains(why));
   };
@@ -92,9 +95,9 @@ TEST_CASE("a factor that does not fit the mesh and pins is refused with the reas
   refused([](PoissonFactor& f) { f.dinv.conservativeResize(f.dinv.size() - 1); }, "size");
   refused([](PoissonFactor& f) { f.Lff.coeffRef(0, 0) = std::numeric_limits<double>::infinity(); }, "L_ff");
   // Another pin set has another number of free vertices: its factor does not fit.
-  CHECK_THROWS_AS(PoissonStitcher(m, PoissonFactor(fresh.factor()), {0}, PinMode::kRootHandle), RuntimeFailure);
+  CHECK_THROWS_AS(PoissonStitcher(m, copy_of(fresh.factor()), {0}, PinMode::kRootHandle), RuntimeFailure);
   // Bad input stays an input error on the restoring path too.
-  CHECK_THROWS_AS(PoissonStitcher(m, PoissonFactor(fresh.factor()), {0, 0}, PinMode::kRootHandle), InputError);
+  CHECK_THROWS_AS(PoissonStitcher(m, copy_of(fresh.factor()), {0, 0}, PinMode::kRootHandle), InputError);
 }
 
 TEST_CASE("face fields built row by row equal the truncation of the dense face averages") {
