@@ -32,7 +32,9 @@ inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
 /// Skeletal Poisson factor (eq. 2.3): the reduced cotangent Laplacian L_ff, L_fp and the LDLT
 /// factor of L_ff (permutation, strictly lower L, 1/D), keyed by rest mesh, pins and pin mode.
 ///   1: first revision.
-inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 1};
+///   2: from kCholmodFromFreeVertices (1M) free vertices on, the factor is CHOLMOD's (another
+///      ordering and rounding than SimplicialLDLT's): a 1M+ entry of revision 1 would give other bytes.
+inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 2};
 
 /// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
 ///   1: first revision.

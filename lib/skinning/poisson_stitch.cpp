@@ -8,15 +8,17 @@
 #include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "skinning/mesh_components.hpp"
+#include "skinning/poisson_stitch_cholmod.hpp"
 
 namespace deform {
 
 PoissonStitcher::PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L,
-                                 const std::vector<int>& pins, PinMode mode, const std::string& source)
+                                 const std::vector<int>& pins, PinMode mode, const std::string& source,
+                                 PoissonBackend backend)
     : rest_V_(rest.V), F_(rest.F), pins_(pins), mode_(mode) {
   set_up(rest, source);
   if (L.rows() != nv_ || L.cols() != nv_) throw InputError(source, "the Laplacian does not match the mesh");
-  factor_laplacian(L);
+  factor_laplacian(L, backend);
 }
 
 PoissonStitcher::PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins,
@@ -92,7 +94,7 @@ void PoissonStitcher::set_up(const TriMesh& rest, const std::string& source) {
     for (int c = 0; c < 3; ++c) corner_[fill[rest.F(f, c)]++] = static_cast<int>(3 * f + c);
 }
 
-void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L) {
+void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L, PoissonBackend backend) {
   std::vector<int> fixed_index(nv_, -1);
   for (size_t k = 0; k < fixed_.size(); ++k) fixed_index[fixed_[k]] = static_cast<int>(k);
   // Reduced blocks.
@@ -115,7 +117,17 @@ void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L) {
   f.Lfp.setFromTriplets(tfp.begin(), tfp.end());
 
   f.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
-  if (nfree_ > 0) {
+  if (backend == PoissonBackend::kBySize)
+    backend = nfree_ >= kCholmodFromFreeVertices ? PoissonBackend::kCholmodSupernodal : PoissonBackend::kSimplicialLdlt;
+  factored_by_ = backend;
+  if (nfree_ > 0 && backend == PoissonBackend::kCholmodSupernodal) {
+    LdltArrays ldlt = cholmod_ldlt(Eigen::SparseMatrix<double>(f.Lff));  // column-major copy
+    f.perm = std::move(ldlt.perm);
+    f.lcol = std::move(ldlt.lcol);
+    f.lrow = std::move(ldlt.lrow);
+    f.lval = std::move(ldlt.lval);
+    f.dinv = std::move(ldlt.dinv);
+  } else if (nfree_ > 0) {
     Eigen::SparseMatrix<double> A = f.Lff;  // column-major copy for the factorization
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
     if (ldlt.info() != Eigen::Success)

@@ -23,6 +23,21 @@ enum class PinMode {
   kTranslation,
 };
 
+/// Which library factors the constrained Laplacian. Both give the same plain LDL^T arrays (the
+/// solve and the stage cache do not care); they differ in time and rounding.
+enum class PoissonBackend {
+  kBySize,             ///< the faster one for the system's size (kCholmodFromFreeVertices)
+  kSimplicialLdlt,     ///< Eigen's SimplicialLDLT, AMD ordering
+  kCholmodSupernodal,  ///< CHOLMOD's supernodal Cholesky (poisson_stitch_cholmod.hpp)
+};
+
+/// From this many free vertices on, kBySize factors with CHOLMOD. Measured by
+/// `nice build/scripts/bench/bench_poisson_scale` (docs/PERFORMANCE.md, "Skeletal precompute from
+/// 26k to 2M vertices"; Debian's reference BLAS): SimplicialLDLT is faster up to 416k free vertices
+/// (7.1 s vs 10.1 s), CHOLMOD from 1.66M (73 s vs 114 s; 2.0M: 100 s vs 131 s); the crossover is
+/// between them, taken at 1M.
+inline constexpr long kCholmodFromFreeVertices = 1000000;
+
 /// Per-solve figures for the report.
 struct PoissonStats {
   double relative_residual = 0;  ///< |L_ff x_f - b_f| / |b_f| (Frobenius over 3 columns); 0 if b_f = 0
@@ -89,10 +104,11 @@ class PoissonStitcher {
   ///                must hold one
   /// @param mode    PinMode
   /// @param source  name used in error messages, may be empty
+  /// @param backend who factors (kBySize: by the number of free vertices; tests force one)
   /// @throws InputError for no pins, a pin out of range or repeated, a component without a pin
   /// @throws RuntimeFailure if the factorization fails
   PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L, const std::vector<int>& pins,
-                  PinMode mode, const std::string& source = {});
+                  PinMode mode, const std::string& source = {}, PoissonBackend backend = PoissonBackend::kBySize);
 
   /// Restore a stitcher from the factor of an earlier one with the same rest mesh, pins and mode
   /// (factor()): no Laplacian, no factorization; the per-corner gradients are rebuilt.
@@ -135,6 +151,8 @@ class PoissonStitcher {
   const std::vector<int>& pins() const { return pins_; }
   PinMode mode() const { return mode_; }
   long factor_nonzeros() const { return f_.lval.size; }
+  /// The backend that factored (kSimplicialLdlt or kCholmodSupernodal), kBySize if restored from a factor.
+  PoissonBackend factored_by() const { return factored_by_; }
   /// The reduced system and its factor, to store (the second and third constructors restore from it).
   const PoissonFactorView& factor() const { return f_; }
 
@@ -142,7 +160,7 @@ class PoissonStitcher {
   using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
   /// Everything but the reduced blocks and the factor: checks, pins, components, corner gradients.
   void set_up(const TriMesh& rest, const std::string& source);
-  void factor_laplacian(const Eigen::SparseMatrix<double>& L);
+  void factor_laplacian(const Eigen::SparseMatrix<double>& L, PoissonBackend backend);
   /// Why f_ does not fit this mesh and pin set, or "".
   std::string factor_misfit() const;
   void back_substitute(RowMatrix3& y) const;
@@ -164,6 +182,7 @@ class PoissonStitcher {
   // sparse triangular solve walks the factor once per column). Views: into the stitcher's own
   // PoissonFactor when it factored, into the cache entry when restored.
   PoissonFactorView f_;
+  PoissonBackend factored_by_ = PoissonBackend::kBySize;
   // Translation mode: component of each vertex, pins per component.
   Eigen::VectorXi comp_;
   std::vector<std::vector<int>> comp_pins_;  // indices into pins_

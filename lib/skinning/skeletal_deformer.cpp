@@ -50,7 +50,8 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(checked(std::move(fields), rest, skeleton, source)),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source) {}
+      stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source,
+                options.backend) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    std::shared_ptr<const InfluenceFields> fields, PoissonFactorView factor,
@@ -74,7 +75,7 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(std::make_shared<const InfluenceFields>(influence_fields(rest, L, handles, skeleton.bone_count(), source))),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source) {}
+      stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source, options.backend) {}
 
 std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {

@@ -20,6 +20,8 @@ struct SkinningOptions {
   double cutoff = 0.95;               ///< face-field truncation (section 2.5); 1.0 disables
   PinMode pin = PinMode::kRootHandle; ///< the thesis pins the root handle rigidly
   int root_bone = -1;                 ///< bone whose handle is pinned; -1 = default_root_bone
+  /// Who factors the Poisson system: by size (no job field; tests force a backend).
+  PoissonBackend backend = PoissonBackend::kBySize;
 };
 
 /// Precomputed rig: build once, pose many frames (const, thread-safe to call concurrently).

@@ -1,17 +1,11 @@
 # Each scripts/bench/bench_<name>.cpp builds one benchmark executable bench_<name>, linked against the
 # whole library. Run them through scripts/bench/run.sh, which records docs/PERFORMANCE.md rows.
-# bench_poisson_scale compares Eigen's SimplicialLDLT with CHOLMOD (libsuitesparse-dev; Eigen's
-# CholmodSupport includes <cholmod.h>, which Debian ships in /usr/include/suitesparse): built only
-# where CHOLMOD is found.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-find_library(CHOLMOD_LIBRARY cholmod)
+# bench_poisson_scale compares Eigen's SimplicialLDLT with CHOLMOD (libsuitesparse-dev, a required
+# dependency of lib/skinning, whose module.cmake finds CHOLMOD_INCLUDE_DIR and CHOLMOD_LIBRARY; Eigen's
+# CholmodSupport includes <cholmod.h>, which Debian ships in /usr/include/suitesparse).
 file(GLOB _bench_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(_src ${_bench_src})
   get_filename_component(_name ${_src} NAME_WE)
-  if(_name STREQUAL "bench_poisson_scale" AND NOT (CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY))
-    message(STATUS "CHOLMOD not found (libsuitesparse-dev): bench_poisson_scale not built")
-    continue()
-  endif()
   add_executable(${_name} ${_src})
   if(_name STREQUAL "bench_poisson_scale")
     target_include_directories(${_name} PRIVATE ${CHOLMOD_INCLUDE_DIR})

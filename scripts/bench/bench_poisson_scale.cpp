@@ -10,7 +10,8 @@
 // Correctness beside the timings: each backend's solution of L_ff x = L_ff x_true (x_true the vertex
 // positions) against x_true, and the two backends' solutions against each other.
 //
-// Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod]
+// Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod|stitcher]
+//        [--backends cholmod,stitcher]
 // CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
 // measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
 // at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
@@ -30,6 +31,7 @@
 #include "armadillo_rig.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/mesh_io.hpp"
+#include "skinning/poisson_stitch_cholmod.hpp"
 
 using namespace deform;
 
@@ -111,7 +113,30 @@ struct Result {
   int ok = 0;
 };
 
-/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal.
+const char* backend_name(int backend) {
+  return backend == 0 ? "Eigen SimplicialLDLT" : backend == 1 ? "CHOLMOD supernodal LLT" : "stitcher: CHOLMOD to LDL^T arrays";
+}
+
+/// Solve with the plain L D L^T arrays the stitcher keeps (its back-substitution, one column at a time).
+Eigen::MatrixXd solve_ldlt_arrays(const LdltArrays& f, const Eigen::MatrixXd& b) {
+  const long n = b.rows();
+  Eigen::MatrixXd x(n, b.cols());
+  for (long c = 0; c < b.cols(); ++c) {
+    Eigen::VectorXd y(n);
+    for (long i = 0; i < n; ++i) y(f.perm(i)) = b(i, c);
+    for (long j = 0; j < n; ++j)
+      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(f.lrow(p)) -= f.lval(p) * y(j);
+    for (long j = 0; j < n; ++j) y(j) *= f.dinv(j);
+    for (long j = n - 1; j >= 0; --j)
+      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(j) -= f.lval(p) * y(f.lrow(p));
+    for (long i = 0; i < n; ++i) x(i, c) = y(f.perm(i));
+  }
+  return x;
+}
+
+/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal,
+/// 2: what PoissonStitcher does above kCholmodFromFreeVertices (cholmod_ldlt: CHOLMOD supernodal,
+/// converted to simplicial L D L^T and copied into plain arrays).
 Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
   Result r;
   r.vertices = mesh.V.rows();
@@ -134,6 +159,14 @@ Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
     r.factor_nnz = double(ldlt.matrixL().nestedExpression().nonZeros());
     t = std::chrono::steady_clock::now();
     x = ldlt.solve(b);
+    r.solve_s = seconds_since(t);
+  } else if (backend == 2) {
+    t = std::chrono::steady_clock::now();
+    const LdltArrays f = cholmod_ldlt(A);
+    r.factor_s = seconds_since(t);
+    r.factor_nnz = double(f.lval.size() + f.dinv.size());
+    t = std::chrono::steady_clock::now();
+    x = solve_ldlt_arrays(f, b);
     r.solve_s = seconds_since(t);
   } else {
     CholmodLLT llt;
@@ -188,7 +221,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--max-vertices")) max_vertices = std::atol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--backend")) first_backend = last_backend = std::strcmp(argv[i + 1], "ldlt") ? 1 : 0;
+    if (!std::strcmp(argv[i], "--backend")) {
+      const std::string b = argv[i + 1];
+      first_backend = last_backend = b == "ldlt" ? 0 : b == "cholmod" ? 1 : 2;
+    }
+    // --backends cholmod,stitcher: CHOLMOD alone and through the stitcher's conversion, side by side
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "cholmod,stitcher")) first_backend = 1, last_backend = 2;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {
@@ -225,11 +263,11 @@ int main(int argc, char** argv) {
       }
       if (lap.empty()) {
         std::printf("| %ld | - | - | %s | failed | - | - | - | - | - |\n", long(m.V.rows()),
-                    backend ? "CHOLMOD supernodal LLT" : "Eigen SimplicialLDLT");
+                    backend_name(backend));
         continue;
       }
       std::printf("| %ld | %.3f s | %.3f s | %s | **%.3f s** | %.1f M | %.3f s | %.0f MB | %.1e | %d |\n", long(m.V.rows()),
-                  median(lap), median(red), backend ? "CHOLMOD supernodal LLT" : "Eigen SimplicialLDLT", median(fac),
+                  median(lap), median(red), backend_name(backend), median(fac),
                   last.factor_nnz / 1e6, median(sol), median(mem), last.error, runs);
       std::fflush(stdout);
     }

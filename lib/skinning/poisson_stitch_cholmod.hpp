@@ -1,0 +1,30 @@
+#pragma once
+// The Poisson stitcher's factorization by CHOLMOD's supernodal Cholesky (faster than Eigen's
+// SimplicialLDLT on large meshes, docs/PERFORMANCE.md "Skeletal precompute from 26k to 2M"),
+// handed back in the same plain LDL^T arrays as SimplicialLDLT's so that the per-frame solve and
+// the stage cache do not depend on which backend factored.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace deform {
+
+/// P A P^T = L D L^T with unit lower L, as plain arrays (the PoissonFactor fields of the same names).
+struct LdltArrays {
+  Eigen::VectorXi perm;  ///< n: P as indices, row i of A goes to perm(i)
+  Eigen::VectorXi lcol;  ///< n+1: column starts of the strictly lower part of L
+  Eigen::VectorXi lrow;  ///< #nnz: row of each entry (greater than its column)
+  Eigen::VectorXd lval;  ///< #nnz: value of each entry
+  Eigen::VectorXd dinv;  ///< n: 1 / D
+};
+
+/// Factor a symmetric positive definite matrix with CHOLMOD: fill-reducing ordering (CHOLMOD's
+/// default: the better of AMD and METIS), supernodal L L^T, converted to a simplicial L D L^T
+/// (cholmod_change_factor) and copied out. Single-threaded where it can be pinned (OpenBLAS, BLIS),
+/// so the factor does not depend on the machine's thread count.
+///
+/// @param A  n by n, symmetric (both triangles stored; the lower one is read), positive definite
+/// @return   the factor in the stitcher's convention
+/// @throws RuntimeFailure if CHOLMOD fails (out of memory, A not positive definite)
+LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A);
+
+}  // namespace deform
