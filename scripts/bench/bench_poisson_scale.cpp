@@ -11,7 +11,7 @@
 // positions) against x_true, and the two backends' solutions against each other.
 //
 // Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod|stitcher]
-//        [--backends cholmod,stitcher]
+//        [--backends all]
 // CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
 // measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
 // at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
@@ -225,8 +225,8 @@ int main(int argc, char** argv) {
       const std::string b = argv[i + 1];
       first_backend = last_backend = b == "ldlt" ? 0 : b == "cholmod" ? 1 : 2;
     }
-    // --backends cholmod,stitcher: CHOLMOD alone and through the stitcher's conversion, side by side
-    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "cholmod,stitcher")) first_backend = 1, last_backend = 2;
+    // --backends all: the three side by side (the stitcher's conversion beside CHOLMOD alone)
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "all")) first_backend = 0, last_backend = 2;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {

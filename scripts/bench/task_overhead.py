@@ -13,7 +13,9 @@ CPU time (user + system, from wait4) of whole processes, one thread by default:
   chunk      `deform run --frames 1-N` (N = 25 planar, 100 skeletal)
   per frame  (chunk - one-frame) / (N - 1)
   setup      one-frame - start - per frame: loading inputs and the cache entry, building the rest
-Prints one markdown row per case; medians of --repeat runs (default 5), wall times beside.
+The runs are interleaved in rounds (start, one-frame, chunk in every other round) and the differences
+taken within a round. Prints one markdown row per case; medians of --repeat rounds (default 5), of
+the differences for per frame and setup, wall times beside.
 Usage: scripts/bench/task_overhead.py build/deform [--threads N] [--repeat N] [case ...]
 """
 import json
@@ -87,17 +89,22 @@ def run(exe, name, make, threads, repeat):
         subprocess.run(base + ["precompute", job], check=True)
         entry = sum(os.path.getsize(os.path.join(d, "cache", f)) for f in os.listdir(d + "/cache")) / 1e6
         med = lambda xs: statistics.median(xs)
-        start = [timed([exe, "--version"]) for _ in range(repeat)]
-        one, full = [], []
-        for _ in range(repeat):
+        # Interleaved (start, one-frame[, chunk]) rounds, differences taken within a round: the load
+        # of the other processes on this shared machine drifts over seconds, and a difference of two
+        # runs made back to back cancels most of it (medians of separate series did not: a setup of
+        # ~100 ms is the difference of two ~600 ms process times).
+        start, one, full, frames = [], [], [], []
+        for k in range(repeat):
+            start.append(timed([exe, "--version"]))
             shutil.rmtree(d + "/out", ignore_errors=True)
             one.append(timed(base + ["run", job, "--frames", "1"]))
-        for _ in range(max(1, repeat // 2)):
-            shutil.rmtree(d + "/out", ignore_errors=True)
-            full.append(timed(base + ["run", job, "--frames", f"1-{chunk}"]))
+            if k < max(1, repeat // 2):
+                shutil.rmtree(d + "/out", ignore_errors=True)
+                full.append(timed(base + ["run", job, "--frames", f"1-{chunk}"]))
+                frames.append((full[-1][1] - one[-1][1]) / (chunk - 1))
         s_cpu, o_cpu, f_cpu = med(x[1] for x in start), med(x[1] for x in one), med(x[1] for x in full)
-        per_frame = (f_cpu - o_cpu) / (chunk - 1)
-        setup = o_cpu - s_cpu - per_frame
+        per_frame = med(frames)
+        setup = med(o[1] - s[1] for s, o in zip(start, one)) - per_frame
         share = setup / (chunk * per_frame)
         print(f"| {name} | {entry:.0f} MB cache entry, {threads} thread(s) | {s_cpu * 1000:.0f} ms "
               f"(wall {med(x[0] for x in start) * 1000:.0f}) | {o_cpu * 1000:.0f} ms (wall {med(x[0] for x in one) * 1000:.0f}) | "

@@ -8,6 +8,8 @@
 #include "cli/cli_run.hpp"
 #include "core/atomic_file.hpp"
 
+#include <sys/prctl.h>
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -95,4 +97,23 @@ TEST_CASE("usage errors carry the deform: prefix; diff's have their own code; st
   CHECK(run_deform("--help > /dev/full").code == 1);
   CHECK(run_deform("validate " + job + " > /dev/full").code == 1);
   CHECK(run_deform("plan " + job + " > /dev/full").code == 1);
+}
+
+TEST_CASE("frames are the same bytes with transparent huge pages off for the process (THP never)") {
+  // main() advises its heap MADV_HUGEPAGE (cli/huge_page_heap.cpp); where THP is "never" that must
+  // change nothing. PR_SET_THP_DISABLE makes the kernel treat this process and its children (the
+  // shell and deform of popen) as THP "never".
+  const fs::path dir = fresh_dir("thp");
+  const std::string job = hand_job(dir);
+  REQUIRE(run_deform("-q --cache " + (dir / "cache-thp").string() + " run " + job + " --frames 1-5").code == 0);
+  fs::rename(dir / "out", dir / "out-thp");
+  REQUIRE(prctl(PR_SET_THP_DISABLE, 1, 0, 0, 0) == 0);
+  const CliResult never = run_deform("-q --cache " + (dir / "cache-never").string() + " run " + job + " --frames 1-5");
+  prctl(PR_SET_THP_DISABLE, 0, 0, 0, 0);
+  REQUIRE(never.code == 0);
+  for (int f = 1; f <= 5; ++f) {
+    const std::string name = "hand.000" + std::to_string(f) + ".obj";
+    INFO(name);
+    CHECK(deform::read_file_bytes((dir / "out" / name).string()) == deform::read_file_bytes((dir / "out-thp" / name).string()));
+  }
 }
