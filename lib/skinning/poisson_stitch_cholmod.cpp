@@ -45,17 +45,22 @@ struct CholmodSession {
 
 LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
   pin_blas_to_one_thread();
-  Eigen::SparseMatrix<double> A = A_in;
-  A.makeCompressed();
+  Eigen::SparseMatrix<double> copy;  // only if A_in has gaps between its columns
+  if (!A_in.isCompressed()) {
+    copy = A_in;
+    copy.makeCompressed();
+  }
+  const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : copy;
   const int n = static_cast<int>(A.rows());
   CholmodSession s;
-  // A view of Eigen's compressed columns (no copy); stype -1: CHOLMOD reads the lower triangle.
+  // A view of Eigen's compressed columns (no copy; CHOLMOD's analysis and factorization only read
+  // it); stype -1: CHOLMOD reads the lower triangle.
   cholmod_sparse a{};
   a.nrow = a.ncol = static_cast<size_t>(n);
   a.nzmax = static_cast<size_t>(A.nonZeros());
-  a.p = A.outerIndexPtr();
-  a.i = A.innerIndexPtr();
-  a.x = A.valuePtr();
+  a.p = const_cast<int*>(A.outerIndexPtr());
+  a.i = const_cast<int*>(A.innerIndexPtr());
+  a.x = const_cast<double*>(A.valuePtr());
   a.stype = -1;
   a.itype = CHOLMOD_INT;
   a.xtype = CHOLMOD_REAL;
@@ -70,51 +75,63 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
     release();
     fail("factorization", c);
   }
-  // Supernodal L L^T to a packed, column-ordered simplicial L D L^T: each column's first entry is
-  // its diagonal, holding D(j); the rest are unit-lower L's entries below it.
-  if (!cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1, /*to_monotonic=*/1, L, &s.c) ||
-      L->is_super || L->is_ll || L->itype != CHOLMOD_INT) {
+  if (!L->is_super || !L->is_ll || L->itype != CHOLMOD_INT) {
     const cholmod_common c = s.c;
     release();
-    fail("conversion to L D L^T", c);
+    fail("factorization (not a supernodal L L^T)", c);
   }
-  const int* Lp = static_cast<const int*>(L->p);
-  const int* Li = static_cast<const int*>(L->i);
+  // The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
+  // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
+  // builds a second full copy first: with it the stitcher's CHOLMOD path took 1.8x CHOLMOD's
+  // factorization alone at 416k vertices (bench_poisson_scale, loaded machine; fresh pages are
+  // costly faults on this VM). Supernode k holds columns super[k] .. super[k+1]-1 as a
+  // dense column-major block of nsrow rows (row indices Ls[pi[k]..]); its first nscol rows are those
+  // columns themselves. Exact zeros of relaxed supernodes are left out.
+  const int* super = static_cast<const int*>(L->super);
+  const int* pi = static_cast<const int*>(L->pi);
+  const int* px = static_cast<const int*>(L->px);
+  const int* Ls = static_cast<const int*>(L->s);
   const double* Lx = static_cast<const double*>(L->x);
-  const int* Perm = static_cast<const int*>(L->Perm);
+  const long nsuper = static_cast<long>(L->nsuper);
   LdltArrays f;
   f.lcol.resize(n + 1);
   f.lcol(0) = 0;
   f.dinv.resize(n);
   long nnz = 0;
-  for (int j = 0; j < n; ++j)
-    for (int p = Lp[j]; p < Lp[j + 1]; ++p) nnz += Li[p] != j;
+  for (long k = 0; k < nsuper; ++k) {
+    const int nscol = super[k + 1] - super[k], nsrow = pi[k + 1] - pi[k];
+    for (int c = 0; c < nscol; ++c)
+      for (int r = c + 1; r < nsrow; ++r) nnz += Lx[px[k] + static_cast<long>(c) * nsrow + r] != 0.0;
+  }
   f.lrow.resize(nnz);
   f.lval.resize(nnz);
-  long k = 0;
-  bool every_diagonal = true;
-  for (int j = 0; j < n; ++j) {
-    bool diagonal = false;
-    for (int p = Lp[j]; p < Lp[j + 1]; ++p) {
-      if (Li[p] == j) {
-        f.dinv(j) = 1.0 / Lx[p];
-        diagonal = true;
-      } else {
-        f.lrow(k) = Li[p];
-        f.lval(k) = Lx[p];
-        ++k;
-      }
+  long e = 0;
+  bool positive = true;
+  for (long k = 0; k < nsuper; ++k) {
+    const int nscol = super[k + 1] - super[k], nsrow = pi[k + 1] - pi[k];
+    for (int c = 0; c < nscol; ++c) {
+      const int j = super[k] + c;
+      const double* col = Lx + px[k] + static_cast<long>(c) * nsrow;
+      const double ljj = col[c];
+      positive = positive && ljj > 0;
+      f.dinv(j) = 1.0 / (ljj * ljj);
+      for (int r = c + 1; r < nsrow; ++r)
+        if (col[r] != 0.0) {
+          f.lrow(e) = Ls[pi[k] + r];
+          f.lval(e) = col[r] / ljj;
+          ++e;
+        }
+      f.lcol(j + 1) = static_cast<int>(e);
     }
-    f.lcol(j + 1) = static_cast<int>(k);
-    every_diagonal = every_diagonal && diagonal;
   }
+  const int* Perm = static_cast<const int*>(L->Perm);
   // CHOLMOD factors A(Perm, Perm): row Perm[k] of A is row k of the permuted system, so the
   // stitcher's perm (row i goes to perm(i)) is Perm's inverse.
   f.perm.resize(n);
   for (int r = 0; r < n; ++r) f.perm(Perm[r]) = r;
   release();
-  if (!every_diagonal || !f.dinv.allFinite())
-    throw RuntimeFailure("Poisson stitching: CHOLMOD's L D L^T factor lacks a usable diagonal");
+  if (!positive || !f.dinv.allFinite())
+    throw RuntimeFailure("Poisson stitching: CHOLMOD's factor has a non-positive or non-finite diagonal");
   return f;
 }
 

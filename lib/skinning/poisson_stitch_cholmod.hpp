@@ -18,8 +18,8 @@ struct LdltArrays {
 };
 
 /// Factor a symmetric positive definite matrix with CHOLMOD: fill-reducing ordering (CHOLMOD's
-/// default: the better of AMD and METIS), supernodal L L^T, converted to a simplicial L D L^T
-/// (cholmod_change_factor) and copied out. Single-threaded where it can be pinned (OpenBLAS, BLIS),
+/// default: the better of AMD and METIS), supernodal L L^T, read out as unit-lower L and D
+/// (L_ij / L_jj, L_jj^2). Single-threaded where it can be pinned (OpenBLAS, BLIS),
 /// so the factor does not depend on the machine's thread count.
 ///
 /// @param A  n by n, symmetric (both triangles stored; the lower one is read), positive definite

@@ -10,8 +10,8 @@
 // Correctness beside the timings: each backend's solution of L_ff x = L_ff x_true (x_true the vertex
 // positions) against x_true, and the two backends' solutions against each other.
 //
-// Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod|stitcher]
-//        [--backends all]
+// Usage: bench_poisson_scale [--max-vertices N] [--repeat N]
+//        [--backend ldlt|cholmod|stitcher-cholmod|stitcher-ldlt] [--backends all|stitcher]
 // CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
 // measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
 // at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
@@ -31,7 +31,7 @@
 #include "armadillo_rig.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/mesh_io.hpp"
-#include "skinning/poisson_stitch_cholmod.hpp"
+#include "skinning/poisson_stitch.hpp"
 
 using namespace deform;
 
@@ -114,35 +114,36 @@ struct Result {
 };
 
 const char* backend_name(int backend) {
-  return backend == 0 ? "Eigen SimplicialLDLT" : backend == 1 ? "CHOLMOD supernodal LLT" : "stitcher: CHOLMOD to LDL^T arrays";
+  static const char* names[] = {"Eigen SimplicialLDLT", "CHOLMOD supernodal LLT", "PoissonStitcher, CHOLMOD",
+                                "PoissonStitcher, SimplicialLDLT"};
+  return names[backend];
 }
 
-/// Solve with the plain L D L^T arrays the stitcher keeps (its back-substitution, one column at a time).
-Eigen::MatrixXd solve_ldlt_arrays(const LdltArrays& f, const Eigen::MatrixXd& b) {
-  const long n = b.rows();
-  Eigen::MatrixXd x(n, b.cols());
-  for (long c = 0; c < b.cols(); ++c) {
-    Eigen::VectorXd y(n);
-    for (long i = 0; i < n; ++i) y(f.perm(i)) = b(i, c);
-    for (long j = 0; j < n; ++j)
-      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(f.lrow(p)) -= f.lval(p) * y(j);
-    for (long j = 0; j < n; ++j) y(j) *= f.dinv(j);
-    for (long j = n - 1; j >= 0; --j)
-      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(j) -= f.lval(p) * y(f.lrow(p));
-    for (long i = 0; i < n; ++i) x(i, c) = y(f.perm(i));
-  }
-  return x;
-}
-
-/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal,
-/// 2: what PoissonStitcher does above kCholmodFromFreeVertices (cholmod_ldlt: CHOLMOD supernodal,
-/// converted to simplicial L D L^T and copied into plain arrays).
+/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal (the
+/// factorizations alone); 2, 3: the whole PoissonStitcher construction with that backend forced
+/// (reduction, factorization, the factor read out into the stitcher's plain L D L^T arrays, corner
+/// gradients), translation pins at vertex 0 as above. Its error: a solve with identity gradients,
+/// which reproduces the rest mesh exactly (eq. 2.3 with S = I: L x = L V), against the rest mesh.
 Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
   Result r;
   r.vertices = mesh.V.rows();
   auto t = std::chrono::steady_clock::now();
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(mesh);
   r.laplacian_s = seconds_since(t);
+  if (backend >= 2) {
+    t = std::chrono::steady_clock::now();
+    const PoissonStitcher st(mesh, L, {0}, PinMode::kTranslation, "",
+                             backend == 2 ? PoissonBackend::kCholmodSupernodal : PoissonBackend::kSimplicialLdlt);
+    r.factor_s = seconds_since(t);
+    r.factor_nnz = double(st.factor_nonzeros() + st.factor().dinv.size);
+    const std::vector<Eigen::Matrix3d> identity(mesh.F.rows(), Eigen::Matrix3d::Identity());
+    t = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd X = st.solve(identity, mesh.V.topRows(1));
+    r.solve_s = seconds_since(t);
+    r.error = (X - mesh.V).norm() / mesh.V.norm();
+    r.ok = 1;
+    return r;
+  }
   // The stitcher's reduced system in translation mode: one fixed vertex (0), the rest free.
   t = std::chrono::steady_clock::now();
   const long n = mesh.V.rows() - 1;
@@ -159,14 +160,6 @@ Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
     r.factor_nnz = double(ldlt.matrixL().nestedExpression().nonZeros());
     t = std::chrono::steady_clock::now();
     x = ldlt.solve(b);
-    r.solve_s = seconds_since(t);
-  } else if (backend == 2) {
-    t = std::chrono::steady_clock::now();
-    const LdltArrays f = cholmod_ldlt(A);
-    r.factor_s = seconds_since(t);
-    r.factor_nnz = double(f.lval.size() + f.dinv.size());
-    t = std::chrono::steady_clock::now();
-    x = solve_ldlt_arrays(f, b);
     r.solve_s = seconds_since(t);
   } else {
     CholmodLLT llt;
@@ -223,10 +216,11 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--backend")) {
       const std::string b = argv[i + 1];
-      first_backend = last_backend = b == "ldlt" ? 0 : b == "cholmod" ? 1 : 2;
+      first_backend = last_backend = b == "ldlt" ? 0 : b == "cholmod" ? 1 : b == "stitcher-cholmod" ? 2 : 3;
     }
-    // --backends all: the three side by side (the stitcher's conversion beside CHOLMOD alone)
-    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "all")) first_backend = 0, last_backend = 2;
+    // --backends all: the four side by side; --backends stitcher: the stitcher with each backend
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "all")) first_backend = 0, last_backend = 3;
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "stitcher")) first_backend = 2, last_backend = 3;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {
