@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,21 @@ enum class PinMode {
   /// gradients too (examples reproduce exactly).
   kTranslation,
 };
+
+/// Which library factors the constrained Laplacian. Both give the same plain LDL^T arrays (the
+/// solve and the stage cache do not care); they differ in time and rounding.
+enum class PoissonBackend {
+  kBySize,             ///< the faster one for the system's size (kCholmodFromFreeVertices)
+  kSimplicialLdlt,     ///< Eigen's SimplicialLDLT, AMD ordering
+  kCholmodSupernodal,  ///< CHOLMOD's supernodal Cholesky (poisson_stitch_cholmod.hpp)
+};
+
+/// From this many free vertices on, kBySize factors with CHOLMOD. Measured by
+/// `nice build/scripts/bench/bench_poisson_scale` (docs/PERFORMANCE.md, "Skeletal precompute from
+/// 26k to 2M vertices"; Debian's reference BLAS): SimplicialLDLT is faster up to 416k free vertices
+/// (7.1 s vs 10.1 s), CHOLMOD from 1.66M (73 s vs 114 s; 2.0M: 100 s vs 131 s); the crossover is
+/// between them, taken at 1M.
+inline constexpr long kCholmodFromFreeVertices = 1000000;
 
 /// Per-solve figures for the report.
 struct PoissonStats {
@@ -41,6 +57,41 @@ struct PoissonFactor {
   Eigen::VectorXd dinv;  ///< nfree: 1 / D
 };
 
+/// A read-only run of `size` values that something else owns (a mapped cache entry, a PoissonFactor).
+template <typename T>
+struct ArrayView {
+  const T* data = nullptr;
+  long size = 0;
+  const T& operator[](long i) const { return data[i]; }
+  Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>> vector() const { return {data, size}; }
+};
+
+/// A read-only compressed-row sparse matrix over arrays that something else owns.
+struct SparseRowView {
+  long rows = 0, cols = 0;
+  ArrayView<int> outer;    ///< rows+1 row starts
+  ArrayView<int> inner;    ///< #nnz column indices
+  ArrayView<double> value; ///< #nnz values
+  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> matrix() const {
+    return {rows, cols, inner.size, outer.data, inner.data, value.data};
+  }
+};
+
+/// The arrays of a PoissonFactor as views, with the owner that keeps them alive: the stitcher solves
+/// from views so that a factor restored from the stage cache is used in place in the mapped entry
+/// (no copy into fresh pages; each fresh page is a costly fault on a farm VM, docs/PERFORMANCE.md).
+struct PoissonFactorView {
+  SparseRowView Lff, Lfp;
+  ArrayView<int> perm, lcol, lrow;
+  ArrayView<double> lval, dinv;
+  std::shared_ptr<const void> owner;  ///< keeps the arrays alive (a PoissonFactor, a mapped blob)
+};
+
+/// Views into `factor`, which the result keeps alive.
+PoissonFactorView view_of(std::shared_ptr<const PoissonFactor> factor);
+/// A copy of the viewed arrays (e.g. to edit a factor in a test).
+PoissonFactor copy_of(const PoissonFactorView& view);
+
 /// The factored Poisson system of one rest mesh and pin set.
 class PoissonStitcher {
  public:
@@ -53,10 +104,11 @@ class PoissonStitcher {
   ///                must hold one
   /// @param mode    PinMode
   /// @param source  name used in error messages, may be empty
+  /// @param backend who factors (kBySize: by the number of free vertices; tests force one)
   /// @throws InputError for no pins, a pin out of range or repeated, a component without a pin
   /// @throws RuntimeFailure if the factorization fails
   PoissonStitcher(const TriMesh& rest, const Eigen::SparseMatrix<double>& L, const std::vector<int>& pins,
-                  PinMode mode, const std::string& source = {});
+                  PinMode mode, const std::string& source = {}, PoissonBackend backend = PoissonBackend::kBySize);
 
   /// Restore a stitcher from the factor of an earlier one with the same rest mesh, pins and mode
   /// (factor()): no Laplacian, no factorization; the per-corner gradients are rebuilt.
@@ -66,6 +118,11 @@ class PoissonStitcher {
   /// @throws RuntimeFailure if `factor` does not fit (a wrong size, an index out of range, a
   ///         non-finite value, perm no permutation); the message says what
   PoissonStitcher(const TriMesh& rest, PoissonFactor factor, const std::vector<int>& pins, PinMode mode,
+                  const std::string& source = {});
+
+  /// Same, solving from views into a factor kept alive by `factor.owner` (a mapped cache entry):
+  /// nothing is copied. Checked as above.
+  PoissonStitcher(const TriMesh& rest, PoissonFactorView factor, const std::vector<int>& pins, PinMode mode,
                   const std::string& source = {});
 
   /// Solve eq. 2.3 for one frame.
@@ -93,15 +150,17 @@ class PoissonStitcher {
 
   const std::vector<int>& pins() const { return pins_; }
   PinMode mode() const { return mode_; }
-  long factor_nonzeros() const { return static_cast<long>(f_.lval.size()); }
-  /// The reduced system and its factor, to store (the second constructor restores from it).
-  const PoissonFactor& factor() const { return f_; }
+  long factor_nonzeros() const { return f_.lval.size; }
+  /// The backend that factored (kSimplicialLdlt or kCholmodSupernodal), kBySize if restored from a factor.
+  PoissonBackend factored_by() const { return factored_by_; }
+  /// The reduced system and its factor, to store (the second and third constructors restore from it).
+  const PoissonFactorView& factor() const { return f_; }
 
  private:
   using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
   /// Everything but the reduced blocks and the factor: checks, pins, components, corner gradients.
   void set_up(const TriMesh& rest, const std::string& source);
-  void factor_laplacian(const Eigen::SparseMatrix<double>& L);
+  void factor_laplacian(const Eigen::SparseMatrix<double>& L, PoissonBackend backend);
   /// Why f_ does not fit this mesh and pin set, or "".
   std::string factor_misfit() const;
   void back_substitute(RowMatrix3& y) const;
@@ -120,8 +179,10 @@ class PoissonStitcher {
   std::vector<int> fixed_;  // vertices held fixed: all pins, or one per component
   // Reduced system: L_ff (for the residual), L_fp coupling to Dirichlet pins (root-handle mode), and
   // the LDLT factor copied into plain CSC arrays so one pass over L serves all 3 columns (Eigen's
-  // sparse triangular solve walks the factor once per column).
-  PoissonFactor f_;
+  // sparse triangular solve walks the factor once per column). Views: into the stitcher's own
+  // PoissonFactor when it factored, into the cache entry when restored.
+  PoissonFactorView f_;
+  PoissonBackend factored_by_ = PoissonBackend::kBySize;
   // Translation mode: component of each vertex, pins per component.
   Eigen::VectorXi comp_;
   std::vector<std::vector<int>> comp_pins_;  // indices into pins_

@@ -10,7 +10,8 @@
 // Correctness beside the timings: each backend's solution of L_ff x = L_ff x_true (x_true the vertex
 // positions) against x_true, and the two backends' solutions against each other.
 //
-// Usage: bench_poisson_scale [--max-vertices N] [--repeat N] [--backend ldlt|cholmod]
+// Usage: bench_poisson_scale [--max-vertices N] [--repeat N]
+//        [--backend ldlt|cholmod|stitcher-cholmod|stitcher-ldlt] [--backends all|stitcher]
 // CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
 // measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
 // at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
@@ -30,6 +31,7 @@
 #include "armadillo_rig.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/mesh_io.hpp"
+#include "skinning/poisson_stitch.hpp"
 
 using namespace deform;
 
@@ -111,13 +113,37 @@ struct Result {
   int ok = 0;
 };
 
-/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal.
+const char* backend_name(int backend) {
+  static const char* names[] = {"Eigen SimplicialLDLT", "CHOLMOD supernodal LLT", "PoissonStitcher, CHOLMOD",
+                                "PoissonStitcher, SimplicialLDLT"};
+  return names[backend];
+}
+
+/// One measurement in this (child) process. backend 0: SimplicialLDLT, 1: CHOLMOD supernodal (the
+/// factorizations alone); 2, 3: the whole PoissonStitcher construction with that backend forced
+/// (reduction, factorization, the factor read out into the stitcher's plain L D L^T arrays, corner
+/// gradients), translation pins at vertex 0 as above. Its error: a solve with identity gradients,
+/// which reproduces the rest mesh exactly (eq. 2.3 with S = I: L x = L V), against the rest mesh.
 Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
   Result r;
   r.vertices = mesh.V.rows();
   auto t = std::chrono::steady_clock::now();
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(mesh);
   r.laplacian_s = seconds_since(t);
+  if (backend >= 2) {
+    t = std::chrono::steady_clock::now();
+    const PoissonStitcher st(mesh, L, {0}, PinMode::kTranslation, "",
+                             backend == 2 ? PoissonBackend::kCholmodSupernodal : PoissonBackend::kSimplicialLdlt);
+    r.factor_s = seconds_since(t);
+    r.factor_nnz = double(st.factor_nonzeros() + st.factor().dinv.size);
+    const std::vector<Eigen::Matrix3d> identity(mesh.F.rows(), Eigen::Matrix3d::Identity());
+    t = std::chrono::steady_clock::now();
+    const Eigen::MatrixXd X = st.solve(identity, mesh.V.topRows(1));
+    r.solve_s = seconds_since(t);
+    r.error = (X - mesh.V).norm() / mesh.V.norm();
+    r.ok = 1;
+    return r;
+  }
   // The stitcher's reduced system in translation mode: one fixed vertex (0), the rest free.
   t = std::chrono::steady_clock::now();
   const long n = mesh.V.rows() - 1;
@@ -188,7 +214,13 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--max-vertices")) max_vertices = std::atol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--backend")) first_backend = last_backend = std::strcmp(argv[i + 1], "ldlt") ? 1 : 0;
+    if (!std::strcmp(argv[i], "--backend")) {
+      const std::string b = argv[i + 1];
+      first_backend = last_backend = b == "ldlt" ? 0 : b == "cholmod" ? 1 : b == "stitcher-cholmod" ? 2 : 3;
+    }
+    // --backends all: the four side by side; --backends stitcher: the stitcher with each backend
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "all")) first_backend = 0, last_backend = 3;
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "stitcher")) first_backend = 2, last_backend = 3;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {
@@ -225,11 +257,11 @@ int main(int argc, char** argv) {
       }
       if (lap.empty()) {
         std::printf("| %ld | - | - | %s | failed | - | - | - | - | - |\n", long(m.V.rows()),
-                    backend ? "CHOLMOD supernodal LLT" : "Eigen SimplicialLDLT");
+                    backend_name(backend));
         continue;
       }
       std::printf("| %ld | %.3f s | %.3f s | %s | **%.3f s** | %.1f M | %.3f s | %.0f MB | %.1e | %d |\n", long(m.V.rows()),
-                  median(lap), median(red), backend ? "CHOLMOD supernodal LLT" : "Eigen SimplicialLDLT", median(fac),
+                  median(lap), median(red), backend_name(backend), median(fac),
                   last.factor_nnz / 1e6, median(sol), median(mem), last.error, runs);
       std::fflush(stdout);
     }

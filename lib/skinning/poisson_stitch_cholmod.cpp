@@ -1,0 +1,138 @@
+#include "skinning/poisson_stitch_cholmod.hpp"
+
+#include <cholmod.h>
+#include <dlfcn.h>
+
+#include <string>
+
+#include "core/error.hpp"
+
+namespace deform {
+namespace {
+
+/// Multithreaded BLAS (a user's OpenBLAS or BLIS behind Debian's libblas.so.3 alternative) may sum
+/// the supernodes' dense updates in an order that depends on its thread count: pin it to one
+/// thread, found at run time because the reference BLAS (Debian's default) has no such function.
+void pin_blas_to_one_thread() {
+  using SetThreads = void (*)(int);
+  for (const char* name : {"openblas_set_num_threads", "bli_thread_set_num_threads"})
+    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, name))) set(1);
+}
+
+/// cholmod_start/finish around one factorization; errors are read from status, not printed.
+struct CholmodSession {
+  cholmod_common c;
+  CholmodSession() {
+    cholmod_start(&c);
+    c.print = 0;                      // no messages on stdout; failures are thrown below
+    c.supernodal = CHOLMOD_SUPERNODAL;
+    c.final_asis = 1;                 // conversion done explicitly after the factorization
+  }
+  ~CholmodSession() { cholmod_finish(&c); }
+  CholmodSession(const CholmodSession&) = delete;
+  CholmodSession& operator=(const CholmodSession&) = delete;
+};
+
+[[noreturn]] void fail(const std::string& what, const cholmod_common& c) {
+  std::string why = c.status == CHOLMOD_OUT_OF_MEMORY ? "out of memory"
+                    : c.status == CHOLMOD_NOT_POSDEF   ? "the matrix is not positive definite"
+                                                       : "CHOLMOD status " + std::to_string(c.status);
+  throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored (CHOLMOD " + what + ": " +
+                       why + ")");
+}
+
+}  // namespace
+
+LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
+  pin_blas_to_one_thread();
+  Eigen::SparseMatrix<double> copy;  // only if A_in has gaps between its columns
+  if (!A_in.isCompressed()) {
+    copy = A_in;
+    copy.makeCompressed();
+  }
+  const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : copy;
+  const int n = static_cast<int>(A.rows());
+  CholmodSession s;
+  // A view of Eigen's compressed columns (no copy; CHOLMOD's analysis and factorization only read
+  // it); stype -1: CHOLMOD reads the lower triangle.
+  cholmod_sparse a{};
+  a.nrow = a.ncol = static_cast<size_t>(n);
+  a.nzmax = static_cast<size_t>(A.nonZeros());
+  a.p = const_cast<int*>(A.outerIndexPtr());
+  a.i = const_cast<int*>(A.innerIndexPtr());
+  a.x = const_cast<double*>(A.valuePtr());
+  a.stype = -1;
+  a.itype = CHOLMOD_INT;
+  a.xtype = CHOLMOD_REAL;
+  a.dtype = CHOLMOD_DOUBLE;
+  a.sorted = 1;
+  a.packed = 1;
+  cholmod_factor* L = cholmod_analyze(&a, &s.c);
+  if (!L) fail("analysis", s.c);
+  const auto release = [&] { cholmod_free_factor(&L, &s.c); };
+  if (!cholmod_factorize(&a, L, &s.c) || s.c.status != CHOLMOD_OK || L->minor < L->n) {
+    const cholmod_common c = s.c;
+    release();
+    fail("factorization", c);
+  }
+  if (!L->is_super || !L->is_ll || L->itype != CHOLMOD_INT) {
+    const cholmod_common c = s.c;
+    release();
+    fail("factorization (not a supernodal L L^T)", c);
+  }
+  // The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
+  // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
+  // builds a second full copy first: with it the stitcher's CHOLMOD path took 1.8x CHOLMOD's
+  // factorization alone at 416k vertices (bench_poisson_scale, loaded machine; fresh pages are
+  // costly faults on this VM). Supernode k holds columns super[k] .. super[k+1]-1 as a
+  // dense column-major block of nsrow rows (row indices Ls[pi[k]..]); its first nscol rows are those
+  // columns themselves. Exact zeros of relaxed supernodes are left out.
+  const int* super = static_cast<const int*>(L->super);
+  const int* pi = static_cast<const int*>(L->pi);
+  const int* px = static_cast<const int*>(L->px);
+  const int* Ls = static_cast<const int*>(L->s);
+  const double* Lx = static_cast<const double*>(L->x);
+  const long nsuper = static_cast<long>(L->nsuper);
+  LdltArrays f;
+  f.lcol.resize(n + 1);
+  f.lcol(0) = 0;
+  f.dinv.resize(n);
+  long nnz = 0;
+  for (long k = 0; k < nsuper; ++k) {
+    const int nscol = super[k + 1] - super[k], nsrow = pi[k + 1] - pi[k];
+    for (int c = 0; c < nscol; ++c)
+      for (int r = c + 1; r < nsrow; ++r) nnz += Lx[px[k] + static_cast<long>(c) * nsrow + r] != 0.0;
+  }
+  f.lrow.resize(nnz);
+  f.lval.resize(nnz);
+  long e = 0;
+  bool positive = true;
+  for (long k = 0; k < nsuper; ++k) {
+    const int nscol = super[k + 1] - super[k], nsrow = pi[k + 1] - pi[k];
+    for (int c = 0; c < nscol; ++c) {
+      const int j = super[k] + c;
+      const double* col = Lx + px[k] + static_cast<long>(c) * nsrow;
+      const double ljj = col[c];
+      positive = positive && ljj > 0;
+      f.dinv(j) = 1.0 / (ljj * ljj);
+      for (int r = c + 1; r < nsrow; ++r)
+        if (col[r] != 0.0) {
+          f.lrow(e) = Ls[pi[k] + r];
+          f.lval(e) = col[r] / ljj;
+          ++e;
+        }
+      f.lcol(j + 1) = static_cast<int>(e);
+    }
+  }
+  const int* Perm = static_cast<const int*>(L->Perm);
+  // CHOLMOD factors A(Perm, Perm): row Perm[k] of A is row k of the permuted system, so the
+  // stitcher's perm (row i goes to perm(i)) is Perm's inverse.
+  f.perm.resize(n);
+  for (int r = 0; r < n; ++r) f.perm(Perm[r]) = r;
+  release();
+  if (!positive || !f.dinv.allFinite())
+    throw RuntimeFailure("Poisson stitching: CHOLMOD's factor has a non-positive or non-finite diagonal");
+  return f;
+}
+
+}  // namespace deform
