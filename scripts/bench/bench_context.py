@@ -141,7 +141,7 @@ def cost(anim, reps=5):
     solving thread's CPU time (`solve_thread_cpu_ms`; --threads 1 runs the whole solve on it), median
     over frames per run, then the median of the per-pair ratios (with their range)."""
     print("\n### Per-frame cost (frames 1-394x4, one thread, %d alternating pairs)\n" % reps)
-    pw, cw, pc, cc, ratios = [], [], [], [], []
+    pw, cw, pc, cc, ratios, whole = [], [], [], [], [], []
     for rep in range(reps):
         _, prep = run("cost-poisson", anim, "poisson", frames="1-394x4")
         _, crep = run("cost-context", anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4", keep_cache=True)
@@ -150,11 +150,15 @@ def cost(anim, reps=5):
         pc.append(statistics.median(f["solve_thread_cpu_ms"] for f in prep["frames"]))
         cc.append(statistics.median(f["solve_thread_cpu_ms"] for f in crep["frames"]))
         ratios.append(cc[-1] / pc[-1])
-    print("| poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range |")
-    print("|---|---|---|---|")
-    print("| %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f |" % (statistics.median(pw), statistics.median(pc), statistics.median(cw),
-                                                            statistics.median(cc), statistics.median(ratios),
-                                                            min(ratios), max(ratios)))
+        # The whole frame as a farm task pays it: the solve and the OBJ written after it (same thread).
+        whole.append(statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in crep["frames"]) /
+                     statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in prep["frames"]))
+    print("| poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range "
+          "| whole frame ratio (solve CPU + OBJ write) | range |")
+    print("|---|---|---|---|---|---|")
+    print("| %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f | %.2f | %.2f-%.2f |" % (
+        statistics.median(pw), statistics.median(pc), statistics.median(cw), statistics.median(cc),
+        statistics.median(ratios), min(ratios), max(ratios), statistics.median(whole), min(whole), max(whole)))
 
 
 if __name__ == "__main__":
