@@ -27,6 +27,7 @@
 #include "conformal/generalized_cauchy.hpp"
 #include "core/parallel.hpp"
 #include "planar/cage.hpp"
+#include "bench_clock.hpp"
 #include "planar/map_points.hpp"
 #include "planar/triangulate_cage.hpp"
 
@@ -35,18 +36,9 @@ using cd = std::complex<double>;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-double cpu_now() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-double median(std::vector<double> t) {
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using bench::cpu_now;
+using bench::median;
+using bench::now;
 
 /// Medians of wall and process CPU time (all threads) over repeats.
 struct Timing {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "core/parallel.hpp"
 #include "raster/exr_write.hpp"
 #include "raster/image.hpp"
@@ -29,20 +30,9 @@
 using namespace deform;
 
 namespace {
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-// CPU time of the whole process (all threads, user + system): less disturbed than wall time when other
-// jobs share the cores; wall <= cpu / threads is the attainable speed.
-double cpu() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::cpu_now;
+using bench::median;
+using bench::now;
 
 // n x n cells over [0,w] x [0,h], two triangles each.
 void grid(double w, double h, int n, Eigen::MatrixXd& V, Eigen::MatrixXi& F) {
@@ -116,14 +106,14 @@ int main(int argc, char** argv) {
         for (int r = 0; r < repeats; ++r) {
           double t0 = now();
           const MipPyramid mip = build_mip_pyramid(c.src);
-          double t1 = now(), c1 = cpu();
+          double t1 = now(), c1 = cpu_now();
           warp_image_into(mip, V, D, F, opt, out);
-          double t2 = now(), c2 = cpu();
+          double t2 = now(), c2 = cpu_now();
           ExrOptions eo;
           eo.crop_transparent = true;
           eo.compression = compression;
           write_exr(dir + "/bench_raster.exr", out, eo);
-          double t3 = now(), c3 = cpu();
+          double t3 = now(), c3 = cpu_now();
           tp.push_back(t1 - t0), tw.push_back(t2 - t1), te.push_back(t3 - t2), tt.push_back(t3 - t1);
           cw.push_back(c2 - c1), ce.push_back(c3 - c2);
         }

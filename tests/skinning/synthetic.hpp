@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "mesh/tri_mesh.hpp"
+#include "skinning/deformation_gradient.hpp"
+#include <vector>
 
 namespace deform {
 namespace test {
@@ -71,6 +73,20 @@ inline TriMesh jittered_grid(int nx, int ny, double amount) {
       m.V(v, 2) = 0.3 * rnd() / nx;
     }
   return m;
+}
+
+/// Per-face gradients of a smooth non-rigid map of `m` (a bend by `bend` rad per unit z, z stretched
+/// by `stretch_z`, y by 1 + `stretch_y` z), so every part of a Poisson solve (divergence, L_fp
+/// coupling, back-substitution) carries nonzero values.
+inline std::vector<Eigen::Matrix3d> bend_gradients(const TriMesh& m, double bend, double stretch_z, double stretch_y) {
+  TriMesh d = m;
+  for (int v = 0; v < d.V.rows(); ++v) {
+    const double z = m.V(v, 2), a = bend * z;
+    d.V(v, 0) = std::cos(a) * m.V(v, 0) + std::sin(a) * z;
+    d.V(v, 2) = -std::sin(a) * m.V(v, 0) + std::cos(a) * z * stretch_z;
+    d.V(v, 1) = m.V(v, 1) * (1 + stretch_y * z);
+  }
+  return deformation_gradients(m.V, d.V, m.F);
 }
 
 }  // namespace test

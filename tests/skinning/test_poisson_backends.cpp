@@ -14,17 +14,6 @@
 using namespace deform;
 
 namespace {
-// Gradients of a smooth non-rigid map (bend and stretch): every part of the solve carries values.
-std::vector<Eigen::Matrix3d> bent(const TriMesh& m) {
-  TriMesh d = m;
-  for (int v = 0; v < d.V.rows(); ++v) {
-    const double z = m.V(v, 2), a = 0.3 * z;
-    d.V(v, 0) = std::cos(a) * m.V(v, 0) + std::sin(a) * z;
-    d.V(v, 2) = -std::sin(a) * m.V(v, 0) + std::cos(a) * z * 1.2;
-    d.V(v, 1) = m.V(v, 1) * (1 + 0.2 * z);
-  }
-  return deformation_gradients(m.V, d.V, m.F);
-}
 bool same_arrays(const PoissonFactorView& a, const PoissonFactorView& b) {
   return a.perm.vector() == b.perm.vector() && a.lcol.vector() == b.lcol.vector() &&
          a.lrow.vector() == b.lrow.vector() && a.lval.vector().cwiseEqual(b.lval.vector()).all() &&
@@ -36,7 +25,7 @@ TEST_CASE("CHOLMOD and SimplicialLDLT factors solve the same Poisson system to 1
   // ~2,900 vertices: large enough for CHOLMOD to form supernodes with dense blocks.
   const TriMesh m = test::tube(48, 60, 0.5, 4.0);
   const auto L = cotangent_laplacian(m);
-  const auto S = bent(m);
+  const auto S = test::bend_gradients(m, 0.3, 1.2, 0.2);
   const std::vector<int> pins = {0, 1, 2, 3, 4, 5};
   Eigen::MatrixXd targets(6, 3);
   for (int k = 0; k < 6; ++k) targets.row(k) = m.V.row(pins[k]) + Eigen::RowVector3d(0.2, -0.1, 0.3);
@@ -61,7 +50,7 @@ TEST_CASE("CHOLMOD and SimplicialLDLT factors solve the same Poisson system to 1
 TEST_CASE("a CHOLMOD factor passes the load checks of a cached factor and restores bit for bit") {
   const TriMesh m = test::tube(24, 30, 0.4, 3.0);
   const auto L = cotangent_laplacian(m);
-  const auto S = bent(m);
+  const auto S = test::bend_gradients(m, 0.3, 1.2, 0.2);
   const std::vector<int> pins = {0, 1, 2};
   const PoissonStitcher cholmod(m, L, pins, PinMode::kRootHandle, "", PoissonBackend::kCholmodSupernodal);
   // The restoring constructor runs the checks a loaded cache entry goes through (shapes, index

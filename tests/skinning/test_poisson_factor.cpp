@@ -20,18 +20,6 @@
 using namespace deform;
 
 namespace {
-// Per-face gradients of a smooth non-rigid map (a bend plus a stretch), so every part of the solve
-// (divergence, L_fp coupling, back-substitution) carries nonzero values.
-std::vector<Eigen::Matrix3d> bend_gradients(const TriMesh& m) {
-  TriMesh d = m;
-  for (int v = 0; v < d.V.rows(); ++v) {
-    const double z = m.V(v, 2), a = 0.4 * z;
-    d.V(v, 0) = std::cos(a) * m.V(v, 0) + std::sin(a) * z;
-    d.V(v, 2) = -std::sin(a) * m.V(v, 0) + std::cos(a) * z * 1.1;
-    d.V(v, 1) = m.V(v, 1) * (1 + 0.1 * z);
-  }
-  return deformation_gradients(m.V, d.V, m.F);
-}
 
 // The truncation as it was (dense rows, std::stable_sort), the reference for truncate_rows.
 SparseWeights reference_truncation(const Eigen::MatrixXd& W, double cutoff) {
@@ -61,7 +49,7 @@ SparseWeights reference_truncation(const Eigen::MatrixXd& W, double cutoff) {
 TEST_CASE("a stitcher restored from its factor solves bit for bit as the one that factored") {
   const TriMesh m = test::tube(12, 20, 0.4, 3.0);
   const auto L = cotangent_laplacian(m);
-  const auto S = bend_gradients(m);
+  const auto S = test::bend_gradients(m, 0.4, 1.1, 0.1);
   const std::vector<int> pins = {0, 1, 2, 3};
   for (PinMode mode : {PinMode::kRootHandle, PinMode::kTranslation}) {
     const PoissonStitcher fresh(m, L, pins, mode);
