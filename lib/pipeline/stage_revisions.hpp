@@ -30,7 +30,9 @@ inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 4};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.
-inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 1};
+///   2: influence fields of meshes with 1M+ free vertices factored by CHOLMOD (other rounding than
+///      SimplicialLDLT's): a 1M+ entry of revision 1 would give other bytes.
+inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 2};
 
 /// Skeletal Poisson factor (eq. 2.3): the reduced cotangent Laplacian L_ff, L_fp and the LDLT
 /// factor of L_ff (permutation, strictly lower L, 1/D), keyed by rest mesh, pins and pin mode.

@@ -4,11 +4,13 @@
 
 #include "core/error.hpp"
 #include "skinning/mesh_components.hpp"
+#include "skinning/poisson_stitch_cholmod.hpp"
 
 namespace deform {
 
 InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<double>& L,
-                                 const Eigen::VectorXi& handles, int bones, const std::string& source) {
+                                 const Eigen::VectorXi& handles, int bones, const std::string& source,
+                                 PoissonBackend backend) {
   const int nv = static_cast<int>(mesh.V.rows());
   if (handles.size() != nv)
     throw InputError(source, "has " + std::to_string(handles.size()) + " handle values; the mesh has " +
@@ -66,10 +68,15 @@ InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<
       }
     Eigen::SparseMatrix<double> Lff(nf, nf);
     Lff.setFromTriplets(tff.begin(), tff.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Lff);
-    if (ldlt.info() != Eigen::Success)
-      throw RuntimeFailure("influence fields: the constrained Laplacian could not be factored");
-    const Eigen::MatrixXd wf = ldlt.solve(rhs);
+    Eigen::MatrixXd wf;
+    if (resolve_backend(backend, nf) == PoissonBackend::kCholmodSupernodal) {
+      wf = ldlt_solve(cholmod_ldlt(Lff, "influence fields"), rhs);
+    } else {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Lff);
+      if (ldlt.info() != Eigen::Success)
+        throw RuntimeFailure("influence fields: the constrained Laplacian could not be factored");
+      wf = ldlt.solve(rhs);
+    }
     for (int v = 0; v < nv; ++v)
       if (free_index[v] >= 0) out.W.row(v) = wf.row(free_index[v]);
   }

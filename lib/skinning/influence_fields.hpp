@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/tri_mesh.hpp"
+#include "skinning/laplacian_backend.hpp"
 #include "skinning/sparse_weights.hpp"
 
 namespace deform {
@@ -19,20 +20,23 @@ struct InfluenceFields {
 };
 
 /// Harmonic influence field of every bone (thesis eq. 2.1): L w_k = 0 with w_k = 1 on handle H_k and
-/// 0 on every other handle. One SimplicialLDLT factorization of the free-free block serves all #B
-/// right-hand sides.
+/// 0 on every other handle. One factorization of the free-free block serves all #B right-hand
+/// sides: SimplicialLDLT, or CHOLMOD's supernodal Cholesky from kCholmodFromFreeVertices on (the
+/// same system as the Poisson stitcher's, the same crossover).
 ///
 /// @param mesh     rest mesh, #V vertices
 /// @param L        #V by #V cotangent Laplacian of `mesh` (cotangent_laplacian)
 /// @param handles  #V bone indices, -1 for a free vertex
 /// @param bones    #B bone count (a bone without a handle gets a zero field)
 /// @param source   name used in error messages (the handles file), may be empty
+/// @param backend  which library factors (kBySize: by the number of free vertices; tests force one)
 /// @return         fields W, #V by #B, and the bones without a handle
 /// @throws InputError if a connected part of the mesh holds no handle vertex, if no vertex is a
 ///         handle, if a handle names a bone outside [0, bones) or sizes disagree
 /// @throws RuntimeFailure if the factorization fails (not positive definite)
 InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<double>& L,
-                                 const Eigen::VectorXi& handles, int bones, const std::string& source = {});
+                                 const Eigen::VectorXi& handles, int bones, const std::string& source = {},
+                                 PoissonBackend backend = PoissonBackend::kBySize);
 
 /// Face fields h_k = mean of the 3 vertex values (section 2.3.2), truncated per face (section 2.5).
 ///

@@ -117,8 +117,7 @@ void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L, Poi
   f.Lfp.setFromTriplets(tfp.begin(), tfp.end());
 
   f.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
-  if (backend == PoissonBackend::kBySize)
-    backend = nfree_ >= kCholmodFromFreeVertices ? PoissonBackend::kCholmodSupernodal : PoissonBackend::kSimplicialLdlt;
+  backend = resolve_backend(backend, nfree_);
   factored_by_ = backend;
   if (nfree_ > 0 && backend == PoissonBackend::kCholmodSupernodal) {
     LdltArrays ldlt = cholmod_ldlt(Eigen::SparseMatrix<double>(f.Lff));  // column-major copy

@@ -33,17 +33,17 @@ struct CholmodSession {
   CholmodSession& operator=(const CholmodSession&) = delete;
 };
 
-[[noreturn]] void fail(const std::string& what, const cholmod_common& c) {
+[[noreturn]] void fail(const char* purpose, const std::string& what, const cholmod_common& c) {
   std::string why = c.status == CHOLMOD_OUT_OF_MEMORY ? "out of memory"
                     : c.status == CHOLMOD_NOT_POSDEF   ? "the matrix is not positive definite"
                                                        : "CHOLMOD status " + std::to_string(c.status);
-  throw RuntimeFailure("Poisson stitching: the constrained Laplacian could not be factored (CHOLMOD " + what + ": " +
+  throw RuntimeFailure(std::string(purpose) + ": the constrained Laplacian could not be factored (CHOLMOD " + what + ": " +
                        why + ")");
 }
 
 }  // namespace
 
-LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
+LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* purpose) {
   pin_blas_to_one_thread();
   Eigen::SparseMatrix<double> copy;  // only if A_in has gaps between its columns
   if (!A_in.isCompressed()) {
@@ -68,17 +68,17 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
   a.sorted = 1;
   a.packed = 1;
   cholmod_factor* L = cholmod_analyze(&a, &s.c);
-  if (!L) fail("analysis", s.c);
+  if (!L) fail(purpose, "analysis", s.c);
   const auto release = [&] { cholmod_free_factor(&L, &s.c); };
   if (!cholmod_factorize(&a, L, &s.c) || s.c.status != CHOLMOD_OK || L->minor < L->n) {
     const cholmod_common c = s.c;
     release();
-    fail("factorization", c);
+    fail(purpose, "factorization", c);
   }
   if (!L->is_super || !L->is_ll || L->itype != CHOLMOD_INT) {
     const cholmod_common c = s.c;
     release();
-    fail("factorization (not a supernodal L L^T)", c);
+    fail(purpose, "factorization (not a supernodal L L^T)", c);
   }
   // The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
   // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
@@ -131,8 +131,24 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in) {
   for (int r = 0; r < n; ++r) f.perm(Perm[r]) = r;
   release();
   if (!positive || !f.dinv.allFinite())
-    throw RuntimeFailure("Poisson stitching: CHOLMOD's factor has a non-positive or non-finite diagonal");
+    throw RuntimeFailure(std::string(purpose) + ": CHOLMOD's factor has a non-positive or non-finite diagonal");
   return f;
+}
+
+Eigen::MatrixXd ldlt_solve(const LdltArrays& f, const Eigen::MatrixXd& B) {
+  const long n = f.perm.size();
+  Eigen::MatrixXd X(n, B.cols());
+  Eigen::VectorXd y(n);
+  for (long k = 0; k < B.cols(); ++k) {
+    for (long i = 0; i < n; ++i) y(f.perm(i)) = B(i, k);
+    for (long j = 0; j < n; ++j)  // L y = P b, L unit lower by columns
+      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(f.lrow(p)) -= f.lval(p) * y(j);
+    y.array() *= f.dinv.array();
+    for (long j = n - 1; j >= 0; --j)  // L^T x = D^-1 y
+      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(j) -= f.lval(p) * y(f.lrow(p));
+    for (long i = 0; i < n; ++i) X(i, k) = y(f.perm(i));
+  }
+  return X;
 }
 
 }  // namespace deform

@@ -22,9 +22,17 @@ struct LdltArrays {
 /// (L_ij / L_jj, L_jj^2). Single-threaded where it can be pinned (OpenBLAS, BLIS),
 /// so the factor does not depend on the machine's thread count.
 ///
-/// @param A  n by n, symmetric (both triangles stored; the lower one is read), positive definite
-/// @return   the factor in the stitcher's convention
+/// @param A        n by n, symmetric (both triangles stored; the lower one is read), positive definite
+/// @param purpose  what the system is, for error messages ("Poisson stitching", "influence fields")
+/// @return         the factor in the stitcher's convention
 /// @throws RuntimeFailure if CHOLMOD fails (out of memory, A not positive definite)
-LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A);
+LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A, const char* purpose = "Poisson stitching");
+
+/// Solve A X = B with the factor of A: X = P^T L^-T D^-1 L^-1 P B, column by column.
+///
+/// @param f  the factor of the n by n matrix A (cholmod_ldlt)
+/// @param B  n by k right-hand sides
+/// @return   n by k solutions
+Eigen::MatrixXd ldlt_solve(const LdltArrays& f, const Eigen::MatrixXd& B);
 
 }  // namespace deform

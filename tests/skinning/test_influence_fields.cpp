@@ -65,6 +65,32 @@ TEST_CASE("influence fields match a dense LU solve, obey the maximum principle a
   REQUIRE((sw.dense(4).rowwise().sum().array() - 1).abs().maxCoeff() < 1e-12);
 }
 
+TEST_CASE("influence fields factored by either backend match a dense LU solve") {
+  // The size switch picks CHOLMOD only from 1M free vertices: force each backend on a small grid
+  // (with an interior handle, so the free block is not a band) against the dense oracle.
+  const int nx = 14, ny = 11;
+  const TriMesh m = test::grid(nx, ny);
+  Eigen::VectorXi h = grid_handles(m, nx);
+  h(5 * (nx + 1) + 6) = 2;
+  const Eigen::SparseMatrix<double> L = cotangent_laplacian(m);
+  Eigen::MatrixXd A(L);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m.V.rows(), 3);
+  for (int v = 0; v < m.V.rows(); ++v)
+    if (h(v) >= 0) {
+      A.row(v).setZero();
+      A(v, v) = 1;
+      B(v, h(v)) = 1;
+    }
+  const Eigen::MatrixXd ref = A.partialPivLu().solve(B);
+  for (const PoissonBackend backend : {PoissonBackend::kSimplicialLdlt, PoissonBackend::kCholmodSupernodal}) {
+    const InfluenceFields f = influence_fields(m, L, h, 3, "", backend);
+    CHECK((f.W - ref).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((f.W.rowwise().sum().array() - 1).abs().maxCoeff() < 1e-12);
+  }
+  CHECK(resolve_backend(PoissonBackend::kBySize, kCholmodFromFreeVertices - 1) == PoissonBackend::kSimplicialLdlt);
+  CHECK(resolve_backend(PoissonBackend::kBySize, kCholmodFromFreeVertices) == PoissonBackend::kCholmodSupernodal);
+}
+
 TEST_CASE("truncation keeps the largest weights up to the cut-off; 1.0 disables it") {
   Eigen::MatrixXd W(3, 3);
   W << 0.97, 0.03, 0.0,   // -> 1 / 0 at 0.95
