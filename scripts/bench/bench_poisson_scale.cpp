@@ -11,7 +11,7 @@
 // positions) against x_true, and the two backends' solutions against each other.
 //
 // Usage: bench_poisson_scale [--max-vertices N] [--repeat N]
-//        [--backend ldlt|cholmod|stitcher-cholmod|stitcher-ldlt] [--backends all|stitcher]
+//        [--backend ldlt|cholmod|stitcher-cholmod|stitcher-ldlt] [--backends all|stitcher|fields]
 // CHOLMOD's speed is its BLAS's: Debian's default is the reference BLAS (libblas3, one thread). To
 // measure it with OpenBLAS without switching the system's BLAS, run with LD_LIBRARY_PATH pointing
 // at an OpenBLAS libblas.so.3 (docs/PERFORMANCE.md gives the command).
@@ -31,6 +31,7 @@
 #include "armadillo_rig.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "mesh/mesh_io.hpp"
+#include "skinning/influence_fields.hpp"
 #include "skinning/poisson_stitch.hpp"
 
 using namespace deform;
@@ -115,7 +116,8 @@ struct Result {
 
 const char* backend_name(int backend) {
   static const char* names[] = {"Eigen SimplicialLDLT", "CHOLMOD supernodal LLT", "PoissonStitcher, CHOLMOD",
-                                "PoissonStitcher, SimplicialLDLT"};
+                                "PoissonStitcher, SimplicialLDLT", "influence fields, CHOLMOD",
+                                "influence fields, SimplicialLDLT"};
   return names[backend];
 }
 
@@ -130,6 +132,30 @@ Result measure(const TriMesh& mesh, int backend, Eigen::MatrixXd* x_out) {
   auto t = std::chrono::steady_clock::now();
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(mesh);
   r.laplacian_s = seconds_since(t);
+  if (backend >= 4) {
+    // The harmonic fields of three bones (eq. 2.1) with that backend forced: handles are the 2% of
+    // vertices lowest in x, highest in x and highest in y. Factor + 3 solves; error: the fields'
+    // partition of unity (they sum to 1 exactly in exact arithmetic).
+    const long nv = mesh.V.rows(), k = std::max<long>(1, nv / 50);
+    Eigen::VectorXi handles = Eigen::VectorXi::Constant(nv, -1);
+    std::vector<int> order(nv);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (long v = 0; v < nv; ++v) order[v] = static_cast<int>(v);
+      const int c = axis == 2 ? 1 : 0;
+      const double sign = axis == 0 ? 1 : -1;
+      std::nth_element(order.begin(), order.begin() + k, order.end(),
+                       [&](int a, int b) { return sign * mesh.V(a, c) < sign * mesh.V(b, c); });
+      for (long i = 0; i < k; ++i)
+        if (handles(order[i]) < 0) handles(order[i]) = axis;
+    }
+    t = std::chrono::steady_clock::now();
+    const InfluenceFields f = influence_fields(mesh, L, handles, 3, "",
+                                               backend == 4 ? PoissonBackend::kCholmodSupernodal : PoissonBackend::kSimplicialLdlt);
+    r.factor_s = seconds_since(t);
+    r.error = (f.W.rowwise().sum().array() - 1).abs().maxCoeff();
+    r.ok = 1;
+    return r;
+  }
   if (backend >= 2) {
     t = std::chrono::steady_clock::now();
     const PoissonStitcher st(mesh, L, {0}, PinMode::kTranslation, "",
@@ -221,6 +247,8 @@ int main(int argc, char** argv) {
     // --backends all: the four side by side; --backends stitcher: the stitcher with each backend
     if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "all")) first_backend = 0, last_backend = 3;
     if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "stitcher")) first_backend = 2, last_backend = 3;
+    // --backends fields: the influence fields (3 bones) with each backend, factor + solves
+    if (!std::strcmp(argv[i], "--backends") && !std::strcmp(argv[i + 1], "fields")) first_backend = 4, last_backend = 5;
   }
   const std::string file = bench::extract_armadillo();
   if (file.empty()) {
