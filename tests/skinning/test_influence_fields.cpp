@@ -20,6 +20,19 @@ Eigen::VectorXi grid_handles(const TriMesh& m, int nx) {
   }
   return h;
 }
+
+// Oracle: the full system with the Dirichlet rows replaced by identity rows, dense partial-pivot LU.
+Eigen::MatrixXd dense_dirichlet_fields(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXi& h, int bones) {
+  Eigen::MatrixXd A(L);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(L.rows(), bones);
+  for (int v = 0; v < L.rows(); ++v)
+    if (h(v) >= 0) {
+      A.row(v).setZero();
+      A(v, v) = 1;
+      B(v, h(v)) = 1;
+    }
+  return A.partialPivLu().solve(B);
+}
 }  // namespace
 
 TEST_CASE("two opposite handles on a grid give the linear ramp (harmonic, zero-flux sides)") {
@@ -41,16 +54,7 @@ TEST_CASE("influence fields match a dense LU solve, obey the maximum principle a
   h(4 * (nx + 1) + 5) = 2;
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(m);
   const InfluenceFields f = influence_fields(m, L, h, 4);  // bone 3 has no handle
-  // oracle: full system with Dirichlet rows replaced by identity rows, dense partial-pivot LU
-  Eigen::MatrixXd A(L);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m.V.rows(), 4);
-  for (int v = 0; v < m.V.rows(); ++v)
-    if (h(v) >= 0) {
-      A.row(v).setZero();
-      A(v, v) = 1;
-      B(v, h(v)) = 1;
-    }
-  const Eigen::MatrixXd ref = A.partialPivLu().solve(B);
+  const Eigen::MatrixXd ref = dense_dirichlet_fields(L, h, 4);
   REQUIRE((f.W - ref).cwiseAbs().maxCoeff() < 1e-12);
   REQUIRE(f.W.minCoeff() >= -1e-14);
   REQUIRE(f.W.maxCoeff() <= 1 + 1e-14);
@@ -73,15 +77,7 @@ TEST_CASE("influence fields factored by either backend match a dense LU solve") 
   Eigen::VectorXi h = grid_handles(m, nx);
   h(5 * (nx + 1) + 6) = 2;
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(m);
-  Eigen::MatrixXd A(L);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m.V.rows(), 3);
-  for (int v = 0; v < m.V.rows(); ++v)
-    if (h(v) >= 0) {
-      A.row(v).setZero();
-      A(v, v) = 1;
-      B(v, h(v)) = 1;
-    }
-  const Eigen::MatrixXd ref = A.partialPivLu().solve(B);
+  const Eigen::MatrixXd ref = dense_dirichlet_fields(L, h, 3);
   for (const PoissonBackend backend : {PoissonBackend::kSimplicialLdlt, PoissonBackend::kCholmodSupernodal}) {
     const InfluenceFields f = influence_fields(m, L, h, 3, "", backend);
     CHECK((f.W - ref).cwiseAbs().maxCoeff() < 1e-12);
