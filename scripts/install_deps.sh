@@ -14,7 +14,7 @@ packages=(
   slurm-wlm munge    # tests/farm: a single-node Slurm cluster for scripts/farm/slurm-submit (docs/FARM.md)
   clang-14           # scripts/hardening.sh: libFuzzer targets (tests/fuzz) and the ASan+UBSan test build
   libclang-rt-14-dev # scripts/hardening.sh: clang's libFuzzer and sanitizer runtimes
-  libsuitesparse-dev # lib/skinning (required): CHOLMOD factors the Poisson system of large meshes; also scripts/bench/bench_poisson_scale (docs/PERFORMANCE.md)
+  libsuitesparse-dev # lib/skinning (required): CHOLMOD factors the Poisson and influence-field systems of large meshes; also scripts/bench/bench_poisson_scale (docs/PERFORMANCE.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
+#include "skinning/ldlt_substitute.hpp"
 #include "skinning/mesh_components.hpp"
 #include "skinning/poisson_stitch_cholmod.hpp"
 
@@ -282,36 +283,7 @@ Eigen::MatrixXd PoissonStitcher::rigid_pin_targets(const Eigen::Isometry3d& tran
 
 void PoissonStitcher::back_substitute(RowMatrix3& y) const {
   // y <- L^{-T} D^{-1} L^{-1} y, three columns per pass over the factor.
-  double* Y = y.data();
-  const int n = nfree_;
-  for (int j = 0; j < n; ++j) {
-    const double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
-    for (int p = f_.lcol[j]; p < f_.lcol[j + 1]; ++p) {
-      double* r = Y + 3 * f_.lrow[p];
-      const double l = f_.lval[p];
-      r[0] -= l * a;
-      r[1] -= l * b;
-      r[2] -= l * c;
-    }
-  }
-  for (int j = 0; j < n; ++j) {
-    Y[3 * j] *= f_.dinv[j];
-    Y[3 * j + 1] *= f_.dinv[j];
-    Y[3 * j + 2] *= f_.dinv[j];
-  }
-  for (int j = n - 1; j >= 0; --j) {
-    double a = Y[3 * j], b = Y[3 * j + 1], c = Y[3 * j + 2];
-    for (int p = f_.lcol[j]; p < f_.lcol[j + 1]; ++p) {
-      const double* r = Y + 3 * f_.lrow[p];
-      const double l = f_.lval[p];
-      a -= l * r[0];
-      b -= l * r[1];
-      c -= l * r[2];
-    }
-    Y[3 * j] = a;
-    Y[3 * j + 1] = b;
-    Y[3 * j + 2] = c;
-  }
+  ldlt_substitute<3>(nfree_, f_.lcol.data, f_.lrow.data, f_.lval.data, f_.dinv.data, y.data());
 }
 
 Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, const Eigen::MatrixXd& pin_targets,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "skinning/ldlt_substitute.hpp"
 
 namespace deform {
 namespace {
@@ -141,11 +142,7 @@ Eigen::MatrixXd ldlt_solve(const LdltArrays& f, const Eigen::MatrixXd& B) {
   Eigen::VectorXd y(n);
   for (long k = 0; k < B.cols(); ++k) {
     for (long i = 0; i < n; ++i) y(f.perm(i)) = B(i, k);
-    for (long j = 0; j < n; ++j)  // L y = P b, L unit lower by columns
-      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(f.lrow(p)) -= f.lval(p) * y(j);
-    y.array() *= f.dinv.array();
-    for (long j = n - 1; j >= 0; --j)  // L^T x = D^-1 y
-      for (int p = f.lcol(j); p < f.lcol(j + 1); ++p) y(j) -= f.lval(p) * y(f.lrow(p));
+    ldlt_substitute<1>(static_cast<int>(n), f.lcol.data(), f.lrow.data(), f.lval.data(), f.dinv.data(), y.data());
     for (long i = 0; i < n; ++i) X(i, k) = y(f.perm(i));
   }
   return X;
