@@ -13,6 +13,7 @@
 #include "mesh/mesh_io.hpp"
 #include "pipeline/skeletal_poisson_rig.hpp"
 #include "skinning/anchor_selection.hpp"
+#include "skinning/anchor_vertex_fit.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/rotation_keys.hpp"
 #include "skinning/wpsd.hpp"
@@ -221,7 +222,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   const int faces = static_cast<int>(pre.in.rest.F.rows());
   const int budget = anchor_budget(job, faces);
   ContentHash key;
-  key.add(std::string_view("context-anchors-3"));
+  key.add(std::string_view("context-anchors-4"));
   key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
   key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
   key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
@@ -233,7 +234,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     key.add(e.V.data(), sizeof(double) * e.V.size());
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
   }
-  double ms = 0, select_ms = 0, select_cpu_ms = 0;
+  double ms = 0, select_ms = 0, select_cpu_ms = 0, fit_ms = 0, fit_rms_start = 0, fit_rms = 0;
   const Blob blob = cache.get_or_compute(kSkeletalAnchorsStage, key, [&] {
     const auto t0 = std::chrono::steady_clock::now();
     ContextAnchors a;
@@ -241,11 +242,14 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
     const int bones = pre.in.skeleton.bone_count();
     a.poses.resize(a.examples, 3 * bones);
     std::vector<EncodedExample> enc;
+    std::vector<BoneTransforms> example_transforms;
+    std::vector<std::vector<Eigen::Matrix3d>> example_rotations;
     for (size_t i = 0; i < loaded.size(); ++i) {
       a.poses.row(static_cast<Eigen::Index>(i)) = pose_row(loaded[i].rotvecs);
-      const auto R = rig.face_rotations(forward_kinematics(pre.in.skeleton, loaded[i].quats));
-      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, R, s.examples[i].mesh,
-                                   example_path(job, i, "mesh")));
+      example_transforms.push_back(forward_kinematics(pre.in.skeleton, loaded[i].quats));
+      example_rotations.push_back(rig.face_rotations(example_transforms.back()));
+      enc.push_back(encode_example(pre.in.rest.V, loaded[i].V, pre.in.rest.F, example_rotations.back(),
+                                   s.examples[i].mesh, example_path(job, i, "mesh")));
     }
     const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(pre.in.rest.F);
     const std::clock_t c0 = std::clock();
@@ -285,6 +289,24 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
         area(f) = 0.5 * e1.cross(e2).norm();  // > 0: the rig refuses degenerate rest faces
       }
       a.values = fitted_anchor_values(a.bases, A, enc, area);
+      // Then in vertex space, at each example's own pose (anchor_vertex_fit.hpp), from the field fit:
+      // on the human at 2% anchors the distance to the 100% result over the animation went from
+      // 1.18e-3 to 0.9e-3 of the diagonal (max; median 9.4e-4 to 6e-4, docs/PERFORMANCE.md).
+      const auto f0 = std::chrono::steady_clock::now();
+      const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+      for (int j = 0; j < a.examples; ++j) {
+        auto block = a.values.middleRows(static_cast<Eigen::Index>(j) * A, A);
+        const VertexFitResult fit = fit_anchor_values_to_vertices(rig, example_transforms[j], example_rotations[j],
+                                                                  a.bases, block, loaded[j].V);
+        block = fit.values;
+        fit_rms_start = std::max(fit_rms_start, fit.start_rms / diagonal);
+        fit_rms = std::max(fit_rms, fit.rms / diagonal);
+        char line[200];
+        std::snprintf(line, sizeof line, "anchors: example %d fitted in vertex space: RMS %.3g -> %.3g of the diagonal (%d steps)",
+                      j, fit.start_rms / diagonal, fit.rms / diagonal, fit.steps);
+        log_info(line);
+      }
+      fit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       std::vector<Eigen::MatrixXd> rec;
       for (int j = 0; j < a.examples; ++j)
         rec.push_back(reconstruct_from_bases(a.bases, a.values.middleRows(static_cast<Eigen::Index>(j) * A, A)));
@@ -308,6 +330,9 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
   a.stage_ms = ms;
   a.select_ms = select_ms;
   a.select_cpu_ms = select_cpu_ms;
+  a.fit_ms = fit_ms;
+  a.fit_rms_start = fit_rms_start;
+  a.fit_rms = fit_rms;
   return a;
 }
 

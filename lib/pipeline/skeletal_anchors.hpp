@@ -31,6 +31,10 @@ struct ContextAnchors {
   double stage_ms = 0;          ///< encode + select + bases (0 on a cache hit)
   double select_ms = 0;         ///< the greedy selection alone, wall clock (0 on a cache hit)
   double select_cpu_ms = 0;     ///< same, process CPU time (all threads): the figure a loaded machine distorts least
+  double fit_ms = 0;            ///< the anchor values' vertex-space fit, all examples, wall clock (0 on a cache hit)
+  double fit_rms_start = 0;     ///< largest over examples of the stitched example's RMS vertex error (mean translation
+                                ///< removed, over the rest bounding-box diagonal) with the field-space fit (0 on a cache hit)
+  double fit_rms = 0;           ///< same after the vertex-space fit (0 on a cache hit)
 };
 
 /// The anchor budget of a job: "count", or "fraction" of the faces (at least 1, at most #F); a

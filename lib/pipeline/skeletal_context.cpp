@@ -106,6 +106,9 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   s["anchors_ms"] = an.stage_ms;
   s["anchor_select_ms"] = an.select_ms;
   s["anchor_select_cpu_ms"] = an.select_cpu_ms;
+  s["anchor_vertex_fit_ms"] = an.fit_ms;
+  s["anchor_vertex_fit_rms_start"] = an.fit_rms_start;
+  s["anchor_vertex_fit_rms"] = an.fit_rms;
   if (last != Stage::kSolve) return unit;
   const int A = static_cast<int>(an.faces.size());
   rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);

@@ -45,6 +45,7 @@ inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 2};
 ///   1: first revision.
 ///   2: stats hold the relative field errors (selection, stored) and whether a tolerance was met.
 ///   3: anchor values fitted in area-weighted least squares (the Poisson stitch's norm).
-inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 3};
+///   4: then refined in vertex space at each example's pose (Gauss-Newton through the stitch).
+inline constexpr StageId kSkeletalAnchorsStage{"skeletal-anchors", 4};
 
 }  // namespace deform

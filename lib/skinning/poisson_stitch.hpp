@@ -128,6 +128,23 @@ class PoissonStitcher {
   /// @return   #V by 3
   Eigen::MatrixXd divergence(const std::vector<Eigen::Matrix3d>& S) const;
 
+  /// The reduced Laplace solve of eq. 2.3 alone, for any right-hand side: x_f = L_ff^{-1} b_f on the
+  /// free vertices, 0 at the fixed ones (pins, or one vertex per component with translation pins),
+  /// no translation correction. It is the derivative of solve() with respect to the divergence and,
+  /// being symmetric (E L_ff^{-1} E^T), its own adjoint: the anchor values' vertex-space fit uses
+  /// it both ways (anchor_vertex_fit.hpp). In poisson_stitch_adjoint.cpp.
+  ///
+  /// @param b  #V by 3
+  /// @return   #V by 3
+  Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& b) const;
+
+  /// The adjoint of divergence(): <divergence(S), y> = sum_f <S_f, G_f>_F for G = divergence_adjoint(y),
+  /// G_f = sum over the corners c of f of y_{F(f,c)} (A_f grad(phi_c))^T. In poisson_stitch_adjoint.cpp.
+  ///
+  /// @param y  #V by 3
+  /// @return   #F 3x3 matrices
+  std::vector<Eigen::Matrix3d> divergence_adjoint(const Eigen::MatrixXd& y) const;
+
   /// Pin targets of a rigid motion: `transform` applied to the rest positions of the pins.
   ///
   /// @param transform  e.g. the root bone's absolute transform

@@ -102,7 +102,8 @@ TEST_CASE("2% anchors stay close to the 100% result at animation poses far from 
   // Frames 41 and 361 of the animation were the farthest of 20 sampled frames: blending at the anchors
   // and spreading the blend gave 2.2e-3 and 3.0e-3 of the diagonal there; spreading the anchors' WPSD
   // weights and blending per face gives 1.3e-3 and 1.5e-3, and fitting the anchor values in
-  // area-weighted least squares 1.16e-3 and 1.18e-3 (docs/PERFORMANCE.md). Poisson without
+  // area-weighted least squares 1.16e-3 and 1.18e-3, refining them in vertex space through the
+  // stitch 0.93e-3 and 0.86e-3: within the 1e-3 of the issue (docs/PERFORMANCE.md). Poisson without
   // examples is the second oracle: the examples must matter far more than the compression.
   const fs::path dir = fresh("compact");
   nlohmann::json j = human_context_job(dir, kHuman + "/pose.dmat");
@@ -122,7 +123,7 @@ TEST_CASE("2% anchors stay close to the 100% result at animation poses far from 
     const double compact = rms_over_diagonal(deform::read_mesh((dir / "compact" / name).string()).V, full);
     const double poisson = rms_over_diagonal(deform::read_mesh((dir / "poisson" / name).string()).V, full);
     WARN(name << ": RMS / diagonal to 100% anchors: 2% " << compact << ", poisson " << poisson);
-    CHECK(compact < 1.3e-3);
+    CHECK(compact < 1e-3);
     CHECK(poisson > 3 * compact);
   }
 }

@@ -1,0 +1,188 @@
+#include "skinning/anchor_vertex_fit.hpp"
+
+#include <Eigen/SparseCore>
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "skinning/anchor_selection.hpp"
+#include "skinning/example_encoding.hpp"
+#include "skinning/mesh_components.hpp"
+
+namespace deform {
+namespace {
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d K;
+  K << 0, -w(2), w(1), w(2), 0, -w(0), -w(1), w(0), 0;
+  return K;
+}
+
+Eigen::Matrix3d symmetric_of(const double* s) {  // xx yy zz xy xz yz
+  Eigen::Matrix3d S;
+  S << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+  return S;
+}
+
+/// Right Jacobian of the exp map, J_r(r) = I - b [r]x + c [r]x^2 with b = (1 - cos t)/t^2 and
+/// c = (t - sin t)/t^3: exp([r + e]x) = exp([r]x) exp([J_r e]x) + O(|e|^2).
+Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& r) {
+  const double t2 = r.squaredNorm();
+  double a, b;
+  rodrigues_coefficients(t2, a, b);
+  // c = (1 - a)/t^2, as a series where the difference cancels (t < 0.1).
+  const double c = t2 < 1e-2 ? (1.0 / 6) - t2 * (1.0 / 120) + t2 * t2 * (1.0 / 5040) : (1 - a) / t2;
+  const Eigen::Matrix3d K = cross_matrix(r);
+  return Eigen::Matrix3d::Identity() - b * K + c * K * K;
+}
+
+/// The linearisation of one face at its current fields: G = R exp([r]x) S and the parts of dG.
+struct FaceLinearisation {
+  Eigen::Matrix3d RE;  // R(f) exp([r]x)
+  Eigen::Matrix3d S;
+  Eigen::Matrix3d Jr;
+};
+
+/// Per-component mean removal, the projection C of the objective (symmetric, idempotent).
+struct ComponentCentering {
+  Eigen::VectorXi comp;
+  std::vector<double> count;
+  void apply(Eigen::MatrixXd& X) const {
+    std::vector<Eigen::RowVector3d> mean(count.size(), Eigen::RowVector3d::Zero());
+    for (Eigen::Index v = 0; v < X.rows(); ++v) mean[comp(v)] += X.row(v);
+    for (size_t c = 0; c < count.size(); ++c) mean[c] /= count[c];
+    for (Eigen::Index v = 0; v < X.rows(); ++v) X.row(v) -= mean[comp(v)];
+  }
+};
+
+double squared_norm(const Eigen::MatrixXd& M) {  // in index order: deterministic
+  double s = 0;
+  const double* p = M.data();
+  for (Eigen::Index i = 0; i < M.size(); ++i) s += p[i] * p[i];
+  return s;
+}
+
+}  // namespace
+
+Eigen::Matrix3d decoded_transform_derivative(const double* d, const double* e) {
+  const Eigen::Vector3d r(d[0], d[1], d[2]);
+  const Eigen::Matrix3d E = decode_transform(Eigen::Matrix<double, 1, 9>(d[0], d[1], d[2], 1, 1, 1, 0, 0, 0).data());
+  const Eigen::Matrix3d S = symmetric_of(d + 3);
+  return E * (cross_matrix(right_jacobian(r) * Eigen::Vector3d(e[0], e[1], e[2])) * S + symmetric_of(e + 3));
+}
+
+VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const BoneTransforms& transforms,
+                                              const std::vector<Eigen::Matrix3d>& rotations,
+                                              const SparseWeights& bases, const Eigen::MatrixXd& start,
+                                              const Eigen::MatrixXd& target, const VertexFitOptions& options) {
+  const PoissonStitcher& st = rig.stitcher();
+  const Eigen::MatrixXi& F = rig.rest().F;
+  const long nf = F.rows();
+  const int A = static_cast<int>(start.rows());
+  ComponentCentering C;
+  C.comp = vertex_components(F, static_cast<int>(target.rows()));
+  C.count.assign(target.rows() ? C.comp.maxCoeff() + 1 : 0, 0.0);
+  for (Eigen::Index v = 0; v < C.comp.size(); ++v) C.count[C.comp(v)] += 1;
+  // U^T as a sparse matrix: summed per anchor in a fixed order, the same bytes for any thread count.
+  std::vector<Eigen::Triplet<double>> t;
+  for (int m = 0; m < bases.rows(); ++m)
+    for (int e = bases.offset[m]; e < bases.offset[m + 1]; ++e) t.emplace_back(bases.bone[e], m, bases.weight[e]);
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Ut(A, nf);
+  Ut.setFromTriplets(t.begin(), t.end());
+
+  std::vector<FaceLinearisation> lin(nf);
+  std::vector<Eigen::Matrix3d> G(nf);
+  // Residual C (X - target) of values x; fills lin at x.
+  auto residual = [&](const Eigen::MatrixXd& x) {
+    const Eigen::MatrixXd d = reconstruct_from_bases(bases, x);
+    parallel_for(nf, 2048, [&](long b, long e) {
+      for (long f = b; f < e; ++f) {
+        const Eigen::Matrix<double, 1, 9> row = d.row(f);  // d is column-major: a row is strided
+        const double rv[9] = {row(0), row(1), row(2), 1, 1, 1, 0, 0, 0};
+        FaceLinearisation& L = lin[f];
+        L.RE = rotation_times_decoded(rotations[f], rv);
+        L.S = symmetric_of(row.data() + 3);
+        L.Jr = right_jacobian(Eigen::Vector3d(row(0), row(1), row(2)));
+        G[f] = L.RE * L.S;
+      }
+    });
+    Eigen::MatrixXd r = rig.stitch(G, transforms) - target;
+    C.apply(r);
+    return r;
+  };
+  // J: anchor values (#A by 9) -> centred vertex displacement (#V by 3).
+  auto jacobian = [&](const Eigen::MatrixXd& dx) {
+    const Eigen::MatrixXd dd = reconstruct_from_bases(bases, dx);
+    std::vector<Eigen::Matrix3d> dG(nf);
+    parallel_for(nf, 2048, [&](long b, long e) {
+      for (long f = b; f < e; ++f) {
+        const Eigen::Matrix<double, 1, 9> row = dd.row(f);
+        const double* v = row.data();
+        const FaceLinearisation& L = lin[f];
+        dG[f] = L.RE * (cross_matrix(L.Jr * Eigen::Vector3d(v[0], v[1], v[2])) * L.S + symmetric_of(v + 3));
+      }
+    });
+    Eigen::MatrixXd y = st.solve_reduced(st.divergence(dG));
+    C.apply(y);
+    return y;
+  };
+  // J^T: centred vertex values -> anchor values; the chain above read backwards.
+  auto jacobian_t = [&](const Eigen::MatrixXd& y) {
+    Eigen::MatrixXd yc = y;
+    C.apply(yc);
+    const std::vector<Eigen::Matrix3d> Y = st.divergence_adjoint(st.solve_reduced(yc));
+    Eigen::MatrixXd g(nf, kEncodedColumns);
+    parallel_for(nf, 2048, [&](long b, long e) {
+      for (long f = b; f < e; ++f) {
+        const FaceLinearisation& L = lin[f];
+        const Eigen::Matrix3d Z = L.RE.transpose() * Y[f];  // d/d(dA)
+        // <Z, [w]x S> = <Z S^T, [w]x>: w's coefficients are the antisymmetric part of Z S^T.
+        const Eigen::Matrix3d M = Z * L.S.transpose();
+        const Eigen::Vector3d gw(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+        const Eigen::Vector3d gr = L.Jr.transpose() * gw;
+        g.row(f) << gr(0), gr(1), gr(2), Z(0, 0), Z(1, 1), Z(2, 2), Z(0, 1) + Z(1, 0), Z(0, 2) + Z(2, 0),
+            Z(1, 2) + Z(2, 1);
+      }
+    });
+    return Eigen::MatrixXd(Ut * g);
+  };
+
+  VertexFitResult out;
+  out.values = start;
+  Eigen::MatrixXd r = residual(start);
+  double best = squared_norm(r);
+  const double n = static_cast<double>(target.rows());
+  out.start_rms = std::sqrt(best / n);
+  Eigen::MatrixXd x = start;
+  for (int step = 0; step < options.gauss_newton; ++step) {
+    // CGLS on min |J dx + r|^2 (lin holds the linearisation at x).
+    Eigen::MatrixXd dx = Eigen::MatrixXd::Zero(A, kEncodedColumns);
+    Eigen::MatrixXd res = -r;
+    Eigen::MatrixXd s = jacobian_t(res), p = s;
+    double gamma = squared_norm(s);
+    for (int it = 0; it < options.cgls && gamma > 0; ++it) {
+      const Eigen::MatrixXd q = jacobian(p);
+      const double qq = squared_norm(q);
+      if (!(qq > 0)) break;
+      const double alpha = gamma / qq;
+      dx += alpha * p;
+      res -= alpha * q;
+      s = jacobian_t(res);
+      const double next = squared_norm(s);
+      p = s + (next / gamma) * p;
+      gamma = next;
+    }
+    const Eigen::MatrixXd trial = x + dx;
+    const Eigen::MatrixXd rt = residual(trial);
+    const double e = squared_norm(rt);
+    if (!(e < best)) break;  // no gain: keep the last accepted values
+    best = e;
+    x = trial;
+    r = rt;
+    out.values = x;
+    ++out.steps;
+  }
+  out.rms = std::sqrt(best / n);
+  return out;
+}
+
+}  // namespace deform
