@@ -6,6 +6,7 @@ what a user gets. Prints markdown rows for docs/PERFORMANCE.md ("Context method"
     context (100% and 2% anchors) vs poisson vs lbs vs dqs
   - compactness: RMS distance to the 100% result over 20 animation frames and the 4 example poses for
     anchor fractions 0.5%, 1%, 2%, 5%; stored scalars 9 x examples x anchors; anchor-stage time per example
+    (selection, and the anchor values' vertex-space fit with the examples' stitched error before and after it)
   - per-frame cost: median solve_ms of context (2%) over poisson on the same frames, same run
 Errors are RMS vertex distances after removing the mean translation, over the bounding-box diagonal.
 
@@ -115,20 +116,20 @@ def main():
     ref, ref_report = run("anim-100", anim, "context", range(4), {"fraction": 1.0}, frames=frames)
     ids = [f["frame"] for f in ref_report["frames"]] if "frame" in ref_report["frames"][0] else list(range(1, 382, 20))
     ref_frames = {i: frame(ref, i) for i in ids}
-    print("| anchors | count | stored scalars | RMS to 100% (max over frames) | RMS to 100% (median) | anchor stage s/example (wall) | selection s/example (CPU) | per-frame solve ms (median) |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| anchors | count | stored scalars | RMS to 100% (max over frames) | RMS to 100% (median) | anchor stage s/example (wall) | selection s/example (CPU) | vertex fit s/example (wall) | examples' RMS field fit -> vertex fit (max) | per-frame solve ms (median) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     solve = {}
     for frac in (0.005, 0.01, 0.02, 0.05):
         d, rep = run("anim-%g" % frac, anim, "context", range(4), {"fraction": frac}, frames=frames)
         errs = [rms_over_diagonal(frame(d, i), ref_frames[i]) for i in ids]
         p = rep["precompute"]
         solve[frac] = statistics.median(f["solve_ms"] for f in rep["frames"])
-        print("| %.1f%% | %d | %d | %.2e | %.2e | %.2f | %.2f | %.2f |" % (100 * frac, p["anchors"], p["anchor_stored_scalars"],
-                                                                     max(errs), statistics.median(errs),
-                                                               p["anchors_ms"] / 4000.0, p["anchor_select_cpu_ms"] / 4000.0,
-                                                               solve[frac]))
+        print("| %.1f%% | %d | %d | %.2e | %.2e | %.2f | %.2f | %.2f | %.2e -> %.2e | %.2f |" % (
+            100 * frac, p["anchors"], p["anchor_stored_scalars"], max(errs), statistics.median(errs),
+            p["anchors_ms"] / 4000.0, p["anchor_select_cpu_ms"] / 4000.0, p["anchor_vertex_fit_ms"] / 4000.0,
+            p["anchor_vertex_fit_rms_start"], p["anchor_vertex_fit_rms"], solve[frac]))
     p = ref_report["precompute"]
-    print("| 100%% | %d | %d | 0 | 0 | %.2f | %.2f | %.2f |" % (p["anchors"], p["anchor_stored_scalars"], p["anchors_ms"] / 4000.0,
+    print("| 100%% | %d | %d | 0 | 0 | %.2f | %.2f | 0 | (exact) | %.2f |" % (p["anchors"], p["anchor_stored_scalars"], p["anchors_ms"] / 4000.0,
                                                         p["anchor_select_cpu_ms"] / 4000.0,
                                                         statistics.median(f["solve_ms"] for f in ref_report["frames"])))
     cost(anim)
