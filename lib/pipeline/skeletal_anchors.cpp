@@ -291,7 +291,7 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
       a.values = fitted_anchor_values(a.bases, A, enc, area);
       // Then in vertex space, at each example's own pose (anchor_vertex_fit.hpp), from the field fit:
       // on the human at 2% anchors the distance to the 100% result over the animation went from
-      // 1.18e-3 to 0.9e-3 of the diagonal (max; median 9.4e-4 to 6e-4, docs/PERFORMANCE.md).
+      // 1.18e-3 to 9.3e-4 of the diagonal (max; median 9.4e-4 to 6.0e-4, docs/PERFORMANCE.md).
       const auto f0 = std::chrono::steady_clock::now();
       const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
       for (int j = 0; j < a.examples; ++j) {
