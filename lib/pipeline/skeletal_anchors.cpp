@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/parallel.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "pipeline/skeletal_poisson_rig.hpp"
@@ -294,11 +295,16 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
       // 1.18e-3 to 9.3e-4 of the diagonal (max; median 9.4e-4 to 6.0e-4, docs/PERFORMANCE.md).
       const auto f0 = std::chrono::steady_clock::now();
       const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+      // The examples are independent: one task each (the Poisson back-substitutions are serial, so
+      // this is what uses a second core); each fit is the same for any thread count.
+      std::vector<VertexFitResult> fits(a.examples);
+      parallel_tasks(a.examples, [&](long j) {
+        fits[j] = fit_anchor_values_to_vertices(rig, example_transforms[j], example_rotations[j], a.bases,
+                                                a.values.middleRows(j * A, A), loaded[j].V);
+      });
       for (int j = 0; j < a.examples; ++j) {
-        auto block = a.values.middleRows(static_cast<Eigen::Index>(j) * A, A);
-        const VertexFitResult fit = fit_anchor_values_to_vertices(rig, example_transforms[j], example_rotations[j],
-                                                                  a.bases, block, loaded[j].V);
-        block = fit.values;
+        const VertexFitResult& fit = fits[j];
+        a.values.middleRows(static_cast<Eigen::Index>(j) * A, A) = fit.values;
         fit_rms_start = std::max(fit_rms_start, fit.start_rms / diagonal);
         fit_rms = std::max(fit_rms, fit.rms / diagonal);
         char line[200];
