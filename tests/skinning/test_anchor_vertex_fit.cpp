@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/anchor_vertex_fit.hpp"
@@ -23,9 +24,9 @@ struct TubeRig {
   Skeleton skel;
   Eigen::VectorXi handles;
 };
-TubeRig tube_rig() {
+TubeRig tube_rig(int nr = 12, int nz = 20) {
   TubeRig r;
-  r.mesh = test::tube(12, 20, 0.4, 3.0);
+  r.mesh = test::tube(nr, nz, 0.4, 3.0);
   Eigen::MatrixXd J(4, 3);
   J << 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0, 3;
   Eigen::MatrixXi B(3, 2);
@@ -127,7 +128,7 @@ TEST_CASE("vertex-space fit: every face an anchor, perturbed values return to th
 }
 
 TEST_CASE("vertex-space fit through truncated bases: never worse than its start, better than the field fit") {
-  const TubeRig r = tube_rig();
+  const TubeRig r = tube_rig(40, 60);  // > 4096 faces: the per-face loops split into chunks
   const SkeletalDeformer rig(r.mesh, r.skel, r.handles, SkinningOptions{0.95, PinMode::kTranslation, -1});
   const std::vector<Eigen::Quaterniond> pose = {Eigen::Quaterniond::Identity(),
                                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX())),
@@ -141,12 +142,18 @@ TEST_CASE("vertex-space fit through truncated bases: never worse than its start,
   const Eigen::MatrixXd example = rig.stitch(G, T);
   const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(r.mesh.F);
   std::vector<int> anchors;
-  for (long f = 0; f < nf; f += 23) anchors.push_back(static_cast<int>(f));
+  for (long f = 0; f < nf; f += 97) anchors.push_back(static_cast<int>(f));
   const SparseWeights u = harmonic_bases(L, anchors, 0.95, kMaxBasisEntries);
   const int A = static_cast<int>(anchors.size());
   Eigen::MatrixXd sampled(A, 9);  // the thesis's values: the anchor faces' own
   for (int i = 0; i < A; ++i) sampled.row(i) = truth.row(anchors[i]);
+  set_thread_count(1);
+  const VertexFitResult serial = fit_anchor_values_to_vertices(rig, T, R, u, sampled, example);
+  set_thread_count(4);
   const VertexFitResult fit = fit_anchor_values_to_vertices(rig, T, R, u, sampled, example);
+  set_thread_count(0);
+  REQUIRE(nf > 4096);
+  CHECK(fit.values == serial.values);  // bitwise: no sums across threads
   CHECK(fit.rms <= fit.start_rms);
   CHECK(fit.rms < 0.7 * fit.start_rms);
   // The reported error is the stitch's: recomputed from the returned values.
