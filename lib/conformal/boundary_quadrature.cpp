@@ -7,8 +7,8 @@
 namespace deform {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
-/// Gauss-Legendre nodes and weights on (0, 1), by Newton's iteration on P_n.
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.resize(n);
   w.resize(n);
@@ -41,7 +41,6 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
     w[n - 1 - i] = 1.0 / ((1 - t * t) * dp * dp);  // 2/((1-t^2) P'^2) on (-1,1), halved for (0,1)
   }
 }
-}  // namespace
 
 BoundaryQuadrature sample_pieces(const RefinedCage& rc, int per_piece) {
   per_piece = std::max(1, per_piece);

@@ -4,6 +4,7 @@
 // every derivative have log singularities, DESIGN.md section 2), weighted by the arc length they stand
 // for, so the sums approximate the boundary integral (4.5) even where graded pieces are tiny.
 #include <Eigen/Core>
+#include <vector>
 
 #include "conformal/refined_cage.hpp"
 
@@ -15,6 +16,13 @@ struct BoundaryQuadrature {
   Eigen::VectorXi piece;    ///< k refined piece indices j (piece j runs z_j -> z_{j+1})
   Eigen::VectorXd t;        ///< k parameters in (0, 1) on the piece
 };
+
+/// Gauss-Legendre nodes and weights on (0, 1), ascending, by Newton's iteration on P_n.
+///
+/// @param n  nodes, >= 1
+/// @param x  receives n nodes
+/// @param w  receives n weights (sum 1)
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w);
 
 /// Gauss-Legendre samples, `per_piece` on every piece of the refined cage.
 ///

@@ -4,11 +4,85 @@
 #include <cmath>
 #include <sstream>
 
+#include "conformal/anchored_antiderivative.hpp"
 #include "conformal/generalized_cauchy.hpp"
 #include "core/error.hpp"
-#include "core/row_blocked_product.hpp"
 
 namespace deform {
+namespace {
+using cd = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846;
+
+/// F = int exp(h) along the boundary from refined vertex 0 at the anchors (refined vertex j, then
+/// piece j's samples, for every piece: r (per + 1) values), and the image's arc length int |exp(h)| ds
+/// to each of them (a + 1 values, the last the whole loop's). Per piece the samples' own
+/// Gauss-Legendre integration matrix, or product integration where a cage corner makes f' ~ r^gamma
+/// (gamma = pi/alpha - 1, thesis 4.3.1). F's closure error (0 for exact quadrature of a holomorphic
+/// function) is left in: F only measures how far the integrated derivative's boundary is from a circle.
+struct BoundaryIntegrals {
+  Eigen::VectorXcd points, F;
+  Eigen::VectorXd arc;
+};
+BoundaryIntegrals integrate_to_anchors(const RefinedCage& rc, const BoundaryQuadrature& q, const Eigen::VectorXcd& fprime,
+                                       const Eigen::VectorXd& gamma) {
+  const long r = rc.z.size(), k = q.w.size(), per = k / r;
+  const Eigen::MatrixXd W = gauss_integration(static_cast<int>(per));
+  std::vector<double> x, wt;
+  gauss_legendre(static_cast<int>(per), x, wt);
+  BoundaryIntegrals out;
+  out.F.resize(r * (per + 1));
+  out.points.resize(r * (per + 1));
+  out.arc.resize(r * (per + 1) + 1);
+  cd start = 0;
+  double run = 0;
+  for (long j = 0; j < r; ++j) {
+    const cd E = rc.z[(j + 1) % r] - rc.z[j];
+    const double len = std::abs(E);
+    const auto fp = fprime.segment(j * per, per);
+    const long at = j * (per + 1);
+    out.F[at] = start;
+    out.arc[at] = run;
+    out.points[at] = rc.z[j];
+    for (long i = 0; i < per; ++i) out.points[at + 1 + i] = q.w[j * per + i];
+    const double ga = gamma[j], gb = gamma[(j + 1) % r];
+    cd total = 0;
+    double total_arc = 0;
+    if (ga != 0 || gb != 0) {
+      const Eigen::MatrixXd M = singular_integration(static_cast<int>(per), ga, gb);
+      Eigen::VectorXcd h(per);
+      for (long g = 0; g < per; ++g) h[g] = fp[g] / (std::pow(x[g], ga) * std::pow(1 - x[g], gb));
+      const Eigen::VectorXd habs = h.cwiseAbs();
+      for (long i = 0; i < per; ++i) {
+        out.F[at + 1 + i] = start + E * (M.row(i) * h)(0, 0);
+        out.arc[at + 1 + i] = run + len * M.row(i).dot(habs);
+      }
+      total = (M.row(per) * h)(0, 0);
+      total_arc = M.row(per).dot(habs);
+    } else {
+      for (long i = 0; i < per; ++i) {
+        cd acc = 0;
+        double acc_arc = 0;
+        for (long g = 0; g < per; ++g) {
+          acc += W(i, g) * fp[g];
+          acc_arc += W(i, g) * std::abs(fp[g]);
+        }
+        out.F[at + 1 + i] = start + E * acc;
+        out.arc[at + 1 + i] = run + len * acc_arc;
+        total += wt[i] * fp[i];
+        total_arc += wt[i] * std::abs(fp[i]);
+      }
+    }
+    start += E * total;
+    run += len * total_arc;
+  }
+  out.arc[out.arc.size() - 1] = run;
+  // an interpolant of |f'| > 0 may dip between samples where |f'| changes by orders of magnitude
+  // within a piece: the anchors' order along the circle must be their order along the boundary
+  for (long i = 1; i < out.arc.size(); ++i) out.arc[i] = std::max(out.arc[i], out.arc[i - 1]);
+  return out;
+}
+
+}  // namespace
 
 RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt) {
   // strictly inside: away from the boundary by more than the coincidence tolerance
@@ -28,31 +102,200 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
     m << "the Riemann map's centre (" << centre.real() << ", " << centre.imag() << ") is not strictly inside the cage";
     throw InputError("", m.str());
   }
-  BoundarySystem b = build_boundary_system(cage, Eigen::VectorXi(), opt, [&](const RefinedCage&, const BoundaryQuadrature& q) {
+  // 1. g of eq. 4.9: u = -log|w - z0| on the boundary; v = Im g gives arg f(w) = arg(w - z0) + v(w)
+  const BoundarySystem b1 = build_boundary_system(cage, Eigen::VectorXi(), opt, [&](const RefinedCage&, const BoundaryQuadrature& q) {
     Eigen::MatrixXd u(q.w.size(), 1);
     for (long i = 0; i < q.w.size(); ++i) u(i, 0) = -std::log(std::abs(q.w[i] - centre));
     return u;
   });
+  const Eigen::VectorXcd g = b1.solution.col(0);
+
+  // 2. arg f'(w) = arg f(w) + pi/2 - arg T(w), unwrapped along the boundary: the winding of
+  // arg(w - z0) and of the tangent's angle cancel over the loop, leaving jumps alpha - pi at the corners
+  Eigen::VectorXd tangent(n);
+  Eigen::VectorXd alpha(n);  // interior angles
+  for (long e = 0; e < n; ++e) {
+    const cd in = cage.z[e] - cage.z[(e + n - 1) % n], out = cage.z[(e + 1) % n] - cage.z[e];
+    alpha[e] = kPi - std::arg(out / in);
+    tangent[e] = e == 0 ? std::arg(out) : tangent[e - 1] + std::arg(out / in);
+  }
+  Eigen::VectorXi every(n);
+  for (long e = 0; e < n; ++e) every[e] = static_cast<int>(e);
+  BoundarySystem b2 = build_boundary_system(cage, every, opt, [&](const RefinedCage& rc, const BoundaryQuadrature& q) {
+    const Eigen::VectorXd v = (generalized_cauchy(b1.refined, q.w) * g).imag();
+    Eigen::MatrixXd theta(q.w.size(), 1);
+    double around = 0;
+    for (long i = 0; i < q.w.size(); ++i) {
+      around = i == 0 ? std::arg(q.w[0] - centre) : around + std::arg((q.w[i] - centre) / (q.w[i - 1] - centre));
+      theta(i, 0) = around + v[i] + kPi / 2 - tangent[rc.edge[q.piece[i]]];
+    }
+    return theta;
+  });
+
   RiemannSolution sol;
-  sol.refined = std::move(b.refined);
+  sol.cage = cage;
   sol.centre = centre;
-  sol.coefficients = b.solution.col(0);
-  sol.report = b.report;
-  // fix the rotation: Im g(z0) = 0 makes f'(z0) = exp(u(z0)) real positive (constant reproduction)
-  const std::complex<double> g0 = (generalized_cauchy(sol.refined, c1) * sol.coefficients)[0];
-  sol.coefficients.array() -= std::complex<double>(0, g0.imag());
+  sol.report = b1.report;
+  sol.derivative_report = b2.report;
+  sol.refined = std::move(b2.refined);
+  const RefinedCage& rc = sol.refined;
+  // h = i H(arg f'): Im h = Re H = the data (as g = i H(theta) of the conformal method, 4.8)
+  Eigen::VectorXcd h = cd(0, 1) * b2.solution.col(0);
+  Eigen::VectorXcd hs = b2.coords * h;
+  h.array() -= hs.real().maxCoeff();  // sum_c C_c = 1: no overflow in exp at the samples
+  hs.array() -= hs.real().maxCoeff();
+
+  // 3. the boundary's images: on the unit circle at the angle of their image arc length from vertex 0
+  // (relative accuracy: |f'| = exp(Re h)), exp(h) scaled so that the loop's is 2 pi. The angle's
+  // origin phi0 aligns the circle's tangent i e^{i phi} with the direction of f' T at the samples
+  // (their circular mean, weighted by image arc length). A boundary point's image taken from the
+  // integral of f' instead (F, the integrated derivative's boundary) is off the circle by the fits'
+  // error (1e-4..1e-3 on the horse): at a convex hoof corner, where the three images of a triangle
+  // with all vertices on the boundary are ~1e-7 apart and their exact triangle is a sliver of
+  // relative area 1e-8, the off-circle error made it fold.
+  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(rc.z.size());
+  for (long i = 0; i < rc.vertex_of.size(); ++i) {
+    const double a = alpha[rc.singular[i]];
+    if (std::abs(a - kPi) > 1e-12) gamma[rc.vertex_of[i]] = kPi / a - 1;
+  }
+  const BoundaryIntegrals bi = integrate_to_anchors(rc, b2.samples, hs.array().exp(), gamma);
+  const long na = bi.F.size();
+  const double L = bi.arc[na];
+  if (!(L > 0) || !std::isfinite(L)) throw RuntimeFailure("Riemann map: the boundary's image has no length");
+  const double log_scale = std::log(2 * kPi / L);
+  h.array() += log_scale;
+  hs.array() += log_scale;
+  const long per = b2.samples.w.size() / rc.z.size();
+  cd mean = 0;
+  for (long i = 0; i < na; ++i) {
+    if (i % (per + 1) == 0) continue;  // vertices: f' has no direction at a corner
+    const long l = (i / (per + 1)) * per + (i % (per + 1)) - 1;
+    const cd T = rc.z[(b2.samples.piece[l] + 1) % rc.z.size()] - rc.z[b2.samples.piece[l]];
+    const double dir = hs[l].imag() + std::arg(T);
+    mean += (bi.arc[i + 1] - bi.arc[i]) * std::polar(1.0, dir - kPi / 2 - 2 * kPi * bi.arc[i] / L);
+  }
+  const double phi0 = std::arg(mean);
+  sol.anchor_points = bi.points;
+  sol.anchor_angles.resize(na);
+  sol.anchor_values.resize(na);
+  for (long i = 0; i < na; ++i) {
+    sol.anchor_angles[i] = phi0 + 2 * kPi * bi.arc[i] / L;
+    sol.anchor_values[i] = std::polar(1.0, sol.anchor_angles[i]);
+  }
+
+  // 4. f(z0) = 0 and f'(z0) > 0 by the disk automorphism m(w) = rot (w - w0) / (1 - conj(w0) w),
+  // w0 the image of the centre: it keeps the circle and is a near-similarity at the scale of a
+  // crowded region's images (its second derivative is O(1))
+  sol.coefficients = h;
+  sol.mobius_centre = 0;
+  sol.mobius_rotation = 1;
+  const cd w0 = riemann_points(sol, c1)[0];
+  const cd hc = (generalized_cauchy(rc, c1) * h)[0];
+  // d/dz of m(raw(z)) at z0 = rot exp(h(z0)) / (1 - |w0|^2)
+  sol.mobius_centre = w0;
+  sol.mobius_rotation = std::polar(1.0, -hc.imag());
+  // the integrated derivative's boundary F, translated onto the anchors (least squares, weighted by
+  // image arc length): its largest distance from the circle
+  {
+    cd shift = 0;
+    double total = 0;
+    for (long i = 0; i < na; ++i) {
+      const double len = bi.arc[i + 1] - bi.arc[i];
+      shift += len * (sol.anchor_values[i] - 2 * kPi / L * bi.F[i]);
+      total += len;
+    }
+    shift /= total;
+    double off = 0;
+    for (long i = 0; i < na; ++i) {
+      const cd w = 2 * kPi / L * bi.F[i] + shift;
+      off = std::max(off, std::abs(std::abs(sol.mobius_rotation * (w - w0) / (1.0 - std::conj(w0) * w)) - 1));
+    }
+    sol.boundary_modulus_error = off;
+  }
+  if (!sol.coefficients.allFinite() || !sol.anchor_values.allFinite() || !std::isfinite(std::abs(w0)) || !(std::abs(w0) < 1))
+    throw RuntimeFailure("Riemann map: the solution is not finite, or the centre's image is off the disk");
   return sol;
 }
 
-Eigen::VectorXcd riemann_from_coords(const RiemannSolution& sol, const Eigen::MatrixXcd& coords,
-                                     const Eigen::VectorXcd& points) {
-  // in fixed row blocks: a point's value does not depend on which points are evaluated with it
-  const Eigen::VectorXcd g = row_blocked_product(coords, Eigen::MatrixXcd(sol.coefficients)).col(0);
-  return (points.array() - sol.centre) * g.array().exp();
+namespace {
+
+/// The raw map (before the automorphism) at the points: a point on the boundary on the unit circle
+/// at its image arc length from the nearest anchor of its piece (so that the images of boundary
+/// points stay on the circle in their order: a triangle with three boundary vertices at a crowded
+/// convex corner has an exact image of relative area ~1e-8, which any off-circle error folds),
+/// every other point from the nearest anchor it sees (anchored_antiderivative).
+Eigen::VectorXcd raw_points(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+  const RefinedCage& rc = sol.refined;
+  const long r = rc.z.size(), m = points.size();
+  const long per = sol.anchor_points.size() / r - 1;
+  const double eps = 1e-12 * rc.scale;
+  Eigen::VectorXcd raw(m);
+  std::vector<long> inner;
+  for (long i = 0; i < m; ++i) {
+    const cd z = points[i];
+    long piece = -1;
+    for (long j = 0; j < r && piece < 0; ++j) {
+      const cd a = rc.z[j], E = rc.z[(j + 1) % r] - a;
+      const double t = std::real((z - a) / E);
+      if (t >= 0 && t <= 1 && std::abs(z - (a + t * E)) <= eps) piece = j;
+    }
+    if (piece < 0) {
+      inner.push_back(i);
+      continue;
+    }
+    // the piece's anchors: its start vertex, its samples, its end vertex (the next piece's start,
+    // one turn on for the last piece)
+    long best = -1;
+    double best_d = 1e300, best_angle = 0;
+    for (long g = 0; g <= per + 1; ++g) {
+      const long at = piece * (per + 1) + g;
+      const bool end = g == per + 1;
+      const long idx = end ? ((piece + 1) % r) * (per + 1) : at;
+      const double d = std::abs(z - sol.anchor_points[idx]);
+      if (d < best_d) {
+        best_d = d;
+        best = idx;
+        best_angle = sol.anchor_angles[idx] + (end && piece + 1 == r ? 2 * kPi : 0);
+      }
+    }
+    const cd w = sol.anchor_points[best];
+    const cd E = rc.z[(piece + 1) % r] - rc.z[piece];
+    const double along = std::real(std::conj(E) * (z - w));  // > 0: z after the anchor
+    const double arc = integrate_exp_segment(rc, sol.coefficients, w, z, true).real();
+    raw[i] = std::polar(1.0, best_angle + (along >= 0 ? arc : -arc));
+  }
+  if (!inner.empty()) {
+    Eigen::VectorXcd zi(static_cast<long>(inner.size()));
+    for (size_t q = 0; q < inner.size(); ++q) zi[static_cast<long>(q)] = points[inner[q]];
+    // inside, only the middle sample of every piece anchors: exp(h) has weak (r log r) singularities
+    // at every refined vertex, and a segment from an anchor next to one needs ~10 bisections toward it
+    Eigen::VectorXcd ap(r), av(r);
+    for (long j = 0; j < r; ++j) {
+      ap[j] = sol.anchor_points[j * (per + 1) + 1 + per / 2];
+      av[j] = sol.anchor_values[j * (per + 1) + 1 + per / 2];
+    }
+    const Eigen::VectorXcd fi = anchored_antiderivative(sol.cage, rc, sol.coefficients, ap, av, zi);
+    for (size_t q = 0; q < inner.size(); ++q) raw[inner[q]] = fi[static_cast<long>(q)];
+  }
+  return raw;
 }
 
+}  // namespace
+
 Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
-  return riemann_from_coords(sol, generalized_cauchy(sol.refined, points), points);
+  const Eigen::VectorXcd raw = raw_points(sol, points);
+  const cd w0 = sol.mobius_centre;
+  return sol.mobius_rotation * (raw.array() - w0) / (1.0 - std::conj(w0) * raw.array());
+}
+
+Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+  // |d m(raw)/dz| = |exp(h)| (1 - |w0|^2) / |1 - conj(w0) raw|^2
+  const Eigen::VectorXcd raw = raw_points(sol, points);
+  const Eigen::VectorXd h = (generalized_cauchy(sol.refined, points) * sol.coefficients).real();
+  const cd w0 = sol.mobius_centre;
+  Eigen::VectorXd out(points.size());
+  for (long i = 0; i < points.size(); ++i) out[i] = std::exp(h[i]) * (1 - std::norm(w0)) / std::norm(1.0 - std::conj(w0) * raw[i]);
+  return out;
 }
 
 }  // namespace deform

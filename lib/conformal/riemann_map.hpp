@@ -1,7 +1,25 @@
 #pragma once
-// The Riemann map of the cage interior onto the unit disk (thesis 4.10, eq. 4.9):
-// f(z) = (z - z0) exp(u(z) + i v(z)), u harmonic with u = -log|w - z0| on the boundary, v its
-// conjugate from the Hilbert coefficients; |f| = 1 on the boundary, f(z0) = 0.
+// The Riemann map of the cage interior onto the unit disk (thesis 4.10), computed through its log
+// derivative so that it stays accurate where it crowds.
+//
+// Eq. 4.9 gives f(z) = (z - z0) exp(g(z)), g = u + i v holomorphic with u = -log|w - z0| on the
+// boundary. Evaluated directly it folds triangles of long thin parts: on the horse's legs the map
+// crowds, |f'| ~ 4e-8 per pixel at the hooves, so the images of neighbouring hoof vertices differ by
+// ~1e-7, while g's fit has an absolute error of 1e-5..1e-3 (and f' = exp(g) (1 + (z - z0) g')
+// cancels 5 digits there). Instead (the conformal method's construction, 4.3-4.8):
+//  1. g as in eq. 4.9 gives the boundary's image angle arg f(w) = arg(w - z0) + v(w) (an absolute
+//     error in an angle is harmless);
+//  2. on the boundary, arg f'(w) = arg(i f(w)) - arg T(w) (T the cage's unit tangent; the image
+//     circle is run counter-clockwise): the Dirichlet data of Im h, h = log f', on a refinement where
+//     every cage vertex is singular (at a corner of interior angle alpha, f' ~ r^(pi/alpha - 1): the
+//     data jumps by alpha - pi);
+//  3. f = the antiderivative of exp(h): boundary anchors (refined vertices, samples) on the unit
+//     circle at the angle of their image arc length int |exp(h)| ds (the samples' Gauss-Legendre
+//     rule, product integration at the corners, boundary_quadrature.hpp), then inside from the
+//     nearest anchor a point sees (anchored_antiderivative.hpp). An error eps in h is a relative
+//     error eps in f', which cannot fold a small triangle;
+//  4. normalised by a disk automorphism: f(z0) = 0, f'(z0) > 0. Reported: how far the integral of
+//     f' along the boundary is from the circle (the fits' error).
 #include <Eigen/Core>
 #include <complex>
 
@@ -9,30 +27,42 @@
 
 namespace deform {
 
-/// The solved map: evaluate with riemann_points or with coords * coefficients (see below).
+/// The solved map: evaluate with riemann_points.
 struct RiemannSolution {
-  RefinedCage refined;
+  Cage cage;                        ///< the original cage (the anchors' visibility)
+  RefinedCage refined;              ///< h's refinement: every cage vertex singular
   std::complex<double> centre;
-  Eigen::VectorXcd coefficients;  ///< s: g = u + i v = C(z) coefficients, normalised so Im g(z0) = 0
-  RefinementReport report;
+  Eigen::VectorXcd coefficients;    ///< s: h = log f' = generalized_cauchy(refined, z) * coefficients
+  Eigen::VectorXcd anchor_points;   ///< a boundary points (refined vertices and samples) ...
+  Eigen::VectorXd anchor_angles;    ///< ... their images' angles on the unit circle (unwrapped) ...
+  Eigen::VectorXcd anchor_values;   ///< ... and the images, exp(i angle) (before the automorphism)
+  std::complex<double> mobius_centre = 0;    ///< w0: f = rot (raw - w0) / (1 - conj(w0) raw) ...
+  std::complex<double> mobius_rotation = 1;  ///< rot, |rot| = 1 (raw: anchor value + segment integral)
+  RefinementReport report;          ///< step 1: the fit of u = -log|w - z0| (eq. 4.9)
+  RefinementReport derivative_report;  ///< step 2: the fit of arg f'
+  double boundary_modulus_error = 0;   ///< max ||F| - 1| of the integrated derivative's boundary F
+                                       ///< (the anchors are placed on the circle; this is how far
+                                       ///< the integral of f' along the boundary is from it)
 };
 
 /// Solve for the Riemann map with f(centre) = 0 and f'(centre) real positive.
 ///
 /// @param cage    n vertices, counter-clockwise
 /// @param centre  z0, strictly inside the cage
-/// @param opt     refinement (automatic: chosen by the boundary residual of -log|w - z0|)
+/// @param opt     refinement of both fits (automatic: each chosen by its own boundary residual)
 /// @throws InputError("", ...) if the centre is outside the cage or on its boundary
 RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt);
 
-/// f at m points inside the cage or on it (on the boundary |f| = 1 up to the fit's residual).
+/// f at m points inside the cage or on it (on the boundary |f| = 1 up to the fits' residuals).
+/// A point's value depends on that point alone (not on the others evaluated with it).
+///
+/// @param sol     solve_riemann's solution (sol.cage set)
+/// @param points  m points
+/// @return        m values in the closed unit disk (up to the residuals)
+/// @throws InputError("", ...) naming the first point outside the cage
 Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
-/// f from precomputed coordinates: (points - z0) * exp(coords * coefficients).
-///
-/// @param coords  m by s generalized_cauchy(sol.refined, points) (cacheable)
-/// @param points  the m points the coordinates were evaluated at
-Eigen::VectorXcd riemann_from_coords(const RiemannSolution& sol, const Eigen::MatrixXcd& coords,
-                                     const Eigen::VectorXcd& points);
+/// |f'| = |exp(h)| at m points inside the cage or on it (the crowding: how small the map gets).
+Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
 }  // namespace deform

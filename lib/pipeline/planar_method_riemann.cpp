@@ -10,7 +10,6 @@
 #include "core/error.hpp"
 #include "pipeline/planar_conformal_options.hpp"
 #include "pipeline/planar_method.hpp"
-#include "planar/boundary_samples.hpp"
 
 namespace deform {
 namespace {
@@ -42,14 +41,22 @@ class RiemannMethod : public PlanarMethod {
 
   void precompute(const Eigen::VectorXcd&, Blob& cached) const override {
     const RiemannSolution sol = solve_riemann(cage_, centre_, opt_);
-    // How closely the boundary lands on the unit circle, on samples other than the fitted ones.
-    const Eigen::VectorXcd fb = riemann_points(sol, sample_boundary(cage_, 24).w);
+    // How far the integral of f' along the boundary lands from the unit circle (the boundary's
+    // images are placed on it: riemann_map.hpp)
     Eigen::MatrixXd off(1, 1);
-    off(0, 0) = (fb.array().abs() - 1).abs().maxCoeff();
+    off(0, 0) = sol.boundary_modulus_error;
     cached.put("boundary_modulus_error", off);
     put_report(cached, "refinement", sol.report);
+    put_report(cached, "derivative_refinement", sol.derivative_report);
     put_refined_cage(cached, "riemann.refined.", sol.refined);
     cached.put("riemann.coefficients", Eigen::MatrixXcd(sol.coefficients));
+    Eigen::MatrixXcd anchors(sol.anchor_points.size(), 2);
+    anchors << sol.anchor_points, sol.anchor_values;
+    cached.put("riemann.anchors", anchors);
+    cached.put("riemann.anchor_angles", Eigen::MatrixXd(sol.anchor_angles));
+    Eigen::MatrixXcd mobius(1, 2);
+    mobius << sol.mobius_centre, sol.mobius_rotation;
+    cached.put("riemann.mobius", mobius);
   }
   Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
     Eigen::MatrixXcd K(points.size(), 2);  // w = R f + centre: two columns, two coefficients
@@ -62,16 +69,33 @@ class RiemannMethod : public PlanarMethod {
     if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
     if (std::string m = refined_cage_mismatch(cached, "riemann.refined.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
     if (std::string m = report_mismatch(cached, "refinement"); !m.empty()) return m;
-    const int64_t s = 2 * cached.rows("riemann.refined.z") + cached.rows("riemann.refined.singular");
+    if (std::string m = report_mismatch(cached, "derivative_refinement"); !m.empty()) return m;
+    const int64_t r = cached.rows("riemann.refined.z");
+    const int64_t s = 2 * r + cached.rows("riemann.refined.singular");
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.coefficients", s, 1); !m.empty()) return m;
+    // r (samples + 1) anchors: every refined vertex and the samples of its piece
+    const int64_t a = cached.rows("riemann.anchors");
+    if (r < 1 || a < 2 * r || a % r != 0) return "entry 'riemann.anchors' has " + std::to_string(a) + " rows for " + std::to_string(r) + " pieces";
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.anchors", a, 2); !m.empty()) return m;
+    if (std::string m = cached.mismatch<Eigen::MatrixXd>("riemann.anchor_angles", a, 1); !m.empty()) return m;
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.mobius", 1, 2); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("boundary_modulus_error", 1, 1);
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     summary["refinement"] = get_report(cached, "refinement");
+    summary["derivative_refinement"] = get_report(cached, "derivative_refinement");
     summary["boundary_modulus_error"] = cached.get_d("boundary_modulus_error")(0, 0);
+    sol_.cage = cage_;
     sol_.refined = get_refined_cage(cached, "riemann.refined.");
     sol_.centre = centre_;
     sol_.coefficients = cached.get_cd("riemann.coefficients").col(0);
+    const Eigen::MatrixXcd anchors = cached.get_cd("riemann.anchors");
+    sol_.anchor_points = anchors.col(0);
+    sol_.anchor_values = anchors.col(1);
+    sol_.anchor_angles = cached.get_d("riemann.anchor_angles").col(0);
+    const Eigen::MatrixXcd mobius = cached.get_cd("riemann.mobius");
+    sol_.mobius_centre = mobius(0, 0);
+    sol_.mobius_rotation = mobius(0, 1);
     summary["disk"] = {{"centre", {centre_.real(), centre_.imag()}}, {"radius", radius_}};
   }
 

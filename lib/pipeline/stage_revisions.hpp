@@ -26,7 +26,11 @@ struct StageId {
 ///   4: conformal: the antiderivative system stores Q's columns and R (entries antiderivative.q, .r)
 ///      instead of Householder reflectors; its fit weighs up the samples near corners a key opens
 ///      (f' vanishes there: RefineOptions::vanishing).
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 4};
+///   5: riemann: f from its log derivative h = log f' (anchors on the circle, segment integrals;
+///      conformal/riemann_map.hpp) instead of eq. 4.9's (z - z0) exp(g): entries riemann.anchors,
+///      .anchor_angles, .mobius and the report derivative_refinement; boundary_modulus_error is the
+///      integrated derivative's.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 5};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.

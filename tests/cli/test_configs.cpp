@@ -100,6 +100,38 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
   CHECK(compared >= 2);
 }
 
+// Issue 9: the Riemann map of a real silhouette folds no triangle. On the horse the map crowds
+// (|f'| ~ 4e-8 per pixel at the hooves): eq. 4.9 evaluated directly folded 51 of 4188 triangles
+// there, the map from its log derivative none (conformal/riemann_map.hpp). Every riemann config,
+// every frame.
+TEST_CASE("every riemann config maps its triangulation without a fold") {
+  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
+  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "riemann-folds";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(configs)) {
+    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
+    nlohmann::json j = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
+    if (j["kind"] != "planar" || j["method"] != "riemann") continue;
+    if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
+    const std::string stem = e.path().stem().string();
+    j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
+    const std::string path = (dir / (stem + "-job.json")).string();
+    deform::write_text_atomic(path, j.dump());
+    REQUIRE(run_deform("-q run " + path).code == 0);
+    const auto report = nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+    for (const auto& f : report["frames"]) {
+      INFO(stem << " frame " << f["frame"] << ": " << f["quality"].dump());
+      CHECK(f["quality"]["folds"].get<int>() == 0);
+      CHECK(f["quality"]["triangle_scale_min"].get<double>() > 0);
+    }
+    WARN(stem << ": boundary_modulus_error " << report["precompute"]["boundary_modulus_error"]);
+    ++checked;
+  }
+  CHECK(checked >= 1);
+}
+
 namespace {
 // Vertices (x, y) of an OBJ written by deform.
 std::vector<std::array<double, 2>> obj_xy(const std::string& path) {

@@ -4,6 +4,7 @@
 #include "conformal/riemann_map.hpp"
 #include "core/error.hpp"
 #include "fixtures.hpp"
+#include "planar/triangulate_cage.hpp"
 
 using namespace deform;
 using namespace deform::test;
@@ -33,7 +34,10 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (conve
   Eigen::VectorXcd special(2);
   special << cd(0, 0), cd(0.5, 0);
   double last = 1;
-  for (int pieces : {25, 50, 100, 200}) {
+  // f comes from its log derivative (riemann_map.hpp): at equal s about 3x less accurate than
+  // eq. 4.9 evaluated directly (the boundary's angles pass through two fits), so the 1e-8 is
+  // reached at 340 pieces (200: 3.6e-8, 280: 1.35e-8)
+  for (int pieces : {25, 50, 100, 200, 340}) {
     RefineOptions opt;
     opt.mode = RefineOptions::Mode::uniform;
     opt.pieces = pieces;
@@ -50,17 +54,25 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (conve
     last = err;
   }
   CHECK(last < 1e-8);
-  // G'(0) = exp(u(0)) (the normalisation makes it real positive)
+  // G'(0) = 0.92703733865068595922 (DESIGN.md section 8), from |exp(h(0))|: h = log f' is what the map is
+  // computed from
   RefineOptions opt;
   opt.mode = RefineOptions::Mode::uniform;
   opt.pieces = 200;
   opt.samples = 16;
   const RiemannSolution sol = solve_riemann(cage, cd(0, 0), opt);
+  Eigen::VectorXcd zero(1);
+  zero << cd(0, 0);
+  CHECK(std::abs(riemann_derivative_modulus(sol, zero)[0] - 0.92703733865068595922) < 1e-9);
+  // and by finite differences of f on one side of the centre (points that take the same anchor:
+  // across an anchor switch f jumps by about the fits' error, 1e-9 here; riemann_map.hpp)
   Eigen::VectorXcd h(2);
-  h << cd(1e-4, 0), cd(-1e-4, 0);
+  h << cd(0.5 + 1e-4, 0), cd(0.5 - 1e-4, 0);
   const Eigen::VectorXcd fh = riemann_points(sol, h);
-  const cd d = (fh[0] - fh[1]) / 2e-4;
-  CHECK(std::abs(d - 0.92703733865068595922) < 1e-7);
+  Eigen::VectorXcd half(1);
+  half << cd(0.5, 0);
+  const double d = std::abs((fh[0] - fh[1]) / 2e-4);
+  CHECK(std::abs(d - riemann_derivative_modulus(sol, half)[0]) < 1e-6 * d);
 }
 
 TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a centre outside the cage") {
@@ -80,4 +92,40 @@ TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a c
   CHECK(in.cwiseAbs().maxCoeff() < 1);
   CHECK_THROWS_AS(solve_riemann(cage, cd(5, 5), opt), InputError);
   CHECK_THROWS_AS(solve_riemann(cage, cage.z[2], opt), InputError);
+}
+
+// Crowding (the horse's legs): in a strip of width 1 the Riemann map decays like |f'| ~ exp(-pi x)
+// away from the centre (the strip's map to a half-strip is exp(pi z); far from both ends the
+// corrections are exp(-pi d) of the distance d to an end). On the 5 x 1 rectangle |f'| falls to
+// ~1e-6 at the far end (1e-13 at its corners; image edges 3e-8): eq. 4.9 evaluated directly cannot resolve it (g's
+// fit has an absolute error of 1e-5), the log derivative gives it to a relative 1e-3, and the
+// triangulation's images keep their orientation.
+TEST_CASE("the Riemann map of a long rectangle crowds like exp(-pi x) and folds no triangle") {
+  Eigen::VectorXcd z(4);
+  z << cd(0, 0), cd(5, 0), cd(5, 1), cd(0, 1);
+  const Cage cage = make_cage(z, "strip");
+  RefineOptions opt;
+  opt.mode = RefineOptions::Mode::uniform;
+  opt.pieces = 48;
+  const RiemannSolution sol = solve_riemann(cage, cd(0.5, 0.5), opt);
+  Eigen::VectorXcd mid(3);
+  mid << cd(2.5, 0.5), cd(3.5, 0.5), cd(4.5, 0.5);
+  const Eigen::VectorXd d = riemann_derivative_modulus(sol, mid);
+  std::printf("strip: |f'| at x = 2.5, 3.5, 4.5: %.4g %.4g %.4g; ratio %.6f (exp(-pi) = %.6f)\n", d[0], d[1], d[2], d[1] / d[0],
+              std::exp(-kPi));
+  CHECK(std::abs(d[1] / d[0] / std::exp(-kPi) - 1) < 5e-3);
+  const PlanarMesh pm = triangulate_cage(cage, 0.1);
+  const Eigen::VectorXcd f = riemann_points(sol, pm.z);
+  CHECK((f.cwiseAbs().array() <= 1 + 1e-12).all());
+  int folds = 0;
+  double smallest = 1e300;
+  for (long t = 0; t < pm.F.rows(); ++t) {
+    const cd a = f[pm.F(t, 0)], b = f[pm.F(t, 1)], c = f[pm.F(t, 2)];
+    const double det = std::imag(std::conj(b - a) * (c - a));
+    if (det < 0) ++folds;
+    smallest = std::min(smallest, std::abs(b - a));
+  }
+  std::printf("strip: %ld triangles, %d folds, smallest image edge %.3g\n", static_cast<long>(pm.F.rows()), folds, smallest);
+  CHECK(folds == 0);
+  CHECK(smallest < 1e-7);  // the test does reach the crowded end
 }
