@@ -34,9 +34,10 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (conve
   Eigen::VectorXcd special(2);
   special << cd(0, 0), cd(0.5, 0);
   double last = 1;
-  // f comes from its log derivative (riemann_map.hpp): at equal s about 3x less accurate than
-  // eq. 4.9 evaluated directly (the boundary's angles pass through two fits), so the 1e-8 is
-  // reached at 340 pieces (200: 3.6e-8, 280: 1.35e-8)
+  // f comes from its log derivative (riemann_map.hpp), which on this smooth, uncrowded map is far
+  // less accurate than eq. 4.9 evaluated directly (at 100 / 200 pieces 2.6e-7 / 3.6e-8 against
+  // 2.6e-9 / 5.2e-12): its boundary anchors carry the fits' boundary error (the interior of eq. 4.9
+  // does not: the fit's error oscillates piece by piece and decays inward). 1e-8 at 340 pieces.
   for (int pieces : {25, 50, 100, 200, 340}) {
     RefineOptions opt;
     opt.mode = RefineOptions::Mode::uniform;
