@@ -256,6 +256,23 @@ TEST_CASE("chapter-4 cache entries that do not fit the job are recomputed, not u
       b.put("riemann.coefficients", c);
     });
   }
+  SECTION("riemann: anchors that are not r (samples + 1) rows") {
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXcd a = b.get_cd("riemann.anchors");
+      b.put("riemann.anchors", Eigen::MatrixXcd(a.topRows(a.rows() - 1)));
+    });
+  }
+  SECTION("riemann: anchor angles of another count than the anchors, a NaN automorphism") {
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXd t = b.get_d("riemann.anchor_angles");
+      b.put("riemann.anchor_angles", Eigen::MatrixXd(t.topRows(t.rows() - 1)));
+    });
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
+      Eigen::MatrixXcd m = b.get_cd("riemann.mobius");
+      m(0, 0) = {std::numeric_limits<double>::quiet_NaN(), 0};
+      b.put("riemann.mobius", m);
+    });
+  }
   SECTION("riemann: the refined cage missing") {
     check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
