@@ -9,6 +9,7 @@
 #include "pipeline/skeletal_method.hpp"
 #include "pipeline/skeletal_poisson_rig.hpp"
 #include "skinning/anchor_selection.hpp"
+#include "skinning/context_blend.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/influence_fields.hpp"
 #include "skinning/wpsd.hpp"
@@ -16,20 +17,18 @@
 namespace deform {
 namespace {
 
-/// Examples whose weights one pass over a face's basis entries sums at once (independent sums in
-/// registers; summing one example after the other made each a chain of dependent additions).
-constexpr int kWeightChunk = 4;
-
 struct ContextRuntime {
   std::shared_ptr<const SkeletalDeformer> rig;
   ContextAnchors anchors;
   WpsdModel wpsd;  // rows: anchors
-  /// #F by 9D: example j's fields at every face through the bases less the identity, d'_j - id with
-  /// d'_j = sum_i u_i d_ij (section 2.5), columns 9j..9j+8; made at prepare time from the 9 x D x #A
-  /// stored scalars (not cached).
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> example_fields;
+  /// Example j's fields at every face through the bases less the identity, d'_j - id with
+  /// d'_j = sum_i u_i d_ij (section 2.5), in the per-face kernel's blocks; made at prepare time from
+  /// the 9 x D x #A stored scalars (not cached).
+  ContextFaceFields example_fields;
 
-  /// Per-face A_m (eq. 2.4) composed with R(f). The WPSD weights are computed at the anchors only
+  /// Per-face A_m (eq. 2.4) composed with R(f) and applied to the face's corner gradients: the
+  /// divergence's corner terms (PoissonStitcher::solve_corner_terms), 3#F by 3, into `terms`
+  /// (resized once, then reused; context_blend.hpp says why corner terms). The WPSD weights are computed at the anchors only
   /// (section 2.4) and spread to every face through the same harmonic bases, w(m) = sum_i u_i(m) a_i,
   /// a smooth field since they follow the influences; each face then blends its own reconstructed
   /// example fields with them. Blending at the anchors and spreading the blend instead (sum_i u_i a_i
@@ -37,41 +36,20 @@ struct ContextRuntime {
   /// of a smooth field, and their cancellation breaks when neighbouring anchors get different weights
   /// (on the human at 2% anchors 3.0e-3 of the diagonal from the 100% result over the animation,
   /// against 1.5e-3 this way; at the example poses both are the same).
-  std::vector<Eigen::Matrix3d> gradients(const SkeletalFramePose& pose) const {
-    const int D = anchors.examples;
-    const int A = static_cast<int>(anchors.faces.size());
-    const int chunks = (D + kWeightChunk - 1) / kWeightChunk, padded = chunks * kWeightChunk;
-    const Eigen::MatrixXd a = wpsd_weights(wpsd, pose.relative_rotvecs);  // #A by D+1
-    // The examples' weights per anchor, padded to whole chunks (zeros) so that the per-face gather
-    // below runs kWeightChunk independent sums in registers; column 0 (the rest pose) is implicit.
-    std::vector<double> aw(static_cast<size_t>(A) * padded, 0.0);
-    for (int i = 0; i < A; ++i)
-      for (int j = 0; j < D; ++j) aw[static_cast<size_t>(i) * padded + j] = a(i, j + 1);
-    std::vector<Eigen::Matrix3d> S = rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
-    const SparseWeights& u = anchors.bases;
-    const Eigen::Matrix<double, 1, 9> id = identity_encoding();
-    parallel_for(static_cast<long>(S.size()), 2048, [&](long begin, long end) {
-      for (long m = begin; m < end; ++m) {
-        const int e0 = u.offset[m], e1 = u.offset[m + 1];
-        const double* f = example_fields.row(m).data();
-        // The weights sum to 1 (WPSD rows, bases rescaled to 1), so the rest pose's share is implicit:
-        // d = id + sum_j w_j(m) (d'_j(m) - id), w_j(m) = sum_i u_i(m) a_ij.
-        Eigen::Matrix<double, 1, 9> d = id;
-        for (int c = 0; c < chunks; ++c) {
-          const int j0 = c * kWeightChunk;
-          double acc[kWeightChunk] = {};
-          for (int e = e0; e < e1; ++e) {
-            const double* row = aw.data() + static_cast<size_t>(u.bone[e]) * padded + j0;
-            const double ue = u.weight[e];
-            for (int k = 0; k < kWeightChunk; ++k) acc[k] += ue * row[k];
-          }
-          const int jn = std::min(kWeightChunk, D - j0);
-          for (int k = 0; k < jn; ++k) d += acc[k] * Eigen::Map<const Eigen::Matrix<double, 1, 9>>(f + 9 * (j0 + k));
-        }
-        S[m] = rotation_times_decoded(S[m], d.data());
-      }
+  void corner_terms(const SkeletalFramePose& pose, Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms) const {
+    // The frame's anchor weights in the kernel's padded rows; the buffer is the thread's own and
+    // keeps its storage from frame to frame (frames run concurrently, one per thread).
+    thread_local ContextAnchorWeights buffer;
+    // A named reference: inside the lambda below, `buffer` would name the worker thread's own.
+    ContextAnchorWeights& aw = buffer;
+    context_anchor_weights(wpsd_weights(wpsd, pose.relative_rotvecs), aw);  // #A by D+1
+    const std::vector<Eigen::Matrix3d> R =
+        rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
+    terms.resize(3 * static_cast<Eigen::Index>(R.size()), 3);
+    const long blocks = (static_cast<long>(R.size()) + kContextLanes - 1) / kContextLanes;
+    parallel_for(blocks, 512, [&](long begin, long end) {
+      blend_context_faces(example_fields, anchors.bases, aw, R, terms, begin, end);
     });
-    return S;
   }
 };
 
@@ -108,14 +86,19 @@ SkeletalMethodUnit prepare_context_method(const Job& job, const SkeletalPrecompu
   s["anchor_select_cpu_ms"] = an.select_cpu_ms;
   if (last != Stage::kSolve) return unit;
   const int A = static_cast<int>(an.faces.size());
-  rt->example_fields.resize(pre.in.rest.F.rows(), 9 * an.examples);
+  Eigen::MatrixXd fields(pre.in.rest.F.rows(), 9 * an.examples);
   for (int j = 0; j < an.examples; ++j)
-    rt->example_fields.middleCols(9 * j, 9) =
+    fields.middleCols(9 * j, 9) =
         reconstruct_from_bases(an.bases, an.values.middleRows(static_cast<Eigen::Index>(j) * A, A)).rowwise() -
         identity_encoding();
+  rt->example_fields = context_face_fields(fields, rt->rig->stitcher().corner_gradients());
   unit.solve = [rt](const SkeletalFramePose& pose, nlohmann::json& report) {
     PoissonStats stats;
-    Eigen::MatrixXd X = rt->rig->stitch(rt->gradients(pose), pose.transforms, &stats);
+    // The thread's own buffer, kept from frame to frame: 3#F by 3 fresh pages per frame cost more
+    // than filling them on this kind of machine.
+    thread_local Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> terms;
+    rt->corner_terms(pose, terms);
+    Eigen::MatrixXd X = rt->rig->stitch_corner_terms(terms, pose.transforms, &stats);
     report["relative_residual"] = stats.relative_residual;
     return X;
   };

@@ -64,10 +64,13 @@ EncodedExample encode_example(const Eigen::MatrixXd& rest, const Eigen::MatrixXd
 /// (the human's fields: RMS 0.085 rad); there a and b are even series in t^2, truncated where the
 /// next term is below 1e-19 (t^16/17!) and evaluated pairwise (Estrin's scheme, a short dependency
 /// chain), so no square root, division or sine is needed; valid for t^2 < kRodriguesSeriesLimit.
-EIGEN_ALWAYS_INLINE void rodrigues_series(double t2, double& a, double& b) {
-  const double x2 = t2 * t2, x4 = x2 * x2;
+/// A template over the scalar: `double`, or a GCC vector of doubles (the context blend kernel runs
+/// it on several faces at once, lane by lane the same operations, so the same bits).
+template <typename T>
+EIGEN_ALWAYS_INLINE void rodrigues_series(T t2, T& a, T& b) {
+  const T x2 = t2 * t2, x4 = x2 * x2;
   // Constants as products: a division by a literal is not turned into a multiplication.
-  a = (1 - t2 * (1.0 / 6)) + x2 * ((1.0 / 120) - t2 * (1.0 / 5040)) +
+  a = (1.0 - t2 * (1.0 / 6)) + x2 * ((1.0 / 120) - t2 * (1.0 / 5040)) +
       x4 * (((1.0 / 362880) - t2 * (1.0 / 39916800)) + x2 * ((1.0 / 6227020800) - t2 * (1.0 / 1307674368000)));
   b = (0.5 - t2 * (1.0 / 24)) + x2 * ((1.0 / 720) - t2 * (1.0 / 40320)) +
       x4 * (((1.0 / 3628800) - t2 * (1.0 / 479001600)) + x2 * ((1.0 / 87178291200) - t2 * (1.0 / 20922789888000)));

@@ -8,3 +8,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(deform_skinning PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(deform_skinning PUBLIC ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+# The context method's per-face kernel has a portable and an AVX2 build that must give the same
+# bits (context_blend.hpp): no fused multiply-add, whatever the compiler's default. -Wno-psabi: the
+# 4-double vectors only cross always-inline helpers, never a real call, so no ABI is involved.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/skinning/context_blend.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")

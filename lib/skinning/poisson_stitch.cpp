@@ -316,11 +316,37 @@ void PoissonStitcher::back_substitute(RowMatrix3& y) const {
 
 Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, const Eigen::MatrixXd& pin_targets,
                                        PoissonStats* stats) const {
+  return solve_divergence(divergence(S), pin_targets, stats);
+}
+
+Eigen::MatrixXd PoissonStitcher::solve_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
+                                                    const Eigen::MatrixXd& pin_targets, PoissonStats* stats) const {
+  if (terms.rows() != 3 * F_.rows())
+    throw InputError("", "Poisson stitching got " + std::to_string(terms.rows()) + " corner terms; the mesh has " +
+                             std::to_string(3 * F_.rows()) + " corners");
+  Eigen::MatrixXd b(nv_, 3);
+  // The same per-vertex gather as divergence(), the products already done by the caller.
+  parallel_for(nv_, 4096, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = corner_offset_[i]; k < corner_offset_[i + 1]; ++k) {
+        const double* t = terms.data() + 3 * static_cast<long>(corner_[k]);
+        s0 += t[0];
+        s1 += t[1];
+        s2 += t[2];
+      }
+      b(i, 0) = s0, b(i, 1) = s1, b(i, 2) = s2;
+    }
+  });
+  return solve_divergence(b, pin_targets, stats);
+}
+
+Eigen::MatrixXd PoissonStitcher::solve_divergence(const Eigen::MatrixXd& b, const Eigen::MatrixXd& pin_targets,
+                                                  PoissonStats* stats) const {
   if (pin_targets.rows() != static_cast<long>(pins_.size()) || pin_targets.cols() != 3)
     throw InputError("", "Poisson stitching got " + std::to_string(pin_targets.rows()) + " by " +
                              std::to_string(pin_targets.cols()) + " pin targets; it has " +
                              std::to_string(pins_.size()) + " pins (by 3)");
-  const Eigen::MatrixXd b = divergence(S);
   // Fixed values: the pins' targets (root-handle), or 0 for the one vertex per component whose
   // translation is corrected afterwards (translation mode).
   RowMatrix3 xp(fixed_.size(), 3);

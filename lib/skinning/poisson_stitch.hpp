@@ -121,6 +121,23 @@ class PoissonStitcher {
   Eigen::MatrixXd solve(const std::vector<Eigen::Matrix3d>& S, const Eigen::MatrixXd& pin_targets,
                         PoissonStats* stats = nullptr) const;
 
+  /// Solve eq. 2.3 from the divergence's per-corner terms instead of per-face matrices: a caller that
+  /// forms S_f anyway (the context method, eq. 2.4) can apply it to the corner gradients itself and
+  /// fold one 3x3 product into that, and the gather is then a sum of vectors.
+  ///
+  /// @param terms        3#F by 3, row 3f+c = S_f (A_f grad(phi_c)) with A_f grad(phi_c) =
+  ///                     corner_gradients()[3f+c]
+  /// @param pin_targets  as solve
+  /// @param stats        as solve
+  /// @return             #V by 3; equal to solve(S, ...) up to rounding
+  Eigen::MatrixXd solve_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
+                                     const Eigen::MatrixXd& pin_targets, PoissonStats* stats = nullptr) const;
+
+  /// The area-weighted corner gradients A_f grad(phi_c) of the rest mesh.
+  ///
+  /// @return  3#F vectors, entry 3f+c for corner c of face f
+  const std::vector<Eigen::Vector3d>& corner_gradients() const { return grad_; }
+
   /// The right-hand side div S (eq. 2.3) in the sign convention of cotangent_laplacian:
   /// b_i = sum over faces f at i of A_f * S_f * grad(phi_i on f).
   ///
@@ -150,6 +167,9 @@ class PoissonStitcher {
   /// Why f_ does not fit this mesh and pin set, or "".
   std::string factor_misfit() const;
   void back_substitute(RowMatrix3& y) const;
+  /// solve and solve_corner_terms after the divergence: b is #V by 3.
+  Eigen::MatrixXd solve_divergence(const Eigen::MatrixXd& b, const Eigen::MatrixXd& pin_targets,
+                                   PoissonStats* stats) const;
 
   Eigen::MatrixXd rest_V_;
   Eigen::MatrixXi F_;

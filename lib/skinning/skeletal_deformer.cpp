@@ -90,6 +90,11 @@ Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, 
   return stitcher_.solve(S, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
 }
 
+Eigen::MatrixXd SkeletalDeformer::stitch_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
+                                                      const BoneTransforms& transforms, PoissonStats* stats) const {
+  return stitcher_.solve_corner_terms(terms, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
+}
+
 Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats,
                                        const std::vector<Eigen::Vector3d>* unwrapped) const {
   return stitch(face_rotations(transforms, unwrapped), transforms, stats);

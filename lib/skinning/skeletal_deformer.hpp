@@ -91,6 +91,15 @@ class SkeletalDeformer {
   Eigen::MatrixXd stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
                          PoissonStats* stats = nullptr) const;
 
+  /// Poisson stitching from the divergence's corner terms (PoissonStitcher::solve_corner_terms), same pins.
+  ///
+  /// @param terms       3#F by 3: row 3f+c = S_f stitcher().corner_gradients()[3f+c]
+  /// @param transforms  #B absolute bone transforms
+  /// @param stats       out (optional)
+  /// @return            #V by 3
+  Eigen::MatrixXd stitch_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
+                                      const BoneTransforms& transforms, PoissonStats* stats = nullptr) const;
+
   /// Baselines with the same harmonic (untruncated) vertex weights, truncated per call: the Poisson
   /// rig never needs them, and a farm task should not pay for them (the pipeline's LBS and DQS
   /// methods keep their own).

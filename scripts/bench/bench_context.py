@@ -9,7 +9,10 @@ what a user gets. Prints markdown rows for docs/PERFORMANCE.md ("Context method"
   - per-frame cost: median solve_ms of context (2%) over poisson on the same frames, same run
 Errors are RMS vertex distances after removing the mean translation, over the bounding-box diagonal.
 
-  python3 scripts/bench/bench_context.py [build/deform] [workdir] [cost]   (cost: only the per-frame rows)
+  python3 scripts/bench/bench_context.py [build/deform] [workdir] [cost [BASELINE]]   (cost: only the per-frame rows)
+With BASELINE (another build of deform, e.g. of an earlier commit), the per-frame rows are measured for
+both binaries in the same run, their runs interleaved (a row each, and the ratio of their context
+frames), so that both see the same load.
 """
 import json
 import math
@@ -55,7 +58,8 @@ def write_dmat_rows(path, rows):
                 f.write(repr(row[k]) + "\n")
 
 
-def run(name, poses, method, examples=(), anchors=None, pin="translation", frames=None, keep_cache=False):
+def run(name, poses, method, examples=(), anchors=None, pin="translation", frames=None, keep_cache=False,
+        deform=None):
     d = os.path.join(WORK, name)
     if keep_cache and os.path.isdir(d + "/cache"):
         shutil.rmtree(d + "/f", ignore_errors=True)
@@ -70,7 +74,7 @@ def run(name, poses, method, examples=(), anchors=None, pin="translation", frame
         job["anchors"] = anchors
     with open(d + "/job.json", "w") as f:
         json.dump(job, f)
-    cmd = [DEFORM, "-q", "--threads", "1", "--cache", d + "/cache", "run", d + "/job.json"]
+    cmd = [deform or DEFORM, "-q", "--threads", "1", "--cache", d + "/cache", "run", d + "/job.json"]
     if frames:
         cmd += ["--frames", frames]
     subprocess.run(cmd, check=True)
@@ -85,7 +89,7 @@ def frame(d, i):
 def main():
     os.makedirs(WORK, exist_ok=True)
     if len(sys.argv) > 3 and sys.argv[3] == "cost":
-        cost(H + "/pose.dmat")
+        cost(H + "/pose.dmat", baseline=os.path.abspath(sys.argv[4]) if len(sys.argv) > 4 else None)
         return
     eg = [vertices("%s/eg%d.obj" % (H, e)) for e in range(4)]
     stacked = os.path.join(WORK, "examples.dmat")
@@ -134,31 +138,46 @@ def main():
     cost(anim)
 
 
-def cost(anim, reps=5):
+def cost(anim, reps=5, baseline=None):
     """Per-frame solve cost, poisson and context (2%) alternating `reps` times on frames 1-394x4 (the
     anchors stage is cached after the first context run, so only solves are timed). The machine is
     shared and its load drifts: wall-clock medians are printed, but the ratio is taken from the
     solving thread's CPU time (`solve_thread_cpu_ms`; --threads 1 runs the whole solve on it), median
-    over frames per run, then the median of the per-pair ratios (with their range)."""
+    over frames per run, then the median of the per-pair ratios (with their range). With a baseline
+    binary, each pair of runs is followed by the same pair with the baseline."""
+    binaries = [("this build", DEFORM)] + ([("baseline", baseline)] if baseline else [])
+    if baseline:
+        reps = max(reps, 7)
     print("\n### Per-frame cost (frames 1-394x4, one thread, %d alternating pairs)\n" % reps)
-    pw, cw, pc, cc, ratios, whole = [], [], [], [], [], []
+    m = {b: {"pw": [], "cw": [], "pc": [], "cc": [], "ratios": [], "whole": []} for b, _ in binaries}
     for rep in range(reps):
-        _, prep = run("cost-poisson", anim, "poisson", frames="1-394x4")
-        _, crep = run("cost-context", anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4", keep_cache=True)
-        pw.append(statistics.median(f["solve_ms"] for f in prep["frames"]))
-        cw.append(statistics.median(f["solve_ms"] for f in crep["frames"]))
-        pc.append(statistics.median(f["solve_thread_cpu_ms"] for f in prep["frames"]))
-        cc.append(statistics.median(f["solve_thread_cpu_ms"] for f in crep["frames"]))
-        ratios.append(cc[-1] / pc[-1])
-        # The whole frame as a farm task pays it: the solve and the OBJ written after it (same thread).
-        whole.append(statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in crep["frames"]) /
-                     statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in prep["frames"]))
-    print("| poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range "
+        for b, exe in binaries:
+            tag = "" if b == "this build" else "-baseline"
+            _, prep = run("cost-poisson" + tag, anim, "poisson", frames="1-394x4", deform=exe)
+            _, crep = run("cost-context" + tag, anim, "context", range(4), {"fraction": 0.02}, frames="1-394x4",
+                          keep_cache=True, deform=exe)
+            r = m[b]
+            r["pw"].append(statistics.median(f["solve_ms"] for f in prep["frames"]))
+            r["cw"].append(statistics.median(f["solve_ms"] for f in crep["frames"]))
+            r["pc"].append(statistics.median(f["solve_thread_cpu_ms"] for f in prep["frames"]))
+            r["cc"].append(statistics.median(f["solve_thread_cpu_ms"] for f in crep["frames"]))
+            r["ratios"].append(r["cc"][-1] / r["pc"][-1])
+            # The whole frame as a farm task pays it: the solve and the OBJ written after it (same thread).
+            r["whole"].append(statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in crep["frames"]) /
+                              statistics.median(f["solve_thread_cpu_ms"] + f["write_ms"] for f in prep["frames"]))
+    print("| binary | poisson solve ms wall / CPU | context 2% solve ms wall / CPU | ratio (CPU, median of pairs) | ratio range "
           "| whole frame ratio (solve CPU + OBJ write) | range |")
-    print("|---|---|---|---|---|---|")
-    print("| %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f | %.2f | %.2f-%.2f |" % (
-        statistics.median(pw), statistics.median(pc), statistics.median(cw), statistics.median(cc),
-        statistics.median(ratios), min(ratios), max(ratios), statistics.median(whole), min(whole), max(whole)))
+    print("|---|---|---|---|---|---|---|")
+    for b, _ in binaries:
+        r = m[b]
+        print("| %s | %.2f / %.2f | %.2f / %.2f | %.2f | %.2f-%.2f | %.2f | %.2f-%.2f |" % (
+            b, statistics.median(r["pw"]), statistics.median(r["pc"]), statistics.median(r["cw"]), statistics.median(r["cc"]),
+            statistics.median(r["ratios"]), min(r["ratios"]), max(r["ratios"]), statistics.median(r["whole"]),
+            min(r["whole"]), max(r["whole"])))
+    if baseline:
+        after = [a / b for a, b in zip(m["this build"]["cc"], m["baseline"]["cc"])]
+        print("\nContext frame CPU, this build over the baseline (median of the %d neighbouring pairs): %.2f (%.2f-%.2f)"
+              % (reps, statistics.median(after), min(after), max(after)))
 
 
 if __name__ == "__main__":
