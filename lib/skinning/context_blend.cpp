@@ -25,9 +25,6 @@ DEFORM_KERNEL_INLINE Lanes load_lanes(const double* p) {
   return v;
 }
 
-/// How far ahead (in blocks) the fields are prefetched.
-constexpr long kPrefetchBlocks = 16;
-
 DEFORM_KERNEL_INLINE Lanes splat(double x) { return Lanes{x, x, x, x}; }
 
 /// out = r B for a row r and a 3x3 B, summed left to right as rotation_times_decoded does.
@@ -52,12 +49,6 @@ DEFORM_KERNEL_INLINE void blend_blocks(const ContextFaceFields& fields, const Sp
     const long m0 = b * L;
     const int n = static_cast<int>(std::min<long>(L, nf - m0));
     const bool full = n == L;  // every block but maybe the last
-    // The fields are the one stream the kernel reads from memory (9 D doubles per face, not reused
-    // within a frame); ask for them a few blocks ahead.
-    if (b + kPrefetchBlocks < block_end) {
-      const double* ahead = fv + ((b + kPrefetchBlocks) * D * kEncodedColumns) * L;
-      for (int k = 0; k < D * kEncodedColumns * L; k += 8) __builtin_prefetch(ahead + k);
-    }
     // d = [log Q | S g_0 | S g_1] of the rest pose: [0 | g_0 | g_1].
     Lanes d[kEncodedColumns];
 #pragma GCC unroll 3
