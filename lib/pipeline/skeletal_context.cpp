@@ -22,16 +22,17 @@ struct ContextRuntime {
   ContextAnchors anchors;
   WpsdModel wpsd;  // rows: anchors
   /// Example j's fields at every face through the bases less the identity, d'_j - id with
-  /// d'_j = sum_i u_i d_ij (section 2.5), in the per-face kernel's blocks; made at prepare time from
-  /// the 9 x D x #A stored scalars (not cached).
+  /// d'_j = sum_i u_i d_ij (section 2.5), in the per-face kernel's blocks, the S parts applied to
+  /// the corner gradients (context_blend.hpp); made at prepare time from the 9 x D x #A stored
+  /// scalars (not cached).
   ContextFaceFields example_fields;
 
   /// Per-face A_m (eq. 2.4) composed with R(f) and applied to the face's corner gradients: the
   /// divergence's corner terms (PoissonStitcher::solve_corner_terms), 3#F by 3, into `terms`
-  /// (resized once, then reused; context_blend.hpp says why corner terms). The WPSD weights are computed at the anchors only
-  /// (section 2.4) and spread to every face through the same harmonic bases, w(m) = sum_i u_i(m) a_i,
-  /// a smooth field since they follow the influences; each face then blends its own reconstructed
-  /// example fields with them. Blending at the anchors and spreading the blend instead (sum_i u_i a_i
+  /// (resized once, then reused; context_blend.hpp says why corner terms). The WPSD weights are
+  /// computed at the anchors only (section 2.4) and spread to every face through the same harmonic
+  /// bases, w(m) = sum_i u_i(m) a_i, a smooth field since they follow the influences; each face
+  /// then blends its own reconstructed example fields with them. Blending at the anchors and spreading the blend instead (sum_i u_i a_i
   /// d_i) weights the fitted anchor values one by one: they are least-squares coefficients, not samples
   /// of a smooth field, and their cancellation breaks when neighbouring anchors get different weights
   /// (on the human at 2% anchors 3.0e-3 of the diagonal from the 100% result over the animation,
