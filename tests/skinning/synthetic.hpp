@@ -5,6 +5,7 @@
 
 #include "mesh/tri_mesh.hpp"
 #include "skinning/deformation_gradient.hpp"
+#include "skinning/skeleton.hpp"
 #include <vector>
 
 namespace deform {
@@ -54,6 +55,30 @@ inline TriMesh tube(int nr, int nz, double r, double length) {
     m.F.row(f++) << n + 1, nz * nr + i, nz * nr + (i + 1) % nr;
   }
   return m;
+}
+
+/// The tube above (radius 0.4, length 3) with a 3-bone chain along z and its handles.
+struct TubeSkeleton {
+  TriMesh mesh;
+  Skeleton skel;
+  Eigen::VectorXi handles;  ///< #V: bone of each handle vertex (ends, and the middle if asked), -1 free
+};
+inline TubeSkeleton tube_skeleton(int nr, int nz, bool middle_handle = true) {
+  TubeSkeleton r;
+  r.mesh = tube(nr, nz, 0.4, 3.0);
+  Eigen::MatrixXd J(4, 3);
+  J << 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0, 3;
+  Eigen::MatrixXi B(3, 2);
+  B << 0, 1, 1, 2, 2, 3;
+  r.skel = make_skeleton(J, B);
+  r.handles = Eigen::VectorXi::Constant(r.mesh.V.rows(), -1);
+  for (int v = 0; v < r.mesh.V.rows(); ++v) {
+    const double z = r.mesh.V(v, 2);
+    if (z < 0.3) r.handles(v) = 0;
+    if (middle_handle && z > 1.35 && z < 1.65) r.handles(v) = 1;
+    if (z > 2.7) r.handles(v) = 2;
+  }
+  return r;
 }
 
 /// A grid with every interior vertex moved pseudo-randomly (fixed seed) so faces are skewed and some

@@ -19,28 +19,8 @@
 using namespace deform;
 
 namespace {
-struct TubeRig {
-  TriMesh mesh;
-  Skeleton skel;
-  Eigen::VectorXi handles;
-};
-TubeRig tube_rig(int nr = 12, int nz = 20) {
-  TubeRig r;
-  r.mesh = test::tube(nr, nz, 0.4, 3.0);
-  Eigen::MatrixXd J(4, 3);
-  J << 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0, 3;
-  Eigen::MatrixXi B(3, 2);
-  B << 0, 1, 1, 2, 2, 3;
-  r.skel = make_skeleton(J, B);
-  r.handles = Eigen::VectorXi::Constant(r.mesh.V.rows(), -1);
-  for (int v = 0; v < r.mesh.V.rows(); ++v) {
-    const double z = r.mesh.V(v, 2);
-    if (z < 0.3) r.handles(v) = 0;
-    if (z > 1.35 && z < 1.65) r.handles(v) = 1;
-    if (z > 2.7) r.handles(v) = 2;
-  }
-  return r;
-}
+using TubeRig = test::TubeSkeleton;
+TubeRig tube_rig(int nr = 12, int nz = 20) { return test::tube_skeleton(nr, nz); }
 double frobenius_dot(const std::vector<Eigen::Matrix3d>& A, const std::vector<Eigen::Matrix3d>& B) {
   double s = 0;
   for (size_t f = 0; f < A.size(); ++f) s += (A[f].array() * B[f].array()).sum();
@@ -55,6 +35,26 @@ Eigen::MatrixXd smooth_fields(const TriMesh& m) {
     d.row(f) << 0.3 * z * c(0), 0.1 * z, 0.4 * z, 1 + 0.2 * z, 1 - 0.1 * z, 1 + 0.15 * z * z, 0.05 * z, 0, -0.04 * z;
   }
   return d;
+}
+/// An example the fit must reach: smooth_fields decoded (eq. 2.4), turned by the pose's face
+/// rotations and stitched.
+struct StitchedExample {
+  BoneTransforms T;
+  std::vector<Eigen::Matrix3d> R;  ///< #F face rotations at the pose
+  Eigen::MatrixXd truth;           ///< #F by 9 fields
+  Eigen::MatrixXd example;         ///< #V by 3 stitched vertices
+};
+StitchedExample stitched_example(const SkeletalDeformer& rig, const Skeleton& skel, const TriMesh& mesh,
+                                 const std::vector<Eigen::Quaterniond>& pose) {
+  StitchedExample e;
+  e.T = forward_kinematics(skel, pose);
+  e.R = rig.face_rotations(e.T);
+  e.truth = smooth_fields(mesh);
+  std::vector<Eigen::Matrix3d> G(mesh.F.rows());
+  for (long f = 0; f < mesh.F.rows(); ++f)
+    G[f] = rotation_times_decoded(e.R[f], Eigen::Matrix<double, 1, 9>(e.truth.row(f)).data());
+  e.example = rig.stitch(G, e.T);
+  return e;
 }
 }  // namespace
 
@@ -104,13 +104,11 @@ TEST_CASE("vertex-space fit: every face an anchor, perturbed values return to th
   const std::vector<Eigen::Quaterniond> pose = {Eigen::Quaterniond::Identity(),
                                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX())),
                                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))};
-  const BoneTransforms T = forward_kinematics(r.skel, pose);
-  const std::vector<Eigen::Matrix3d> R = rig.face_rotations(T);
+  const StitchedExample ex = stitched_example(rig, r.skel, r.mesh, pose);
+  const BoneTransforms& T = ex.T;
+  const std::vector<Eigen::Matrix3d>& R = ex.R;
+  const Eigen::MatrixXd &truth = ex.truth, &example = ex.example;
   const long nf = r.mesh.F.rows();
-  const Eigen::MatrixXd truth = smooth_fields(r.mesh);
-  std::vector<Eigen::Matrix3d> G(nf);
-  for (long f = 0; f < nf; ++f) G[f] = rotation_times_decoded(R[f], Eigen::Matrix<double, 1, 9>(truth.row(f)).data());
-  const Eigen::MatrixXd example = rig.stitch(G, T);
   SparseWeights identity;
   for (long f = 0; f < nf; ++f) identity.bone.push_back(static_cast<int>(f)), identity.weight.push_back(1.0),
                                 identity.offset.push_back(static_cast<int>(f + 1));
@@ -133,13 +131,11 @@ TEST_CASE("vertex-space fit through truncated bases: never worse than its start,
   const std::vector<Eigen::Quaterniond> pose = {Eigen::Quaterniond::Identity(),
                                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX())),
                                                 Eigen::Quaterniond::Identity()};
-  const BoneTransforms T = forward_kinematics(r.skel, pose);
-  const std::vector<Eigen::Matrix3d> R = rig.face_rotations(T);
+  const StitchedExample ex = stitched_example(rig, r.skel, r.mesh, pose);
+  const BoneTransforms& T = ex.T;
+  const std::vector<Eigen::Matrix3d>& R = ex.R;
+  const Eigen::MatrixXd &truth = ex.truth, &example = ex.example;
   const long nf = r.mesh.F.rows();
-  const Eigen::MatrixXd truth = smooth_fields(r.mesh);
-  std::vector<Eigen::Matrix3d> G(nf);
-  for (long f = 0; f < nf; ++f) G[f] = rotation_times_decoded(R[f], Eigen::Matrix<double, 1, 9>(truth.row(f)).data());
-  const Eigen::MatrixXd example = rig.stitch(G, T);
   const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(r.mesh.F);
   std::vector<int> anchors;
   for (long f = 0; f < nf; f += 97) anchors.push_back(static_cast<int>(f));
@@ -158,6 +154,7 @@ TEST_CASE("vertex-space fit through truncated bases: never worse than its start,
   CHECK(fit.rms < 0.7 * fit.start_rms);
   // The reported error is the stitch's: recomputed from the returned values.
   const Eigen::MatrixXd d = reconstruct_from_bases(u, fit.values);
+  std::vector<Eigen::Matrix3d> G(nf);
   for (long f = 0; f < nf; ++f) G[f] = rotation_times_decoded(R[f], Eigen::Matrix<double, 1, 9>(d.row(f)).data());
   Eigen::MatrixXd e = rig.stitch(G, T) - example;
   e.rowwise() -= e.colwise().mean();

@@ -35,19 +35,10 @@ struct Rig {
 };
 Rig tube_rig(int nr = 16, int nz = 30, bool middle_handle = true) {
   Rig r;
-  r.mesh = test::tube(nr, nz, 0.4, 3.0);
-  Eigen::MatrixXd J(4, 3);
-  J << 0, 0, 0, 0, 0, 1, 0, 0, 2, 0, 0, 3;
-  Eigen::MatrixXi B(3, 2);
-  B << 0, 1, 1, 2, 2, 3;
-  r.skel = make_skeleton(J, B);
-  r.handles = Eigen::VectorXi::Constant(r.mesh.V.rows(), -1);
-  for (int v = 0; v < r.mesh.V.rows(); ++v) {
-    const double z = r.mesh.V(v, 2);
-    if (z < 0.3) r.handles(v) = 0;
-    if (middle_handle && z > 1.35 && z < 1.65) r.handles(v) = 1;
-    if (z > 2.7) r.handles(v) = 2;
-  }
+  test::TubeSkeleton t = test::tube_skeleton(nr, nz, middle_handle);
+  r.mesh = std::move(t.mesh);
+  r.skel = std::move(t.skel);
+  r.handles = std::move(t.handles);
   r.L = cotangent_laplacian(r.mesh);
   r.fields = influence_fields(r.mesh, r.L, r.handles, 3);
   return r;
