@@ -7,11 +7,14 @@
 #include "conformal/anchored_antiderivative.hpp"
 #include "conformal/generalized_cauchy.hpp"
 #include "core/error.hpp"
+#include "core/row_blocked_product.hpp"
 
 namespace deform {
 namespace {
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
+
+Eigen::VectorXcd raw_points(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
 /// F = int exp(h) along the boundary from refined vertex 0 at the anchors (refined vertex j, then
 /// piece j's samples, for every piece: r (per + 1) values), and the image's arc length int |exp(h)| ds
@@ -108,7 +111,7 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
     for (long i = 0; i < q.w.size(); ++i) u(i, 0) = -std::log(std::abs(q.w[i] - centre));
     return u;
   });
-  const Eigen::VectorXcd g = b1.solution.col(0);
+  Eigen::VectorXcd g = b1.solution.col(0);
 
   // 2. arg f'(w) = arg f(w) + pi/2 - arg T(w), unwrapped along the boundary: the winding of
   // arg(w - z0) and of the tangent's angle cancel over the loop, leaving jumps alpha - pi at the corners
@@ -136,6 +139,12 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
   sol.cage = cage;
   sol.centre = centre;
   sol.report = b1.report;
+  // eq. 4.9 direct: Im g(z0) = 0 makes f_direct'(z0) = exp(u(z0)) real positive, as the automorphism
+  // below makes f_log's; eps, its boundary error, bounds its interior error (maximum principle)
+  sol.direct_coefficients = g;
+  sol.direct_coefficients.array() -= cd(0, (generalized_cauchy(b1.refined, c1) * g)[0].imag());
+  sol.direct_error = ((b1.coords * g).real() - b1.data.col(0)).cwiseAbs().maxCoeff();
+  sol.direct_refined = b1.refined;
   sol.derivative_report = b2.report;
   sol.refined = std::move(b2.refined);
   const RefinedCage& rc = sol.refined;
@@ -189,7 +198,7 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
   sol.coefficients = h;
   sol.mobius_centre = 0;
   sol.mobius_rotation = 1;
-  const cd w0 = riemann_points(sol, c1)[0];
+  const cd w0 = raw_points(sol, c1)[0];
   const cd hc = (generalized_cauchy(rc, c1) * h)[0];
   // d/dz of m(raw(z)) at z0 = rot exp(h(z0)) / (1 - |w0|^2)
   sol.mobius_centre = w0;
@@ -212,7 +221,8 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
     }
     sol.boundary_modulus_error = off;
   }
-  if (!sol.coefficients.allFinite() || !sol.anchor_values.allFinite() || !std::isfinite(std::abs(w0)) || !(std::abs(w0) < 1))
+  if (!sol.coefficients.allFinite() || !sol.anchor_values.allFinite() || !sol.direct_coefficients.allFinite() ||
+      !std::isfinite(sol.direct_error) || !std::isfinite(std::abs(w0)) || !(std::abs(w0) < 1))
     throw RuntimeFailure("Riemann map: the solution is not finite, or the centre's image is off the disk");
   return sol;
 }
@@ -282,10 +292,79 @@ Eigen::VectorXcd raw_points(const RiemannSolution& sol, const Eigen::VectorXcd& 
 
 }  // namespace
 
-Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+namespace {
+
+/// f_direct = (z - z0) exp(g) (eq. 4.9) and the blend weight w at the points (the rule: riemann_map.hpp)
+void direct_and_weight(const RiemannSolution& sol, const Eigen::VectorXcd& points, Eigen::VectorXcd& direct,
+                       Eigen::VectorXd& weight) {
+  const long m = points.size(), n = sol.cage.z.size();
+  // in fixed row blocks: a point's value does not depend on which points are evaluated with it
+  const Eigen::VectorXcd g =
+      row_blocked_product(generalized_cauchy(sol.direct_refined, points), Eigen::MatrixXcd(sol.direct_coefficients)).col(0);
+  const Eigen::VectorXcd h =
+      row_blocked_product(generalized_cauchy(sol.refined, points), Eigen::MatrixXcd(sol.coefficients)).col(0);
+  direct = (points.array() - sol.centre) * g.array().exp();
+  const cd w0 = sol.mobius_centre, rot = sol.mobius_rotation;
+  const double E = std::max(sol.direct_error, sol.boundary_modulus_error);
+  const double lo = std::log(30.0), hi = std::log(3000.0);
+  weight.resize(m);
+  for (long i = 0; i < m; ++i) {
+    double d = 1e300;  // distance to the boundary
+    for (long j = 0; j < n; ++j) {
+      const cd a = sol.cage.z[j], E2 = sol.cage.z[(j + 1) % n] - a;
+      const double t = std::clamp(std::real((points[i] - a) / E2), 0.0, 1.0);
+      d = std::min(d, std::abs(points[i] - (a + t * E2)));
+    }
+    // |f'| = |exp(h)| |1 + conj(w0) f / rot|^2 / (1 - |w0|^2) (the automorphism's derivative at the
+    // raw image, here from f_direct: an approximate factor is enough for the indicator)
+    const double fprime = std::exp(h[i].real()) * std::norm(1.0 + std::conj(w0) * direct[i] / rot) / (1 - std::norm(w0));
+    const double q = std::log(fprime * d / E);
+    double x = std::isfinite(q) ? std::clamp((q - lo) / (hi - lo), 0.0, 1.0) : 0.0;
+    if (!std::isfinite(direct[i].real()) || !std::isfinite(direct[i].imag())) x = 0;
+    weight[i] = x * x * (3 - 2 * x);
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd riemann_blend_weight(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+  Eigen::VectorXcd direct;
+  Eigen::VectorXd w;
+  direct_and_weight(sol, points, direct, w);
+  return w;
+}
+
+Eigen::VectorXcd riemann_points_log_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
   const Eigen::VectorXcd raw = raw_points(sol, points);
   const cd w0 = sol.mobius_centre;
   return sol.mobius_rotation * (raw.array() - w0) / (1.0 - std::conj(w0) * raw.array());
+}
+
+Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+  // reject points outside the cage the way f_log does, also where f_log is not needed
+  const auto inside = inside_cage(sol.cage, points);
+  for (long i = 0; i < points.size(); ++i)
+    if (!inside[i] || !std::isfinite(points[i].real()) || !std::isfinite(points[i].imag())) {
+      std::ostringstream m;
+      m.precision(10);
+      m << "point " << i << " (" << points[i].real() << ", " << points[i].imag() << ") lies outside the cage";
+      throw InputError("", m.str());
+    }
+  Eigen::VectorXcd f;
+  Eigen::VectorXd w;
+  direct_and_weight(sol, points, f, w);
+  std::vector<long> need;
+  for (long i = 0; i < f.size(); ++i)
+    if (w[i] < 1) need.push_back(i);
+  if (need.empty()) return f;
+  Eigen::VectorXcd zs(static_cast<long>(need.size()));
+  for (size_t q = 0; q < need.size(); ++q) zs[static_cast<long>(q)] = points[need[q]];
+  const Eigen::VectorXcd fl = riemann_points_log_derivative(sol, zs);
+  for (size_t q = 0; q < need.size(); ++q) {
+    const long i = need[q];
+    f[i] = w[i] * f[i] + (1 - w[i]) * fl[static_cast<long>(q)];
+  }
+  return f;
 }
 
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points) {

@@ -20,6 +20,17 @@
 //     error eps in f', which cannot fold a small triangle;
 //  4. normalised by a disk automorphism: f(z0) = 0, f'(z0) > 0. Reported: how far the integral of
 //     f' along the boundary is from the circle (the fits' error).
+// Where the map does not crowd, eq. 4.9 evaluated directly, f_direct = (z - z0) exp(g), is far more
+// accurate (its error decays inward from the boundary; the square at 200 pieces: 5e-12 against
+// 4e-8) and costs one product. riemann_points blends the two, f = w f_direct + (1 - w) f_log with
+// w(z) = smoothstep of log(|f'(z)| d(z) / E) (riemann_blend_weight): d the distance to the
+// boundary, E the larger of the two evaluations' absolute errors. Why: g's error dg is harmonic
+// with |Re dg| <= eps on the boundary, so (gradient estimate on the disk of radius d about z)
+// |dg'| <= 2 eps / d and f_direct's relative derivative error is |dg| + 2 eps / (|f'| d); the
+// blend's own derivative error |f_direct - f_log| |grad w| <= E * 7 / (ln(100) d) (|grad log|f'|| <=
+// 6 / d for a univalent map, Koebe) is below 7 / (ln(100) q) <= 5% of |f'| where the ratio q =
+// |f'| d / E >= 30. So: w = 0 (the log derivative alone) for q <= 30, w = 1 (f_direct alone) for
+// q >= 3000, and f_log is evaluated only where w < 1.
 #include <Eigen/Core>
 #include <complex>
 
@@ -39,6 +50,10 @@ struct RiemannSolution {
   std::complex<double> mobius_centre = 0;    ///< w0: f = rot (raw - w0) / (1 - conj(w0) raw) ...
   std::complex<double> mobius_rotation = 1;  ///< rot, |rot| = 1 (raw: anchor value + segment integral)
   RefinementReport report;          ///< step 1: the fit of u = -log|w - z0| (eq. 4.9)
+  RefinedCage direct_refined;          ///< eq. 4.9's refinement (step 1) ...
+  Eigen::VectorXcd direct_coefficients;  ///< ... and g = generalized_cauchy(direct_refined, z) * these,
+                                         ///< Im g(z0) = 0: f_direct = (z - z0) exp(g)
+  double direct_error = 0;          ///< eps: max |Re g - u| at step 1's samples (absolute)
   RefinementReport derivative_report;  ///< step 2: the fit of arg f'
   double boundary_modulus_error = 0;   ///< max ||F| - 1| of the integrated derivative's boundary F
                                        ///< (the anchors are placed on the circle; this is how far
@@ -53,7 +68,8 @@ struct RiemannSolution {
 /// @throws InputError("", ...) if the centre is outside the cage or on its boundary
 RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt);
 
-/// f at m points inside the cage or on it (on the boundary |f| = 1 up to the fits' residuals).
+/// f at m points inside the cage or on it (on the boundary |f| = 1 up to the fits' residuals):
+/// w f_direct + (1 - w) f_log, w = riemann_blend_weight (f_log evaluated only where w < 1).
 /// A point's value depends on that point alone (not on the others evaluated with it).
 ///
 /// @param sol     solve_riemann's solution (sol.cage set)
@@ -61,6 +77,17 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
 /// @return        m values in the closed unit disk (up to the residuals)
 /// @throws InputError("", ...) naming the first point outside the cage
 Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorXcd& points);
+
+/// The blend weight w in [0, 1] of eq. 4.9's direct evaluation at m points (1: f_direct alone, 0:
+/// the log derivative alone; the rule in the header comment). 0 on the boundary.
+///
+/// @param sol     solve_riemann's solution
+/// @param points  m points inside the cage or on it
+/// @return        m weights
+Eigen::VectorXd riemann_blend_weight(const RiemannSolution& sol, const Eigen::VectorXcd& points);
+
+/// The map from its log derivative alone (f_log, w = 0 everywhere): the fold-free reference.
+Eigen::VectorXcd riemann_points_log_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
 /// |f'| = |exp(h)| at m points inside the cage or on it (the crowding: how small the map gets).
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points);

@@ -57,6 +57,12 @@ class RiemannMethod : public PlanarMethod {
     Eigen::MatrixXcd mobius(1, 2);
     mobius << sol.mobius_centre, sol.mobius_rotation;
     cached.put("riemann.mobius", mobius);
+    // eq. 4.9 direct, blended in where the map does not crowd (riemann_map.hpp)
+    put_refined_cage(cached, "riemann.direct.refined.", sol.direct_refined);
+    cached.put("riemann.direct.coefficients", Eigen::MatrixXcd(sol.direct_coefficients));
+    Eigen::MatrixXd eps(1, 1);
+    eps(0, 0) = sol.direct_error;
+    cached.put("riemann.direct.error", eps);
   }
   Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
     Eigen::MatrixXcd K(points.size(), 2);  // w = R f + centre: two columns, two coefficients
@@ -79,6 +85,11 @@ class RiemannMethod : public PlanarMethod {
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.anchors", a, 2); !m.empty()) return m;
     if (std::string m = cached.mismatch<Eigen::MatrixXd>("riemann.anchor_angles", a, 1); !m.empty()) return m;
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.mobius", 1, 2); !m.empty()) return m;
+    if (std::string m = refined_cage_mismatch(cached, "riemann.direct.refined.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
+    const int64_t rd = cached.rows("riemann.direct.refined.z");
+    const int64_t sd = 2 * rd + cached.rows("riemann.direct.refined.singular");
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("riemann.direct.coefficients", sd, 1); !m.empty()) return m;
+    if (std::string m = cached.mismatch<Eigen::MatrixXd>("riemann.direct.error", 1, 1); !m.empty()) return m;
     return cached.mismatch<Eigen::MatrixXd>("boundary_modulus_error", 1, 1);
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
@@ -96,6 +107,10 @@ class RiemannMethod : public PlanarMethod {
     const Eigen::MatrixXcd mobius = cached.get_cd("riemann.mobius");
     sol_.mobius_centre = mobius(0, 0);
     sol_.mobius_rotation = mobius(0, 1);
+    sol_.direct_refined = get_refined_cage(cached, "riemann.direct.refined.");
+    sol_.direct_coefficients = cached.get_cd("riemann.direct.coefficients").col(0);
+    sol_.direct_error = cached.get_d("riemann.direct.error")(0, 0);
+    sol_.boundary_modulus_error = cached.get_d("boundary_modulus_error")(0, 0);
     summary["disk"] = {{"centre", {centre_.real(), centre_.imag()}}, {"radius", radius_}};
   }
 

@@ -30,7 +30,9 @@ struct StageId {
 ///      conformal/riemann_map.hpp) instead of eq. 4.9's (z - z0) exp(g): entries riemann.anchors,
 ///      .anchor_angles, .mobius and the report derivative_refinement; boundary_modulus_error is the
 ///      integrated derivative's.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 5};
+///   6: riemann: blended with eq. 4.9 direct where the map does not crowd (riemann_map.hpp): entries
+///      riemann.direct.refined.*, .direct.coefficients, .direct.error.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 6};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.

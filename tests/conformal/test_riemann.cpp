@@ -28,17 +28,16 @@ cd square_inverse(cd w) {
 
 }  // namespace
 
-TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (convergence printed)") {
+TEST_CASE("Riemann map of the square matches the exact map to 1e-10 inside (convergence printed)") {
   const Cage cage = square();
   const Eigen::VectorXcd pts = inside_points(cage, 40, 0.05);
   Eigen::VectorXcd special(2);
   special << cd(0, 0), cd(0.5, 0);
   double last = 1;
-  // f comes from its log derivative (riemann_map.hpp), which on this smooth, uncrowded map is far
-  // less accurate than eq. 4.9 evaluated directly (at 100 / 200 pieces 2.6e-7 / 3.6e-8 against
-  // 2.6e-9 / 5.2e-12): its boundary anchors carry the fits' boundary error (the interior of eq. 4.9
-  // does not: the fit's error oscillates piece by piece and decays inward). 1e-8 at 340 pieces.
-  for (int pieces : {25, 50, 100, 200, 340}) {
+  // on this smooth, uncrowded map the blend is eq. 4.9 evaluated directly (w = 1 at these points),
+  // whose error decays inward from the boundary: 2.6e-9 / 5.2e-12 at 100 / 200 pieces (the log
+  // derivative alone: 2.6e-7 / 3.6e-8, its boundary anchors carry the fits' boundary error)
+  for (int pieces : {25, 50, 100, 200}) {
     RefineOptions opt;
     opt.mode = RefineOptions::Mode::uniform;
     opt.pieces = pieces;
@@ -53,8 +52,9 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (conve
                 pieces, sol.report.s, sol.report.k, sol.report.residual, err,
                 std::abs(g[1] - 0.46566654962266198483));
     last = err;
+    if (pieces == 200) CHECK(riemann_blend_weight(sol, pts).minCoeff() == 1.0);
   }
-  CHECK(last < 1e-8);
+  CHECK(last < 1e-10);
   // G'(0) = 0.92703733865068595922 (DESIGN.md section 8), from |exp(h(0))|: h = log f' is what the map is
   // computed from
   RefineOptions opt;
@@ -65,8 +65,7 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-8 inside (conve
   Eigen::VectorXcd zero(1);
   zero << cd(0, 0);
   CHECK(std::abs(riemann_derivative_modulus(sol, zero)[0] - 0.92703733865068595922) < 1e-9);
-  // and by finite differences of f on one side of the centre (points that take the same anchor:
-  // across an anchor switch f jumps by about the fits' error, 1e-9 here; riemann_map.hpp)
+  // and by finite differences of f
   Eigen::VectorXcd h(2);
   h << cd(0.5 + 1e-4, 0), cd(0.5 - 1e-4, 0);
   const Eigen::VectorXcd fh = riemann_points(sol, h);
@@ -129,4 +128,72 @@ TEST_CASE("the Riemann map of a long rectangle crowds like exp(-pi x) and folds 
   std::printf("strip: %ld triangles, %d folds, smallest image edge %.3g\n", static_cast<long>(pm.F.rows()), folds, smallest);
   CHECK(folds == 0);
   CHECK(smallest < 1e-7);  // the test does reach the crowded end
+}
+
+// The blend w f_direct + (1 - w) f_log (riemann_map.hpp) across its transition: on the 5 x 1 strip
+// w falls from 1 to 0 along the axis as |f'| decays like exp(-pi x), and toward the long edge as
+// the distance to the boundary does. Finite differences of f at a step far below the transition's
+// width must match |f'| (from the log derivative) to 5%, the rule's bound on the blend's derivative
+// error: an abrupt switch between the two evaluations (they differ by up to ~E, their errors) or a
+// blend too steep for the difference would show as a jump of ~E against |f'| * step.
+TEST_CASE("the Riemann map's blend of eq. 4.9 and the log derivative is continuous across its transition") {
+  Eigen::VectorXcd z(4);
+  z << cd(0, 0), cd(5, 0), cd(5, 1), cd(0, 1);
+  const Cage cage = make_cage(z, "strip");
+  RefineOptions opt;
+  opt.mode = RefineOptions::Mode::uniform;
+  opt.pieces = 48;
+  const RiemannSolution sol = solve_riemann(cage, cd(0.5, 0.5), opt);
+  const double E = std::max(sol.direct_error, sol.boundary_modulus_error);
+  const double step = 1e-5;
+  struct Line {
+    cd from, to;
+  };
+  for (const Line& line : {Line{cd(0.5, 0.5), cd(4.9, 0.5)}, Line{cd(1.0, 0.5), cd(1.0, 0.0)}}) {
+    // where w crosses from 1 to 0 along the line (cheap: no f_log needed for w)
+    const int coarse = 441;
+    Eigen::VectorXcd c(coarse);
+    for (int i = 0; i < coarse; ++i) c[i] = line.from + (line.to - line.from) * (i / (coarse - 1.0));
+    const Eigen::VectorXd wc = riemann_blend_weight(sol, c);
+    REQUIRE(wc[0] > 0.9);
+    REQUIRE(wc[coarse - 1] == 0.0);
+    // pairs of points a step apart, at 40 places spread over the transition 0 < w < 1
+    std::vector<cd> at;
+    for (int i = 0; i < coarse; ++i)
+      if (wc[i] > 0 && wc[i] < 1) at.push_back(c[i]);
+    REQUIRE(at.size() >= 4);
+    const cd dir = (line.to - line.from) / std::abs(line.to - line.from);
+    const long np = std::min<long>(40, static_cast<long>(at.size()));
+    Eigen::VectorXcd p(2 * np), mid(np);
+    for (long q = 0; q < np; ++q) {
+      const cd x = at[static_cast<size_t>(q * static_cast<long>(at.size()) / np)];
+      p[2 * q] = x - 0.5 * step * dir;
+      p[2 * q + 1] = x + 0.5 * step * dir;
+      mid[q] = x;
+    }
+    const Eigen::VectorXcd f = riemann_points(sol, p), fl = riemann_points_log_derivative(sol, p);
+    const Eigen::VectorXd d = riemann_derivative_modulus(sol, mid), w = riemann_blend_weight(sol, mid);
+    // f_log alone jumps where the two points take different anchors (its seam, riemann_map.hpp):
+    // there the blend may only weaken the jump, by its weight (1 - w)
+    double worst = 0, gap = 0;
+    int seams = 0;
+    for (long q = 0; q < np; ++q) {
+      const double e = std::abs(std::abs(f[2 * q + 1] - f[2 * q]) / step - d[q]) / d[q];
+      const double el = std::abs(std::abs(fl[2 * q + 1] - fl[2 * q]) / step - d[q]) / d[q];
+      if (el > 0.05) {
+        ++seams;
+        CHECK(e <= (1 - w[q]) * el + 0.05);
+      } else {
+        worst = std::max(worst, e);
+      }
+      gap = std::max(gap, std::abs(f[2 * q] - fl[2 * q]) / E);
+    }
+    std::printf("blend from (%g, %g): transition %ld of %d coarse points, w %.3g..%.3g, |f'| %.3g..%.3g, E %.3g, "
+                "max relative finite-difference error %.3g (%d pairs across a seam of f_log), max |f - f_log| / E %.3g\n",
+                line.from.real(), line.from.imag(), static_cast<long>(at.size()), coarse, w.minCoeff(), w.maxCoeff(),
+                d.minCoeff(), d.maxCoeff(), E, worst, seams, gap);
+    CHECK(worst < 0.05);
+    CHECK(seams < np / 4);
+    CHECK(gap < 3);
+  }
 }

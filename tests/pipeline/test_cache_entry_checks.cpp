@@ -273,6 +273,17 @@ TEST_CASE("chapter-4 cache entries that do not fit the job are recomputed, not u
       b.put("riemann.mobius", m);
     });
   }
+  SECTION("riemann: eq. 4.9's coefficients of another count than its refinement's, a NaN error bound") {
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXcd c = b.get_cd("riemann.direct.coefficients");
+      b.put("riemann.direct.coefficients", Eigen::MatrixXcd(c.topRows(c.rows() - 1)));
+    });
+    check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
+      Eigen::MatrixXd e(1, 1);
+      e(0, 0) = std::numeric_limits<double>::quiet_NaN();
+      b.put("riemann.direct.error", e);
+    });
+  }
   SECTION("riemann: the refined cage missing") {
     check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
