@@ -1,7 +1,9 @@
 // The Riemann map where it crowds (issue 9, thesis 4.10), side by side in one run:
 //  eq. 4.9:  f = (z - z0) exp(g) evaluated directly, g's Dirichlet fit as solve_riemann's step 1
 //            (the method before conformal/riemann_map.hpp took the log derivative);
-//  log f':   solve_riemann + riemann_points (h = log f', boundary on the circle, anchored integrals).
+//  log f':   solve_riemann + riemann_points_log_derivative (h = log f', boundary on the circle,
+//            anchored integrals);
+//  hybrid:   solve_riemann + riemann_points (eq. 4.9 blended in where the map does not crowd).
 // On the job's own triangulation (CGAL, its "density"): folded triangles (det < 0, as the report's
 // "folds"), the smallest |f'| at the shape points (cage corners excluded, where f' -> 0 or infinity
 // by the corner's angle), the fits' residuals, the boundary's distance from the unit circle, and the
@@ -98,7 +100,8 @@ Figures eq49(const Cage& cage, cd c, const RefineOptions& opt, const PlanarMesh&
   return out;
 }
 
-Figures log_derivative(const Cage& cage, cd c, const RefineOptions& opt, const PlanarMesh& pm, double* integrated_off) {
+Figures log_derivative(const Cage& cage, cd c, const RefineOptions& opt, const PlanarMesh& pm, double* integrated_off,
+                       bool hybrid, double* direct_share, double* blended_share, double* blend_error) {
   Figures out;
   std::vector<double> t;
   Eigen::VectorXcd f;
@@ -106,9 +109,13 @@ Figures log_derivative(const Cage& cage, cd c, const RefineOptions& opt, const P
   for (int rep = 0; rep < 3; ++rep) {
     const double t0 = bench::now();
     sol = solve_riemann(cage, c, opt);
-    f = riemann_points(sol, pm.z);
+    f = hybrid ? riemann_points(sol, pm.z) : riemann_points_log_derivative(sol, pm.z);
     t.push_back(bench::now() - t0);
   }
+  const Eigen::VectorXd w = riemann_blend_weight(sol, pm.z);
+  *direct_share = (w.array() == 1.0).cast<double>().mean();
+  *blended_share = (w.array() > 0.0).cast<double>().mean();
+  *blend_error = std::max(sol.direct_error, sol.boundary_modulus_error);
   out.folds = count_folds(pm, f);
   out.min_fprime = min_away_from_corners(pm, cage, riemann_derivative_modulus(sol, pm.z));
   out.residual = sol.report.residual;
@@ -154,12 +161,17 @@ int main(int argc, char** argv) {
     const PlanarMesh pm = triangulate_cage(cage, j.value("density", 8.0));
     const Figures a = eq49(cage, c, opt, pm);
     double integrated_off = 0;
-    const Figures b = log_derivative(cage, c, opt, pm, &integrated_off);
+    double share = 0, blended = 0, E = 0;
+    const Figures b = log_derivative(cage, c, opt, pm, &integrated_off, false, &share, &blended, &E);
+    const Figures h = log_derivative(cage, c, opt, pm, &integrated_off, true, &share, &blended, &E);
     std::printf("| %s | eq. 4.9 direct | %ld | %d | %.3g | %.3g | - | %.3g | %.2f s |\n", path.c_str(),
                 static_cast<long>(pm.F.rows()), a.folds, a.min_fprime, a.residual, a.off_circle, a.seconds);
     std::printf("| %s | log f' (riemann_map.hpp) | %ld | %d | %.3g | %.3g | %.3g | %.3g (integrated f' along the boundary: %.3g) | %.2f s |\n",
                 path.c_str(), static_cast<long>(pm.F.rows()), b.folds, b.min_fprime, b.residual, b.residual2,
                 b.off_circle, integrated_off, b.seconds);
+    std::printf("| %s | hybrid (riemann_points; E = %.3g; eq. 4.9 alone at %.1f%% of the points, blended in at %.1f%%) | %ld | %d | %.3g | %.3g | %.3g | %.3g | %.2f s |\n",
+                path.c_str(), E, 100 * share, 100 * blended, static_cast<long>(pm.F.rows()), h.folds, h.min_fprime, h.residual, h.residual2,
+                h.off_circle, h.seconds);
   }
   return 0;
 }
