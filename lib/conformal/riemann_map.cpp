@@ -319,7 +319,8 @@ void direct_and_weight(const RiemannSolution& sol, const Eigen::VectorXcd& point
     // raw image, here from f_direct: an approximate factor is enough for the indicator)
     const double fprime = std::exp(h[i].real()) * std::norm(1.0 + std::conj(w0) * direct[i] / rot) / (1 - std::norm(w0));
     const double q = std::log(fprime * d / E);
-    double x = std::isfinite(q) ? std::clamp((q - lo) / (hi - lo), 0.0, 1.0) : 0.0;
+    // q = -inf on the boundary (d = 0): w = 0; +inf (E = 0 inside): w = 1; NaN: w = 0
+    double x = std::isnan(q) ? 0.0 : std::clamp((q - lo) / (hi - lo), 0.0, 1.0);
     if (!std::isfinite(direct[i].real()) || !std::isfinite(direct[i].imag())) x = 0;
     weight[i] = x * x * (3 - 2 * x);
   }
