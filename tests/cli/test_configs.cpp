@@ -13,6 +13,19 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+// A copy of a config job with its image path made absolute and its outputs (meshes, report) moved
+// into `dir` under `stem`, run through deform; returns the report.
+nlohmann::json run_config_copy(const fs::path& configs, nlohmann::json j, const fs::path& dir, const std::string& stem) {
+  if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
+  j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
+  const std::string path = (dir / (stem + "-job.json")).string();
+  deform::write_text_atomic(path, j.dump());
+  REQUIRE(run_deform("-q run " + path).code == 0);
+  return nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+}
+}  // namespace
+
 // Every job in configs/ must validate (C++ validator and configs/schema.json) and run.
 TEST_CASE("every job in configs/ validates against the schema and the C++ validator, and runs") {
   const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
@@ -74,13 +87,7 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
     for (const char* method : {"cauchy-green", "szego"}) {
       nlohmann::json j = job;
       j["method"] = method;
-      if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
-      const std::string stem = e.path().stem().string() + "-" + method;
-      j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
-      const std::string path = (dir / (stem + "-job.json")).string();
-      deform::write_text_atomic(path, j.dump());
-      REQUIRE(run_deform("-q run " + path).code == 0);
-      const auto report = nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+      const auto report = run_config_copy(configs, j, dir, e.path().stem().string() + "-" + method);
       for (const auto& f : report["frames"]) {
         fit[method].push_back(f["quality"]["fit_rms"].get<double>());
         mean[method].push_back(f["quality"]["fit_mean"].get<double>());
@@ -114,13 +121,8 @@ TEST_CASE("every riemann config maps its triangulation without a fold") {
     if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
     nlohmann::json j = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
     if (j["kind"] != "planar" || j["method"] != "riemann") continue;
-    if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
     const std::string stem = e.path().stem().string();
-    j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
-    const std::string path = (dir / (stem + "-job.json")).string();
-    deform::write_text_atomic(path, j.dump());
-    REQUIRE(run_deform("-q run " + path).code == 0);
-    const auto report = nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+    const auto report = run_config_copy(configs, j, dir, stem);
     for (const auto& f : report["frames"]) {
       INFO(stem << " frame " << f["frame"] << ": " << f["quality"].dump());
       CHECK(f["quality"]["folds"].get<int>() == 0);

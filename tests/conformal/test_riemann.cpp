@@ -94,6 +94,21 @@ TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a c
   CHECK_THROWS_AS(solve_riemann(cage, cage.z[2], opt), InputError);
 }
 
+namespace {
+// The 5 x 1 rectangle (a strip) of the two tests below, its Riemann map centred near one end.
+Cage strip_cage() {
+  Eigen::VectorXcd z(4);
+  z << cd(0, 0), cd(5, 0), cd(5, 1), cd(0, 1);
+  return make_cage(z, "strip");
+}
+RiemannSolution strip_riemann(const Cage& cage) {
+  RefineOptions opt;
+  opt.mode = RefineOptions::Mode::uniform;
+  opt.pieces = 48;
+  return solve_riemann(cage, cd(0.5, 0.5), opt);
+}
+}  // namespace
+
 // Crowding (the horse's legs): in a strip of width 1 the Riemann map decays like |f'| ~ exp(-pi x)
 // away from the centre (the strip's map to a half-strip is exp(pi z); far from both ends the
 // corrections are exp(-pi d) of the distance d to an end). On the 5 x 1 rectangle |f'| falls to
@@ -101,13 +116,8 @@ TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a c
 // fit has an absolute error of 1e-5), the log derivative gives it to a relative 1e-3, and the
 // triangulation's images keep their orientation.
 TEST_CASE("the Riemann map of a long rectangle crowds like exp(-pi x) and folds no triangle") {
-  Eigen::VectorXcd z(4);
-  z << cd(0, 0), cd(5, 0), cd(5, 1), cd(0, 1);
-  const Cage cage = make_cage(z, "strip");
-  RefineOptions opt;
-  opt.mode = RefineOptions::Mode::uniform;
-  opt.pieces = 48;
-  const RiemannSolution sol = solve_riemann(cage, cd(0.5, 0.5), opt);
+  const Cage cage = strip_cage();
+  const RiemannSolution sol = strip_riemann(cage);
   Eigen::VectorXcd mid(3);
   mid << cd(2.5, 0.5), cd(3.5, 0.5), cd(4.5, 0.5);
   const Eigen::VectorXd d = riemann_derivative_modulus(sol, mid);
@@ -137,13 +147,8 @@ TEST_CASE("the Riemann map of a long rectangle crowds like exp(-pi x) and folds 
 // error: an abrupt switch between the two evaluations (they differ by up to ~E, their errors) or a
 // blend too steep for the difference would show as a jump of ~E against |f'| * step.
 TEST_CASE("the Riemann map's blend of eq. 4.9 and the log derivative is continuous across its transition") {
-  Eigen::VectorXcd z(4);
-  z << cd(0, 0), cd(5, 0), cd(5, 1), cd(0, 1);
-  const Cage cage = make_cage(z, "strip");
-  RefineOptions opt;
-  opt.mode = RefineOptions::Mode::uniform;
-  opt.pieces = 48;
-  const RiemannSolution sol = solve_riemann(cage, cd(0.5, 0.5), opt);
+  const Cage cage = strip_cage();
+  const RiemannSolution sol = strip_riemann(cage);
   const double E = std::max(sol.direct_error, sol.boundary_modulus_error);
   const double step = 1e-5;
   struct Line {
