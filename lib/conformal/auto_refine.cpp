@@ -1,13 +1,24 @@
 #include "conformal/auto_refine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "conformal/generalized_cauchy.hpp"
 
 namespace deform {
 namespace {
+
+// The candidate families of the automatic mode: uniform, and graded with 4, 8 or 12 levels.
+constexpr int kFamilies = 4;
+// A larger or deeper-graded candidate counts as better only if its residual is smaller by this factor.
+constexpr double kClearGain = 1.25;
+// A family stops once its extrapolated residual at its largest candidate exceeds the tolerance by
+// more than this factor (the extrapolation is a local rate and can be pessimistic by about this much).
+constexpr double kPredictionMargin = 2;
 
 BoundarySystem solve_on(const Cage& cage, const Eigen::VectorXi& singular, RefineOptions::Mode mode, int pieces,
                         int levels, const RefineOptions& opt, const BoundaryData& data) {
@@ -40,34 +51,77 @@ BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& si
 
   struct Candidate {
     RefineOptions::Mode mode;
-    int pieces, levels, s;
+    int pieces, levels, family, s;
   };
+  constexpr int kLevels[kFamilies] = {0, 4, 8, 12};  // family f grades kLevels[f] levels (0: uniform)
   std::vector<Candidate> cand;
   for (int mult : {1, 2, 4, 8, 16, 32, 64}) {
     const int pieces = mult * n;
-    for (int levels : {0, 4, 8, 12}) {
-      const auto mode = levels == 0 ? RefineOptions::Mode::uniform : RefineOptions::Mode::graded;
-      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, levels, opt.ratio, opt.corners);
-      if (rc.functions <= opt.max_functions) cand.push_back({mode, pieces, levels, rc.functions});
+    for (int f = 0; f < kFamilies; ++f) {
+      const auto mode = f == 0 ? RefineOptions::Mode::uniform : RefineOptions::Mode::graded;
+      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, kLevels[f], opt.ratio, opt.corners);
+      if (rc.functions <= opt.max_functions) cand.push_back({mode, pieces, kLevels[f], f, rc.functions});
     }
   }
-  if (cand.empty()) cand.push_back({RefineOptions::Mode::uniform, n, 0, 0});
+  if (cand.empty()) cand.push_back({RefineOptions::Mode::uniform, n, 0, 0, 0});
   std::stable_sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.s < b.s; });
+  int largest[kFamilies] = {0, 0, 0, 0};  // pieces of each family's largest candidate
+  for (const Candidate& c : cand) largest[c.family] = std::max(largest[c.family], c.pieces);
+
+  struct Family {
+    int solved = 0;         // candidates solved
+    double residual = 0;    // the last one's residual
+    double gain = 0;        // and its gain over the one before (0: first)
+    std::string stopped;    // why its larger candidates are skipped (empty: still tried)
+  };
+  Family fam[kFamilies];
+  std::map<std::pair<int, int>, double> solved;  // (family, pieces) -> residual
   BoundarySystem best;
   bool have = false;
   std::string tried;
+  char line[200];
   for (const Candidate& c : cand) {
+    Family& F = fam[c.family];
+    if (!F.stopped.empty()) {
+      std::snprintf(line, sizeof line, "%s%s %d %d s=%d skipped (%s)", tried.empty() ? "" : "; ",
+                    c.family ? "graded" : "uniform", c.pieces, c.levels, c.s, F.stopped.c_str());
+      tried += line;
+      continue;
+    }
     BoundarySystem b = solve_on(cage, singular, c.mode, c.pieces, c.levels, opt, data);
-    char line[160];
+    const double res = b.report.residual;
     std::snprintf(line, sizeof line, "%s%s %d %d s=%d %.3g", tried.empty() ? "" : "; ", b.report.mode.c_str(),
-                  c.pieces, b.report.levels, b.report.s, b.report.residual);
+                  c.pieces, b.report.levels, b.report.s, res);
     tried += line;
-    const bool better = !have || b.report.residual < best.report.residual;
-    if (better) {
+    if (!have || res < best.report.residual) {
       best = std::move(b);
       have = true;
     }
     if (best.report.residual <= opt.tolerance) break;
+    solved[{c.family, c.pieces}] = res;
+    // rule 1: grading deeper must pay at equal pieces
+    if (c.family > 0) {
+      const auto shallower = solved.find({c.family - 1, c.pieces});
+      if (shallower != solved.end() && res * kClearGain > shallower->second) {
+        std::snprintf(line, sizeof line, "%d levels no better than %d at %d pieces", c.levels, kLevels[c.family - 1],
+                      c.pieces);
+        F.stopped = line;
+      }
+    }
+    // rule 2: once a family's gain per doubling of pieces has stopped growing (from its fourth
+    // candidate on: the first doublings are pre-asymptotic, their gains erratic), its last gain,
+    // extrapolated to its largest candidate, must come within kPredictionMargin of the tolerance
+    const double gain = F.solved > 0 ? std::max(F.residual / res, 1.0) : 0.0;
+    if (F.stopped.empty() && F.solved >= 3 && gain <= F.gain && c.pieces < largest[c.family]) {
+      const double predicted = res * std::pow(gain, -std::log2(double(largest[c.family]) / c.pieces));
+      if (predicted > kPredictionMargin * opt.tolerance) {
+        std::snprintf(line, sizeof line, "predicted %.2g at %d pieces", predicted, largest[c.family]);
+        F.stopped = line;
+      }
+    }
+    F.gain = gain;
+    ++F.solved;
+    F.residual = res;
   }
   best.report.tolerance = opt.tolerance;
   best.report.met = best.report.residual <= opt.tolerance;

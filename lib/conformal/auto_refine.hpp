@@ -40,8 +40,21 @@ struct BoundarySystem {
 /// Boundary data of a problem on a given refinement: k by q real values at the samples.
 using BoundaryData = std::function<Eigen::MatrixXd(const RefinedCage&, const BoundaryQuadrature&)>;
 
-/// Build and solve the Dirichlet system, with the refinement `opt` asks for (automatic: the
-/// candidate with fewest functions whose residual meets opt.tolerance, else the lowest residual).
+/// Build and solve the Dirichlet system, with the refinement `opt` asks for.
+///
+/// Automatic mode: four families of candidates, uniform and graded with 4, 8 and 12 levels, each at
+/// 1, 2, 4, ..., 64 n pieces (those with s <= opt.max_functions), are solved in order of increasing
+/// s (ties: the order just given) until one meets opt.tolerance; that one is returned, else the
+/// lowest residual solved. A family stops (its larger candidates are listed in `tried` as "skipped"
+/// with the reason) when
+///  1. grading deeper does not pay: at equal pieces its residual is not 1.25 times smaller than that
+///     of the family with 4 levels fewer (uniform for 4 levels) -- grading stalls on smooth problems;
+///  2. its convergence cannot reach the tolerance: from its fourth candidate on, once its gain per
+///     doubling of pieces g (previous residual / this one) no longer grows, residual g^-d at its
+///     largest candidate (d doublings away) exceeds 2 * opt.tolerance.
+/// The rule depends on the residuals only, so the choice is as deterministic as they are. When the
+/// tolerance is out of reach this returns before the largest candidates (report.met = false): on the
+/// sinusoidal bar at 1e-6, uniform 272 pieces (s = 598, 1.3e-5) instead of 544 (s = 1126, 7.5e-6).
 ///
 /// @param cage      n vertices, counter-clockwise
 /// @param singular  p singular vertex indices

@@ -67,6 +67,16 @@ TEST_CASE("automatic refinement meets the requested tolerance and reports what i
   p << cd(0.99, 0.99);
   // maximum principle: the interior error is at most the boundary's (range of x^2 on the L is 4)
   CHECK(std::abs(dirichlet_values(sol, p)[0] - 1.0267919261073) <= 4 * sol.report.residual);
+  SECTION("a tolerance out of the families' reach stops them early and says why") {
+    RefineOptions o = opt;
+    o.tolerance = 1e-9;
+    const DirichletSolution s3 = solve_dirichlet(cage, Eigen::VectorXi(), o, [](cd w) { return w.real() * w.real(); });
+    std::printf("L-shape at 1e-9: %s %d pieces, %d levels, s = %d, residual %.3g\ntried: %s\n", s3.report.mode.c_str(),
+                s3.report.pieces, s3.report.levels, s3.report.s, s3.report.residual, s3.report.tried.c_str());
+    CHECK_FALSE(s3.report.met);
+    CHECK(s3.report.mode == "graded");
+    CHECK(s3.report.tried.find("uniform 384 0 s=768 skipped (predicted") != std::string::npos);
+  }
   SECTION("an unreachable tolerance returns the best candidate and says it was not met") {
     RefineOptions o = opt;
     o.tolerance = 1e-14;
@@ -74,5 +84,26 @@ TEST_CASE("automatic refinement meets the requested tolerance and reports what i
     const DirichletSolution s2 = solve_dirichlet(cage, Eigen::VectorXi(), o, [](cd w) { return w.real() * w.real(); });
     CHECK_FALSE(s2.report.met);
     CHECK(s2.report.s <= 200);
+    std::printf("unreachable within 200: s = %d, residual %.3g\ntried: %s\n", s2.report.s, s2.report.residual, s2.report.tried.c_str());
   }
+}
+
+TEST_CASE("automatic refinement of the square's Riemann data chooses uniform pieces") {
+  // DESIGN.md section 2: grading stalls on the smooth Riemann map of the square; log|w| is its
+  // Dirichlet data (4.10, centre 0)
+  const Cage cage = square();
+  RefineOptions opt;
+  opt.mode = RefineOptions::Mode::automatic;
+  opt.tolerance = 1e-8;
+  const DirichletSolution sol = solve_dirichlet(cage, Eigen::VectorXi(), opt, [](cd w) { return std::log(std::abs(w)); });
+  std::printf("automatic square, tolerance 1e-8: %s %d pieces, %d levels, s = %d, residual %.3g\ntried: %s\n",
+              sol.report.mode.c_str(), sol.report.pieces, sol.report.levels, sol.report.s, sol.report.residual,
+              sol.report.tried.c_str());
+  CHECK(sol.report.mode == "uniform");
+  // uniform converges ~8x per doubling here: its family must not be stopped by an early, slower
+  // doubling (an extrapolation from the third candidate would stop at 4e-4); 2.3e-7 at 256 pieces
+  CHECK(sol.report.residual < 1e-6);
+  CHECK_FALSE(sol.report.met);
+  // grading stalls: the graded families stop after few candidates
+  CHECK(sol.report.tried.find("skipped (8 levels no better than 4") != std::string::npos);
 }
