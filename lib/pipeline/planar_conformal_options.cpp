@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "core/log.hpp"
 
 namespace deform {
 
@@ -61,6 +64,22 @@ nlohmann::json refinement_json(const RefinementReport& r) {
   return {{"mode", r.mode}, {"pieces", r.pieces}, {"levels", r.levels}, {"r", r.r}, {"p", r.p},
           {"s", r.s}, {"k", r.k}, {"residual", r.residual}, {"tolerance", r.tolerance}, {"met", r.met},
           {"tried", r.tried}};
+}
+
+void warn_unmet_tolerance(const std::string& file, const nlohmann::json& summary) {
+  for (const char* name : {"refinement", "derivative_refinement"}) {
+    const auto r = summary.find(name);
+    if (r == summary.end() || !r->is_object() || !r->contains("met") || (*r)["met"].get<bool>()) continue;
+    char msg[400];
+    std::snprintf(msg, sizeof msg,
+                  ": /tolerance: the automatic refinement (%s) reaches a boundary residual of %.3g, above the "
+                  "tolerance %.3g (best: %s %d pieces, %d levels, s = %d; see the report's tried); raise "
+                  "/tolerance or fix /refine ({\"mode\": \"uniform\" | \"graded\", \"pieces\": N})",
+                  name, (*r)["residual"].get<double>(), (*r)["tolerance"].get<double>(),
+                  (*r)["mode"].get<std::string>().c_str(), (*r)["pieces"].get<int>(), (*r)["levels"].get<int>(),
+                  (*r)["s"].get<int>());
+    log_warning(file + msg);
+  }
 }
 
 void put_report(Blob& blob, const std::string& name, const RefinementReport& r) {

@@ -28,6 +28,11 @@ double max_functions(const RefineOptions& opt, int n, int p);
 /// and every candidate the automatic mode tried.
 nlohmann::json refinement_json(const RefinementReport& r);
 
+/// Warn, naming `file`'s /tolerance and /refine, for every refinement report in a method's summary
+/// (the objects under "refinement" and "derivative_refinement", as refinement_json writes them) whose
+/// automatic mode did not meet its tolerance. Warnings only: the best candidate is used.
+void warn_unmet_tolerance(const std::string& file, const nlohmann::json& summary);
+
 /// Store / restore a refinement report in a cached blob (as JSON text under `name`).
 void put_report(Blob& blob, const std::string& name, const RefinementReport& r);
 nlohmann::json get_report(const Blob& blob, const std::string& name);

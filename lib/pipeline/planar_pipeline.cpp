@@ -18,6 +18,7 @@
 #include "core/output_pattern.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/write_mesh.hpp"
+#include "pipeline/planar_conformal_options.hpp"
 #include "pipeline/planar_inputs.hpp"
 #include "pipeline/triangle_quality.hpp"
 #include "pipeline/prepared_job.hpp"
@@ -154,6 +155,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   if (in->image && !job.output.image.empty()) st->pyramid = std::make_shared<MipPyramid>(build_mip_pyramid(*in->image));
   PreparedJob out;
   in->method->load(blob, out.summary);
+  warn_unmet_tolerance(job.file, out.summary);
   out.summary["method"] = p.method;
   out.summary["cage_vertices"] = in->cage.z.size();
   out.summary["cage_was_clockwise"] = in->cage.was_clockwise;

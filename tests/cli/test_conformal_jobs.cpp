@@ -151,6 +151,30 @@ TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by
   CHECK(g["fit_max"].get<double>() > 10 * h["fit_max"].get<double>());
 }
 
+TEST_CASE("automatic refinement: an unmet tolerance is warned with /tolerance and /refine, from a cached entry too") {
+  const fs::path dir = fresh("auto-tolerance");
+  json j = square_handles_job(dir);
+  j["refine"] = {{"mode", "automatic"}, {"max_functions", 64}};
+  j["tolerance"] = 0.5;  // met by the first candidate
+  const CliResult met = run_deform("run " + write(dir, j));
+  INFO(met.out);
+  REQUIRE(met.code == 0);
+  CHECK_FALSE(has(met.out, "/tolerance"));
+  j["tolerance"] = 1e-12;  // beyond any candidate of s <= 64
+  const std::string job = write(dir, j);
+  for (const char* pass : {"computed", "cached"}) {
+    const CliResult r = run_deform("run " + job);
+    INFO(pass << ": " << r.out);
+    REQUIRE(r.code == 0);
+    CHECK(has(r.out, "warning"));
+    CHECK(has(r.out, "/tolerance"));
+    CHECK(has(r.out, "/refine"));
+  }
+  const json report = json::parse(deform::read_file_bytes((dir / "report.json").string()));
+  CHECK(report["precompute"]["refinement"]["met"] == false);
+  CHECK(report["precompute"]["refinement"]["s"].get<int>() <= 64);
+}
+
 TEST_CASE("riemann: the horse silhouette lands on the disk of its area around the centre") {
   const fs::path dir = fresh("riemann");
   const json report = run_config("horse-riemann", dir);
