@@ -44,7 +44,7 @@ using BoundaryData = std::function<Eigen::MatrixXd(const RefinedCage&, const Bou
 ///
 /// Automatic mode: four families of candidates, uniform and graded with 4, 8 and 12 levels, each at
 /// 1, 2, 4, ..., 64 n pieces (those with s <= opt.max_functions), are solved in order of increasing
-/// s (ties: the order just given) until one meets opt.tolerance; that one is returned, else the
+/// s (ties: fewer pieces first) until one meets opt.tolerance; that one is returned, else the
 /// lowest residual solved. A family stops (its larger candidates are listed in `tried` as "skipped"
 /// with the reason) when
 ///  1. grading deeper does not pay: at equal pieces its residual is not 1.25 times smaller than that

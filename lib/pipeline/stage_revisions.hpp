@@ -30,7 +30,10 @@ struct StageId {
 ///      conformal/riemann_map.hpp) instead of eq. 4.9's (z - z0) exp(g): entries riemann.anchors,
 ///      .anchor_angles, .mobius and the report derivative_refinement; boundary_modulus_error is the
 ///      integrated derivative's.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 5};
+///   6: automatic refinement stops a candidate family when deeper grading does not pay or its
+///      convergence cannot reach the tolerance (conformal/auto_refine.hpp): another choice, and
+///      `tried` lists skipped candidates.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 6};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.
