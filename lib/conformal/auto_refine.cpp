@@ -14,7 +14,7 @@ namespace {
 
 // The candidate families of the automatic mode: uniform, and graded with 4, 8 or 12 levels.
 constexpr int kFamilies = 4;
-// A larger or deeper-graded candidate counts as better only if its residual is smaller by this factor.
+// Grading 4 levels deeper counts as paying only if, at equal pieces, the residual is smaller by this factor.
 constexpr double kClearGain = 1.25;
 // A family stops once its extrapolated residual at its largest candidate exceeds the tolerance by
 // more than this factor (the extrapolation is a local rate and can be pessimistic by about this much).
