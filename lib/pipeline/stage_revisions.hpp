@@ -32,7 +32,10 @@ struct StageId {
 ///      integrated derivative's.
 ///   6: riemann: blended with eq. 4.9 direct where the map does not crowd (riemann_map.hpp): entries
 ///      riemann.direct.refined.*, .direct.coefficients, .direct.error.
-inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 6};
+///   7: automatic refinement stops a candidate family when deeper grading does not pay or its
+///      convergence cannot reach the tolerance (conformal/auto_refine.hpp): another choice, and
+///      `tried` lists skipped candidates.
+inline constexpr StageId kPlanarCoordinatesStage{"planar-coordinates", 7};
 
 /// Skeletal harmonic influence fields W (eq. 2.1).
 ///   1: first revision with per-stage keys.
