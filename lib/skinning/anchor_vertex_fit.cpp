@@ -88,20 +88,44 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
     for (int e = bases.offset[m]; e < bases.offset[m + 1]; ++e) t.emplace_back(bases.bone[e], m, bases.weight[e]);
   Eigen::SparseMatrix<double, Eigen::RowMajor> Ut(A, nf);
   Ut.setFromTriplets(t.begin(), t.end());
+  Ut.makeCompressed();  // (already is: the arrays below are read directly)
 
+  // Everything the CGLS loop touches is allocated here once and reused: per-iteration #F-sized
+  // temporaries were a sixth of the stage (page faults and malloc, docs/PERFORMANCE.md). #F by 9
+  // fields are row-major, so that a face reads its 9 scalars contiguously.
+  using RowMatrix9 = Eigen::Matrix<double, Eigen::Dynamic, kEncodedColumns, Eigen::RowMajor>;
   std::vector<FaceLinearisation> lin(nf);
-  std::vector<Eigen::Matrix3d> G(nf);
+  std::vector<Eigen::Matrix3d> G(nf);  // G(x) in residual, dG in jacobian
+  RowMatrix9 values_rows(A, kEncodedColumns), face_rows(nf, kEncodedColumns);
+  Eigen::MatrixXd b, yc, z;
+  PoissonStitcher::ReducedWork work;
+  // face_rows = reconstruct_from_bases(bases, x), the same sums in the same order, per face.
+  auto reconstruct = [&](const Eigen::MatrixXd& x) {
+    values_rows = x;
+    parallel_for(nf, 2048, [&](long begin, long end) {
+      for (long f = begin; f < end; ++f) {
+        double acc[kEncodedColumns] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        for (int k = bases.offset[f]; k < bases.offset[f + 1]; ++k) {
+          const double w = bases.weight[k];
+          const double* v = values_rows.data() + static_cast<long>(kEncodedColumns) * bases.bone[k];
+          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += w * v[c];
+        }
+        double* out = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        for (int c = 0; c < kEncodedColumns; ++c) out[c] = acc[c];
+      }
+    });
+  };
   // Residual C (X - target) of values x; fills lin at x.
   auto residual = [&](const Eigen::MatrixXd& x) {
-    const Eigen::MatrixXd d = reconstruct_from_bases(bases, x);
-    parallel_for(nf, 2048, [&](long b, long e) {
-      for (long f = b; f < e; ++f) {
-        const Eigen::Matrix<double, 1, 9> row = d.row(f);  // d is column-major: a row is strided
-        const double rv[9] = {row(0), row(1), row(2), 1, 1, 1, 0, 0, 0};
+    reconstruct(x);
+    parallel_for(nf, 2048, [&](long begin, long end) {
+      for (long f = begin; f < end; ++f) {
+        const double* row = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        const double rv[9] = {row[0], row[1], row[2], 1, 1, 1, 0, 0, 0};
         FaceLinearisation& L = lin[f];
         L.RE = rotation_times_decoded(rotations[f], rv);
-        L.S = symmetric_of(row.data() + 3);
-        L.Jr = right_jacobian(Eigen::Vector3d(row(0), row(1), row(2)));
+        L.S = symmetric_of(row + 3);
+        L.Jr = right_jacobian(Eigen::Vector3d(row[0], row[1], row[2]));
         G[f] = L.RE * L.S;
       }
     });
@@ -109,41 +133,61 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
     C.apply(r);
     return r;
   };
-  // J: anchor values (#A by 9) -> centred vertex displacement (#V by 3).
-  auto jacobian = [&](const Eigen::MatrixXd& dx) {
-    const Eigen::MatrixXd dd = reconstruct_from_bases(bases, dx);
-    std::vector<Eigen::Matrix3d> dG(nf);
-    parallel_for(nf, 2048, [&](long b, long e) {
-      for (long f = b; f < e; ++f) {
-        const Eigen::Matrix<double, 1, 9> row = dd.row(f);
-        const double* v = row.data();
+  // J: anchor values (#A by 9) -> centred vertex displacement (#V by 3), into y.
+  auto jacobian = [&](const Eigen::MatrixXd& dx, Eigen::MatrixXd& y) {
+    reconstruct(dx);
+    parallel_for(nf, 2048, [&](long begin, long end) {
+      for (long f = begin; f < end; ++f) {
+        const double* v = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
         const FaceLinearisation& L = lin[f];
-        dG[f] = L.RE * (cross_matrix(L.Jr * Eigen::Vector3d(v[0], v[1], v[2])) * L.S + symmetric_of(v + 3));
+        G[f] = L.RE * (cross_matrix(L.Jr * Eigen::Vector3d(v[0], v[1], v[2])) * L.S + symmetric_of(v + 3));
       }
     });
-    Eigen::MatrixXd y = st.solve_reduced(st.divergence(dG));
+    st.divergence(G, b);
+    st.solve_reduced(b, y, work);
     C.apply(y);
-    return y;
   };
-  // J^T: centred vertex values -> anchor values; the chain above read backwards.
-  auto jacobian_t = [&](const Eigen::MatrixXd& y) {
-    Eigen::MatrixXd yc = y;
+  // J^T: centred vertex values -> anchor values (#A by 9, into g); the chain above read backwards,
+  // the divergence adjoint fused into the per-face loop.
+  const int* ut_start = Ut.outerIndexPtr();
+  const int* ut_face = Ut.innerIndexPtr();
+  const double* ut_weight = Ut.valuePtr();
+  auto jacobian_t = [&](const Eigen::MatrixXd& y, Eigen::MatrixXd& g) {
+    yc = y;
     C.apply(yc);
-    const std::vector<Eigen::Matrix3d> Y = st.divergence_adjoint(st.solve_reduced(yc));
-    Eigen::MatrixXd g(nf, kEncodedColumns);
-    parallel_for(nf, 2048, [&](long b, long e) {
-      for (long f = b; f < e; ++f) {
+    st.solve_reduced(yc, z, work);
+    parallel_for(nf, 2048, [&](long begin, long end) {
+      for (long f = begin; f < end; ++f) {
         const FaceLinearisation& L = lin[f];
-        const Eigen::Matrix3d Z = L.RE.transpose() * Y[f];  // d/d(dA)
+        const Eigen::Matrix3d Z = L.RE.transpose() * st.divergence_adjoint_of_face(z, f);  // d/d(dA)
         // <Z, [w]x S> = <Z S^T, [w]x>: w's coefficients are the antisymmetric part of Z S^T.
         const Eigen::Matrix3d M = Z * L.S.transpose();
         const Eigen::Vector3d gw(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
         const Eigen::Vector3d gr = L.Jr.transpose() * gw;
-        g.row(f) << gr(0), gr(1), gr(2), Z(0, 0), Z(1, 1), Z(2, 2), Z(0, 1) + Z(1, 0), Z(0, 2) + Z(2, 0),
-            Z(1, 2) + Z(2, 1);
+        double* out = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        const double row[kEncodedColumns] = {gr(0), gr(1), gr(2), Z(0, 0), Z(1, 1), Z(2, 2),
+                                             Z(0, 1) + Z(1, 0), Z(0, 2) + Z(2, 0), Z(1, 2) + Z(2, 1)};
+        for (int c = 0; c < kEncodedColumns; ++c) out[c] = row[c];
       }
     });
-    return Eigen::MatrixXd(Ut * g);
+    // g = U^T face_rows: per anchor, its faces in increasing order, as Eigen's sparse (row-major)
+    // times dense product sums them (the same bytes), reading each face's 9 scalars at once.
+    g.resize(A, kEncodedColumns);
+    parallel_for(A, 64, [&](long begin, long end) {
+      for (long i = begin; i < end; ++i) {
+        double acc[kEncodedColumns] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+        for (int k = ut_start[i]; k < ut_start[i + 1]; ++k) {
+          const double w = ut_weight[k];
+          const double* v = face_rows.data() + static_cast<long>(kEncodedColumns) * ut_face[k];
+          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += w * v[c];
+        }
+        for (int c = 0; c < kEncodedColumns; ++c) {
+          double r = 0;  // Eigen's result: 0 + 1 * sum (keeps the sign of a zero the same)
+          r += acc[c];
+          g(i, c) = r;
+        }
+      }
+    });
   };
 
   VertexFitResult out;
@@ -157,16 +201,18 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
     // CGLS on min |J dx + r|^2 (lin holds the linearisation at x).
     Eigen::MatrixXd dx = Eigen::MatrixXd::Zero(A, kEncodedColumns);
     Eigen::MatrixXd res = -r;
-    Eigen::MatrixXd s = jacobian_t(res), p = s;
+    Eigen::MatrixXd s, q;
+    jacobian_t(res, s);
+    Eigen::MatrixXd p = s;
     double gamma = squared_norm(s);
     for (int it = 0; it < options.cgls && gamma > 0; ++it) {
-      const Eigen::MatrixXd q = jacobian(p);
+      jacobian(p, q);
       const double qq = squared_norm(q);
       if (!(qq > 0)) break;
       const double alpha = gamma / qq;
       dx += alpha * p;
       res -= alpha * q;
-      s = jacobian_t(res);
+      jacobian_t(res, s);
       const double next = squared_norm(s);
       p = s + (next / gamma) * p;
       gamma = next;

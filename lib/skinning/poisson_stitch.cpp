@@ -255,10 +255,16 @@ std::string PoissonStitcher::factor_misfit() const {
 }
 
 Eigen::MatrixXd PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S) const {
+  Eigen::MatrixXd b;
+  divergence(S, b);
+  return b;
+}
+
+void PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S, Eigen::MatrixXd& b) const {
   if (static_cast<long>(S.size()) != F_.rows())
     throw InputError("", "Poisson stitching got " + std::to_string(S.size()) + " face gradients; the mesh has " +
                              std::to_string(F_.rows()) + " faces");
-  Eigen::MatrixXd b(nv_, 3);
+  b.resize(nv_, 3);
   // Gather per vertex (not scatter per face): each row is written by one thread, so the sums are
   // deterministic for any thread count.
   parallel_for(nv_, 4096, [&](long begin, long end) {
@@ -271,7 +277,6 @@ Eigen::MatrixXd PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& 
       b.row(i) = s.transpose();
     }
   });
-  return b;
 }
 
 Eigen::MatrixXd PoissonStitcher::rigid_pin_targets(const Eigen::Isometry3d& transform) const {

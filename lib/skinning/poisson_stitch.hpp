@@ -155,12 +155,41 @@ class PoissonStitcher {
   /// @return   #V by 3
   Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& b) const;
 
+  /// Scratch of the in-place solve_reduced below: nfree by 3, row-interleaved (resized as needed).
+  using ReducedWork = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+  /// solve_reduced(b) written into X, the same values: a caller that solves many times (the CGLS of
+  /// anchor_vertex_fit.cpp) keeps X and `work` and allocates nothing after the first call.
+  ///
+  /// @param b     #V by 3
+  /// @param X     out: #V by 3 (resized if needed); must not alias b
+  /// @param work  scratch, kept by the caller between calls
+  void solve_reduced(const Eigen::MatrixXd& b, Eigen::MatrixXd& X, ReducedWork& work) const;
+
+  /// divergence(S) written into b, the same values (b is resized if needed, then reused).
+  ///
+  /// @param S  #F 3x3 matrices
+  /// @param b  out: #V by 3
+  void divergence(const std::vector<Eigen::Matrix3d>& S, Eigen::MatrixXd& b) const;
+
   /// The adjoint of divergence(): <divergence(S), y> = sum_f <S_f, G_f>_F for G = divergence_adjoint(y),
   /// G_f = sum over the corners c of f of y_{F(f,c)} (A_f grad(phi_c))^T. In poisson_stitch_adjoint.cpp.
   ///
   /// @param y  #V by 3
   /// @return   #F 3x3 matrices
   std::vector<Eigen::Matrix3d> divergence_adjoint(const Eigen::MatrixXd& y) const;
+
+  /// Face f's matrix of divergence_adjoint(y) alone (the same values), so that a caller can use it
+  /// inside its own per-face loop without a #F vector of matrices. Sizes are not checked.
+  ///
+  /// @param y  #V by 3
+  /// @param f  face index
+  /// @return   G_f
+  Eigen::Matrix3d divergence_adjoint_of_face(const Eigen::MatrixXd& y, long f) const {
+    Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
+    for (int c = 0; c < 3; ++c) g.noalias() += y.row(F_(f, c)).transpose() * grad_[3 * f + c].transpose();
+    return g;
+  }
 
   /// Pin targets of a rigid motion: `transform` applied to the rest positions of the pins.
   ///

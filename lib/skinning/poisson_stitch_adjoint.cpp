@@ -7,15 +7,21 @@
 namespace deform {
 
 Eigen::MatrixXd PoissonStitcher::solve_reduced(const Eigen::MatrixXd& b) const {
+  Eigen::MatrixXd X;
+  ReducedWork work;
+  solve_reduced(b, X, work);
+  return X;
+}
+
+void PoissonStitcher::solve_reduced(const Eigen::MatrixXd& b, Eigen::MatrixXd& X, ReducedWork& work) const {
   if (b.rows() != nv_ || b.cols() != 3)
     throw InputError("", "Poisson solve got a " + std::to_string(b.rows()) + " by " + std::to_string(b.cols()) +
                              " right-hand side; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
-  RowMatrix3 y(nfree_, 3);
-  for (int i = 0; i < nfree_; ++i) y.row(f_.perm[i]) = b.row(free_vertex_[i]);
-  back_substitute(y);
-  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(nv_, 3);
-  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = y.row(f_.perm[i]);
-  return X;
+  work.resize(nfree_, 3);
+  for (int i = 0; i < nfree_; ++i) work.row(f_.perm[i]) = b.row(free_vertex_[i]);
+  back_substitute(work);
+  X.setZero(nv_, 3);
+  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = work.row(f_.perm[i]);
 }
 
 std::vector<Eigen::Matrix3d> PoissonStitcher::divergence_adjoint(const Eigen::MatrixXd& y) const {
@@ -26,9 +32,7 @@ std::vector<Eigen::Matrix3d> PoissonStitcher::divergence_adjoint(const Eigen::Ma
   // Per face, no sums across faces: the same bytes for any thread count.
   parallel_for(static_cast<long>(F_.rows()), 4096, [&](long begin, long end) {
     for (long f = begin; f < end; ++f) {
-      Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
-      for (int c = 0; c < 3; ++c) g.noalias() += y.row(F_(f, c)).transpose() * grad_[3 * f + c].transpose();
-      G[f] = g;
+      G[f] = divergence_adjoint_of_face(y, f);
     }
   });
   return G;
