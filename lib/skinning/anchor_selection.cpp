@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "skinning/ldlt_substitute.hpp"
 
 namespace deform {
 
@@ -286,30 +287,78 @@ SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::ve
                              int max_entries) {
   const int n = static_cast<int>(L.rows());
   const int A = static_cast<int>(anchors.size());
-  std::vector<std::vector<std::pair<int, double>>> rows(n);
   const DualSystem sys(L, anchors);
-  for (int i = 0; i < A; ++i) rows[anchors[i]].push_back({i, 1.0});
-  if (!sys.free_face.empty()) {
-    const int block = 32;
-    const int blocks = (A + block - 1) / block;
-    std::vector<std::vector<std::vector<std::pair<int, double>>>> parts(blocks);
-    parallel_tasks(blocks, [&](long b) {
-      const int first = static_cast<int>(b) * block, count = std::min(block, A - first);
-      const Eigen::MatrixXd rhs = -(sys.Lfa.middleCols(first, count) * Eigen::MatrixXd::Identity(count, count));
-      const Eigen::MatrixXd u = sys.ldlt.solve(rhs);
-      auto& part = parts[b];
-      part.resize(sys.free_face.size());
-      for (Eigen::Index c = 0; c < u.cols(); ++c)
-        for (Eigen::Index r = 0; r < u.rows(); ++r)
-          if (u(r, c) > 1e-6) part[r].push_back({first + static_cast<int>(c), u(r, c)});
-    });
-    for (auto& part : parts)
-      for (size_t r = 0; r < part.size(); ++r)
-        rows[sys.free_face[r]].insert(rows[sys.free_face[r]].end(), part[r].begin(), part[r].end());
+  const int nfree = static_cast<int>(sys.free_face.size());
+  // Each anchor's own entry (i, 1), by face: the anchors are not free faces.
+  std::vector<int> own_start(n + 1, 0), own(A);
+  for (int i = 0; i < A; ++i) ++own_start[anchors[i] + 1];
+  for (int f = 0; f < n; ++f) own_start[f + 1] += own_start[f];
+  {
+    std::vector<int> fill(own_start.begin(), own_start.end() - 1);
+    for (int i = 0; i < A; ++i) own[fill[anchors[i]]++] = i;
   }
+  // The free faces' entries above 1e-6, solved 32 anchors at a time; per block compressed by free
+  // face (columns in increasing order within a face), not one vector per face and block: those
+  // small vectors and their merge, with fresh dense blocks per task, were most of this function.
+  constexpr int block = 32;
+  const int blocks = nfree > 0 ? (A + block - 1) / block : 0;
+  struct BlockEntries {
+    std::vector<int> start;  // nfree+1
+    std::vector<int> anchor;
+    std::vector<double> value;
+  };
+  std::vector<BlockEntries> parts(blocks);
+  // The factor of L_ff as plain arrays, so that one sweep solves a whole block (Eigen's solve walks
+  // the factor once per column and permutes a column-major block in place): the same operations per
+  // column as SimplicialLDLT::solve (ldlt_substitute.hpp), so the same values. Eigen skips a column's
+  // update where the pivot value is zero; that changes the sign of zeros only, and zeros are dropped.
+  std::vector<int> perm, lcol, lrow;
+  std::vector<double> lval, dinv;
+  if (blocks > 0) {
+    const auto& Lm = sys.ldlt.matrixL().nestedExpression();  // unit lower, diagonal in D
+    perm.assign(sys.ldlt.permutationP().indices().data(), sys.ldlt.permutationP().indices().data() + nfree);
+    lcol.assign(1, 0);
+    for (int j = 0; j < nfree; ++j) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(Lm, j); it; ++it)
+        if (it.index() > j) lrow.push_back(static_cast<int>(it.index())), lval.push_back(it.value());
+      lcol.push_back(static_cast<int>(lrow.size()));
+    }
+    dinv.resize(nfree);
+    for (int j = 0; j < nfree; ++j) dinv[j] = 1.0 / sys.ldlt.vectorD()(j);
+  }
+  const int lanes = std::max(1, std::min(thread_count(), blocks));
+  parallel_tasks(blocks > 0 ? lanes : 0, [&](long lane) {
+    std::vector<double> Y;  // nfree by `block`, row-interleaved and permuted; reused by this lane's blocks
+    for (long b = lane; b < blocks; b += lanes) {
+      const int first = static_cast<int>(b) * block, count = std::min(block, A - first);
+      // Right-hand side -(L_fa restricted to the block's columns) (the zero terms of the product
+      // -(L_fa.middleCols * I) change no nonzero value); unused columns of the last block stay 0.
+      Y.assign(static_cast<size_t>(nfree) * block, 0.0);
+      for (int c = 0; c < count; ++c)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(sys.Lfa, first + c); it; ++it)
+          Y[static_cast<size_t>(block) * perm[it.row()] + c] = -it.value();
+      ldlt_substitute<block>(nfree, lcol.data(), lrow.data(), lval.data(), dinv.data(), Y.data());
+      BlockEntries& part = parts[b];
+      part.start.resize(nfree + 1);
+      for (int r = 0; r < nfree; ++r) {
+        part.start[r] = static_cast<int>(part.anchor.size());
+        const double* u = Y.data() + static_cast<size_t>(block) * perm[r];
+        for (int c = 0; c < count; ++c)
+          if (u[c] > 1e-6) part.anchor.push_back(first + c), part.value.push_back(u[c]);
+      }
+      part.start[nfree] = static_cast<int>(part.anchor.size());
+    }
+  });
   SparseWeights w;
   w.offset.assign(1, 0);
-  for (auto& row : rows) {
+  std::vector<std::pair<int, double>> row;  // one face's entries: own, then the blocks in order
+  for (int f = 0; f < n; ++f) {
+    row.clear();
+    for (int k = own_start[f]; k < own_start[f + 1]; ++k) row.push_back({own[k], 1.0});
+    const int r = sys.free_index[f];
+    if (r >= 0)
+      for (const BlockEntries& part : parts)
+        for (int k = part.start[r]; k < part.start[r + 1]; ++k) row.push_back({part.anchor[k], part.value[k]});
     std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
     double total = 0;
     for (const auto& e : row) total += e.second;
