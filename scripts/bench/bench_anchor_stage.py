@@ -14,13 +14,14 @@ import filecmp
 import glob
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-FIELDS = ("anchors_ms", "anchor_select_ms", "anchor_vertex_fit_ms")
+FIELDS = ("anchors_ms", "anchor_select_ms", "anchor_vertex_fit_ms", "process_cpu_ms")
 
 
 def write_job(workdir, tag):
@@ -45,9 +46,15 @@ def write_job(workdir, tag):
 def run_once(deform, job, out, cache, threads):
     shutil.rmtree(cache, ignore_errors=True)
     shutil.rmtree(out, ignore_errors=True)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([deform, "-q", "--threads", str(threads), "--cache", cache, "run", job, "--frames", "1"], check=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     p = json.load(open(os.path.join(out, "report.json")))["precompute"]
-    return {k: p[k] for k in FIELDS}
+    row = {k: p[k] for k in FIELDS if k in p}
+    # CPU of the whole run (precompute, anchors, one frame): less sensitive to other processes' load
+    # than the wall times, and only the anchors stage differs between the builds.
+    row["process_cpu_ms"] = 1000.0 * ((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+    return row
 
 
 def main():
