@@ -295,12 +295,21 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
       // 1.18e-3 to 9.3e-4 of the diagonal (max; median 9.4e-4 to 6.0e-4, docs/PERFORMANCE.md).
       const auto f0 = std::chrono::steady_clock::now();
       const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
-      // The examples are independent: one task each (the Poisson back-substitutions are serial, so
-      // this is what uses a second core); each fit is the same for any thread count.
+      // The examples are independent: one task per group of them (the Poisson back-substitutions are
+      // serial, so the tasks are what uses a second core), and a group's fits share each sweep of the
+      // factor (up to 4, what bounds the fit). Each fit is the same bytes in any group, so the groups
+      // may follow the thread count.
       std::vector<VertexFitResult> fits(a.examples);
-      parallel_tasks(a.examples, [&](long j) {
-        fits[j] = fit_anchor_values_to_vertices(rig, example_transforms[j], example_rotations[j], a.bases,
-                                                a.values.middleRows(j * A, A), loaded[j].V);
+      std::vector<Eigen::MatrixXd> starts(a.examples);
+      for (int j = 0; j < a.examples; ++j) starts[j] = a.values.middleRows(static_cast<Eigen::Index>(j) * A, A);
+      const int group = std::clamp((a.examples + thread_count() - 1) / thread_count(), 1, 4);
+      const int groups = (a.examples + group - 1) / group;
+      parallel_tasks(groups, [&](long g) {
+        std::vector<VertexFitExample> batch;
+        for (long j = g * group; j < std::min<long>(a.examples, (g + 1) * group); ++j)
+          batch.push_back({&example_transforms[j], &example_rotations[j], &starts[j], &loaded[j].V});
+        const std::vector<VertexFitResult> done = fit_anchor_values_to_vertices(rig, batch, a.bases);
+        for (size_t k = 0; k < done.size(); ++k) fits[g * group + static_cast<long>(k)] = done[k];
       });
       for (int j = 0; j < a.examples; ++j) {
         const VertexFitResult& fit = fits[j];

@@ -3,6 +3,7 @@
 #include <Eigen/SparseCore>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/example_encoding.hpp"
@@ -74,13 +75,23 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
                                               const std::vector<Eigen::Matrix3d>& rotations,
                                               const SparseWeights& bases, const Eigen::MatrixXd& start,
                                               const Eigen::MatrixXd& target, const VertexFitOptions& options) {
+  return fit_anchor_values_to_vertices(rig, {{&transforms, &rotations, &start, &target}}, bases, options)[0];
+}
+
+std::vector<VertexFitResult> fit_anchor_values_to_vertices(const SkeletalDeformer& rig,
+                                                           const std::vector<VertexFitExample>& examples,
+                                                           const SparseWeights& bases, const VertexFitOptions& options) {
   const PoissonStitcher& st = rig.stitcher();
   const Eigen::MatrixXi& F = rig.rest().F;
   const long nf = F.rows();
-  const int A = static_cast<int>(start.rows());
+  const int K = static_cast<int>(examples.size());
+  if (K == 0) return {};
+  if (K > 4) throw InputError("", "the vertex fit takes 1 to 4 examples at once, got " + std::to_string(K));
+  const int A = static_cast<int>(examples[0].start->rows());
+  const long nv = examples[0].target->rows();
   ComponentCentering C;
-  C.comp = vertex_components(F, static_cast<int>(target.rows()));
-  C.count.assign(target.rows() ? C.comp.maxCoeff() + 1 : 0, 0.0);
+  C.comp = vertex_components(F, static_cast<int>(nv));
+  C.count.assign(nv ? C.comp.maxCoeff() + 1 : 0, 0.0);
   for (Eigen::Index v = 0; v < C.comp.size(); ++v) C.count[C.comp(v)] += 1;
   // U^T as a sparse matrix: summed per anchor in a fixed order, the same bytes for any thread count.
   std::vector<Eigen::Triplet<double>> t;
@@ -89,82 +100,109 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
   Eigen::SparseMatrix<double, Eigen::RowMajor> Ut(A, nf);
   Ut.setFromTriplets(t.begin(), t.end());
   Ut.makeCompressed();  // (already is: the arrays below are read directly)
+  const int* ut_start = Ut.outerIndexPtr();
+  const int* ut_face = Ut.innerIndexPtr();
+  const double* ut_weight = Ut.valuePtr();
 
-  // Everything the CGLS loop touches is allocated here once and reused: per-iteration #F-sized
-  // temporaries were a sixth of the stage (page faults and malloc, docs/PERFORMANCE.md). #F by 9
-  // fields are row-major, so that a face reads its 9 scalars contiguously.
+  // One example's fit: its inputs, linearisation and CGLS vectors. Everything the CGLS loop touches
+  // is allocated once, so that the loop allocates nothing; #F by 9 fields are row-major, so that a
+  // face reads its 9 scalars contiguously.
   using RowMatrix9 = Eigen::Matrix<double, Eigen::Dynamic, kEncodedColumns, Eigen::RowMajor>;
-  std::vector<FaceLinearisation> lin(nf);
-  std::vector<Eigen::Matrix3d> G(nf);  // G(x) in residual, dG in jacobian
-  RowMatrix9 values_rows(A, kEncodedColumns), face_rows(nf, kEncodedColumns);
-  Eigen::MatrixXd b, yc, z;
-  PoissonStitcher::ReducedWork work;
+  struct Fit {
+    std::vector<FaceLinearisation> lin;
+    std::vector<Eigen::Matrix3d> G;  // G(x) in residual, dG in jacobian
+    RowMatrix9 values_rows, face_rows;
+    Eigen::MatrixXd b, yc, z;
+    Eigen::MatrixXd x, r, dx, res, s, p, q;
+    double best = 0, gamma = 0;
+    bool stepping = true, iterating = false;
+    VertexFitResult out;
+  };
+  std::vector<Fit> fits(K);
+  for (Fit& w : fits) {
+    w.lin.resize(nf);
+    w.G.resize(nf);
+    w.values_rows.resize(A, kEncodedColumns);
+    w.face_rows.resize(nf, kEncodedColumns);
+  }
+  std::vector<double> work;
+  // The examples' reduced solves in one sweep of the factor (the same values as one by one).
+  std::vector<const Eigen::MatrixXd*> solve_in;
+  std::vector<Eigen::MatrixXd*> solve_out;
+  auto solve_batch = [&]() {
+    if (solve_in.empty()) return;
+    st.solve_reduced(solve_in, solve_out, work);
+    solve_in.clear();
+    solve_out.clear();
+  };
   // face_rows = reconstruct_from_bases(bases, x), the same sums in the same order, per face.
-  auto reconstruct = [&](const Eigen::MatrixXd& x) {
-    values_rows = x;
+  auto reconstruct = [&](Fit& w, const Eigen::MatrixXd& x) {
+    w.values_rows = x;
     parallel_for(nf, 2048, [&](long begin, long end) {
       for (long f = begin; f < end; ++f) {
         double acc[kEncodedColumns] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
         for (int k = bases.offset[f]; k < bases.offset[f + 1]; ++k) {
-          const double w = bases.weight[k];
-          const double* v = values_rows.data() + static_cast<long>(kEncodedColumns) * bases.bone[k];
-          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += w * v[c];
+          const double wk = bases.weight[k];
+          const double* v = w.values_rows.data() + static_cast<long>(kEncodedColumns) * bases.bone[k];
+          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += wk * v[c];
         }
-        double* out = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        double* out = w.face_rows.data() + static_cast<long>(kEncodedColumns) * f;
         for (int c = 0; c < kEncodedColumns; ++c) out[c] = acc[c];
       }
     });
   };
   // Residual C (X - target) of values x; fills lin at x.
-  auto residual = [&](const Eigen::MatrixXd& x) {
-    reconstruct(x);
+  auto residual = [&](Fit& w, const VertexFitExample& ex, const Eigen::MatrixXd& x) {
+    reconstruct(w, x);
+    const std::vector<Eigen::Matrix3d>& rotations = *ex.rotations;
     parallel_for(nf, 2048, [&](long begin, long end) {
       for (long f = begin; f < end; ++f) {
-        const double* row = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        const double* row = w.face_rows.data() + static_cast<long>(kEncodedColumns) * f;
         const double rv[9] = {row[0], row[1], row[2], 1, 1, 1, 0, 0, 0};
-        FaceLinearisation& L = lin[f];
+        FaceLinearisation& L = w.lin[f];
         L.RE = rotation_times_decoded(rotations[f], rv);
         L.S = symmetric_of(row + 3);
         L.Jr = right_jacobian(Eigen::Vector3d(row[0], row[1], row[2]));
-        G[f] = L.RE * L.S;
+        w.G[f] = L.RE * L.S;
       }
     });
-    Eigen::MatrixXd r = rig.stitch(G, transforms) - target;
+    Eigen::MatrixXd r = rig.stitch(w.G, *ex.transforms) - *ex.target;
     C.apply(r);
     return r;
   };
-  // J: anchor values (#A by 9) -> centred vertex displacement (#V by 3), into y.
-  auto jacobian = [&](const Eigen::MatrixXd& dx, Eigen::MatrixXd& y) {
-    reconstruct(dx);
+  // J: anchor values (#A by 9) -> centred vertex displacement (#V by 3); before the batch solve
+  // (divergence of dG into b) and after it (centring y).
+  auto jacobian_before = [&](Fit& w, const Eigen::MatrixXd& dx, Eigen::MatrixXd& y) {
+    reconstruct(w, dx);
     parallel_for(nf, 2048, [&](long begin, long end) {
       for (long f = begin; f < end; ++f) {
-        const double* v = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
-        const FaceLinearisation& L = lin[f];
-        G[f] = L.RE * (cross_matrix(L.Jr * Eigen::Vector3d(v[0], v[1], v[2])) * L.S + symmetric_of(v + 3));
+        const double* v = w.face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        const FaceLinearisation& L = w.lin[f];
+        w.G[f] = L.RE * (cross_matrix(L.Jr * Eigen::Vector3d(v[0], v[1], v[2])) * L.S + symmetric_of(v + 3));
       }
     });
-    st.divergence(G, b);
-    st.solve_reduced(b, y, work);
-    C.apply(y);
+    st.divergence(w.G, w.b);
+    solve_in.push_back(&w.b);
+    solve_out.push_back(&y);
   };
-  // J^T: centred vertex values -> anchor values (#A by 9, into g); the chain above read backwards,
-  // the divergence adjoint fused into the per-face loop.
-  const int* ut_start = Ut.outerIndexPtr();
-  const int* ut_face = Ut.innerIndexPtr();
-  const double* ut_weight = Ut.valuePtr();
-  auto jacobian_t = [&](const Eigen::MatrixXd& y, Eigen::MatrixXd& g) {
-    yc = y;
-    C.apply(yc);
-    st.solve_reduced(yc, z, work);
+  // J^T: centred vertex values -> anchor values (#A by 9); the chain above read backwards, the
+  // divergence adjoint fused into the per-face loop. Before the batch solve: centring y.
+  auto jacobian_t_before = [&](Fit& w, const Eigen::MatrixXd& y) {
+    w.yc = y;
+    C.apply(w.yc);
+    solve_in.push_back(&w.yc);
+    solve_out.push_back(&w.z);
+  };
+  auto jacobian_t_after = [&](Fit& w, Eigen::MatrixXd& g) {
     parallel_for(nf, 2048, [&](long begin, long end) {
       for (long f = begin; f < end; ++f) {
-        const FaceLinearisation& L = lin[f];
-        const Eigen::Matrix3d Z = L.RE.transpose() * st.divergence_adjoint_of_face(z, f);  // d/d(dA)
+        const FaceLinearisation& L = w.lin[f];
+        const Eigen::Matrix3d Z = L.RE.transpose() * st.divergence_adjoint_of_face(w.z, f);  // d/d(dA)
         // <Z, [w]x S> = <Z S^T, [w]x>: w's coefficients are the antisymmetric part of Z S^T.
         const Eigen::Matrix3d M = Z * L.S.transpose();
         const Eigen::Vector3d gw(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
         const Eigen::Vector3d gr = L.Jr.transpose() * gw;
-        double* out = face_rows.data() + static_cast<long>(kEncodedColumns) * f;
+        double* out = w.face_rows.data() + static_cast<long>(kEncodedColumns) * f;
         const double row[kEncodedColumns] = {gr(0), gr(1), gr(2), Z(0, 0), Z(1, 1), Z(2, 2),
                                              Z(0, 1) + Z(1, 0), Z(0, 2) + Z(2, 0), Z(1, 2) + Z(2, 1)};
         for (int c = 0; c < kEncodedColumns; ++c) out[c] = row[c];
@@ -177,9 +215,9 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
       for (long i = begin; i < end; ++i) {
         double acc[kEncodedColumns] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
         for (int k = ut_start[i]; k < ut_start[i + 1]; ++k) {
-          const double w = ut_weight[k];
-          const double* v = face_rows.data() + static_cast<long>(kEncodedColumns) * ut_face[k];
-          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += w * v[c];
+          const double wk = ut_weight[k];
+          const double* v = w.face_rows.data() + static_cast<long>(kEncodedColumns) * ut_face[k];
+          for (int c = 0; c < kEncodedColumns; ++c) acc[c] += wk * v[c];
         }
         for (int c = 0; c < kEncodedColumns; ++c) {
           double r = 0;  // Eigen's result: 0 + 1 * sum (keeps the sign of a zero the same)
@@ -190,44 +228,86 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
     });
   };
 
-  VertexFitResult out;
-  out.values = start;
-  Eigen::MatrixXd r = residual(start);
-  double best = squared_norm(r);
-  const double n = static_cast<double>(target.rows());
-  out.start_rms = std::sqrt(best / n);
-  Eigen::MatrixXd x = start;
+  // The examples' fits in lockstep: each follows exactly its own Gauss-Newton and CGLS iterations
+  // (and stops where it alone would), only their Poisson solves share a sweep of the factor.
+  for (int k = 0; k < K; ++k) {
+    Fit& w = fits[k];
+    w.out.values = *examples[k].start;
+    w.r = residual(w, examples[k], *examples[k].start);
+    w.best = squared_norm(w.r);
+    w.out.start_rms = std::sqrt(w.best / static_cast<double>(nv));
+    w.x = *examples[k].start;
+  }
   for (int step = 0; step < options.gauss_newton; ++step) {
     // CGLS on min |J dx + r|^2 (lin holds the linearisation at x).
-    Eigen::MatrixXd dx = Eigen::MatrixXd::Zero(A, kEncodedColumns);
-    Eigen::MatrixXd res = -r;
-    Eigen::MatrixXd s, q;
-    jacobian_t(res, s);
-    Eigen::MatrixXd p = s;
-    double gamma = squared_norm(s);
-    for (int it = 0; it < options.cgls && gamma > 0; ++it) {
-      jacobian(p, q);
-      const double qq = squared_norm(q);
-      if (!(qq > 0)) break;
-      const double alpha = gamma / qq;
-      dx += alpha * p;
-      res -= alpha * q;
-      jacobian_t(res, s);
-      const double next = squared_norm(s);
-      p = s + (next / gamma) * p;
-      gamma = next;
+    for (Fit& w : fits) {
+      if (!w.stepping) continue;
+      w.dx = Eigen::MatrixXd::Zero(A, kEncodedColumns);
+      w.res = -w.r;
+      jacobian_t_before(w, w.res);
     }
-    const Eigen::MatrixXd trial = x + dx;
-    const Eigen::MatrixXd rt = residual(trial);
-    const double e = squared_norm(rt);
-    if (!(e < best)) break;  // no gain: keep the last accepted values
-    best = e;
-    x = trial;
-    r = rt;
-    out.values = x;
-    ++out.steps;
+    solve_batch();
+    for (Fit& w : fits) {
+      if (!w.stepping) continue;
+      jacobian_t_after(w, w.s);
+      w.p = w.s;
+      w.gamma = squared_norm(w.s);
+      w.iterating = true;
+    }
+    for (int it = 0; it < options.cgls; ++it) {
+      for (Fit& w : fits) {
+        if (!w.stepping || !w.iterating) continue;
+        if (!(w.gamma > 0)) {
+          w.iterating = false;
+          continue;
+        }
+        jacobian_before(w, w.p, w.q);
+      }
+      solve_batch();
+      for (Fit& w : fits) {
+        if (!w.stepping || !w.iterating) continue;
+        C.apply(w.q);
+        const double qq = squared_norm(w.q);
+        if (!(qq > 0)) {
+          w.iterating = false;
+          continue;
+        }
+        const double alpha = w.gamma / qq;
+        w.dx += alpha * w.p;
+        w.res -= alpha * w.q;
+        jacobian_t_before(w, w.res);
+      }
+      solve_batch();
+      for (Fit& w : fits) {
+        if (!w.stepping || !w.iterating) continue;
+        jacobian_t_after(w, w.s);
+        const double next = squared_norm(w.s);
+        w.p = w.s + (next / w.gamma) * w.p;
+        w.gamma = next;
+      }
+    }
+    for (int k = 0; k < K; ++k) {
+      Fit& w = fits[k];
+      if (!w.stepping) continue;
+      const Eigen::MatrixXd trial = w.x + w.dx;
+      const Eigen::MatrixXd rt = residual(w, examples[k], trial);
+      const double e = squared_norm(rt);
+      if (!(e < w.best)) {  // no gain: keep the last accepted values
+        w.stepping = false;
+        continue;
+      }
+      w.best = e;
+      w.x = trial;
+      w.r = rt;
+      w.out.values = w.x;
+      ++w.out.steps;
+    }
   }
-  out.rms = std::sqrt(best / n);
+  std::vector<VertexFitResult> out;
+  for (Fit& w : fits) {
+    w.out.rms = std::sqrt(w.best / static_cast<double>(nv));
+    out.push_back(std::move(w.out));
+  }
   return out;
 }
 

@@ -56,4 +56,26 @@ VertexFitResult fit_anchor_values_to_vertices(const SkeletalDeformer& rig, const
                                               const SparseWeights& bases, const Eigen::MatrixXd& start,
                                               const Eigen::MatrixXd& target, const VertexFitOptions& options = {});
 
+/// One example of the batched fit below (the arguments of the single fit, not owned).
+struct VertexFitExample {
+  const BoneTransforms* transforms;               ///< #B bone transforms of the example's pose
+  const std::vector<Eigen::Matrix3d>* rotations;  ///< #F face rotations of that pose
+  const Eigen::MatrixXd* start;                   ///< #A by 9 starting anchor values
+  const Eigen::MatrixXd* target;                  ///< #V by 3 example vertices
+};
+
+/// fit_anchor_values_to_vertices for up to 4 examples at once, each result the same bytes as its
+/// single fit: the fits run in lockstep, each with its own iterations and stops, and only their
+/// Poisson solves share one sweep of the factor (ldlt_substitute over 3 columns per example, the same
+/// operations per column), which is what bounds the fit. Deterministic for any thread count.
+///
+/// @param rig       the Poisson rig
+/// @param examples  1 to 4 examples (the same #A and #V)
+/// @param bases     #F rows of (anchor index, u_i(f))
+/// @param options   iteration counts
+/// @return          one fit per example
+std::vector<VertexFitResult> fit_anchor_values_to_vertices(const SkeletalDeformer& rig,
+                                                           const std::vector<VertexFitExample>& examples,
+                                                           const SparseWeights& bases, const VertexFitOptions& options = {});
+
 }  // namespace deform

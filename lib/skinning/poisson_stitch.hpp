@@ -166,6 +166,16 @@ class PoissonStitcher {
   /// @param work  scratch, kept by the caller between calls
   void solve_reduced(const Eigen::MatrixXd& b, Eigen::MatrixXd& X, ReducedWork& work) const;
 
+  /// solve_reduced for 1 to 4 right-hand sides in one sweep of the factor: *X[k] = solve_reduced(*b[k]),
+  /// the same values (ldlt_substitute does the same operations per column for any column count).
+  ///
+  /// @param b     1 to 4 pointers to #V by 3
+  /// @param X     as many outputs, #V by 3 (resized if needed); none may alias a b
+  /// @param work  scratch, kept by the caller between calls
+  /// @throws InputError for a wrong count or size
+  void solve_reduced(const std::vector<const Eigen::MatrixXd*>& b, const std::vector<Eigen::MatrixXd*>& X,
+                     std::vector<double>& work) const;
+
   /// divergence(S) written into b, the same values (b is resized if needed, then reused).
   ///
   /// @param S  #F 3x3 matrices

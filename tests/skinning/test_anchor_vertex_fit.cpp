@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "skinning/anchor_selection.hpp"
@@ -159,4 +160,53 @@ TEST_CASE("vertex-space fit through truncated bases: never worse than its start,
   Eigen::MatrixXd e = rig.stitch(G, T) - example;
   e.rowwise() -= e.colwise().mean();
   CHECK(std::sqrt(e.squaredNorm() / double(e.rows())) == Approx(fit.rms).epsilon(1e-9));
+}
+
+TEST_CASE("batched vertex fit: each example's result is the bytes of its own fit, whatever the others do") {
+  const TubeRig r = tube_rig();
+  const SkeletalDeformer rig(r.mesh, r.skel, r.handles, SkinningOptions{0.95, PinMode::kTranslation, -1});
+  const std::vector<Eigen::Quaterniond> bent = {Eigen::Quaterniond::Identity(),
+                                                Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX())),
+                                                Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))};
+  const std::vector<Eigen::Quaterniond> twisted = {Eigen::Quaterniond::Identity(),
+                                                   Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ())),
+                                                   Eigen::Quaterniond::Identity()};
+  const StitchedExample a = stitched_example(rig, r.skel, r.mesh, bent), b = stitched_example(rig, r.skel, r.mesh, twisted);
+  const long nf = r.mesh.F.rows();
+  const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(r.mesh.F);
+  std::vector<int> anchors;
+  for (long f = 0; f < nf; f += 13) anchors.push_back(static_cast<int>(f));
+  const SparseWeights u = harmonic_bases(L, anchors, 0.95, kMaxBasisEntries);
+  const int A = static_cast<int>(anchors.size());
+  Eigen::MatrixXd sa(A, 9), sb(A, 9);
+  for (int i = 0; i < A; ++i) sa.row(i) = a.truth.row(anchors[i]), sb.row(i) = b.truth.row(anchors[i]);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 0.05);
+  const Eigen::MatrixXd sa2 = sa + Eigen::MatrixXd::NullaryExpr(A, 9, [&] { return n(rng); });
+  // Fits that stop at different steps: the third's target is the stitch of its own start (nothing to
+  // gain), so it stops while the others go on.
+  const Eigen::MatrixXd d = reconstruct_from_bases(u, sa);
+  std::vector<Eigen::Matrix3d> G(nf);
+  for (long f = 0; f < nf; ++f) G[f] = rotation_times_decoded(a.R[f], Eigen::Matrix<double, 1, 9>(d.row(f)).data());
+  const Eigen::MatrixXd reachable = rig.stitch(G, a.T);
+  const VertexFitOptions options{3, 12};
+  const VertexFitResult one = fit_anchor_values_to_vertices(rig, a.T, a.R, u, sa2, a.example, options);
+  const VertexFitResult two = fit_anchor_values_to_vertices(rig, b.T, b.R, u, sb, b.example, options);
+  const VertexFitResult three = fit_anchor_values_to_vertices(rig, a.T, a.R, u, sa, reachable, options);
+  const std::vector<VertexFitResult> batch = fit_anchor_values_to_vertices(
+      rig, {{&a.T, &a.R, &sa2, &a.example}, {&b.T, &b.R, &sb, &b.example}, {&a.T, &a.R, &sa, &reachable}}, u, options);
+  REQUIRE(batch.size() == 3);
+  const VertexFitResult* single[3] = {&one, &two, &three};
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(batch[k].values == single[k]->values);  // bitwise
+    CHECK(batch[k].rms == single[k]->rms);
+    CHECK(batch[k].start_rms == single[k]->start_rms);
+    CHECK(batch[k].steps == single[k]->steps);
+  }
+  CHECK(one.steps >= 1);
+  CHECK(one.rms < one.start_rms);
+  CHECK(three.steps < one.steps);  // the lockstep carries on without a fit that stopped
+  CHECK_THROWS_AS(fit_anchor_values_to_vertices(rig, std::vector<VertexFitExample>(5, {&a.T, &a.R, &sa, &a.example}), u),
+                  InputError);
 }
