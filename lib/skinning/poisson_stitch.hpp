@@ -155,17 +155,6 @@ class PoissonStitcher {
   /// @return   #V by 3
   Eigen::MatrixXd solve_reduced(const Eigen::MatrixXd& b) const;
 
-  /// Scratch of the in-place solve_reduced below: nfree by 3, row-interleaved (resized as needed).
-  using ReducedWork = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-
-  /// solve_reduced(b) written into X, the same values: a caller that solves many times (the CGLS of
-  /// anchor_vertex_fit.cpp) keeps X and `work` and allocates nothing after the first call.
-  ///
-  /// @param b     #V by 3
-  /// @param X     out: #V by 3 (resized if needed); must not alias b
-  /// @param work  scratch, kept by the caller between calls
-  void solve_reduced(const Eigen::MatrixXd& b, Eigen::MatrixXd& X, ReducedWork& work) const;
-
   /// solve_reduced for 1 to 4 right-hand sides in one sweep of the factor: *X[k] = solve_reduced(*b[k]),
   /// the same values (ldlt_substitute does the same operations per column for any column count).
   ///

@@ -9,20 +9,9 @@ namespace deform {
 
 Eigen::MatrixXd PoissonStitcher::solve_reduced(const Eigen::MatrixXd& b) const {
   Eigen::MatrixXd X;
-  ReducedWork work;
-  solve_reduced(b, X, work);
+  std::vector<double> work;
+  solve_reduced({&b}, {&X}, work);
   return X;
-}
-
-void PoissonStitcher::solve_reduced(const Eigen::MatrixXd& b, Eigen::MatrixXd& X, ReducedWork& work) const {
-  if (b.rows() != nv_ || b.cols() != 3)
-    throw InputError("", "Poisson solve got a " + std::to_string(b.rows()) + " by " + std::to_string(b.cols()) +
-                             " right-hand side; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
-  work.resize(nfree_, 3);
-  for (int i = 0; i < nfree_; ++i) work.row(f_.perm[i]) = b.row(free_vertex_[i]);
-  back_substitute(work);
-  X.setZero(nv_, 3);
-  for (int i = 0; i < nfree_; ++i) X.row(free_vertex_[i]) = work.row(f_.perm[i]);
 }
 
 void PoissonStitcher::solve_reduced(const std::vector<const Eigen::MatrixXd*>& b, const std::vector<Eigen::MatrixXd*>& X,
