@@ -52,4 +52,15 @@ class RuntimeFailure : public Error {
   explicit RuntimeFailure(const std::string& message) : Error(message, kExitFailure) {}
 };
 
+/// A broken internal contract (a caller passed sizes or values the callee documents as impossible):
+/// a bug in deform, never the user's input, so exit 1 and a message that says so. Checks of what a
+/// user gave throw JobError / InputError instead.
+class InternalError : public Error {
+ public:
+  /// @param where  the function whose contract was broken, e.g. "PoissonStitcher::solve"
+  InternalError(const std::string& where, const std::string& message)
+      : Error("internal error in " + where + ": " + message + " (this is a bug in deform; please report it)",
+              kExitFailure) {}
+};
+
 }  // namespace deform
