@@ -52,7 +52,8 @@ set(DEFORM_DATA_DIR "${CMAKE_SOURCE_DIR}/data")  # the data sets the repository 
 # One static library per module, one module per folder: every lib/<module>/ builds as deform_<module>
 # from its *.cpp files, with the dependencies its own lib/<module>/module.cmake names (a folder without
 # one depends on core only), so a new folder cannot silently not build. Dependencies run one way:
-#   core <- mesh, skinning, planar, raster <- conformal; job, diff <- pipeline <- cli
+#   core <- mesh, skinning, planar, raster <- conformal; job, stage_cache, diff
+#     <- skeletal_job, planar_job <- pipeline (the driver) <- farm <- cli
 # and a cycle among the modules stops the configure (CMake itself would link a cycle of static
 # libraries without a word).
 # ISOLATE lists sources of the module built apart, as their own object library linked to ISOLATE_DEPS
@@ -135,7 +136,7 @@ endforeach()
 
 file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
 add_executable(deform ${_cli_src})
-target_link_libraries(deform PRIVATE deform_pipeline deform_diff CLI11::CLI11)
+target_link_libraries(deform PRIVATE deform_farm deform_pipeline deform_diff CLI11::CLI11)
 target_include_directories(deform PRIVATE ${CMAKE_SOURCE_DIR})
 
 if(DEFORM_BUILD_TESTS)
@@ -160,10 +161,12 @@ if(DEFORM_BUILD_TESTS)
     file(GLOB _tsrc CONFIGURE_DEPENDS ${_dir}/*.cpp)
     if(_tsrc)
       add_executable(test_${m} ${_tsrc})
+      # Every test folder sees tests/ (the shared support headers and the fixtures of other folders).
+      target_include_directories(test_${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
       if(TARGET deform_${m})
         target_link_libraries(test_${m} PRIVATE deform_test_main deform_${m})
       else()
-        target_link_libraries(test_${m} PRIVATE deform_test_main deform_pipeline deform_diff)
+        target_link_libraries(test_${m} PRIVATE deform_test_main deform_farm deform_pipeline deform_diff)
         add_dependencies(test_${m} deform)
         target_compile_definitions(test_${m} PRIVATE DEFORM_EXE="$<TARGET_FILE:deform>" DEFORM_VERSION_STRING="${PROJECT_VERSION}")
         target_include_directories(test_${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests)

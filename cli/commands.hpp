@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/farm_plan.hpp"
+#include "farm/farm_plan.hpp"
 #include "pipeline/run_job.hpp"
 
 namespace deform::cli {

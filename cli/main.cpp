@@ -26,138 +26,157 @@ int with_stdout_checked(int code) {
   return code;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  cli::install_stop_signals();
-  cli::use_huge_page_heap();
+// Every option's value and every subcommand, as CLI11 fills them.
+struct CommandLine {
   CLI::App app{"deform: detail-preserving shape deformation (Weber 2010) as a batch pipeline.\n"
                "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed (if all did: their code),\n"
                "128+N stopped by signal N (143 SIGTERM, 130 SIGINT; temporaries removed);\n"
                "diff: 0 pass, 1 warning, 2 failure, 4 unreadable input, 5 bad usage.",
                "deform"};
+  int threads = 0;
+  bool quiet = false, verbose = false;
+  std::string cache_dir, max_memory, job_file;
+  RunOptions run_opts;
+  std::vector<CLI::Option*> frames_options;
+  CLI::App *run = nullptr, *pre = nullptr, *anc = nullptr, *sol = nullptr, *val = nullptr;
+  std::string diff_a, diff_b;
+  cli::DiffOptions diff_opts;
+  CLI::App* diff = nullptr;
+  PlanOptions plan_opts;
+  bool plan_json = false;
+  CLI::App* plan = nullptr;
+  std::string merge_output;
+  std::vector<std::string> merge_inputs;
+  CLI::App* merge = nullptr;
+  cli::ExportOptions exp_opts;
+  CLI::App* exp = nullptr;
+};
+
+void add_global_options(CommandLine& c) {
+  CLI::App& app = c.app;
   app.set_version_flag("--version", std::string("deform ") + version());
   app.require_subcommand(1);
   app.fallthrough();
-  int threads = 0;
-  bool quiet = false, verbose = false;
-  std::string cache_dir;
-  app.add_option("--threads", threads, "worker threads (default: all cores); outputs do not depend on it")
+  app.add_option("--threads", c.threads, "worker threads (default: all cores); outputs do not depend on it")
       ->check(CLI::Range(0, 1024));
-  app.add_flag("-q,--quiet", quiet, "print errors only (no progress)");
-  app.add_flag("-v,--verbose", verbose, "print stage details and cache hits");
-  app.add_option("--cache", cache_dir, "stage cache folder (default: the job's \"cache\", else out/cache)");
-  std::string max_memory;
-  app.add_option("--max-memory", max_memory,
+  app.add_flag("-q,--quiet", c.quiet, "print errors only (no progress)");
+  app.add_flag("-v,--verbose", c.verbose, "print stage details and cache hits");
+  app.add_option("--cache", c.cache_dir, "stage cache folder (default: the job's \"cache\", else out/cache)");
+  app.add_option("--max-memory", c.max_memory,
                  "memory to plan for, e.g. 4G or 512M (default: half of the machine's or the cgroup's); a planar "
                  "coordinate matrix beyond half of it is evaluated in blocks of points; outputs do not depend on it")
       ->check([](const std::string& s) {
         return parse_memory_size(s) > 0 ? std::string() : "'" + s + "' is no memory size such as 4G, 512M or 2000000000";
       });
+}
 
-  std::string job_file;
-  RunOptions run_opts;
-  std::vector<CLI::Option*> frames_options;
-  auto add_job_command = [&](const char* name, const char* help, Stage stage, bool frames) {
-    CLI::App* c = app.add_subcommand(name, help);
-    c->add_option("job", job_file, "job file (JSON)")->required();
-    if (frames) {
-      frames_options.push_back(c->add_option("--frames", run_opts.frames,
-                                             "frames to solve: 1-100, 1001-1100x2, 1,3,7-9 (within the job's frames)"));
-      c->add_flag("--skip-existing", run_opts.skip_existing,
+CLI::App* add_job_command(CommandLine& c, const char* name, const char* help, Stage stage, bool frames) {
+  CLI::App* sub = c.app.add_subcommand(name, help);
+  sub->add_option("job", c.job_file, "job file (JSON)")->required();
+  if (frames) {
+    c.frames_options.push_back(sub->add_option("--frames", c.run_opts.frames,
+                                               "frames to solve: 1-100, 1001-1100x2, 1,3,7-9 (within the job's frames)"));
+    sub->add_flag("--skip-existing", c.run_opts.skip_existing,
                   "skip frames whose outputs are complete (resume a killed task; docs/FARM.md)");
-      c->add_option("--report", run_opts.report,
+    sub->add_option("--report", c.run_opts.report,
                     "report file instead of the job's; {frames} becomes FIRST-LAST (one report per farm chunk)");
-      c->add_flag("--dry-run", run_opts.dry_run, "print the resolved frames and output paths, do nothing");
-    }
-    c->callback([&, stage] { run_opts.last_stage = stage; });
-    return c;
-  };
-  CLI::App* run = add_job_command("run", "run the whole pipeline: precompute, anchors, solve every frame",
-                                  Stage::kSolve, true);
-  CLI::App* pre = add_job_command("precompute", "stage 1: fields, factorization, coordinates (cached)",
-                                  Stage::kPrecompute, false);
-  CLI::App* anc = add_job_command("anchors", "stage 2: example encoding and anchor selection (cached)",
-                                  Stage::kAnchors, false);
-  CLI::App* sol = add_job_command("solve", "stage 3: solve frames, reusing cached stages", Stage::kSolve, true);
+    sub->add_flag("--dry-run", c.run_opts.dry_run, "print the resolved frames and output paths, do nothing");
+  }
+  RunOptions* opts = &c.run_opts;
+  sub->callback([opts, stage] { opts->last_stage = stage; });
+  return sub;
+}
 
-  CLI::App* val = app.add_subcommand("validate", "check a job and its inputs without running it");
-  val->add_option("job", job_file, "job file (JSON)")->required();
+void add_job_commands(CommandLine& c) {
+  c.run = add_job_command(c, "run", "run the whole pipeline: precompute, anchors, solve every frame", Stage::kSolve, true);
+  c.pre = add_job_command(c, "precompute", "stage 1: fields, factorization, coordinates (cached)", Stage::kPrecompute, false);
+  c.anc = add_job_command(c, "anchors", "stage 2: example encoding and anchor selection (cached)", Stage::kAnchors, false);
+  c.sol = add_job_command(c, "solve", "stage 3: solve frames, reusing cached stages", Stage::kSolve, true);
+  c.val = c.app.add_subcommand("validate", "check a job and its inputs without running it");
+  c.val->add_option("job", c.job_file, "job file (JSON)")->required();
+}
 
-  std::string diff_a, diff_b;
-  cli::DiffOptions diff_opts;
-  CLI::App* diff = app.add_subcommand("diff", "compare two outputs (meshes, images, or folders of frames)");
-  diff->add_option("a", diff_a, "reference file or folder")->required();
-  diff->add_option("b", diff_b, "file or folder to compare")->required();
-  diff->add_option("--fail", diff_opts.fail, "failure threshold (model units / pixel value)")->capture_default_str();
-  diff->add_option("--warn", diff_opts.warn, "warning threshold")->capture_default_str();
-  diff->add_option("--failpercent", diff_opts.failpercent,
+void add_diff_command(CommandLine& c) {
+  cli::DiffOptions& o = c.diff_opts;
+  CLI::App* diff = c.diff = c.app.add_subcommand("diff", "compare two outputs (meshes, images, or folders of frames)");
+  diff->add_option("a", c.diff_a, "reference file or folder")->required();
+  diff->add_option("b", c.diff_b, "file or folder to compare")->required();
+  diff->add_option("--fail", o.fail, "failure threshold (model units / pixel value)")->capture_default_str();
+  diff->add_option("--warn", o.warn, "warning threshold")->capture_default_str();
+  diff->add_option("--failpercent", o.failpercent,
                    "fail only if more than this percent of vertices/pixels exceed --fail")->capture_default_str();
-  diff->add_option("--warnpercent", diff_opts.warnpercent,
+  diff->add_option("--warnpercent", o.warnpercent,
                    "warn only if more than this percent of vertices/pixels exceed --warn")->capture_default_str();
-  diff->add_option("--hardfail", diff_opts.hardfail, "fail if any error exceeds this, whatever --failpercent says");
-  diff->add_option("--hardwarn", diff_opts.hardwarn, "warn if any error exceeds this, whatever --warnpercent says");
-  diff->add_flag("--json", diff_opts.json, "print a machine-readable JSON report");
+  diff->add_option("--hardfail", o.hardfail, "fail if any error exceeds this, whatever --failpercent says");
+  diff->add_option("--hardwarn", o.hardwarn, "warn if any error exceeds this, whatever --warnpercent says");
+  diff->add_flag("--json", o.json, "print a machine-readable JSON report");
+}
 
-  PlanOptions plan_opts;
-  bool plan_json = false;
-  CLI::App* plan = app.add_subcommand("plan", "print the farm task list of a job: precompute, solve chunks, report merge "
-                                              "(docs/FARM.md: Slurm, OpenCue, Deadline, Tractor)");
-  plan->add_option("job", job_file, "job file (JSON)")->required();
-  plan->add_option("--chunk", plan_opts.chunk, "frames per solve task")->capture_default_str()->check(CLI::PositiveNumber);
-  frames_options.push_back(plan->add_option("--frames", plan_opts.frames, "frames to plan (default: the job's)"));
-  plan->add_option("--task-threads", plan_opts.threads, "--threads of every task (default: not given, all cores)")
+void add_farm_commands(CommandLine& c) {
+  CLI::App* plan = c.plan = c.app.add_subcommand(
+      "plan", "print the farm task list of a job: precompute, solve chunks, report merge "
+              "(docs/FARM.md: Slurm, OpenCue, Deadline, Tractor)");
+  plan->add_option("job", c.job_file, "job file (JSON)")->required();
+  plan->add_option("--chunk", c.plan_opts.chunk, "frames per solve task")->capture_default_str()->check(CLI::PositiveNumber);
+  c.frames_options.push_back(plan->add_option("--frames", c.plan_opts.frames, "frames to plan (default: the job's)"));
+  plan->add_option("--task-threads", c.plan_opts.threads, "--threads of every task (default: not given, all cores)")
       ->check(CLI::Range(1, 1024));
-  plan->add_option("--deform", plan_opts.executable, "the deform executable the tasks run (default: this one)");
-  plan->add_flag("--json", plan_json, "JSON instead of tab-separated lines ID, DEPENDS, COMMAND");
-
-  std::string merge_output;
-  std::vector<std::string> merge_inputs;
-  CLI::App* report = app.add_subcommand("report", "work with run reports");
+  plan->add_option("--deform", c.plan_opts.executable, "the deform executable the tasks run (default: this one)");
+  plan->add_flag("--json", c.plan_json, "JSON instead of tab-separated lines ID, DEPENDS, COMMAND");
+  CLI::App* report = c.app.add_subcommand("report", "work with run reports");
   report->require_subcommand(1);
-  CLI::App* merge = report->add_subcommand("merge", "combine per-chunk reports into one report.json");
-  merge->add_option("-o,--output", merge_output, "merged report")->required();
-  merge->add_option("reports", merge_inputs, "chunk reports")->required();
+  c.merge = report->add_subcommand("merge", "combine per-chunk reports into one report.json");
+  c.merge->add_option("-o,--output", c.merge_output, "merged report")->required();
+  c.merge->add_option("reports", c.merge_inputs, "chunk reports")->required();
+}
 
-  cli::ExportOptions exp_opts;
-  CLI::App* exp = app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR)");
-  exp->add_option("what", exp_opts.what, "weights | anchors | coords")
+void add_export_command(CommandLine& c) {
+  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR)");
+  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords")
       ->required()
       ->check(CLI::IsMember({"weights", "anchors", "coords"}));
-  exp->add_option("job", job_file, "job file (JSON)")->required();
-  exp->add_option("-o,--output", exp_opts.output, "output file")->required();
-  exp->add_option("--function", exp_opts.function, "coords: index of the coordinate function")->capture_default_str();
-  exp->add_option("--resolution", exp_opts.resolution, "coords: longest side of the EXR in pixels")->capture_default_str()
+  exp->add_option("job", c.job_file, "job file (JSON)")->required();
+  exp->add_option("-o,--output", c.exp_opts.output, "output file")->required();
+  exp->add_option("--function", c.exp_opts.function, "coords: index of the coordinate function")->capture_default_str();
+  exp->add_option("--resolution", c.exp_opts.resolution, "coords: longest side of the EXR in pixels")->capture_default_str()
       ->check(CLI::Range(16, 16384));
+}
 
+/// Parses the command line; a usage error is printed with its exit code (an exit code < 0: go on).
+int parse_command_line(CommandLine& c, int argc, char** argv) {
   try {
-    app.parse(argc, argv);
+    c.app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return with_stdout_checked(app.exit(e));  // --help, --version
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return with_stdout_checked(c.app.exit(e));  // --help, --version
     std::fprintf(stderr, "deform: %s\nRun with --help for more information.\n", e.what());
     // A diff's 2 means "the files differ": its usage errors get their own code.
-    return diff->parsed() ? cli::kExitDiffUsage : kExitBadJob;
+    return c.diff->parsed() ? cli::kExitDiffUsage : kExitBadJob;
   }
-  for (const CLI::Option* o : frames_options)
-    if (o->count() > 0 && run_opts.frames.empty() && plan_opts.frames.empty()) {
+  for (const CLI::Option* o : c.frames_options)
+    if (o->count() > 0 && c.run_opts.frames.empty() && c.plan_opts.frames.empty()) {
       // `--frames ""` would otherwise mean "every frame": a farm task with an unset variable must not run them all.
       std::fprintf(stderr, "deform: --frames: the frame spec is empty\n");
       return kExitBadJob;
     }
-  set_thread_count(threads);
-  if (!max_memory.empty()) set_memory_budget(parse_memory_size(max_memory));
-  set_verbosity(quiet ? Verbosity::kQuiet : verbose ? Verbosity::kVerbose : Verbosity::kNormal);
-  run_opts.cache_dir = cache_dir;
-  exp_opts.cache_dir = cache_dir;
-  plan_opts.cache_dir = cache_dir;
+  return -1;
+}
+
+/// Runs the parsed subcommand; the one place where deform's errors become messages and exit codes.
+int run_subcommand(CommandLine& c) {
+  set_thread_count(c.threads);
+  if (!c.max_memory.empty()) set_memory_budget(parse_memory_size(c.max_memory));
+  set_verbosity(c.quiet ? Verbosity::kQuiet : c.verbose ? Verbosity::kVerbose : Verbosity::kNormal);
+  c.run_opts.cache_dir = c.cache_dir;
+  c.exp_opts.cache_dir = c.cache_dir;
+  c.plan_opts.cache_dir = c.cache_dir;
   try {
-    if (run->parsed() || pre->parsed() || anc->parsed() || sol->parsed())
-      return with_stdout_checked(cli::run_command(job_file, run_opts));
-    if (val->parsed()) return with_stdout_checked(cli::validate_command(job_file));
-    if (diff->parsed()) return with_stdout_checked(cli::diff_command(diff_a, diff_b, diff_opts));
-    if (exp->parsed()) return with_stdout_checked(cli::export_command(job_file, exp_opts));
-    if (plan->parsed()) return with_stdout_checked(cli::plan_command(job_file, plan_opts, plan_json));
-    if (merge->parsed()) return with_stdout_checked(cli::report_merge_command(merge_output, merge_inputs));
+    if (c.run->parsed() || c.pre->parsed() || c.anc->parsed() || c.sol->parsed())
+      return with_stdout_checked(cli::run_command(c.job_file, c.run_opts));
+    if (c.val->parsed()) return with_stdout_checked(cli::validate_command(c.job_file));
+    if (c.diff->parsed()) return with_stdout_checked(cli::diff_command(c.diff_a, c.diff_b, c.diff_opts));
+    if (c.exp->parsed()) return with_stdout_checked(cli::export_command(c.job_file, c.exp_opts));
+    if (c.plan->parsed()) return with_stdout_checked(cli::plan_command(c.job_file, c.plan_opts, c.plan_json));
+    if (c.merge->parsed()) return with_stdout_checked(cli::report_merge_command(c.merge_output, c.merge_inputs));
   } catch (const Error& e) {
     std::fprintf(stderr, "deform: %s\n", e.what());
     return e.exit_code();
@@ -169,4 +188,20 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
   return kExitBadJob;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::install_stop_signals();
+  cli::use_huge_page_heap();
+  CommandLine c;
+  add_global_options(c);
+  add_job_commands(c);
+  add_diff_command(c);
+  add_farm_commands(c);
+  add_export_command(c);
+  const int usage = parse_command_line(c, argc, argv);
+  if (usage >= 0) return usage;
+  return run_subcommand(c);
 }

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
-#include "pipeline/farm_plan.hpp"
+#include "farm/farm_plan.hpp"
 
 namespace deform::cli {
 

@@ -4,7 +4,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "pipeline/report_merge.hpp"
+#include "farm/report_merge.hpp"
 
 namespace fs = std::filesystem;
 

@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "pipeline/job_kinds.hpp"
 
 namespace deform::cli {
 
@@ -10,8 +11,8 @@ int run_command(const std::string& job_file, const RunOptions& options) {
   const Job job = load_job(job_file);
   const RunSummary s = run_job(job, options);
   if (options.dry_run) return kExitOk;
-  if (options.last_stage == Stage::kAnchors && !(job.kind == "skeletal" && job.skeletal.method == "context"))
-    log_info("anchors: only the context method has an anchors stage; the precompute it depends on is cached");
+  if (options.last_stage == Stage::kAnchors && !job_kind(job).has_anchors_stage(job))
+    log_info("anchors: this job's method has no anchors stage; the precompute it depends on is cached");
   if (options.last_stage != Stage::kSolve) {
     log_info(std::string(options.last_stage == Stage::kPrecompute ? "precompute" : "anchors") +
              " done in " + std::to_string(s.seconds).substr(0, 6) + " s (cache: " +

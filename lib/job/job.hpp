@@ -43,19 +43,16 @@ struct PoseKey {
   std::string json_path;                    ///< for error messages (e.g. a bone index out of range)
 };
 
-struct ExampleSpec {
-  std::string mesh;           ///< example mesh (rest connectivity, new positions)
-  std::string pose;           ///< its pose as a DMAT of #B quaternions; empty if `rotations` is given
-  Eigen::MatrixXd rotations;  ///< or inline: #B by 3 relative rotation vectors in DEGREES
-};
-
+/// The fields every skeletal job has. The method's own fields (a context method's examples and
+/// anchors) are read by the method's unit from `json` when the job is prepared, validated or listed
+/// (make_skeletal_method), so that a method is one unit: its fields, checks, stages and solve.
 struct SkeletalJob {
   std::string rest;                     ///< rest mesh file
   std::string skeleton;                 ///< TGF file; empty if `joints` is used
   std::vector<JointSpec> joints;        ///< inline skeleton (bones = joint -> parent edges)
   std::string handles;                  ///< DMAT per-vertex bone index; empty if selectors are used
   std::vector<SelectorSpec> selectors;
-  std::string method = "poisson";       ///< poisson | lbs | dqs | context
+  std::string method = "poisson";       ///< a name of the skeletal method registry (skeletal_methods.cpp)
   std::string pin = "translation";      ///< translation | root-handle
   int root = -1;                        ///< root bone; -1 = the bone leaving the root joint with a handle
   double cutoff = 0.95;                 ///< per-face truncation of influences (section 2.5); 1 = off
@@ -65,15 +62,12 @@ struct SkeletalJob {
   int pose_ramp = 0;                    ///< >0: the DMAT holds one target pose, reached by slerp over this many frames
   int first_frame = 1;                  ///< frame number of the DMAT's first pose
   std::vector<PoseKey> keys;
-  std::vector<ExampleSpec> examples;    ///< context method (section 2.3.3)
-  double anchor_fraction = 0.02;        ///< compact examples (section 2.4): share of the faces as anchors
-  int anchor_count = 0;                 ///< or an exact anchor count (> 0 overrides the fraction)
-  double anchor_tolerance = 0;          ///< > 0: also stop at this relative field error (anchor_selection.hpp);
-                                        ///< given alone, the fraction becomes 1 (no budget but every face)
+  std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's own fields
+  std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };
 
 /// A keyframe of a planar job: its frame. What the key holds (a target cage, control-point targets,
-/// handle rotations) belongs to the method and is read by its unit (pipeline/planar_method.hpp) from
+/// handle rotations) belongs to the method and is read by its unit (planar_job/planar_method.hpp) from
 /// the key's object, `(*PlanarJob::json)["keys"][i]`.
 struct PlanarKey {
   int frame = 0;

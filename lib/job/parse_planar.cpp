@@ -1,7 +1,8 @@
 // The fields every `"kind": "planar"` job has (thesis chapters 3 and 4). A method's own fields and
-// the contents of its keys are read by the method's unit (pipeline/planar_method.hpp).
+// the contents of its keys are read by the method's unit (planar_job/planar_method.hpp).
 #include "job/job.hpp"
-#include "job/job_parse_common.hpp"
+#include "job/input_path.hpp"
+#include "job/parse_planar.hpp"
 
 namespace deform {
 

@@ -1,6 +1,7 @@
-// The fields of a `"kind": "skeletal"` job (thesis chapter 2).
+// The fields every `"kind": "skeletal"` job has (thesis chapter 2); the method's own are its unit's.
 #include "job/job.hpp"
-#include "job/job_parse_common.hpp"
+#include "job/input_path.hpp"
+#include "job/parse_skeletal.hpp"
 
 namespace deform {
 namespace {
@@ -122,56 +123,13 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   if (h.is_string()) s.handles = input_path(h, job);
   else parse_selectors(h, s);
   parse_poses(top.get("poses"), job, s);
-  s.method = top.get_choice("method", {"poisson", "lbs", "dqs", "context"}, "poisson");
+  // The name is checked against the registry of methods by make_skeletal_method.
+  s.method = top.get_string("method", "poisson");
   s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");
   s.root = top.get_int("root", -1);
   if (s.root < -1) top.get("root").fail("expected a bone index >= 0");
   s.cutoff = top.get_number("cutoff", 0.95);
   if (!(s.cutoff > 0 && s.cutoff <= 1)) top.get("cutoff").fail("expected a cut-off in (0, 1]");
-  if (auto ex = top.find("examples")) {
-    for (const JsonValue& e : ex->elements()) {
-      JsonObject eo(e);
-      ExampleSpec spec;
-      spec.mesh = input_path(eo.get("mesh"), job);
-      const JsonValue pose = eo.get("pose");
-      if (pose.is_string()) {
-        spec.pose = input_path(pose, job);
-      } else {
-        // Inline rotation vectors (degrees), one per bone: poses a quaternion DMAT cannot express.
-        const auto rows = pose.elements();
-        if (rows.empty()) pose.fail("expected a DMAT file or a list of rotation vectors, one per bone");
-        spec.rotations.resize(static_cast<Eigen::Index>(rows.size()), 3);
-        for (size_t i = 0; i < rows.size(); ++i) spec.rotations.row(static_cast<Eigen::Index>(i)) = vec3(rows[i]).transpose();
-      }
-      eo.finish();
-      s.examples.push_back(std::move(spec));
-    }
-    if (s.examples.empty()) ex->fail("expected at least one example");
-  }
-  if (auto an = top.find("anchors")) {
-    JsonObject ao(*an);
-    const auto fraction = ao.find("fraction");
-    const auto count = ao.find("count");
-    if (fraction && count) an->fail("give \"fraction\" or \"count\", not both");
-    if (fraction) {
-      s.anchor_fraction = fraction->as_number();
-      if (!(s.anchor_fraction > 0 && s.anchor_fraction <= 1)) fraction->fail("expected a fraction in (0, 1]");
-    }
-    if (count) {
-      s.anchor_count = count->as_int();
-      if (s.anchor_count < 1) count->fail("expected an anchor count >= 1");
-    }
-    // A tolerance on the relative RMS field error (relative_field_error, skinning/anchor_selection.hpp);
-    // with a budget the selection stops at whichever comes first, alone it may use every face.
-    if (const auto tolerance = ao.find("tolerance")) {
-      s.anchor_tolerance = tolerance->as_number();
-      if (!(s.anchor_tolerance > 0 && s.anchor_tolerance < 1))
-        tolerance->fail("expected a relative field error in (0, 1)");
-      if (!fraction && !count) s.anchor_fraction = 1.0;
-    }
-    ao.finish();
-  }
-  if (s.method == "context" && s.examples.empty()) top.get("method").fail("the context method needs \"examples\"");
 }
 
 }  // namespace deform

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "job/job.hpp"
-#include "pipeline/skeletal_inputs.hpp"
 
 namespace deform {
 
@@ -19,16 +18,6 @@ namespace deform {
 /// @param report  the report path the run writes (after any override); empty = none
 /// @throws JobError (exit 2) naming /output
 void check_job_outputs(const Job& job, const std::vector<int>& frames, const std::string& report);
-
-/// Refuse a rig the skeletal precompute would refuse: `root` out of range or without a handle vertex
-/// (or no root bone with one), a connected component of the mesh that no handle reaches (its fields
-/// are undefined) or that holds no vertex of the root bone's handle (the stitching cannot pin it).
-///
-/// @param job  a skeletal job
-/// @param in   its loaded inputs
-/// @return     the root bone the run will use
-/// @throws JobError / InputError (exit 2)
-int check_skeletal_rig(const Job& job, const SkeletalInputs& in);
 
 /// Every input file a job reads (absolute paths as in the job), including the job file itself.
 std::vector<std::string> job_input_files(const Job& job);

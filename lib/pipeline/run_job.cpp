@@ -15,8 +15,10 @@
 #include "core/output_pattern.hpp"
 #include "core/parallel.hpp"
 #include "core/version.hpp"
-#include "pipeline/frame_manifest.hpp"
+#include "stage_cache/frame_manifest.hpp"
 #include "pipeline/job_checks.hpp"
+#include "pipeline/job_frames.hpp"
+#include "pipeline/job_kinds.hpp"
 
 namespace fs = std::filesystem;
 
@@ -52,13 +54,6 @@ std::string report_path(const Job& job, const RunOptions& options, const std::ve
   return path.replace(at, token.size(), range);
 }
 
-std::vector<std::string> frame_outputs(const Job& job, int frame) {
-  std::vector<std::string> out;
-  if (!job.output.mesh.empty()) out.push_back(expand_frame_pattern(job.output.mesh, frame));
-  if (!job.output.image.empty()) out.push_back(expand_frame_pattern(job.output.image, frame));
-  return out;
-}
-
 std::vector<FrameOutcome> solve_frames(const std::vector<int>& frames, const std::function<nlohmann::json(int)>& solve,
                                        const std::function<void()>& on_done) {
   std::vector<FrameOutcome> outcomes(frames.size());
@@ -91,90 +86,55 @@ std::vector<FrameOutcome> solve_frames(const std::vector<int>& frames, const std
   return outcomes;
 }
 
-RunSummary run_job(const Job& job, const RunOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RunSummary summary;
-  const std::vector<int> frames = options.last_stage == Stage::kSolve ? resolve_frames(job, options) : std::vector<int>{};
-  summary.frames_total = static_cast<int>(frames.size());
-  const std::string report_file = options.last_stage == Stage::kSolve ? report_path(job, options, frames) : "";
-  check_job_outputs(job, frames, report_file);
-  std::set<std::string> dirs;
-  for (int f : frames)
-    for (const auto& o : frame_outputs(job, f)) dirs.insert(fs::path(o).parent_path().string());
-  summary.output_dirs.assign(dirs.begin(), dirs.end());
-  const std::string cache_dir = options.cache_dir.empty() ? job.cache_dir : options.cache_dir;
+namespace {
 
-  if (options.dry_run) {
-    for (int f : frames) {
-      std::printf("frame %d:", f);
-      for (const auto& o : frame_outputs(job, f)) std::printf(" %s", o.c_str());
-      std::printf("\n");
-    }
-    if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
-    std::printf("cache: %s\n", cache_dir.c_str());
-    return summary;
+void print_dry_run(const Job& job, const std::vector<int>& frames, const std::string& report_file,
+                   const std::string& cache_dir) {
+  for (int f : frames) {
+    std::printf("frame %d:", f);
+    for (const auto& o : frame_outputs(job, f)) std::printf(" %s", o.c_str());
+    std::printf("\n");
   }
+  if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
+  std::printf("cache: %s\n", cache_dir.c_str());
+}
 
-  // Temporaries of killed runs (their PID dead, their lock free) are swept from the folders this
-  // run writes: outputs, report, cache.
-  std::set<std::string> sweep = dirs;
+/// Temporaries of killed runs (their PID dead, their lock free) swept from the folders this run
+/// writes: outputs, report, cache. @return how many were removed
+int sweep_run_folders(const std::vector<std::string>& output_dirs, const std::string& report_file,
+                      const std::string& cache_dir) {
+  std::set<std::string> sweep(output_dirs.begin(), output_dirs.end());
   if (!report_file.empty()) sweep.insert(fs::path(report_file).parent_path().string());
   if (!cache_dir.empty()) {
     sweep.insert(cache_dir);
     sweep.insert((fs::path(cache_dir) / "frames").string());
   }
-  for (const auto& d : sweep) summary.temporaries_swept += sweep_stale_temporaries(d);
-  if (summary.temporaries_swept > 0)
-    log_info("removed " + std::to_string(summary.temporaries_swept) + " temporary file(s) left by killed runs");
+  int swept = 0;
+  for (const auto& d : sweep) swept += sweep_stale_temporaries(d);
+  if (swept > 0) log_info("removed " + std::to_string(swept) + " temporary file(s) left by killed runs");
+  return swept;
+}
 
-  // Frames to solve (after --skip-existing), decided before precompute so a finished chunk costs
-  // nothing. A frame is done only if every output is complete (frame_manifest.hpp).
-  std::vector<int> todo, skipped;
-  for (int f : frames) {
-    bool done = options.skip_existing;
-    for (const auto& o : frame_outputs(job, f)) done = done && frame_output_complete(cache_dir, o);
-    if (done) skipped.push_back(f);
-    else todo.push_back(f);
-  }
-  summary.frames_skipped = static_cast<int>(skipped.size());
-  StageCache cache(cache_dir);
+/// The report of a run: the precompute summary, then every frame's entry (skipped frames too: a
+/// retried chunk whose frames were all written before it was killed still reports every frame it
+/// covers, which `deform report merge` counts), in frame order. Timings differ between runs; they
+/// stay in the report (not in the frame outputs, which are byte-identical across runs and threads).
+void write_run_report(const Job& job, const std::string& file, const nlohmann::json& precompute,
+                      nlohmann::json frames_json, const std::vector<int>& skipped) {
   nlohmann::json report;
   report["tool"] = std::string("deform ") + version();
   report["job"] = job.file;
   report["kind"] = job.kind;
-  auto write_report = [&](nlohmann::json frames_json) {
-    if (report_file.empty() || options.last_stage != Stage::kSolve) return;
-    // Skipped frames are listed too: a retried chunk whose frames were all written before it was
-    // killed still reports every frame it covers (`deform report merge` counts them).
-    for (int f : skipped) frames_json.push_back({{"frame", f}, {"skipped", true}});
-    std::stable_sort(frames_json.begin(), frames_json.end(),
-                     [](const nlohmann::json& a, const nlohmann::json& b) { return a["frame"].get<int>() < b["frame"].get<int>(); });
-    report["frames"] = std::move(frames_json);
-    // Timings differ between runs; they stay in the report (not in the frame outputs, which are
-    // byte-identical across runs and thread counts).
-    write_text_atomic(report_file, report.dump(2) + "\n");
-    summary.report = report_file;
-  };
-  if (options.last_stage == Stage::kSolve && todo.empty()) {
-    write_report(nlohmann::json::array());
-    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return summary;
-  }
-  PreparedJob prepared = job.kind == "skeletal" ? prepare_skeletal(job, cache, options.last_stage)
-                                                : prepare_planar(job, cache, options.last_stage);
-  report["precompute"] = prepared.summary;
-  Progress progress(static_cast<long>(todo.size()));
-  std::vector<FrameOutcome> outcomes;
-  if (options.last_stage == Stage::kSolve) {
-    outcomes = solve_frames(
-        todo,
-        [&](int f) {
-          nlohmann::json r = prepared.solve_frame(f);
-          for (const auto& o : frame_outputs(job, f)) record_frame_output(cache_dir, o);
-          return r;
-        },
-        [&] { progress.advance(); });
-  }
+  if (!precompute.is_null()) report["precompute"] = precompute;
+  for (int f : skipped) frames_json.push_back({{"frame", f}, {"skipped", true}});
+  std::stable_sort(frames_json.begin(), frames_json.end(),
+                   [](const nlohmann::json& a, const nlohmann::json& b) { return a["frame"].get<int>() < b["frame"].get<int>(); });
+  report["frames"] = std::move(frames_json);
+  write_text_atomic(file, report.dump(2) + "\n");
+}
+
+/// The frames' outcomes counted into `summary`, as the report's frame entries.
+nlohmann::json collect_outcomes(const std::vector<int>& todo, std::vector<FrameOutcome>& outcomes, RunSummary& summary) {
   nlohmann::json frames_json = nlohmann::json::array();
   for (size_t i = 0; i < outcomes.size(); ++i) {
     FrameOutcome& o = outcomes[i];
@@ -188,10 +148,64 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
       frames_json.push_back({{"frame", todo[i]}, {"error", o.error}});
     }
   }
+  return frames_json;
+}
+
+}  // namespace
+
+RunSummary run_job(const Job& job, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool solve = options.last_stage == Stage::kSolve;
+  RunSummary summary;
+  const std::vector<int> frames = solve ? resolve_frames(job, options) : std::vector<int>{};
+  summary.frames_total = static_cast<int>(frames.size());
+  const std::string report_file = solve ? report_path(job, options, frames) : "";
+  check_job_outputs(job, frames, report_file);
+  std::set<std::string> dirs;
+  for (int f : frames)
+    for (const auto& o : frame_outputs(job, f)) dirs.insert(fs::path(o).parent_path().string());
+  summary.output_dirs.assign(dirs.begin(), dirs.end());
+  const std::string cache_dir = options.cache_dir.empty() ? job.cache_dir : options.cache_dir;
+  if (options.dry_run) {
+    print_dry_run(job, frames, report_file, cache_dir);
+    return summary;
+  }
+  summary.temporaries_swept = sweep_run_folders(summary.output_dirs, report_file, cache_dir);
+  // Frames to solve (after --skip-existing), decided before precompute so a finished chunk costs
+  // nothing. A frame is done only if every output is complete (frame_manifest.hpp).
+  std::vector<int> todo, skipped;
+  for (int f : frames) {
+    bool done = options.skip_existing;
+    for (const auto& o : frame_outputs(job, f)) done = done && frame_output_complete(cache_dir, o);
+    (done ? skipped : todo).push_back(f);
+  }
+  summary.frames_skipped = static_cast<int>(skipped.size());
+  const auto finish = [&](const nlohmann::json& precompute, nlohmann::json frames_json) {
+    if (solve && !report_file.empty()) {
+      write_run_report(job, report_file, precompute, std::move(frames_json), skipped);
+      summary.report = report_file;
+    }
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return summary;
+  };
+  if (solve && todo.empty()) return finish(nullptr, nlohmann::json::array());
+  StageCache cache(cache_dir);
+  PreparedJob prepared = job_kind(job).prepare(job, cache, options.last_stage);
+  Progress progress(static_cast<long>(todo.size()));
+  std::vector<FrameOutcome> outcomes;
+  if (solve) {
+    outcomes = solve_frames(
+        todo,
+        [&](int f) {
+          nlohmann::json r = prepared.solve_frame(f);
+          for (const auto& o : frame_outputs(job, f)) record_frame_output(cache_dir, o);
+          return r;
+        },
+        [&] { progress.advance(); });
+  }
+  nlohmann::json frames_json = collect_outcomes(todo, outcomes, summary);
   summary.cache = cache.stats();
-  write_report(std::move(frames_json));
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return summary;
+  return finish(prepared.summary, std::move(frames_json));
 }
 
 }  // namespace deform

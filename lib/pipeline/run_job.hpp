@@ -7,7 +7,8 @@
 
 #include "core/error.hpp"
 #include "job/job.hpp"
-#include "pipeline/prepared_job.hpp"
+#include "stage_cache/prepared_job.hpp"
+#include "stage_cache/stage_cache.hpp"
 
 namespace deform {
 

@@ -11,7 +11,7 @@ foreach(_src ${_bench_src})
     target_include_directories(${_name} PRIVATE ${CHOLMOD_INCLUDE_DIR})
     target_link_libraries(${_name} PRIVATE ${CHOLMOD_LIBRARY})
   endif()
-  target_link_libraries(${_name} PRIVATE deform_pipeline deform_diff)
+  target_link_libraries(${_name} PRIVATE deform_farm deform_pipeline deform_diff)
   if(TARGET deform_conformal)  # bench_conformal drives lib/conformal directly
     target_link_libraries(${_name} PRIVATE deform_conformal)
   endif()

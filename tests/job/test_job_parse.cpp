@@ -53,9 +53,14 @@ TEST_CASE("a valid skeletal job parses into typed fields with resolved paths") {
   CHECK(job.skeletal.cutoff == 0.95);
   CHECK(job.output.mesh == kData + "/out/human.####.obj");
   CHECK(job.cache_dir == kData + "/out/cache");
+  // The method's own fields are its unit's (tests/skeletal_job): the job keeps the object for it.
+  REQUIRE(job.skeletal.json);
+  const auto& common = job.skeletal.common_fields;
+  for (const char* f : {"kind", "rest", "skeleton", "handles", "poses", "method", "output"})
+    CHECK(std::find(common.begin(), common.end(), f) != common.end());
 }
 
-// The method's own fields and key contents are the method unit's (tests/pipeline/test_planar_method.cpp).
+// The method's own fields and key contents are the method unit's (tests/planar_job).
 TEST_CASE("a valid planar job parses the common fields and keeps the job object for its method") {
   const Job job = parse_job(planar_job().dump(), "job.json", kData);
   REQUIRE(job.planar.keys.size() == 2);
@@ -81,11 +86,6 @@ TEST_CASE("each kind of job mistake names the file, the JSON path and what was e
     }
     CHECK(contains(msg, "job.json: malformed JSON"));
   }
-  SECTION("unknown field, a typo") {
-    json j = skeletal_job();
-    j["metod"] = "lbs";
-    CHECK(contains(error_of(j), "job.json: /metod: unknown field"));
-  }
   SECTION("unknown nested field") {
     json j = skeletal_job();
     j["output"]["mesh_pattern"] = "x.obj";
@@ -108,8 +108,8 @@ TEST_CASE("each kind of job mistake names the file, the JSON path and what was e
   }
   SECTION("not one of the choices") {
     json j = skeletal_job();
-    j["method"] = "arap";
-    CHECK(contains(error_of(j), "/method: 'arap' is not one of: poisson, lbs, dqs, context"));
+    j["pin"] = "centroid";
+    CHECK(contains(error_of(j), "/pin: 'centroid' is not one of: translation, root-handle"));
   }
   SECTION("missing input file") {
     json j = skeletal_job();
@@ -174,22 +174,4 @@ TEST_CASE("a missing generated input names the command that makes it (inputs_fro
                                           "data-gen/debian_data.sh)"));
   j["inputs_from"] = json::array({"x"});
   CHECK_THAT(error_of(j), Catch::Contains("/inputs_from"));
-}
-
-TEST_CASE("anchors.tolerance: kept with a budget, alone it lifts the budget to every face; outside (0, 1) refused") {
-  json j = skeletal_job();
-  j["method"] = "context";
-  j["examples"] = json::array({{{"mesh", "eg0.obj"}, {"pose", "eg0.dmat"}}});
-  j["anchors"] = {{"count", 50}, {"tolerance", 0.2}};
-  Job job = parse_job(j.dump(), "job.json", kData);
-  CHECK(job.skeletal.anchor_count == 50);
-  CHECK(job.skeletal.anchor_tolerance == 0.2);
-  j["anchors"] = {{"tolerance", 0.2}};
-  job = parse_job(j.dump(), "job.json", kData);
-  CHECK(job.skeletal.anchor_count == 0);
-  CHECK(job.skeletal.anchor_fraction == 1.0);
-  for (double bad : {0.0, 1.0, -0.1}) {
-    j["anchors"] = {{"fraction", 0.02}, {"tolerance", bad}};
-    CHECK(contains(error_of(j), "/anchors/tolerance"));
-  }
 }

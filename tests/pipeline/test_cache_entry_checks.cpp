@@ -12,7 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/blob.hpp"
 #include "pipeline/run_job.hpp"
-#include "pipeline_fixtures.hpp"
+#include "pipeline/pipeline_fixtures.hpp"
 
 using namespace deform;
 using nlohmann::json;

@@ -1,6 +1,6 @@
 // K evaluated a block of points at a time (above --max-memory) gives the bytes of K evaluated whole:
-// every planar method's coordinate rows depend on their own point alone, for blocks at multiples of
-// kProductRowBlock; and a blocked run writes the frames of an unblocked one.
+// a blocked run writes the frames of an unblocked one (that every method's rows depend on their own
+// point alone is part of the registry's contract, tests/planar_job/test_planar_method_contract.cpp).
 #include <catch2/catch.hpp>
 
 #include <complex>
@@ -13,10 +13,10 @@
 #include "core/blob.hpp"
 #include "core/memory_budget.hpp"
 #include "core/row_blocked_product.hpp"
-#include "pipeline/planar_inputs.hpp"
-#include "pipeline/planar_method.hpp"
+#include "planar_job/planar_inputs.hpp"
+#include "planar_job/planar_methods.hpp"
 #include "pipeline/run_job.hpp"
-#include "pipeline_fixtures.hpp"
+#include "pipeline/pipeline_fixtures.hpp"
 
 using namespace deform;
 using nlohmann::json;
@@ -30,18 +30,8 @@ json job_of(const std::string& method) {
   json j = {{"kind", "planar"}, {"cage", {{"points", kSquare}}}, {"method", method}, {"density", 4.0},
             {"output", {{"mesh", "out/p.####.obj"}, {"report", "out/report.json"}}}};
   const json moved = {{0, 0}, {120, 0}, {100, 100}, {0, 100}};
-  if (method == "p2p" || method == "mls") {
-    j["controls"] = {{20, 20}, {80, 30}, {50, 70}};
-    j["keys"] = {{{"frame", 1}, {"controls", {{20, 20}, {80, 30}, {50, 70}}}},
-                 {{"frame", 3}, {"controls", {{20, 20}, {90, 30}, {50, 70}}}}};
-  } else if (method == "riemann") {
-    j["centre"] = {40, 55};
-    j["refine"] = {{"mode", "uniform"}, {"pieces", 32}};
-    j["keys"] = {{{"frame", 1}}};
-  } else {
-    j["keys"] = {{{"frame", 1}, {"cage", kSquare}}, {{"frame", 3}, {"cage", moved}}};
-    if (method == "conformal" || method == "harmonic") j["refine"] = {{"mode", "uniform"}, {"pieces", 32}};
-  }
+  j["keys"] = {{{"frame", 1}, {"cage", kSquare}}, {{"frame", 3}, {"cage", moved}}};
+  if (method == "conformal") j["refine"] = {{"mode", "uniform"}, {"pieces", 32}};
   return j;
 }
 
@@ -63,28 +53,6 @@ TEST_CASE("row_blocked_product: the product, and a row's bytes whatever rows com
   CHECK((C - A * B).cwiseAbs().maxCoeff() < 1e-12);
   const Eigen::Index r0 = 2 * kProductRowBlock;
   CHECK(same_bytes(row_blocked_product(A.middleRows(r0, A.rows() - r0), B), C.bottomRows(A.rows() - r0)));
-}
-
-TEST_CASE("every planar method's coordinates of a block of points are the rows of the whole") {
-  // 1,500 points inside the square (and some on its boundary), in blocks of 512 from row 512 on.
-  Eigen::VectorXcd z(1500);
-  for (Eigen::Index i = 0; i < z.size(); ++i)
-    z[i] = {100.0 * double((i * 37) % 101) / 100.0, 100.0 * double((i * 53) % 97) / 96.0};
-  for (const std::string& method : planar_method_names()) {
-    INFO(method);
-    PlanarInputs in = load_planar_inputs(parse_job(job_of(method).dump(), "job.json", "."));
-    Blob cached;
-    in.method->precompute(z, cached);
-    json summary;
-    in.method->load(cached, summary);
-    const Eigen::MatrixXcd whole = in.method->coordinates(z);
-    REQUIRE(whole.rows() == z.size());
-    REQUIRE(whole.allFinite());
-    for (Eigen::Index r0 = 512; r0 < z.size(); r0 += 512) {
-      const Eigen::Index len = std::min<Eigen::Index>(512, z.size() - r0);
-      CHECK(same_bytes(in.method->coordinates(z.segment(r0, len)), whole.middleRows(r0, len)));
-    }
-  }
 }
 
 TEST_CASE("a planar run above --max-memory evaluates K in blocks and writes the frames of a whole-K run") {

@@ -11,7 +11,7 @@
 #include "core/parallel.hpp"
 #include "mesh/mesh_io.hpp"
 #include "pipeline/run_job.hpp"
-#include "pipeline_fixtures.hpp"
+#include "pipeline/pipeline_fixtures.hpp"
 
 using namespace deform;
 using nlohmann::json;

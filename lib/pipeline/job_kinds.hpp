@@ -1,0 +1,42 @@
+#pragma once
+// The table of job kinds: how the driver (run, validate, export, the farm plan) reaches the two job
+// families without knowing them. A kind answers for its jobs: frames, input files, stages, checks,
+// the stages themselves, and the data `deform export` can write.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "job/job.hpp"
+#include "stage_cache/prepared_job.hpp"
+#include "stage_cache/stage_cache.hpp"
+
+namespace deform {
+
+/// `deform export WHAT`: one thing a kind can write.
+struct JobExport {
+  const char* what;  ///< the name on the command line
+  void (*write)(const Job& job, StageCache& cache, const ExportRequest& request);
+};
+
+struct JobKind {
+  const char* name;  ///< the job's "kind"
+  /// Every frame the job defines; reads the method's fields (refusing unknown ones).
+  std::vector<int> (*frames)(const Job& job);
+  /// The first and last frame, without listing them (a ramp of 1e9 frames costs nothing).
+  std::pair<int, int> (*frame_span)(const Job& job);
+  /// The input files besides the job file (absolute).
+  std::vector<std::string> (*input_files)(const Job& job);
+  /// Whether the job has an anchors stage between precompute and solve.
+  bool (*has_anchors_stage)(const Job& job);
+  /// Runs the stages up to `last`, using the cache.
+  PreparedJob (*prepare)(const Job& job, StageCache& cache, Stage last);
+  /// `deform validate`'s checks and figures of the kind; warnings into the list.
+  nlohmann::json (*validate)(const Job& job, nlohmann::json& warnings);
+  std::vector<JobExport> exports;
+};
+
+/// The kind of a parsed job. @throws InternalError for a kind the parser would not have accepted
+const JobKind& job_kind(const Job& job);
+
+}  // namespace deform

@@ -1,0 +1,123 @@
+#include "planar_job/planar_inputs.hpp"
+#include "planar_job/planar_methods.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/memory_budget.hpp"
+
+namespace deform {
+namespace {
+constexpr double kMaxShapePoints = 2e7;
+
+std::string gigabytes(double bytes) {
+  char t[32];
+  if (bytes < 1e9) std::snprintf(t, sizeof t, "%.0f MB", bytes / 1e6);
+  else std::snprintf(t, sizeof t, "%.1f GB", bytes / 1e9);
+  return t;
+}
+}  // namespace
+
+Eigen::VectorXcd read_cage_obj(const std::string& path) {
+  std::istringstream in(read_file_bytes(path));
+  std::vector<std::complex<double>> v;
+  std::vector<int> order;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") {
+      double x, y;
+      if (!(ls >> x >> y) || !std::isfinite(x) || !std::isfinite(y))
+        throw InputError(path, "line " + std::to_string(lineno) + ": expected finite 'v x y [z]'");
+      v.emplace_back(x, y);
+    } else if (tag == "l" && order.empty()) {
+      std::string tok;
+      while (ls >> tok) {
+        // An index is a positive integer (optionally `i/t`); std::stoi threw an uncaught "stoi" on `nan`.
+        const std::string digits = tok.substr(0, tok.find('/'));
+        char* end = nullptr;
+        errno = 0;
+        const long i = std::strtol(digits.c_str(), &end, 10);
+        if (digits.empty() || *end != '\0' || errno == ERANGE || i < 1 || i > 1000000000)
+          throw InputError(path, "line " + std::to_string(lineno) + ": bad polyline index '" + tok + "'");
+        order.push_back(static_cast<int>(i) - 1);
+      }
+      if (order.size() > 1 && order.front() == order.back()) order.pop_back();  // closed polyline
+    }
+  }
+  if (order.empty())
+    for (size_t i = 0; i < v.size(); ++i) order.push_back(static_cast<int>(i));
+  Eigen::VectorXcd z(static_cast<Eigen::Index>(order.size()));
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (order[i] < 0 || order[i] >= static_cast<int>(v.size()))
+      throw InputError(path, "polyline index " + std::to_string(order[i] + 1) + " out of range");
+    z[static_cast<Eigen::Index>(i)] = v[static_cast<size_t>(order[i])];
+  }
+  if (z.size() < 3) throw InputError(path, "a cage needs at least 3 vertices, found " + std::to_string(z.size()));
+  return z;
+}
+
+PlanarInputs load_planar_inputs(const Job& job) {
+  const PlanarJob& p = job.planar;
+  PlanarInputs in;
+  in.method = make_planar_method(job);
+  const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
+  in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
+  in.method->bind(in.cage);
+  // A triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K. Beyond
+  // memory, K is evaluated in blocks of points (prepare_planar, --max-memory); the points themselves,
+  // their triangles and the derivative samples are held whole, so their count is bounded here.
+  if (p.mesh.empty()) {
+    // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density).
+    // The boundary is refined to the density too: a long thin cage (one vertex at x = 2e9) has few
+    // interior points but 1e8 on its boundary, refused by the triangulation with no file named.
+    double perimeter = 0;
+    for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
+    in.point_estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
+                        double(in.cage.z.size());
+    if (in.point_estimate > kMaxShapePoints)
+      throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
+                                               std::to_string(static_cast<long long>(in.point_estimate)) +
+                                               " points; the limit is 2e7 points: use a larger density");
+  }
+  // What is held whole whatever the blocking: the derivative coordinates of up to 20,000 points and
+  // the method's matrices (Szego's M is n by n), each about s columns wide. A 20,000-vertex cage
+  // needs 13 GB of them; it once passed an estimate without them and was killed for memory.
+  const double columns = in.method->coordinate_columns();
+  const double samples = p.mesh.empty() ? std::min(in.point_estimate, 20000.0) : 20000.0;
+  const double held = (samples + columns) * columns * 16.0;
+  if (held > 0.5 * memory_budget())
+    throw JobError(job.file, "/cage", "a cage of " + std::to_string(in.cage.z.size()) + " vertices (" +
+                                          std::to_string(static_cast<long long>(columns)) +
+                                          " coordinate functions) needs about " + gigabytes(held) +
+                                          " of derivative samples and method matrices, more than half of --max-memory (" +
+                                          gigabytes(memory_budget()) + ")");
+  if (!p.image.empty()) {
+    in.image = read_image(p.image);
+    const double w = in.image->width, h = in.image->height;
+    const auto& z = in.cage.z;
+    const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
+    if (x1 <= 0 || y1 <= 0 || x0 >= w || y0 >= h)
+      throw JobError(job.file, "/cage", "the cage lies outside the image " + p.image + " (" +
+                                            std::to_string(in.image->width) + " x " + std::to_string(in.image->height) + ")");
+    if (x0 < 0 || y0 < 0 || x1 > w || y1 > h) log_warning(job.file + ": /cage extends beyond the image; outside is transparent");
+  }
+  in.out_width = job.output.width > 0 ? job.output.width : (in.image ? in.image->width : 0);
+  in.out_height = job.output.height > 0 ? job.output.height : (in.image ? in.image->height : 0);
+  if (!job.output.image.empty() && (in.out_width <= 0 || in.out_height <= 0))
+    throw JobError(job.file, "/output/size", "an image output without a source image needs a size [width, height]");
+  return in;
+}
+
+}  // namespace deform

@@ -1,0 +1,63 @@
+// Frames, inputs, checks and exports of a planar job (planar_kind.hpp).
+#include "planar_job/planar_kind.hpp"
+
+#include <cmath>
+#include <complex>
+
+#include "core/error.hpp"
+#include "planar/coordinate_field.hpp"
+#include "planar_job/planar_inputs.hpp"
+#include "planar_job/planar_methods.hpp"
+#include "raster/complex_field_exr.hpp"
+
+namespace deform {
+
+std::vector<int> planar_job_frames(const Job& job) {
+  make_planar_method(job);  // its fields are read (and typos refused) even when only frames are listed
+  std::vector<int> frames;
+  for (int f = job.planar.keys.front().frame; f <= job.planar.keys.back().frame; ++f) frames.push_back(f);
+  return frames;
+}
+
+std::pair<int, int> planar_frame_span(const Job& job) { return {job.planar.keys.front().frame, job.planar.keys.back().frame}; }
+
+std::vector<std::string> planar_input_files(const Job& job) {
+  std::vector<std::string> files;
+  for (const std::string& f : {job.planar.image, job.planar.mesh, job.planar.cage_obj})
+    if (!f.empty()) files.push_back(f);
+  return files;
+}
+
+bool planar_has_anchors_stage(const Job&) { return false; }
+
+void export_planar_coords(const Job& job, StageCache&, const ExportRequest& request) {
+  const PlanarInputs in = load_planar_inputs(job);
+  const int count = in.method->function_count();
+  const int function = request.function;
+  if (function < 0 || function >= count)
+    throw JobError(job.file, "", "--function " + std::to_string(function) + ": the job has " + std::to_string(count) +
+                                     " " + in.method->function_noun() + " (0.." + std::to_string(count - 1) + ")");
+  const auto& z = in.cage.z;
+  const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
+  const double step = std::max(x1 - x0, y1 - y0) / request.resolution;
+  const int w = std::max(1, static_cast<int>(std::ceil((x1 - x0) / step))), h = std::max(1, static_cast<int>(std::ceil((y1 - y0) / step)));
+  const std::complex<double> origin(x0 + 0.5 * step, y0 + 0.5 * step);
+  const CoordinateField field = in.method->coordinate_field(function, origin, step, w, h);
+  std::vector<std::complex<double>> values(field.value.data(), field.value.data() + field.value.size());
+  std::vector<unsigned char> mask(static_cast<size_t>(field.valid.size()));
+  for (Eigen::Index i = 0; i < field.valid.size(); ++i) mask[static_cast<size_t>(i)] = field.valid[i] ? 1 : 0;
+  write_complex_field_exr(request.path, w, h, values, mask);
+}
+
+nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings) {
+  const PlanarInputs in = load_planar_inputs(job);
+  nlohmann::json r;
+  r["cage_vertices"] = in.cage.z.size();
+  r["cage_was_clockwise"] = in.cage.was_clockwise;
+  if (in.cage.was_clockwise) warnings.push_back("the cage is clockwise; it is used reversed (counter-clockwise)");
+  if (in.image) r["image_size"] = {in.image->width, in.image->height};
+  r["output_size"] = {in.out_width, in.out_height};
+  return r;
+}
+
+}  // namespace deform

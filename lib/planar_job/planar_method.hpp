@@ -1,0 +1,126 @@
+#pragma once
+// A planar method as one unit (thesis chapters 3 and 4): its job fields, its key type and the key
+// interpolation, its checks against the cage, its precompute into cacheable matrices (with its share
+// of the cache key) and its per-frame map from a key to coefficients. The planar pipeline maps the
+// shape points z by w = K c, with K (m by s) precomputed once and c (s) per frame, and drives every
+// method through this interface without knowing which it holds; planar_methods.cpp is the registry
+// (one line per method), the way OpenImageIO drives its format plugins by name.
+#include <Eigen/Core>
+#include <complex>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/blob.hpp"
+#include "core/content_hash.hpp"
+#include "job/job.hpp"
+#include "job/json_reader.hpp"
+#include "planar/cage.hpp"
+#include "planar/coordinate_field.hpp"
+
+namespace deform {
+
+/// The fields of a planar job left to its method: the job object with the common fields already
+/// taken, and each key object with its "frame" taken. A unit reads its own fields from `top` and the
+/// content of key i from `keys[i]`; make_planar_method then refuses every field nobody read.
+struct PlanarMethodFields {
+  const Job* job = nullptr;
+  JsonObject top;
+  std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order
+  std::vector<int> frames;       ///< the keys' frames, increasing
+};
+
+class PlanarMethod {
+ public:
+  virtual ~PlanarMethod() = default;
+
+  /// Checks that need the loaded (oriented) cage, and preparation of the keys against it: target
+  /// cages oriented like the cage, control points inside it, singular vertices in range. Called once,
+  /// before any of the functions below.
+  /// @param cage  the job's cage, n vertices, counter-clockwise
+  /// @throws JobError naming the job file and the field
+  virtual void bind(const Cage& cage) = 0;
+
+  /// Columns s of the coordinate matrix K, for its memory estimate before the precompute.
+  virtual double coordinate_columns() const = 0;
+
+  /// Adds to `key` every parameter the precompute depends on beyond what the pipeline hashes (the
+  /// cage, the shape, the precision): the method's name, its parameters, its control points.
+  virtual void hash(ContentHash& key) const = 0;
+
+  /// The precompute, cached: whatever the frames need besides K (the method's matrices, the
+  /// derivative coordinates of a sample of the points for the |f'| figures).
+  /// @param points  m shape points inside the cage or on it
+  /// @param cached  receives the method's own matrices (any names but "points", "F", "K")
+  virtual void precompute(const Eigen::VectorXcd& points, Blob& cached) const = 0;
+
+  /// K's rows at `points`, after load(): the shape maps to K c. The pipeline evaluates K with it,
+  /// whole (then cached), or a block of points at a time when K would pass --max-memory; a row may
+  /// depend on its point alone, so that both give the same bytes (tests/pipeline/test_planar_blocks).
+  /// Thread-safe.
+  /// @param points  b points inside the cage or on it
+  /// @return        b by s
+  virtual Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const = 0;
+
+  /// Why a cached precompute does not fit this method and job, or "" if it does (a valid checksum says
+  /// nothing of sizes: a wrong-sized entry crashed a run, another gave wrong frames). The pipeline has
+  /// checked "points" (m by 1), "F" and that "K" has m rows; the unit checks K's columns and its own
+  /// matrices (type, shape, finite), so that a misfit is recomputed, never used.
+  /// @param cached     the loaded entry
+  /// @param points     m, the rows of K
+  /// @param k_columns  the columns of K
+  virtual std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const = 0;
+
+  /// Take the method's matrices back from the (possibly cached) precompute, before the frames and
+  /// before coordinates().
+  /// @param cached   what precompute put, possibly read back from the stage cache
+  /// @param summary  receives the method's precompute figures for the report (refinement, residual)
+  virtual void load(const Blob& cached, nlohmann::json& summary) = 0;
+
+  /// The frame's coefficients: the key value at `frame` (interpolated the method's way), mapped to c.
+  /// Thread-safe (frames run in parallel).
+  /// @param frame    any frame; keys hold their value before the first and after the last key
+  /// @param quality  receives the method's figures of the frame (fit to the target, |g'| range, ...)
+  /// @return         s coefficients, finite
+  /// @throws JobError for a key the method cannot map (named by its JSON path)
+  virtual Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const = 0;
+
+  /// `deform export coords`: how many coordinate functions the method has, and what they stand for
+  /// (e.g. "cage vertices", "control points").
+  virtual int function_count() const = 0;
+  virtual std::string function_noun() const = 0;
+
+  /// Coordinate function j on a grid: point (x, y) = origin + step * (x, y), x < width, y < height.
+  /// @return  values, with valid = inside the cage or on it
+  virtual CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int width,
+                                           int height) const = 0;
+};
+
+/// Keyframe interpolation of a vector-valued key: linear between keys, held before the first and
+/// after the last. Positions (target cages, control targets) and angles (theta, unwrapped: a key of
+/// 1080 degrees passes through three full turns) alike.
+/// @param frames  k increasing key frames
+/// @param values  k values of one length
+template <class Vector>
+Vector interpolate_keys(const std::vector<int>& frames, const std::vector<Vector>& values, int frame) {
+  if (frame <= frames.front()) return values.front();
+  if (frame >= frames.back()) return values.back();
+  size_t i = 1;
+  while (frames[i] < frame) ++i;
+  const double t = double(frame - frames[i - 1]) / double(frames[i] - frames[i - 1]);
+  return (1 - t) * values[i - 1] + t * values[i];
+}
+
+/// A coordinate function evaluated at the grid points inside the cage (for methods whose functions
+/// are no Cauchy-Green combination): point (x, y) = origin + step * (x, y), row-major.
+/// @param values  m inside points -> m values of the function
+CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, double step, int width, int height,
+                              const std::function<Eigen::VectorXcd(const Eigen::VectorXcd&)>& values);
+
+/// A list of points [[x, y], ...] of a job field.
+/// @throws JobError at the field for fewer than `min_count` points or a malformed point
+Eigen::VectorXcd read_points(const JsonValue& v, size_t min_count);
+
+}  // namespace deform

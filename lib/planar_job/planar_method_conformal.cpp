@@ -1,0 +1,364 @@
+// `"method": "conformal"` (thesis chapter 4): a conformal map by angle prescription. Keys prescribe the
+// boundary's change of direction theta at the singular vertices, by rotational handles (4.7.1) or by a
+// target cage with optional per-edge tension (4.7.2); keys blend theta linearly per frame, unwrapped
+// (4.3.3), so every frame is conformal (f' = exp(g) never vanishes) and a handle turned by 1080 degrees
+// passes through three full turns. The three global degrees of freedom are fixed by an anchor point or
+// by a scale and translation fit to the (interpolated) target cage, or to the source cage for handles.
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "conformal/angle_prescription.hpp"
+#include "conformal/conformal_map.hpp"
+#include "conformal/generalized_cauchy.hpp"
+#include "core/error.hpp"
+#include "planar_job/planar_conformal_cache.hpp"
+#include "planar_job/planar_conformal_options.hpp"
+#include "planar_job/planar_keys.hpp"
+#include "planar_job/planar_method.hpp"
+#include "planar/quality.hpp"
+
+namespace deform {
+namespace {
+
+constexpr Eigen::Index kDerivativeSamples = 20000;
+constexpr double kDegree = M_PI / 180;
+
+/// A key's handles as given: input vertex indices, angles in degrees.
+struct HandleKey {
+  std::vector<int> vertex;
+  std::vector<double> rotate, open;
+  std::vector<std::string> paths;  ///< per handle, "/keys/k/handles/j"
+};
+
+class ConformalMethod : public PlanarMethod {
+ public:
+  explicit ConformalMethod(PlanarMethodFields& f) : file_(f.job->file), opt_(read_refine_options(f)) {
+    frames_ = f.frames;
+    if (auto s = f.top.find("singular")) {
+      singular_path_ = s->path();
+      for (const JsonValue& e : s->elements()) singular_given_.push_back(e.as_int());
+      if (singular_given_.empty()) s->fail("expected at least one singular vertex");
+    }
+    if (auto a = f.top.find("anchor")) {
+      JsonObject ao(*a);
+      const auto p = ao.get("point").as_numbers(2);
+      anchor_point_ = std::complex<double>(p[0], p[1]);
+      anchor_target_ = *anchor_point_;
+      if (auto t = ao.find("target")) {
+        const auto q = t->as_numbers(2);
+        anchor_target_ = {q[0], q[1]};
+      }
+      anchor_scale_ = ao.get_number("scale", 1.0);
+      if (!(anchor_scale_ > 0)) ao.get("scale").fail("expected a scale > 0 (|f'| at the anchor point)");
+      ao.finish();
+    }
+    // All keys of one kind: target cages, or rotational handles.
+    by_cage_ = !f.keys.empty() && f.keys.front().has("cage");
+    for (size_t k = 0; k < f.keys.size(); ++k) {
+      JsonObject& ko = f.keys[k];
+      if (by_cage_ != ko.has("cage") || by_cage_ == ko.has("handles"))
+        ko.value().fail(by_cage_ ? "expected a target \"cage\" like the first key (keys are all cages or all handles)"
+                                 : "expected \"handles\" like the first key (keys are all cages or all handles)");
+    }
+    if (by_cage_) {
+      cage_keys_ = read_cage_keys(f);
+      for (JsonObject& ko : f.keys) {
+        std::vector<double> t;
+        std::string path = ko.value().path() + "/tension";
+        if (auto tv = ko.find("tension")) {
+          for (const JsonValue& e : tv->elements()) {
+            if (e.raw().is_null()) {
+              t.push_back(INFINITY);  // straight
+              continue;
+            }
+            const double x = e.as_number();
+            if (x < 0) e.fail("expected a tension >= 0 (or null: a straight edge)");
+            t.push_back(x);
+          }
+        }
+        tension_given_.push_back(t);
+        tension_paths_.push_back(path);
+      }
+    } else {
+      if (singular_given_.empty())
+        f.top.get("singular").fail("rotational handles need the singular vertices they turn");
+      for (JsonObject& ko : f.keys) {
+        HandleKey hk;
+        const JsonValue hv = ko.get("handles");
+        for (const JsonValue& e : hv.elements()) {
+          JsonObject ho(e);
+          hk.vertex.push_back(ho.get("vertex").as_int());
+          hk.rotate.push_back(ho.get_number("rotate", 0));
+          hk.open.push_back(ho.get_number("open", 0));
+          hk.paths.push_back(e.path());
+          ho.finish();
+        }
+        if (hk.vertex.size() > singular_given_.size())
+          hv.fail("has " + std::to_string(hk.vertex.size()) + " handles (two angles each); there are " +
+                  std::to_string(singular_given_.size()) + " singular vertices");
+        handle_keys_.push_back(std::move(hk));
+      }
+    }
+  }
+
+  void bind(const Cage& cage) override {
+    cage_ = cage;
+    const int n = static_cast<int>(cage.z.size());
+    // Singular vertices: given in input order, used in cage order; a target cage makes every vertex
+    // singular unless the job lists them.
+    std::set<int> seen;
+    std::vector<int> sing;
+    for (size_t i = 0; i < singular_given_.size(); ++i) {
+      const int v = singular_given_[i];
+      const std::string at = singular_path_ + "/" + std::to_string(i);
+      if (v < 0 || v >= n)
+        throw JobError(file_, at, "vertex " + std::to_string(v) + " is out of range: the cage has " + std::to_string(n) +
+                                      " vertices (0.." + std::to_string(n - 1) + ")");
+      if (!seen.insert(v).second) throw JobError(file_, at, "vertex " + std::to_string(v) + " is listed twice");
+      sing.push_back(cage_index(cage, v));
+    }
+    if (sing.empty())
+      for (int v = 0; v < n; ++v) sing.push_back(v);
+    std::sort(sing.begin(), sing.end());
+    singular_ = Eigen::Map<Eigen::VectorXi>(sing.data(), static_cast<Eigen::Index>(sing.size()));
+    if (anchor_point_ && !strictly_inside(cage, *anchor_point_)) {
+      std::ostringstream m;
+      m << "(" << anchor_point_->real() << ", " << anchor_point_->imag() << ") is not inside the cage";
+      throw JobError(file_, "/anchor/point", m.str());
+    }
+    theta_.clear();
+    if (by_cage_) {
+      bind_cage_keys(cage_keys_, cage, file_);
+      for (size_t k = 0; k < cage_keys_.target.size(); ++k) {
+        const std::vector<double>& tg = tension_given_[k];
+        Eigen::VectorXd tension;  // empty: all straight
+        if (!tg.empty()) {
+          if (static_cast<int>(tg.size()) != n)
+            throw JobError(file_, tension_paths_[k], "has " + std::to_string(tg.size()) + " tensions; the cage has " +
+                                                         std::to_string(n) + " edges");
+          // Input edge e runs input vertices e -> e+1; reversed, it is cage edge n - 2 - e.
+          tension.resize(n);
+          for (int e = 0; e < n; ++e) tension[cage.was_clockwise ? ((2 * n - 2 - e) % n) : e] = tg[static_cast<size_t>(e)];
+        }
+        Eigen::VectorXd th = prescribe([&] {
+          return theta_from_target_cage(cage, singular_, cage_keys_.target[k], tension, "");
+        }, cage_keys_.paths[k] + "/cage");
+        // A cage holds directions, not turns: unwrap against the previous key, so that keys blend
+        // along the shorter way round.
+        if (k > 0) th += (2 * M_PI) * ((theta_[k - 1] - th) / (2 * M_PI)).array().round().matrix();
+        theta_.push_back(th);
+      }
+      grade_changed_corners();
+    } else {
+      for (const HandleKey& hk : handle_keys_) {
+        std::vector<RotationalHandle> handles;
+        std::set<int> named;
+        for (size_t j = 0; j < hk.vertex.size(); ++j) {
+          const int v = hk.vertex[j];
+          if (!seen.count(v))
+            throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " is not singular (see " +
+                                                               singular_path_ + ")");
+          if (!named.insert(v).second)
+            throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " has two handles in one key");
+          handles.push_back({cage_index(cage, v), hk.rotate[j] * kDegree, hk.open[j] * kDegree});
+        }
+        // Degrees are absolute and unwrapped: 1080 is three full turns, never reduced modulo 360.
+        theta_.push_back(prescribe([&] { return theta_from_handles(cage, singular_, handles, ""); },
+                                   hk.paths.empty() ? "/keys" : hk.paths.front()));
+      }
+    }
+    // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
+    opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
+  }
+
+  double coordinate_columns() const override {
+    return max_functions(opt_, static_cast<int>(cage_.z.size()), static_cast<int>(singular_.size()));
+  }
+  void hash(ContentHash& key) const override {
+    key.add(std::string_view("conformal"));
+    key.add(singular_.data(), sizeof(int) * singular_.size());
+    key.add(static_cast<int64_t>(anchor_point_.has_value()));
+    if (anchor_point_) {
+      key.add(anchor_point_->real());
+      key.add(anchor_point_->imag());
+    }
+    hash_refine_options(opt_, key);
+  }
+
+  void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
+    // The coordinates at the points come from coordinates() (pre.coords stays empty).
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
+    // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
+    // angle changes), at most kDerivativeSamples points spread evenly.
+    const Eigen::VectorXi off = points_off_vertices(cage_, points);
+    const Eigen::Index stride = std::max<Eigen::Index>(1, (off.size() + kDerivativeSamples - 1) / kDerivativeSamples);
+    Eigen::VectorXcd zo((off.size() + stride - 1) / stride);
+    for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = points[off[i * stride]];
+    cached.put("D1", generalized_cauchy_d1(pre.refined, zo));
+    // Edge directions: f' at 4 samples per piece (not the fit's own), theta prescribed there, and the
+    // original edge each sample lies on; only samples in the middle 90% of their edge. Within the end
+    // 5%, at a corner the map flattens, f' vanishes like a power of the distance and its direction is
+    // that of the discretisation's error, not of theta (bar to triangle: f' ~ r^1.43 at the bar's
+    // top-left corner); tests/conformal/test_bar_triangle.cpp checks the positions there.
+    const BoundaryQuadrature all = sample_pieces(pre.refined, 4);
+    std::vector<Eigen::Index> keep;
+    const long n = cage_.z.size();
+    for (Eigen::Index i = 0; i < all.w.size(); ++i) {
+      const int e = pre.refined.edge[all.piece[i]];
+      const double t = std::real((all.w[i] - cage_.z[e]) / (cage_.z[(e + 1) % n] - cage_.z[e]));
+      if (t >= 0.05 && t <= 0.95) keep.push_back(i);
+    }
+    BoundaryQuadrature q;
+    q.w.resize(keep.size());
+    q.weight.resize(keep.size());
+    q.piece.resize(keep.size());
+    q.t.resize(keep.size());
+    for (size_t i = 0; i < keep.size(); ++i) {
+      q.w[i] = all.w[keep[i]];
+      q.weight[i] = all.weight[keep[i]];
+      q.piece[i] = all.piece[keep[i]];
+      q.t[i] = all.t[keep[i]];
+    }
+    cached.put("edge.D1", generalized_cauchy_d1(pre.refined, q.w));
+    cached.put("edge.S", theta_sampling(pre.refined, q));
+    Eigen::MatrixXi edge(q.w.size(), 1);
+    for (Eigen::Index i = 0; i < q.w.size(); ++i) edge(i, 0) = pre.refined.edge[q.piece[i]];
+    cached.put("edge.index", edge);
+    put_conformal_precompute(cached, "conformal.", pre);
+  }
+  Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
+    return generalized_cauchy(pre_.refined, points);
+  }
+  std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
+    if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("D1", -1, k_columns); !m.empty()) return m;
+    if (cached.rows("D1") > points) return "entry 'D1' has more rows than there are points";
+    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("edge.D1", -1, k_columns); !m.empty()) return m;
+    if (std::string m = cached.mismatch<Eigen::MatrixXd>("edge.S", -1, -1); !m.empty()) return m;
+    if (std::string m = cached.mismatch<Eigen::MatrixXi>("edge.index", cached.rows("edge.D1"), -1); !m.empty()) return m;
+    const Eigen::MatrixXi e = cached.get_i("edge.index");
+    if (e.size() > 0 && (e.minCoeff() < 0 || e.maxCoeff() >= static_cast<int64_t>(cage_.z.size()))) return "entry 'edge.index' names an edge the cage does not have";
+    if (std::string m = conformal_precompute_mismatch(cached, "conformal.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
+    // K's columns are the refined cage's functions
+    if (k_columns != 2 * cached.rows("conformal.refined.z") + cached.rows("conformal.refined.singular")) return "K has " + std::to_string(k_columns) + " columns for the refined cage's functions";
+    return "";
+  }
+  void load(const Blob& cached, nlohmann::json& summary) override {
+    pre_ = get_conformal_precompute(cached, "conformal.");
+    D1_ = cached.get_cd("D1");
+    edge_D1_ = cached.get_cd("edge.D1");
+    edge_S_ = cached.get_d("edge.S");
+    edge_index_ = cached.get_i("edge.index").col(0);
+    summary["refinement"] = refinement_json(pre_.report);
+    summary["singular"] = std::vector<int>(singular_.data(), singular_.data() + singular_.size());
+    summary["placement"] = anchor_point_ ? "anchor" : by_cage_ ? "fit to the target cage" : "fit to the source cage";
+  }
+
+  Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
+    const Eigen::VectorXd theta = interpolate_keys(frames_, theta_, frame);
+    Placement pl;
+    if (anchor_point_) {
+      pl.mode = Placement::Mode::anchor;
+      pl.target = anchor_target_;
+      pl.scale = anchor_scale_;
+    } else {
+      pl.mode = Placement::Mode::fit_cage;
+      pl.cage = by_cage_ ? interpolate_keys(cage_keys_.frames, cage_keys_.target, frame) : cage_.z;
+    }
+    double residual = 0;
+    const Eigen::VectorXcd c = conformal_coefficients(pre_, theta, pl, &residual);
+    quality["antiderivative_residual"] = residual;
+    if (D1_.rows() > 0) {
+      const Eigen::ArrayXd d = (D1_ * c).array().abs();
+      quality["min_abs_derivative"] = d.minCoeff();
+      quality["max_abs_derivative"] = d.maxCoeff();
+    }
+    // The mapped boundary's direction against the prescribed one, per original edge, in degrees: where
+    // both ends of an edge are singular and theta is constant along it (a straight target edge), this
+    // is the deviation of the image edge from a straight line with the prescribed direction.
+    const Eigen::VectorXcd fp = edge_D1_ * c;
+    const Eigen::VectorXd prescribed = edge_S_ * theta;
+    std::vector<double> per_edge(static_cast<size_t>(cage_.z.size()), 0.0);
+    for (Eigen::Index i = 0; i < fp.size(); ++i) {
+      const double dev = std::abs(std::remainder(std::arg(fp[i]) - prescribed[i], 2 * M_PI)) / kDegree;
+      double& e = per_edge[static_cast<size_t>(edge_index_[i])];
+      e = std::max(e, dev);
+    }
+    quality["edge_direction_error_deg"] = per_edge;
+    quality["edge_direction_error_deg_max"] = *std::max_element(per_edge.begin(), per_edge.end());
+    if (by_cage_) {  // the mapped cage vertices against the target
+      const Eigen::VectorXcd target = interpolate_keys(cage_keys_.frames, cage_keys_.target, frame);
+      const Eigen::ArrayXd d = (pre_.vertex_coords * c - target).array().abs();
+      quality["vertex_error_mean"] = d.mean();
+      quality["vertex_error_max"] = d.maxCoeff();
+    }
+    return c;
+  }
+
+  int function_count() const override {
+    return build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_).refined.functions;
+  }
+  std::string function_noun() const override { return "generalized Cauchy coordinates"; }
+  CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int w, int h) const override {
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
+    if (j >= pre.refined.functions)
+      throw JobError(file_, "", "--function " + std::to_string(j) + ": the refined cage has " +
+                                    std::to_string(pre.refined.functions) + " functions");
+    return field_on_grid(cage_, origin, step, w, h, [&](const Eigen::VectorXcd& pts) {
+      return Eigen::VectorXcd(generalized_cauchy(pre.refined, pts).col(j));
+    });
+  }
+
+ private:
+  // Graded refinement toward the corners whose angle some key changes (changed_corners): a target
+  // cage makes every vertex singular, and grading toward all of them multiplies s (34 vertices x 2 x
+  // 8 levels on the bar-to-triangle cage: s = 1402 and 24 s of precompute) where five need it.
+  void grade_changed_corners() {
+    if (opt_.mode == RefineOptions::Mode::uniform || !opt_.corners.empty()) return;
+    opt_.corners = changed_corners(cage_, singular_, theta_);
+  }
+
+  // Angle prescription errors of 9b's library name no field: name the key.
+  template <class F>
+  Eigen::VectorXd prescribe(F&& f, const std::string& at) const {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      throw JobError(file_, at, e.what());
+    }
+  }
+
+  std::string file_;
+  RefineOptions opt_;
+  std::vector<int> frames_;
+  std::vector<int> singular_given_;
+  std::string singular_path_ = "/singular";
+  std::optional<std::complex<double>> anchor_point_;
+  std::complex<double> anchor_target_;
+  double anchor_scale_ = 1;
+  bool by_cage_ = true;
+  CageKeys cage_keys_;
+  std::vector<std::vector<double>> tension_given_;
+  std::vector<std::string> tension_paths_;
+  std::vector<HandleKey> handle_keys_;
+  // bound
+  Cage cage_;
+  Eigen::VectorXi singular_;
+  std::vector<Eigen::VectorXd> theta_;  ///< per key, 2p unwrapped radians
+  // loaded
+  ConformalPrecompute pre_;
+  Eigen::MatrixXcd D1_, edge_D1_;
+  Eigen::MatrixXd edge_S_;
+  Eigen::VectorXi edge_index_;
+};
+
+}  // namespace
+
+std::unique_ptr<PlanarMethod> make_conformal_method(PlanarMethodFields& fields) {
+  return std::make_unique<ConformalMethod>(fields);
+}
+
+}  // namespace deform

@@ -1,0 +1,53 @@
+// Frames, inputs, stages and exports of a skeletal job (skeletal_kind.hpp).
+#include "skeletal_job/skeletal_kind.hpp"
+
+#include "core/error.hpp"
+#include "mesh/dmat_io.hpp"
+#include "skeletal_job/skeletal_inputs.hpp"
+#include "skeletal_job/skeletal_methods.hpp"
+#include "skeletal_job/skeletal_precompute.hpp"
+#include "skinning/skeleton.hpp"
+
+namespace deform {
+
+std::vector<int> skeletal_job_frames(const Job& job) {
+  make_skeletal_method(job);  // its fields are read (and typos refused) even when only frames are listed
+  const Skeleton skeleton = load_skeleton(job);
+  const Eigen::MatrixXd rows = job.skeletal.pose_dmat.empty() ? Eigen::MatrixXd() : read_dmat(job.skeletal.pose_dmat);
+  return skeletal_frames(job, skeleton, rows);
+}
+
+std::pair<int, int> skeletal_frame_span(const Job& job) {
+  const SkeletalJob& s = job.skeletal;
+  if (s.pose_dmat.empty()) return {s.keys.front().frame, s.keys.back().frame};
+  const Skeleton skeleton = load_skeleton(job);
+  const int count = s.pose_ramp > 0 ? s.pose_ramp : pose_frame_count(read_dmat(s.pose_dmat), skeleton.bone_count(), s.pose_dmat);
+  return {s.first_frame, s.first_frame + count - 1};
+}
+
+std::vector<std::string> skeletal_input_files(const Job& job) {
+  const SkeletalJob& s = job.skeletal;
+  std::vector<std::string> files;
+  for (const std::string& f : {s.rest, s.skeleton, s.handles, s.pose_dmat})
+    if (!f.empty()) files.push_back(f);
+  for (const std::string& f : make_skeletal_method(job)->input_files()) files.push_back(f);
+  return files;
+}
+
+bool skeletal_has_anchors_stage(const Job& job) { return make_skeletal_method(job)->has_anchors_stage(); }
+
+void export_skeletal_weights(const Job& job, StageCache& cache, const ExportRequest& request) {
+  write_dmat(request.path, skeletal_precompute(job, cache).fields->W);
+}
+
+void export_skeletal_anchors(const Job& job, StageCache& cache, const ExportRequest& request) {
+  const auto method = make_skeletal_method(job);
+  if (!method->has_anchors_stage())
+    throw JobError(job.file, "/method", "export anchors: method '" + job.skeletal.method +
+                                            "' has no anchors stage (anchors hold the examples of a method that "
+                                            "blends them, thesis 2.4)");
+  const SkeletalPrecompute pre = skeletal_precompute(job, cache);
+  method->export_anchors(pre, cache, request.path);
+}
+
+}  // namespace deform

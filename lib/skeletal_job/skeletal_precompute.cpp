@@ -1,0 +1,71 @@
+// The skeletal precompute stage shared by every method (skeletal_precompute.hpp).
+#include "skeletal_job/skeletal_precompute.hpp"
+
+#include <chrono>
+
+#include "core/log.hpp"
+#include "core/stopwatch.hpp"
+#include "mesh/cotangent_laplacian.hpp"
+#include "skeletal_job/skeletal_rig_checks.hpp"
+
+namespace deform {
+namespace {
+
+InfluenceFields fields_from_cache(const Eigen::Map<const Eigen::MatrixXd>& W, const Eigen::VectorXi& handles, int bones) {
+  InfluenceFields f;
+  f.W = W;
+  for (int b = 0; b < bones; ++b)
+    if (!(handles.array() == b).any()) f.bones_without_handle.push_back(b);
+  f.min_value = W.size() ? W.minCoeff() : 0;
+  f.max_value = W.size() ? W.maxCoeff() : 0;
+  return f;
+}
+
+/// The harmonic fields (eq. 2.1) from the stage cache, or solved and stored. They depend on the
+/// mesh, the handles and the bone count only (content, not file names). A loaded entry must hold one
+/// finite weight per vertex and bone (a wrong-sized W was refused as bad input, an infinite one gave
+/// NaN frames): anything else is recomputed.
+std::shared_ptr<const InfluenceFields> cached_fields(const SkeletalPrecompute& pre, StageCache& cache) {
+  const int bones = pre.in.skeleton.bone_count();
+  ContentHash key;
+  key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
+  key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
+  key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
+  key.add(static_cast<int64_t>(bones));
+  std::shared_ptr<const InfluenceFields> solved;
+  const Blob blob = cache.get_or_compute(
+      kSkeletalFieldsStage, key,
+      [&] {
+        solved = std::make_shared<const InfluenceFields>(influence_fields(
+            pre.in.rest, cotangent_laplacian(pre.in.rest, pre.source), pre.in.handles, bones, pre.source));
+        Blob b;
+        b.put("W", solved->W);
+        return b;
+      },
+      [&](const Blob& b) { return b.mismatch<Eigen::MatrixXd>("W", pre.in.rest.V.rows(), bones); });
+  if (solved) return solved;
+  // One copy, from the mapped entry into the fields that every rig then shares.
+  return std::make_shared<const InfluenceFields>(fields_from_cache(blob.view<Eigen::MatrixXd>("W"), pre.in.handles, bones));
+}
+
+}  // namespace
+
+SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
+  SkeletalPrecompute pre;
+  pre.in = load_skeletal_inputs(job);
+  // The checks validate shares: root bone in range with a handle, every component reached and pinned.
+  pre.root_bone = check_skeletal_rig(job, pre.in);
+  const SkeletalJob& s = job.skeletal;
+  const auto t0 = std::chrono::steady_clock::now();
+  // Progress lines while the rig is built (fields on a cache miss, the factorization always).
+  const Heartbeat alive("skeletal precompute, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
+  pre.options.cutoff = s.cutoff;
+  pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
+  pre.options.root_bone = s.root;
+  pre.source = s.handles.empty() ? job.file : s.handles;
+  pre.fields = cached_fields(pre, cache);
+  pre.precompute_ms = ms_since(t0);
+  return pre;
+}
+
+}  // namespace deform

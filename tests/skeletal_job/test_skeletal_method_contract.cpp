@@ -1,0 +1,71 @@
+// The skeletal method registry: every registered method keeps the contract of a unit
+// (support/skeletal_contract.hpp) on the smallest example job of configs/ that uses it, an unknown
+// name is refused at /method with the registry's names, and each method builds only the system it
+// declares (the blend baselines no Poisson factor).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "skeletal_job/skeletal_methods.hpp"
+#include "skeletal_job/skeletal_pipeline.hpp"
+#include "support/method_configs.hpp"
+#include "support/skeletal_contract.hpp"
+
+using namespace deform;
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+fs::path scratch_cache(const std::string& name) {
+  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("skeletal-contract-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("every registered skeletal method ships an example job and keeps the unit's contract on it") {
+  const std::vector<std::string> names = skeletal_method_names();
+  REQUIRE(!names.empty());
+  for (const std::string& name : names) {
+    DYNAMIC_SECTION(name) {
+      const std::string config = deform_test::smallest_method_config("skeletal", name);
+      INFO("configs/ has no skeletal job with \"method\": \"" << name << "\"; every method ships one");
+      REQUIRE(!config.empty());
+      INFO(config);
+      deform_test::check_skeletal_contract(read_json(config), config, scratch_cache(name).string());
+    }
+  }
+}
+
+TEST_CASE("an unknown skeletal method is refused at /method, naming every registered one") {
+  const std::string config = deform_test::smallest_method_config("skeletal", skeletal_method_names().front());
+  nlohmann::json j = read_json(config);
+  j["method"] = "no-such-method";
+  const Job job = parse_job(j.dump(), "job.json", fs::path(config).parent_path().string());
+  std::string list;
+  for (const std::string& n : skeletal_method_names()) list += (list.empty() ? "" : ", ") + n;
+  CHECK_THROWS_AS(make_skeletal_method(job), JobError);
+  CHECK_THROWS_WITH(make_skeletal_method(job), Catch::Contains("job.json: /method: 'no-such-method' is not one of: " + list));
+}
+
+TEST_CASE("a method builds the system it declares: only a Poisson-stitch method has a Poisson factor") {
+  for (const std::string& name : skeletal_method_names()) {
+    INFO(name);
+    const std::string config = deform_test::smallest_method_config("skeletal", name);
+    REQUIRE(!config.empty());
+    const Job job = load_job(config);
+    StageCache cache("");
+    const PreparedJob p = prepare_skeletal(job, cache, Stage::kPrecompute);
+    const bool stitch = make_skeletal_method(job)->system() == SkeletalSystem::kPoissonStitch;
+    CHECK(p.summary.contains("factor_nonzeros") == stitch);
+    CHECK(p.summary["method"] == name);
+  }
+}
