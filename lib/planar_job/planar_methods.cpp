@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/method_registry.hpp"
+#include "job/method_fields.hpp"
 
 namespace deform {
 
@@ -40,9 +41,7 @@ void register_planar_method(const char* name, PlanarMethodMaker make) { registry
 
 std::unique_ptr<PlanarMethod> make_planar_method(const Job& job) {
   const PlanarJob& p = job.planar;
-  if (!p.json) throw InternalError("make_planar_method", "called on a job that is not a parsed planar job");
-  PlanarMethodFields f{&job, JsonObject(JsonValue(*p.json, job.file, "")), {}, {}};
-  for (const std::string& name : p.common_fields) f.top.find(name);  // read by the job parser
+  PlanarMethodFields f{&job, method_fields(p.json, job.file, p.common_fields, "make_planar_method"), {}, {}};
   const JsonValue keys = f.top.get("keys");
   for (const JsonValue& e : keys.elements()) {
     f.keys.emplace_back(e);

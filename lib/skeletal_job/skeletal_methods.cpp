@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/method_registry.hpp"
+#include "job/method_fields.hpp"
 
 namespace deform {
 
@@ -32,9 +33,7 @@ void register_skeletal_method(const char* name, SkeletalMethodMaker make) { regi
 
 std::unique_ptr<SkeletalMethod> make_skeletal_method(const Job& job) {
   const SkeletalJob& s = job.skeletal;
-  if (!s.json) throw InternalError("make_skeletal_method", "called on a job that is not a parsed skeletal job");
-  SkeletalMethodFields f{&job, JsonObject(JsonValue(*s.json, job.file, ""))};
-  for (const std::string& name : s.common_fields) f.top.find(name);  // read by the job parser
+  SkeletalMethodFields f{&job, method_fields(s.json, job.file, s.common_fields, "make_skeletal_method")};
   const auto* entry = registry().find(s.method);
   if (!entry) f.top.get("method").fail("'" + s.method + "' is not one of: " + registry().name_list());
   std::unique_ptr<SkeletalMethod> method = entry->make(f);

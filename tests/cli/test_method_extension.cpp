@@ -79,7 +79,11 @@ TEST_CASE("a skeletal method added by one unit and one registry line runs throug
   CHECK(plan.tasks[1].depends_on == std::vector<std::string>{"precompute"});
   CHECK(plan.tasks[3].kind == "merge");
 
-  deform_test::check_skeletal_contract(rest_job(), file, (dir / "contract-cache").string());
+  // The generic contract of every registered method, on the method at offset 0 (the identity pose
+  // must then return the rest mesh).
+  json at_rest = rest_job();
+  at_rest.erase("offset");
+  deform_test::check_skeletal_contract(at_rest, file, (dir / "contract-cache").string());
 
   CHECK_THROWS_AS(register_skeletal_method("rest", deform_test::make_rest_method), InternalError);
 }

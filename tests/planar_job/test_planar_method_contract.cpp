@@ -14,12 +14,6 @@
 using namespace deform;
 namespace fs = std::filesystem;
 
-namespace {
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-}  // namespace
 
 TEST_CASE("every registered planar method ships an example job and keeps the unit's contract on it") {
   const std::vector<std::string> names = planar_method_names();
@@ -30,14 +24,14 @@ TEST_CASE("every registered planar method ships an example job and keeps the uni
       INFO("configs/ has no planar job with \"method\": \"" << name << "\"; every method ships one");
       REQUIRE(!config.empty());
       INFO(config);
-      deform_test::check_planar_contract(read_json(config), config);
+      deform_test::check_planar_contract(deform_test::read_json_file(config), config);
     }
   }
 }
 
 TEST_CASE("an unknown planar method is refused at /method, naming every registered one") {
   const std::string config = deform_test::smallest_method_config("planar", planar_method_names().front());
-  nlohmann::json j = read_json(config);
+  nlohmann::json j = deform_test::read_json_file(config);
   j["method"] = "no-such-method";
   const Job job = parse_job(j.dump(), "job.json", fs::path(config).parent_path().string());
   std::string list;

@@ -18,10 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
 
 fs::path scratch_cache(const std::string& name) {
   const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("skeletal-contract-" + name);
@@ -40,14 +36,14 @@ TEST_CASE("every registered skeletal method ships an example job and keeps the u
       INFO("configs/ has no skeletal job with \"method\": \"" << name << "\"; every method ships one");
       REQUIRE(!config.empty());
       INFO(config);
-      deform_test::check_skeletal_contract(read_json(config), config, scratch_cache(name).string());
+      deform_test::check_skeletal_contract(deform_test::read_json_file(config), config, scratch_cache(name).string());
     }
   }
 }
 
 TEST_CASE("an unknown skeletal method is refused at /method, naming every registered one") {
   const std::string config = deform_test::smallest_method_config("skeletal", skeletal_method_names().front());
-  nlohmann::json j = read_json(config);
+  nlohmann::json j = deform_test::read_json_file(config);
   j["method"] = "no-such-method";
   const Job job = parse_job(j.dump(), "job.json", fs::path(config).parent_path().string());
   std::string list;

@@ -9,6 +9,12 @@
 
 namespace deform_test {
 
+/// A JSON file, parsed.
+inline nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
 /// The config in configs/ of `kind` and `method` whose main input (rest mesh, image, mesh) is the
 /// smallest file; "" if no config uses the method. A config whose input is missing counts as the
 /// largest, so that it is chosen only when it is the method's one config (its load then names the
