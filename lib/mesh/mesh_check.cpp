@@ -4,28 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
 #include "core/error.hpp"
+#include "mesh/bounding_box.hpp"
+#include "mesh/union_find.hpp"
 
 namespace deform {
 
 namespace {
-
-/// Union-find with path halving; the structure behind the component and loop counts.
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 std::string face_str(const Eigen::MatrixXi& F, long f) {
   return "(" + std::to_string(F(f, 0)) + " " + std::to_string(F(f, 1)) + " " + std::to_string(F(f, 2)) + ")";
@@ -37,73 +23,61 @@ std::string num(double v) {
   return buf;
 }
 
-double bbox_diagonal(const Eigen::MatrixXd& V) {
-  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY), hi = -lo;
-  bool any = false;
-  for (Eigen::Index i = 0; i < V.rows(); ++i) {
-    const Eigen::RowVector3d p = V.row(i);
-    if (!p.allFinite()) continue;
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-    any = true;
-  }
-  return any ? (hi - lo).norm() : 0.0;
-}
-
 bool repeats_index(const Eigen::MatrixXi& F, long f) {
   return F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2);
 }
 
-}  // namespace
-
-double face_area(const TriMesh& m, long f) {
-  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-  return 0.5 * (b - a).cross(c - a).norm();
+/// Records one reason to refuse: the first 20 as text, every one counted.
+void add_problem(MeshReport& r, const std::string& s) {
+  if (r.problems.size() < 20) r.problems.push_back(s);
+  ++r.problem_count;
 }
 
-MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
+/// V and F must have 3 columns (when they have rows): nothing else can be checked otherwise.
+bool has_three_columns(const TriMesh& m, MeshReport& r) {
+  if (m.V.rows() > 0 && m.V.cols() != 3) {
+    add_problem(r, "vertices must be #V by 3, got " + std::to_string(m.V.cols()) + " columns");
+    return false;
+  }
+  if (m.F.rows() > 0 && m.F.cols() != 3) {
+    add_problem(r, "faces must be #F by 3, got " + std::to_string(m.F.cols()) + " columns");
+    return false;
+  }
+  return true;
+}
+
+/// Index range and finite coordinates; false if a face refers to a vertex that does not exist.
+bool check_indices_and_coordinates(const TriMesh& m, MeshReport& r) {
   const Eigen::MatrixXd& V = m.V;
   const Eigen::MatrixXi& F = m.F;
-  MeshReport r;
-  r.vertices = V.rows();
-  r.faces = F.rows();
-  auto problem = [&](const std::string& s) {
-    if (r.problems.size() < 20) r.problems.push_back(s);
-    ++r.problem_count;
-  };
-  if (V.rows() > 0 && V.cols() != 3) {
-    problem("vertices must be #V by 3, got " + std::to_string(V.cols()) + " columns");
-    return r;
-  }
-  if (F.rows() > 0 && F.cols() != 3) {
-    problem("faces must be #F by 3, got " + std::to_string(F.cols()) + " columns");
-    return r;
-  }
   const long nv = V.rows(), nf = F.rows();
   bool indices_ok = true;
   for (long f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       if (F(f, k) < 0 || F(f, k) >= nv) {
-        problem("face " + std::to_string(f) + " refers to vertex " + std::to_string(F(f, k)) +
-                "; the mesh has " + std::to_string(nv) + " vertices");
+        add_problem(r, "face " + std::to_string(f) + " refers to vertex " + std::to_string(F(f, k)) +
+                           "; the mesh has " + std::to_string(nv) + " vertices");
         indices_ok = false;
       }
   for (long i = 0; i < nv; ++i)
     if (!V.row(i).allFinite())
-      problem("vertex " + std::to_string(i) + " has a non-finite coordinate (" + num(V(i, 0)) + " " +
-              num(V(i, 1)) + " " + num(V(i, 2)) + ")");
-  r.bbox_diagonal = bbox_diagonal(V);
-  if (nf == 0) problem("has no faces");
-  if (!indices_ok) return r;
+      add_problem(r, "vertex " + std::to_string(i) + " has a non-finite coordinate (" + num(V(i, 0)) + " " +
+                         num(V(i, 1)) + " " + num(V(i, 2)) + ")");
+  return indices_ok;
+}
 
-  // Repeated indices and zero area: the faces whose cotangents are infinite.
+/// Repeated indices and zero area: the faces whose cotangents are infinite. Fills the smallest
+/// face; returns #F flags, 0 for a face with a repeated index (left out of the edge checks).
+std::vector<char> check_face_areas(const TriMesh& m, double zero_area_rel, MeshReport& r) {
+  const Eigen::MatrixXi& F = m.F;
+  const long nf = F.rows();
   const double tol = zero_area_rel * r.bbox_diagonal * r.bbox_diagonal;
   std::vector<char> usable(nf, 1);
   r.min_face_area = nf ? INFINITY : 0.0;
   for (long f = 0; f < nf; ++f) {
     if (repeats_index(F, f)) {
       const int v = F(f, 0) == F(f, 1) || F(f, 0) == F(f, 2) ? F(f, 0) : F(f, 1);
-      problem("face " + std::to_string(f) + " repeats vertex " + std::to_string(v) + " " + face_str(F, f));
+      add_problem(r, "face " + std::to_string(f) + " repeats vertex " + std::to_string(v) + " " + face_str(F, f));
       usable[f] = 0;
       r.min_face_area = 0;
       r.smallest_face = f;
@@ -115,16 +89,22 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
       r.smallest_face = f;
     }
     if (a <= tol)  // NaN areas are not degenerate here: the NaN vertex is already reported
-      problem("face " + std::to_string(f) + " " + face_str(F, f) + " has zero area (" + num(a) +
-              " <= " + num(zero_area_rel) + " x bbox diagonal^2 = " + num(tol) + ")");
+      add_problem(r, "face " + std::to_string(f) + " " + face_str(F, f) + " has zero area (" + num(a) +
+                         " <= " + num(zero_area_rel) + " x bbox diagonal^2 = " + num(tol) + ")");
   }
+  return usable;
+}
 
-  // Edges: sort the 3 #F half-edges by their undirected key and look at each group.
-  struct HalfEdge {
-    uint64_t key;
-    int face;
-    bool forward;  // traversed from the smaller to the larger index
-  };
+/// One of the 3 #F half-edges, keyed by its undirected edge.
+struct HalfEdge {
+  uint64_t key;  // smaller index << 32 | larger index
+  int face;
+  bool forward;  // traversed from the smaller to the larger index
+};
+
+/// The usable faces' half-edges sorted by edge, then face: each edge's group is contiguous.
+std::vector<HalfEdge> sorted_half_edges(const Eigen::MatrixXi& F, const std::vector<char>& usable) {
+  const long nf = F.rows();
   std::vector<HalfEdge> he;
   he.reserve(3 * nf);
   for (long f = 0; f < nf; ++f) {
@@ -138,6 +118,13 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
   std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
     return x.key < y.key || (x.key == y.key && x.face < y.face);
   });
+  return he;
+}
+
+/// Each edge's faces: one is a boundary edge (chained into loops), more than two a non-manifold
+/// edge, two traversing it the same way an inconsistent orientation.
+void check_edges(const Eigen::MatrixXi& F, const std::vector<char>& usable, long nv, MeshReport& r) {
+  const std::vector<HalfEdge> he = sorted_half_edges(F, usable);
   UnionFind loops(nv);
   std::vector<char> on_boundary(nv, 0);
   for (size_t i = 0; i < he.size();) {
@@ -153,22 +140,24 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
       std::string faces;
       for (size_t k = i; k < j && k < i + 5; ++k) faces += (k > i ? ", " : "") + std::to_string(he[k].face);
       if (count > 5) faces += ", ...";
-      problem("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is shared by " +
-              std::to_string(count) + " faces (" + faces + "): non-manifold edge");
+      add_problem(r, "edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is shared by " +
+                         std::to_string(count) + " faces (" + faces + "): non-manifold edge");
     } else if (he[i].forward == he[i + 1].forward) {
-      problem("faces " + std::to_string(he[i].face) + " and " + std::to_string(he[i + 1].face) +
-              " both traverse edge (" + std::to_string(a) + ", " + std::to_string(b) +
-              ") in the same direction: inconsistent orientation");
+      add_problem(r, "faces " + std::to_string(he[i].face) + " and " + std::to_string(he[i + 1].face) +
+                         " both traverse edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                         ") in the same direction: inconsistent orientation");
     }
     i = j;
   }
   for (long v = 0; v < nv; ++v)
     if (on_boundary[v] && loops.find(v) == v) ++r.boundary_loops;
+}
 
-  // Components over all faces, and unreferenced vertices.
+/// Components over all faces, and unreferenced vertices.
+void count_components(const Eigen::MatrixXi& F, long nv, MeshReport& r) {
   UnionFind parts(nv);
   std::vector<char> used(nv, 0);
-  for (long f = 0; f < nf; ++f) {
+  for (long f = 0; f < F.rows(); ++f) {
     parts.unite(F(f, 0), F(f, 1));
     parts.unite(F(f, 0), F(f, 2));
     used[F(f, 0)] = used[F(f, 1)] = used[F(f, 2)] = 1;
@@ -179,53 +168,80 @@ MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
     else if (parts.find(v) == v)
       ++r.components;
   }
+}
 
-  // Non-manifold vertices: the faces around a vertex must form one fan, i.e. the link (the
-  // opposite edges of its faces) must be connected. Two cones touching at their apex fail this.
-  std::vector<int> start(nv + 1, 0);
+/// The usable faces around each vertex (compressed: start has nv+1 entries).
+void incident_faces(const Eigen::MatrixXi& F, const std::vector<char>& usable, long nv, std::vector<int>& start,
+                    std::vector<int>& incident) {
+  const long nf = F.rows();
+  start.assign(nv + 1, 0);
   for (long f = 0; f < nf; ++f)
     if (usable[f])
       for (int k = 0; k < 3; ++k) ++start[F(f, k) + 1];
   for (long v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<int> incident(start[nv]);
-  {
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (long f = 0; f < nf; ++f)
-      if (usable[f])
-        for (int k = 0; k < 3; ++k) incident[fill[F(f, k)]++] = static_cast<int>(f);
-  }
-  std::vector<int> nb, link;
+  incident.resize(start[nv]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (long f = 0; f < nf; ++f)
+    if (usable[f])
+      for (int k = 0; k < 3; ++k) incident[fill[F(f, k)]++] = static_cast<int>(f);
+}
+
+/// Non-manifold vertices: the faces around a vertex must form one fan, i.e. the link (the
+/// opposite edges of its faces) must be connected. Two cones touching at their apex fail this.
+void check_vertex_fans(const Eigen::MatrixXi& F, const std::vector<char>& usable, long nv, MeshReport& r) {
+  std::vector<int> start, incident;
+  incident_faces(F, usable, nv, start, incident);
+  std::vector<int> nb;  // the link's vertices, in the order met; link element i is nb[i]
+  UnionFind link;
   for (long v = 0; v < nv; ++v) {
     const int b = start[v], e = start[v + 1];
     if (e - b < 2) continue;
     nb.clear();
+    link.clear();
     auto local = [&](int u) {
       for (size_t i = 0; i < nb.size(); ++i)
         if (nb[i] == u) return static_cast<int>(i);
       nb.push_back(u);
-      link.push_back(static_cast<int>(link.size()));
-      return static_cast<int>(nb.size() - 1);
-    };
-    link.clear();
-    auto root = [&](int x) {
-      while (link[x] != x) x = link[x] = link[link[x]];
-      return x;
+      return link.add();
     };
     for (int i = b; i < e; ++i) {
       const int f = incident[i];
       int o[2], n = 0;
       for (int k = 0; k < 3; ++k)
         if (F(f, k) != v) o[n++] = F(f, k);
-      const int x = root(local(o[0])), y = root(local(o[1]));
-      if (x != y) link[std::max(x, y)] = std::min(x, y);
+      const int x = local(o[0]);
+      const int y = local(o[1]);
+      link.unite(x, y);
     }
     int fans = 0;
     for (size_t i = 0; i < nb.size(); ++i)
-      if (root(static_cast<int>(i)) == static_cast<int>(i)) ++fans;
+      if (link.find(static_cast<int>(i)) == static_cast<int>(i)) ++fans;
     if (fans > 1)
-      problem("vertex " + std::to_string(v) + " is non-manifold: its " + std::to_string(e - b) +
-              " faces form " + std::to_string(fans) + " separate fans");
+      add_problem(r, "vertex " + std::to_string(v) + " is non-manifold: its " + std::to_string(e - b) + " faces form " +
+                         std::to_string(fans) + " separate fans");
   }
+}
+
+}  // namespace
+
+double face_area(const TriMesh& m, long f) {
+  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+MeshReport check_mesh(const TriMesh& m, double zero_area_rel) {
+  MeshReport r;
+  r.vertices = m.V.rows();
+  r.faces = m.F.rows();
+  if (!has_three_columns(m, r)) return r;
+  const bool indices_ok = check_indices_and_coordinates(m, r);
+  r.bbox_diagonal = bounding_box_diagonal(m.V);
+  if (r.faces == 0) add_problem(r, "has no faces");
+  if (!indices_ok) return r;
+  const std::vector<char> usable = check_face_areas(m, zero_area_rel, r);
+  check_edges(m.F, usable, r.vertices, r);
+  count_components(m.F, r.vertices, r);
+  check_vertex_fans(m.F, usable, r.vertices, r);
   return r;
 }
 
@@ -241,7 +257,7 @@ void throw_if_invalid(const MeshReport& report, const std::string& file) {
 MeshRepair repair_mesh(TriMesh& m, double zero_area_rel) {
   MeshRepair rep;
   const long nv = m.V.rows(), nf = m.F.rows();
-  const double diag = bbox_diagonal(m.V);
+  const double diag = bounding_box_diagonal(m.V);
   const double tol = zero_area_rel * diag * diag;
   auto in_range = [&](long f) {
     for (int k = 0; k < 3; ++k)
