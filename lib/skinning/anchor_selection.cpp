@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "skinning/dirichlet_reduction.hpp"
 #include "skinning/ldlt_substitute.hpp"
 
 namespace deform {
@@ -56,27 +57,13 @@ struct DualSystem {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
 
   DualSystem(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors) {
-    const int n = static_cast<int>(L.rows());
-    free_index.assign(n, 0);
-    std::vector<int> anchor_index(n, -1);
-    for (size_t i = 0; i < anchors.size(); ++i) anchor_index[anchors[i]] = static_cast<int>(i), free_index[anchors[i]] = -1;
-    for (int f = 0; f < n; ++f)
-      if (free_index[f] >= 0) free_index[f] = static_cast<int>(free_face.size()), free_face.push_back(f);
-    std::vector<Eigen::Triplet<double>> ff, fa;
-    for (int col = 0; col < n; ++col)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it) {
-        const int row = static_cast<int>(it.row());
-        if (free_index[row] < 0) continue;
-        if (free_index[col] >= 0) ff.emplace_back(free_index[row], free_index[col], it.value());
-        else fa.emplace_back(free_index[row], anchor_index[col], it.value());
-      }
-    const int nf = static_cast<int>(free_face.size());
-    Eigen::SparseMatrix<double> Lff(nf, nf);
-    Lff.setFromTriplets(ff.begin(), ff.end());
-    Lfa.resize(nf, static_cast<Eigen::Index>(anchors.size()));
-    Lfa.setFromTriplets(fa.begin(), fa.end());
-    if (nf > 0) {
-      ldlt.compute(Lff);
+    DirichletSplit split = dirichlet_split(static_cast<int>(L.rows()), anchors);
+    DirichletBlocks blocks = dirichlet_blocks(L, split);
+    free_index = std::move(split.free_index);
+    free_face = std::move(split.free);
+    Lfa = std::move(blocks.Lfp);
+    if (!free_face.empty()) {
+      ldlt.compute(blocks.Lff);
       if (ldlt.info() != Eigen::Success)
         throw RuntimeFailure("anchors: the dual-graph Laplace system is singular (a part of the mesh without anchor)");
     }

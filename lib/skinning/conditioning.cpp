@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "skinning/dirichlet_reduction.hpp"
+
 namespace deform {
 namespace {
 // Shift-invert operator y = (A - sigma I)^{-1} x backed by SimplicialLDLT; Spectra's own
@@ -40,17 +42,11 @@ class LdltShiftSolve {
 
 Conditioning reduced_laplacian_conditioning(const Eigen::SparseMatrix<double>& L, const std::vector<int>& dirichlet) {
   const int nv = static_cast<int>(L.rows());
-  std::vector<int> idx(nv, 0);
+  std::vector<int> fixed;  // indices outside the matrix fix nothing
   for (int v : dirichlet)
-    if (v >= 0 && v < nv) idx[v] = -1;
-  int n = 0;
-  for (int v = 0; v < nv; ++v) idx[v] = idx[v] < 0 ? -1 : n++;
-  std::vector<Eigen::Triplet<double>> t;
-  for (int j = 0; j < nv; ++j)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it)
-      if (idx[it.row()] >= 0 && idx[j] >= 0) t.emplace_back(idx[it.row()], idx[j], it.value());
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(t.begin(), t.end());
+    if (v >= 0 && v < nv) fixed.push_back(v);
+  const Eigen::SparseMatrix<double> A = dirichlet_blocks(L, dirichlet_split(nv, fixed)).Lff;
+  const int n = static_cast<int>(A.rows());
   Conditioning c;
   if (n == 0) return c;
   if (n < 3) {  // Lanczos needs ncv > nev; a tiny system is solved densely

@@ -3,10 +3,62 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/error.hpp"
+#include "skinning/dirichlet_reduction.hpp"
 #include "skinning/mesh_components.hpp"
 #include "skinning/poisson_stitch_cholmod.hpp"
 
 namespace deform {
+
+void require_handle_in_every_component(const ComponentTable& parts, const Eigen::VectorXi& handles,
+                                       const std::string& source) {
+  if (handles.size() != parts.id.size())
+    throw InternalError("require_handle_in_every_component", "got " + std::to_string(handles.size()) +
+                                                                 " handle values for " +
+                                                                 std::to_string(parts.id.size()) + " vertices");
+  std::vector<char> reached(parts.count(), 0);
+  for (Eigen::Index v = 0; v < handles.size(); ++v)
+    if (handles(v) >= 0) reached[parts.id(v)] = 1;
+  for (int c = 0; c < parts.count(); ++c)
+    if (!reached[c])
+      throw InputError(source, parts.describe(c) + " holds no handle vertex: its influence fields are undefined");
+}
+
+namespace {
+
+/// Bone counts of handle vertices, after checking that every handle names a bone.
+std::vector<long> checked_handle_sizes(const Eigen::VectorXi& handles, int bones, const std::string& source) {
+  std::vector<long> handle_size(bones, 0);
+  for (Eigen::Index v = 0; v < handles.size(); ++v) {
+    if (handles(v) < -1 || handles(v) >= bones)
+      throw InputError(source, "vertex " + std::to_string(v) + " names bone " + std::to_string(handles(v)) +
+                                   "; the skeleton has bones 0.." + std::to_string(bones - 1) + " (-1 = free)");
+    if (handles(v) >= 0) ++handle_size[handles(v)];
+  }
+  return handle_size;
+}
+
+/// The free vertices' fields, nf by #B: L_ff w_f = -L_fh w_h (eq. 2.1), one factorization for
+/// every bone's right-hand side. `handle_vertex` is the split's fixed list (increasing).
+Eigen::MatrixXd solve_free_fields(const Eigen::SparseMatrix<double>& L, const Eigen::VectorXi& handles, int bones,
+                                  const std::vector<int>& handle_vertex, const DirichletSplit& split,
+                                  PoissonBackend backend) {
+  const DirichletBlocks blocks = dirichlet_blocks(L, split);
+  const int nf = static_cast<int>(split.free.size());
+  // w_h is 1 in the handle's bone column: -L_fh w_h subtracts each handle's coupling from its
+  // bone's column, in increasing handle vertex order (the columns of L_fh).
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nf, bones);
+  for (int k = 0; k < blocks.Lfp.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(blocks.Lfp, k); it; ++it)
+      rhs(it.row(), handles(handle_vertex[k])) -= it.value();
+  if (resolve_backend(backend, nf) == PoissonBackend::kCholmodSupernodal)
+    return ldlt_solve(cholmod_ldlt(blocks.Lff, "influence fields"), rhs);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(blocks.Lff);
+  if (ldlt.info() != Eigen::Success)
+    throw RuntimeFailure("influence fields: the constrained Laplacian could not be factored");
+  return ldlt.solve(rhs);
+}
+
+}  // namespace
 
 InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<double>& L,
                                  const Eigen::VectorXi& handles, int bones, const std::string& source,
@@ -16,69 +68,24 @@ InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<
     throw InputError(source, "has " + std::to_string(handles.size()) + " handle values; the mesh has " +
                                  std::to_string(nv) + " vertices");
   if (L.rows() != nv || L.cols() != nv) throw InputError(source, "the Laplacian does not match the mesh");
-  std::vector<long> handle_size(bones, 0);
-  for (int v = 0; v < nv; ++v) {
-    if (handles(v) < -1 || handles(v) >= bones)
-      throw InputError(source, "vertex " + std::to_string(v) + " names bone " + std::to_string(handles(v)) +
-                                   "; the skeleton has bones 0.." + std::to_string(bones - 1) + " (-1 = free)");
-    if (handles(v) >= 0) ++handle_size[handles(v)];
-  }
+  const std::vector<long> handle_size = checked_handle_sizes(handles, bones, source);
   // A component without a handle vertex has no Dirichlet data: its block of L is singular and the
   // field there is undefined, so refuse rather than let the factorization fail obscurely.
-  const Eigen::VectorXi comp = vertex_components(mesh.F, nv);
-  const int ncomp = comp.size() ? comp.maxCoeff() + 1 : 0;
-  std::vector<char> reached(ncomp, 0);
-  std::vector<int> first(ncomp, -1), size(ncomp, 0);
-  for (int v = 0; v < nv; ++v) {
-    if (handles(v) >= 0) reached[comp(v)] = 1;
-    if (first[comp(v)] < 0) first[comp(v)] = v;
-    ++size[comp(v)];
-  }
-  for (int c = 0; c < ncomp; ++c)
-    if (!reached[c])
-      throw InputError(source, "connected component " + std::to_string(c) + " of the mesh (" +
-                                   std::to_string(size[c]) + " vertices, first vertex " + std::to_string(first[c]) +
-                                   ") holds no handle vertex: its influence fields are undefined");
+  require_handle_in_every_component(component_table(mesh.F, nv), handles, source);
 
   InfluenceFields out;
   for (int b = 0; b < bones; ++b)
     if (handle_size[b] == 0) out.bones_without_handle.push_back(b);
-
-  // Index maps: free vertices 0..nf-1, handle vertices keep their bone.
-  std::vector<int> free_index(nv, -1);
-  int nf = 0;
+  // Free vertices 0..nf-1 (increasing), the handle vertices fixed to 1 in their bone's field.
+  std::vector<int> handle_vertex;
   for (int v = 0; v < nv; ++v)
-    if (handles(v) < 0) free_index[v] = nf++;
+    if (handles(v) >= 0) handle_vertex.push_back(v);
+  const DirichletSplit split = dirichlet_split(nv, handle_vertex);
   out.W = Eigen::MatrixXd::Zero(nv, bones);
-  for (int v = 0; v < nv; ++v)
-    if (handles(v) >= 0) out.W(v, handles(v)) = 1.0;
-  if (nf > 0) {
-    // Split L into the free-free block and the free-handle coupling: L_ff w_f = -L_fh w_h.
-    std::vector<Eigen::Triplet<double>> tff;
-    tff.reserve(L.nonZeros());
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nf, bones);
-    for (int j = 0; j < nv; ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it) {
-        const int i = static_cast<int>(it.row());
-        if (free_index[i] < 0) continue;
-        if (free_index[j] >= 0)
-          tff.emplace_back(free_index[i], free_index[j], it.value());
-        else
-          rhs(free_index[i], handles(j)) -= it.value();
-      }
-    Eigen::SparseMatrix<double> Lff(nf, nf);
-    Lff.setFromTriplets(tff.begin(), tff.end());
-    Eigen::MatrixXd wf;
-    if (resolve_backend(backend, nf) == PoissonBackend::kCholmodSupernodal) {
-      wf = ldlt_solve(cholmod_ldlt(Lff, "influence fields"), rhs);
-    } else {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Lff);
-      if (ldlt.info() != Eigen::Success)
-        throw RuntimeFailure("influence fields: the constrained Laplacian could not be factored");
-      wf = ldlt.solve(rhs);
-    }
-    for (int v = 0; v < nv; ++v)
-      if (free_index[v] >= 0) out.W.row(v) = wf.row(free_index[v]);
+  for (int v : handle_vertex) out.W(v, handles(v)) = 1.0;
+  if (!split.free.empty()) {
+    const Eigen::MatrixXd wf = solve_free_fields(L, handles, bones, handle_vertex, split, backend);
+    for (size_t k = 0; k < split.free.size(); ++k) out.W.row(split.free[k]) = wf.row(static_cast<Eigen::Index>(k));
   }
   out.min_value = out.W.minCoeff();
   out.max_value = out.W.maxCoeff();

@@ -7,6 +7,7 @@
 
 #include "mesh/tri_mesh.hpp"
 #include "skinning/laplacian_backend.hpp"
+#include "skinning/mesh_components.hpp"
 #include "skinning/sparse_weights.hpp"
 
 namespace deform {
@@ -37,6 +38,19 @@ struct InfluenceFields {
 InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<double>& L,
                                  const Eigen::VectorXi& handles, int bones, const std::string& source = {},
                                  PoissonBackend backend = PoissonBackend::kBySize);
+
+/// Refuse a mesh part without a handle vertex: without Dirichlet data its block of L is singular
+/// and its fields are undefined (eq. 2.1). influence_fields runs this check first; a job check can
+/// run it before any solve, with the same message.
+///
+/// @param parts    component_table of the rest mesh, #V vertices
+/// @param handles  #V bone indices, -1 for a free vertex
+/// @param source   name used in the message (the handles file), may be empty
+/// @throws InputError `source: connected component c of the mesh (n vertices, first vertex v) holds
+///         no handle vertex: its influence fields are undefined`, for the first such component
+/// @throws InternalError if handles does not have #V entries
+void require_handle_in_every_component(const ComponentTable& parts, const Eigen::VectorXi& handles,
+                                       const std::string& source);
 
 /// Face fields h_k = mean of the 3 vertex values (section 2.3.2), truncated per face (section 2.5).
 ///

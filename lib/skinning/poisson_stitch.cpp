@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "mesh/cotangent_laplacian.hpp"
+#include "skinning/dirichlet_reduction.hpp"
 #include "skinning/ldlt_substitute.hpp"
 #include "skinning/mesh_components.hpp"
 #include "skinning/poisson_stitch_cholmod.hpp"
@@ -65,14 +66,10 @@ void PoissonStitcher::set_up(const TriMesh& rest, const std::string& source) {
   } else {
     for (int c = 0; c < ncomp; ++c) fixed_.push_back(pins[comp_pins_[c].front()]);
   }
-  std::vector<char> fixed(nv_, 0);
-  for (int v : fixed_) fixed[v] = 1;
-  free_index_.assign(nv_, -1);
-  for (int v = 0; v < nv_; ++v)
-    if (!fixed[v]) {
-      free_index_[v] = nfree_++;
-      free_vertex_.push_back(v);
-    }
+  DirichletSplit split = dirichlet_split(nv_, fixed_);
+  free_index_ = std::move(split.free_index);
+  free_vertex_ = std::move(split.free);
+  nfree_ = static_cast<int>(free_vertex_.size());
 
   // Area-weighted corner gradients: A_f grad(phi_c) = (n x e_c) / 2 with e_c the edge opposite c
   // (counter-clockwise), n the unit normal. The sum over c of A_f grad(phi_c) (S row) is the
@@ -96,26 +93,12 @@ void PoissonStitcher::set_up(const TriMesh& rest, const std::string& source) {
 }
 
 void PoissonStitcher::factor_laplacian(const Eigen::SparseMatrix<double>& L, PoissonBackend backend) {
-  std::vector<int> fixed_index(nv_, -1);
-  for (size_t k = 0; k < fixed_.size(); ++k) fixed_index[fixed_[k]] = static_cast<int>(k);
-  // Reduced blocks.
-  std::vector<Eigen::Triplet<double>> tff, tfp;
-  tff.reserve(L.nonZeros());
-  for (int j = 0; j < nv_; ++j)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(L, j); it; ++it) {
-      const int i = static_cast<int>(it.row());
-      if (free_index_[i] < 0) continue;
-      if (free_index_[j] >= 0)
-        tff.emplace_back(free_index_[i], free_index_[j], it.value());
-      else
-        tfp.emplace_back(free_index_[i], fixed_index[j], it.value());
-    }
+  // Reduced blocks, kept row-major for the solves.
+  const DirichletBlocks blocks = dirichlet_blocks(L, dirichlet_split(nv_, fixed_));
   auto owned = std::make_shared<PoissonFactor>();
   PoissonFactor& f = *owned;
-  f.Lff.resize(nfree_, nfree_);
-  f.Lff.setFromTriplets(tff.begin(), tff.end());
-  f.Lfp.resize(nfree_, static_cast<int>(fixed_.size()));
-  f.Lfp.setFromTriplets(tfp.begin(), tfp.end());
+  f.Lff = blocks.Lff;
+  f.Lfp = blocks.Lfp;
 
   f.lcol = Eigen::VectorXi::Zero(nfree_ + 1);  // the empty factor when every vertex is fixed
   backend = resolve_backend(backend, nfree_);
