@@ -161,160 +161,227 @@ Eigen::MatrixXd reconstruct_from_bases(const SparseWeights& u, const Eigen::Matr
   return out;
 }
 
+namespace {
+
+/// The greedy selection of select_anchors: seeds by farthest-point sampling, then two phases
+/// (rotation, then all 9 scalars) that each add the worst-reconstructed faces in batches until
+/// the phase's budget, a zero error or the tolerance stops them.
+class AnchorSelector {
+ public:
+  AnchorSelector(const Eigen::SparseMatrix<double>& L, const Eigen::MatrixXi& adj,
+                 const std::vector<EncodedExample>& examples, int budget, double tolerance)
+      : L_(L),
+        adj_(adj),
+        examples_(examples),
+        n_(static_cast<int>(L.rows())),
+        D_(static_cast<int>(examples.size())),
+        budget_(std::clamp(budget, 1, n_)),
+        tolerance_(tolerance),
+        is_anchor_(n_, 0) {}
+
+  AnchorSelection run() {
+    if (budget_ == n_ && !(tolerance_ > 0)) {  // every face: the uncompressed reference, nothing to choose
+      for (int f = 0; f < n_; ++f) add(f, 0.0, 's');
+      return sel_;
+    }
+    add_seeds();
+    example_columns();
+    rotation_target_ =
+        std::max(static_cast<int>(sel_.faces.size()), (budget_ + static_cast<int>(sel_.faces.size())) / 2);
+    stamp_.assign(n_, -1);
+    err_.resize(n_);
+    sq_.resize(n_);
+    for (int phase = 0; phase < 2; ++phase) run_phase(phase);
+    return sel_;
+  }
+
+ private:
+  void add(int f, double err, char kind) {
+    is_anchor_[f] = 1;
+    sel_.faces.push_back(f);
+    sel_.error.push_back(err);
+    sel_.kind.push_back(kind);
+  }
+
+  /// Seeds: farthest-point sampling in hops; an unreachable face (another dual component) is farthest.
+  void add_seeds() {
+    const int seeds = std::min(budget_, 16);
+    std::vector<int> dist(n_, std::numeric_limits<int>::max());
+    int next = 0;
+    for (;;) {
+      add(next, 0.0, 's');
+      bfs_update(adj_, next, dist);
+      const int far = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+      const bool unreached = dist[far] == std::numeric_limits<int>::max();
+      if (!unreached && static_cast<int>(sel_.faces.size()) >= seeds) break;
+      if (dist[far] == 0) break;  // every face is a seed
+      next = far;
+    }
+  }
+
+  /// Columns per example: rotation (3) in both phases, skew (6) added in the second, so that the
+  /// second phase's error covers all 9 scalars (the measure a tolerance bounds). And the
+  /// denominators of relative_field_error: the examples' distance from the rest pose (identity).
+  void example_columns() {
+    rot_.resize(n_, 3 * D_);
+    all_.resize(n_, 9 * D_);
+    for (int j = 0; j < D_; ++j) {
+      rot_.middleCols(j * 3, 3) = examples_[j].values.middleCols(kEncodedRotation, 3);
+      all_.middleCols(j * 9, 9) = examples_[j].values;
+    }
+    const Eigen::Matrix<double, 1, 9> id = identity_encoding();
+    for (int f = 0; f < n_; ++f)
+      for (int j = 0; j < D_; ++j) {
+        const Eigen::Matrix<double, 1, 9> d = examples_[j].values.row(f) - id;
+        rot_den_ += squared_field_norm(d.data(), 0, 3);
+        all_den_ += squared_field_norm(d.data(), 0, kEncodedColumns);
+      }
+  }
+
+  void run_phase(int phase) {
+    const Eigen::MatrixXd& full = phase == 0 ? rot_ : all_;
+    const int width = phase == 0 ? 3 : 9;
+    const int target = phase == 0 ? rotation_target_ : budget_;
+    const double den = phase == 0 ? rot_den_ : all_den_;
+    for (;;) {
+      const bool more = static_cast<int>(sel_.faces.size()) < target;
+      const double num = measure_round(phase, full, width);
+      const double relative = den > 0 ? std::sqrt(num / den) : 0.0;
+      const double max_err = *std::max_element(err_.begin(), err_.end());
+      (phase == 0 ? sel_.final_rotation_error : sel_.final_skew_error) = max_err;
+      if (phase == 1) sel_.field_error = relative;
+      const bool tolerance_met = tolerance_ > 0 && relative <= tolerance_;
+      if (phase == 1) sel_.tolerance_met = tolerance_met;
+      if (!more || max_err == 0 || tolerance_met) break;
+      add_batch(phase, target);
+    }
+  }
+
+  /// One round: interpolate the anchors' values (eq. 2.5), each face's worst error over the
+  /// examples into err_ (rotation angle, then the skew's Frobenius norm) and its squared field
+  /// error into sq_; returns their sum, in face order (the same for any thread count).
+  double measure_round(int phase, const Eigen::MatrixXd& full, int width) {
+    Eigen::MatrixXd anchor_values(sel_.faces.size(), full.cols());
+    for (size_t i = 0; i < sel_.faces.size(); ++i)
+      anchor_values.row(static_cast<Eigen::Index>(i)) = full.row(sel_.faces[i]);
+    const DualSystem sys(L_, sel_.faces);
+    ++sel_.rounds;
+    const Eigen::MatrixXd rec = sys.interpolate(sel_.faces, anchor_values);
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = rec, T = full;
+    parallel_for(n_, 2048, [&](long b, long e) {
+      for (long f = b; f < e; ++f) {
+        double worst = 0, s = 0;
+        if (!is_anchor_[f])
+          for (int j = 0; j < D_; ++j) {
+            const double* a = R.row(f).data() + j * width;
+            const double* t = T.row(f).data() + j * width;
+            // The phase ranks faces by its own part: rotation angle, then the skew's Frobenius norm.
+            worst = std::max(worst, phase == 0 ? rotation_angle_between(a, t) : skew_distance(a + 3, t + 3));
+            double diff[9];
+            for (int c = 0; c < width; ++c) diff[c] = a[c] - t[c];
+            s += squared_field_norm(diff, 0, width);
+          }
+        err_[f] = worst;
+        sq_[f] = s;
+      }
+    });
+    double num = 0;
+    for (int f = 0; f < n_; ++f) num += sq_[f];
+    return num;
+  }
+
+  /// Adds up to half as many anchors as there are, worst error first, none within `radius` hops
+  /// of another one added in this round.
+  void add_batch(int phase, int target) {
+    const int have = static_cast<int>(sel_.faces.size());
+    const int batch = std::min(target - have, std::max(1, have / 2));
+    const int radius = std::max(1, static_cast<int>(0.5 * std::sqrt(double(n_) / (have + batch))));
+    std::vector<int> order(n_);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return err_[a] > err_[b]; });
+    const int round = sel_.rounds;
+    int added = 0;
+    for (int f : order) {
+      if (added == batch || err_[f] == 0) break;
+      if (is_anchor_[f] || stamp_[f] == round) continue;
+      add(f, err_[f], phase == 0 ? 'r' : 'k');
+      mark_within(adj_, f, radius, stamp_, round);
+      ++added;
+    }
+  }
+
+  const Eigen::SparseMatrix<double>& L_;
+  const Eigen::MatrixXi& adj_;
+  const std::vector<EncodedExample>& examples_;
+  const int n_, D_, budget_;
+  const double tolerance_;
+  AnchorSelection sel_;
+  std::vector<char> is_anchor_;
+  Eigen::MatrixXd rot_, all_;  // #F by 3D and #F by 9D: the examples' columns of each phase
+  double rot_den_ = 0, all_den_ = 0;
+  int rotation_target_ = 0;
+  std::vector<int> stamp_;
+  std::vector<double> err_, sq_;
+};
+
+}  // namespace
+
 AnchorSelection select_anchors(const Eigen::SparseMatrix<double>& L, const Eigen::MatrixXi& adj,
                                const std::vector<EncodedExample>& examples, int budget, double tolerance) {
-  const int n = static_cast<int>(L.rows());
-  const int D = static_cast<int>(examples.size());
-  budget = std::clamp(budget, 1, n);
-  AnchorSelection sel;
-  std::vector<char> is_anchor(n, 0);
-  auto add = [&](int f, double err, char kind) {
-    is_anchor[f] = 1;
-    sel.faces.push_back(f);
-    sel.error.push_back(err);
-    sel.kind.push_back(kind);
-  };
-  if (budget == n && !(tolerance > 0)) {  // every face: the uncompressed reference, nothing to choose
-    for (int f = 0; f < n; ++f) add(f, 0.0, 's');
-    return sel;
-  }
-  // Seeds: farthest-point sampling in hops; an unreachable face (another dual component) is farthest.
-  const int seeds = std::min(budget, 16);
-  std::vector<int> dist(n, std::numeric_limits<int>::max());
-  int next = 0;
-  for (;;) {
-    add(next, 0.0, 's');
-    bfs_update(adj, next, dist);
-    const int far = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
-    const bool unreached = dist[far] == std::numeric_limits<int>::max();
-    if (!unreached && static_cast<int>(sel.faces.size()) >= seeds) break;
-    if (dist[far] == 0) break;  // every face is a seed
-    next = far;
-  }
-  // Columns per example: rotation (3) in both phases, skew (6) added in the second, so that the
-  // second phase's error covers all 9 scalars (the measure a tolerance bounds).
-  Eigen::MatrixXd rot(n, 3 * D), all(n, 9 * D);
-  for (int j = 0; j < D; ++j) {
-    rot.middleCols(j * 3, 3) = examples[j].values.middleCols(kEncodedRotation, 3);
-    all.middleCols(j * 9, 9) = examples[j].values;
-  }
-  // Denominators of relative_field_error: the examples' distance from the rest pose (identity).
-  const Eigen::Matrix<double, 1, 9> id = identity_encoding();
-  double rot_den = 0, all_den = 0;
-  for (int f = 0; f < n; ++f)
-    for (int j = 0; j < D; ++j) {
-      const Eigen::Matrix<double, 1, 9> d = examples[j].values.row(f) - id;
-      rot_den += squared_field_norm(d.data(), 0, 3);
-      all_den += squared_field_norm(d.data(), 0, kEncodedColumns);
-    }
-  const int rotation_target = std::max(static_cast<int>(sel.faces.size()), (budget + static_cast<int>(sel.faces.size())) / 2);
-  std::vector<int> stamp(n, -1);
-  std::vector<double> err(n), sq(n);
-  for (int phase = 0; phase < 2; ++phase) {
-    const Eigen::MatrixXd& full = phase == 0 ? rot : all;
-    const int width = phase == 0 ? 3 : 9;
-    const int target = phase == 0 ? rotation_target : budget;
-    const double den = phase == 0 ? rot_den : all_den;
-    for (;;) {
-      const bool more = static_cast<int>(sel.faces.size()) < target;
-      Eigen::MatrixXd anchor_values(sel.faces.size(), full.cols());
-      for (size_t i = 0; i < sel.faces.size(); ++i) anchor_values.row(static_cast<Eigen::Index>(i)) = full.row(sel.faces[i]);
-      const DualSystem sys(L, sel.faces);
-      ++sel.rounds;
-      const Eigen::MatrixXd rec = sys.interpolate(sel.faces, anchor_values);
-      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = rec, T = full;
-      parallel_for(n, 2048, [&](long b, long e) {
-        for (long f = b; f < e; ++f) {
-          double worst = 0, s = 0;
-          if (!is_anchor[f])
-            for (int j = 0; j < D; ++j) {
-              const double* a = R.row(f).data() + j * width;
-              const double* t = T.row(f).data() + j * width;
-              // The phase ranks faces by its own part: rotation angle, then the skew's Frobenius norm.
-              worst = std::max(worst, phase == 0 ? rotation_angle_between(a, t) : skew_distance(a + 3, t + 3));
-              double diff[9];
-              for (int c = 0; c < width; ++c) diff[c] = a[c] - t[c];
-              s += squared_field_norm(diff, 0, width);
-            }
-          err[f] = worst;
-          sq[f] = s;
-        }
-      });
-      // Summed in face order, not per thread: the same error for any thread count.
-      double num = 0;
-      for (int f = 0; f < n; ++f) num += sq[f];
-      const double relative = den > 0 ? std::sqrt(num / den) : 0.0;
-      const double max_err = *std::max_element(err.begin(), err.end());
-      (phase == 0 ? sel.final_rotation_error : sel.final_skew_error) = max_err;
-      if (phase == 1) sel.field_error = relative;
-      const bool tolerance_met = tolerance > 0 && relative <= tolerance;
-      if (phase == 1) sel.tolerance_met = tolerance_met;
-      if (!more || max_err == 0 || tolerance_met) break;
-      const int have = static_cast<int>(sel.faces.size());
-      const int batch = std::min(target - have, std::max(1, have / 2));
-      const int radius = std::max(1, static_cast<int>(0.5 * std::sqrt(double(n) / (have + batch))));
-      std::vector<int> order(n);
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return err[a] > err[b]; });
-      const int round = sel.rounds;
-      int added = 0;
-      for (int f : order) {
-        if (added == batch || err[f] == 0) break;
-        if (is_anchor[f] || stamp[f] == round) continue;
-        add(f, err[f], phase == 0 ? 'r' : 'k');
-        mark_within(adj, f, radius, stamp, round);
-        ++added;
-      }
-    }
-  }
-  return sel;
+  return AnchorSelector(L, adj, examples, budget, tolerance).run();
 }
 
-SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff,
-                             int max_entries) {
-  const int n = static_cast<int>(L.rows());
-  const int A = static_cast<int>(anchors.size());
-  const DualSystem sys(L, anchors);
-  const int nfree = static_cast<int>(sys.free_face.size());
-  // Each anchor's own entry (i, 1), by face: the anchors are not free faces.
-  std::vector<int> own_start(n + 1, 0), own(A);
-  for (int i = 0; i < A; ++i) ++own_start[anchors[i] + 1];
-  for (int f = 0; f < n; ++f) own_start[f + 1] += own_start[f];
-  {
-    std::vector<int> fill(own_start.begin(), own_start.end() - 1);
-    for (int i = 0; i < A; ++i) own[fill[anchors[i]]++] = i;
-  }
-  // The free faces' entries above 1e-6, solved 32 anchors at a time; per block compressed by free
-  // face (columns in increasing order within a face), not one vector per face and block: those
-  // small vectors and their merge, with fresh dense blocks per task, were most of this function.
-  constexpr int block = 32;
-  const int blocks = nfree > 0 ? (A + block - 1) / block : 0;
-  struct BlockEntries {
-    std::vector<int> start;  // nfree+1
-    std::vector<int> anchor;
-    std::vector<double> value;
-  };
-  std::vector<BlockEntries> parts(blocks);
-  // The factor of L_ff as plain arrays, so that one sweep solves a whole block (Eigen's solve walks
-  // the factor once per column and permutes a column-major block in place): the same operations per
-  // column as SimplicialLDLT::solve (ldlt_substitute.hpp), so the same values. Eigen skips a column's
-  // update where the pivot value is zero; that changes the sign of zeros only, and zeros are dropped.
+namespace {
+
+/// The factor of L_ff as plain arrays, so that one sweep solves a whole block (Eigen's solve walks
+/// the factor once per column and permutes a column-major block in place): the same operations per
+/// column as SimplicialLDLT::solve (ldlt_substitute.hpp), so the same values. Eigen skips a column's
+/// update where the pivot value is zero; that changes the sign of zeros only, and zeros are dropped.
+struct PlainFactor {
   std::vector<int> perm, lcol, lrow;
   std::vector<double> lval, dinv;
-  if (blocks > 0) {
-    const auto& Lm = sys.ldlt.matrixL().nestedExpression();  // unit lower, diagonal in D
-    perm.assign(sys.ldlt.permutationP().indices().data(), sys.ldlt.permutationP().indices().data() + nfree);
-    lcol.assign(1, 0);
-    for (int j = 0; j < nfree; ++j) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(Lm, j); it; ++it)
-        if (it.index() > j) lrow.push_back(static_cast<int>(it.index())), lval.push_back(it.value());
-      lcol.push_back(static_cast<int>(lrow.size()));
-    }
-    dinv.resize(nfree);
-    for (int j = 0; j < nfree; ++j) dinv[j] = 1.0 / sys.ldlt.vectorD()(j);
+};
+
+PlainFactor plain_factor(const DualSystem& sys) {
+  const int nfree = static_cast<int>(sys.free_face.size());
+  PlainFactor p;
+  const auto& Lm = sys.ldlt.matrixL().nestedExpression();  // unit lower, diagonal in D
+  p.perm.assign(sys.ldlt.permutationP().indices().data(), sys.ldlt.permutationP().indices().data() + nfree);
+  p.lcol.assign(1, 0);
+  for (int j = 0; j < nfree; ++j) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Lm, j); it; ++it)
+      if (it.index() > j) p.lrow.push_back(static_cast<int>(it.index())), p.lval.push_back(it.value());
+    p.lcol.push_back(static_cast<int>(p.lrow.size()));
   }
+  p.dinv.resize(nfree);
+  for (int j = 0; j < nfree; ++j) p.dinv[j] = 1.0 / sys.ldlt.vectorD()(j);
+  return p;
+}
+
+/// One block of anchors' basis entries above 1e-6, compressed by free face (columns in increasing
+/// order within a face).
+struct BlockEntries {
+  std::vector<int> start;  // nfree+1
+  std::vector<int> anchor;
+  std::vector<double> value;
+};
+
+constexpr int kBasisBlock = 32;
+
+/// The free faces' entries of every basis u_i (eq. 2.5 with anchor i at 1, the others at 0),
+/// solved kBasisBlock anchors at a time; per block compressed by free face, not one vector per face
+/// and block: those small vectors and their merge, with fresh dense blocks per task, were most of
+/// harmonic_bases.
+std::vector<BlockEntries> free_face_entries(const DualSystem& sys, int A) {
+  constexpr int block = kBasisBlock;
+  const int nfree = static_cast<int>(sys.free_face.size());
+  const int blocks = nfree > 0 ? (A + block - 1) / block : 0;
+  std::vector<BlockEntries> parts(blocks);
+  if (blocks == 0) return parts;
+  const PlainFactor pf = plain_factor(sys);
+  const std::vector<int>& perm = pf.perm;
   const int lanes = std::max(1, std::min(thread_count(), blocks));
-  parallel_tasks(blocks > 0 ? lanes : 0, [&](long lane) {
+  parallel_tasks(lanes, [&](long lane) {
     std::vector<double> Y;  // nfree by `block`, row-interleaved and permuted; reused by this lane's blocks
     for (long b = lane; b < blocks; b += lanes) {
       const int first = static_cast<int>(b) * block, count = std::min(block, A - first);
@@ -324,7 +391,7 @@ SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::ve
       for (int c = 0; c < count; ++c)
         for (Eigen::SparseMatrix<double>::InnerIterator it(sys.Lfa, first + c); it; ++it)
           Y[static_cast<size_t>(block) * perm[it.row()] + c] = -it.value();
-      ldlt_substitute<block>(nfree, lcol.data(), lrow.data(), lval.data(), dinv.data(), Y.data());
+      ldlt_substitute<block>(nfree, pf.lcol.data(), pf.lrow.data(), pf.lval.data(), pf.dinv.data(), Y.data());
       BlockEntries& part = parts[b];
       part.start.resize(nfree + 1);
       for (int r = 0; r < nfree; ++r) {
@@ -336,6 +403,50 @@ SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::ve
       part.start[nfree] = static_cast<int>(part.anchor.size());
     }
   });
+  return parts;
+}
+
+/// One face's entries sorted by decreasing value, truncated (cutoff, max_entries) and rescaled to
+/// sum 1, appended to w.
+void append_truncated_row(std::vector<std::pair<int, double>>& row, double cutoff, int max_entries, SparseWeights& w) {
+  std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  double total = 0;
+  for (const auto& e : row) total += e.second;
+  size_t keep = row.size();
+  if (cutoff < 1) {
+    double s = 0;
+    for (keep = 0; keep < row.size();) {
+      s += row[keep].second;
+      ++keep;
+      if (s >= cutoff * total) break;
+    }
+  }
+  if (max_entries > 0) keep = std::min(keep, static_cast<size_t>(max_entries));
+  double kept = 0;
+  for (size_t i = 0; i < keep; ++i) kept += row[i].second;
+  for (size_t i = 0; i < keep; ++i) {
+    w.bone.push_back(row[i].first);
+    w.weight.push_back(row[i].second / kept);  // rescale to sum 1 (partition of unity)
+  }
+  w.offset.push_back(static_cast<int>(w.bone.size()));
+}
+
+}  // namespace
+
+SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors, double cutoff,
+                             int max_entries) {
+  const int n = static_cast<int>(L.rows());
+  const int A = static_cast<int>(anchors.size());
+  const DualSystem sys(L, anchors);
+  // Each anchor's own entry (i, 1), by face: the anchors are not free faces.
+  std::vector<int> own_start(n + 1, 0), own(A);
+  for (int i = 0; i < A; ++i) ++own_start[anchors[i] + 1];
+  for (int f = 0; f < n; ++f) own_start[f + 1] += own_start[f];
+  {
+    std::vector<int> fill(own_start.begin(), own_start.end() - 1);
+    for (int i = 0; i < A; ++i) own[fill[anchors[i]]++] = i;
+  }
+  const std::vector<BlockEntries> parts = free_face_entries(sys, A);
   SparseWeights w;
   w.offset.assign(1, 0);
   std::vector<std::pair<int, double>> row;  // one face's entries: own, then the blocks in order
@@ -346,26 +457,7 @@ SparseWeights harmonic_bases(const Eigen::SparseMatrix<double>& L, const std::ve
     if (r >= 0)
       for (const BlockEntries& part : parts)
         for (int k = part.start[r]; k < part.start[r + 1]; ++k) row.push_back({part.anchor[k], part.value[k]});
-    std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-    double total = 0;
-    for (const auto& e : row) total += e.second;
-    size_t keep = row.size();
-    if (cutoff < 1) {
-      double s = 0;
-      for (keep = 0; keep < row.size();) {
-        s += row[keep].second;
-        ++keep;
-        if (s >= cutoff * total) break;
-      }
-    }
-    if (max_entries > 0) keep = std::min(keep, static_cast<size_t>(max_entries));
-    double kept = 0;
-    for (size_t i = 0; i < keep; ++i) kept += row[i].second;
-    for (size_t i = 0; i < keep; ++i) {
-      w.bone.push_back(row[i].first);
-      w.weight.push_back(row[i].second / kept);  // rescale to sum 1 (partition of unity)
-    }
-    w.offset.push_back(static_cast<int>(w.bone.size()));
+    append_truncated_row(row, cutoff, max_entries, w);
   }
   return w;
 }

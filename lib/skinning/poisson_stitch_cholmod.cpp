@@ -42,22 +42,11 @@ struct CholmodSession {
                        why + ")");
 }
 
-}  // namespace
-
-LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* purpose) {
-  pin_blas_to_one_thread();
-  Eigen::SparseMatrix<double> copy;  // only if A_in has gaps between its columns
-  if (!A_in.isCompressed()) {
-    copy = A_in;
-    copy.makeCompressed();
-  }
-  const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : copy;
-  const int n = static_cast<int>(A.rows());
-  CholmodSession s;
-  // A view of Eigen's compressed columns (no copy; CHOLMOD's analysis and factorization only read
-  // it); stype -1: CHOLMOD reads the lower triangle.
+/// A view of Eigen's compressed columns (no copy; CHOLMOD's analysis and factorization only read
+/// it); stype -1: CHOLMOD reads the lower triangle.
+cholmod_sparse lower_triangle_view(const Eigen::SparseMatrix<double>& A) {
   cholmod_sparse a{};
-  a.nrow = a.ncol = static_cast<size_t>(n);
+  a.nrow = a.ncol = static_cast<size_t>(A.rows());
   a.nzmax = static_cast<size_t>(A.nonZeros());
   a.p = const_cast<int*>(A.outerIndexPtr());
   a.i = const_cast<int*>(A.innerIndexPtr());
@@ -68,32 +57,42 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* pur
   a.dtype = CHOLMOD_DOUBLE;
   a.sorted = 1;
   a.packed = 1;
+  return a;
+}
+
+/// The supernodal L L^T of `a`, owned by the caller (cholmod_free_factor); throws if CHOLMOD fails.
+cholmod_factor* supernodal_factor(cholmod_sparse& a, CholmodSession& s, const char* purpose) {
   cholmod_factor* L = cholmod_analyze(&a, &s.c);
   if (!L) fail(purpose, "analysis", s.c);
-  const auto release = [&] { cholmod_free_factor(&L, &s.c); };
   if (!cholmod_factorize(&a, L, &s.c) || s.c.status != CHOLMOD_OK || L->minor < L->n) {
     const cholmod_common c = s.c;
-    release();
+    cholmod_free_factor(&L, &s.c);
     fail(purpose, "factorization", c);
   }
   if (!L->is_super || !L->is_ll || L->itype != CHOLMOD_INT) {
     const cholmod_common c = s.c;
-    release();
+    cholmod_free_factor(&L, &s.c);
     fail(purpose, "factorization (not a supernodal L L^T)", c);
   }
-  // The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
-  // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
-  // builds a second full copy first: with it the stitcher's CHOLMOD path took 1.8x CHOLMOD's
-  // factorization alone at 416k vertices (bench_poisson_scale, loaded machine; fresh pages are
-  // costly faults on this VM). Supernode k holds columns super[k] .. super[k+1]-1 as a
-  // dense column-major block of nsrow rows (row indices Ls[pi[k]..]); its first nscol rows are those
-  // columns themselves. Exact zeros of relaxed supernodes are left out.
-  const int* super = static_cast<const int*>(L->super);
-  const int* pi = static_cast<const int*>(L->pi);
-  const int* px = static_cast<const int*>(L->px);
-  const int* Ls = static_cast<const int*>(L->s);
-  const double* Lx = static_cast<const double*>(L->x);
-  const long nsuper = static_cast<long>(L->nsuper);
+  return L;
+}
+
+/// The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
+/// L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
+/// builds a second full copy first: with it the stitcher's CHOLMOD path took 1.8x CHOLMOD's
+/// factorization alone at 416k vertices (bench_poisson_scale, loaded machine; fresh pages are
+/// costly faults on this VM). Supernode k holds columns super[k] .. super[k+1]-1 as a
+/// dense column-major block of nsrow rows (row indices Ls[pi[k]..]); its first nscol rows are those
+/// columns themselves. Exact zeros of relaxed supernodes are left out.
+///
+/// @param positive  out: whether every pivot L_jj is positive
+LdltArrays unit_lower_arrays(const cholmod_factor& L, int n, bool& positive) {
+  const int* super = static_cast<const int*>(L.super);
+  const int* pi = static_cast<const int*>(L.pi);
+  const int* px = static_cast<const int*>(L.px);
+  const int* Ls = static_cast<const int*>(L.s);
+  const double* Lx = static_cast<const double*>(L.x);
+  const long nsuper = static_cast<long>(L.nsuper);
   LdltArrays f;
   f.lcol.resize(n + 1);
   f.lcol(0) = 0;
@@ -107,7 +106,7 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* pur
   f.lrow.resize(nnz);
   f.lval.resize(nnz);
   long e = 0;
-  bool positive = true;
+  positive = true;
   for (long k = 0; k < nsuper; ++k) {
     const int nscol = super[k + 1] - super[k], nsrow = pi[k + 1] - pi[k];
     for (int c = 0; c < nscol; ++c) {
@@ -125,12 +124,31 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* pur
       f.lcol(j + 1) = static_cast<int>(e);
     }
   }
-  const int* Perm = static_cast<const int*>(L->Perm);
+  const int* Perm = static_cast<const int*>(L.Perm);
   // CHOLMOD factors A(Perm, Perm): row Perm[k] of A is row k of the permuted system, so the
   // stitcher's perm (row i goes to perm(i)) is Perm's inverse.
   f.perm.resize(n);
   for (int r = 0; r < n; ++r) f.perm(Perm[r]) = r;
-  release();
+  return f;
+}
+
+}  // namespace
+
+LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* purpose) {
+  pin_blas_to_one_thread();
+  Eigen::SparseMatrix<double> copy;  // only if A_in has gaps between its columns
+  if (!A_in.isCompressed()) {
+    copy = A_in;
+    copy.makeCompressed();
+  }
+  const Eigen::SparseMatrix<double>& A = A_in.isCompressed() ? A_in : copy;
+  const int n = static_cast<int>(A.rows());
+  CholmodSession s;
+  cholmod_sparse a = lower_triangle_view(A);
+  cholmod_factor* L = supernodal_factor(a, s, purpose);
+  bool positive = true;
+  LdltArrays f = unit_lower_arrays(*L, n, positive);
+  cholmod_free_factor(&L, &s.c);
   if (!positive || !f.dinv.allFinite())
     throw RuntimeFailure(std::string(purpose) + ": CHOLMOD's factor has a non-positive or non-finite diagonal");
   return f;

@@ -207,6 +207,7 @@ TEST_CASE("batched vertex fit: each example's result is the bytes of its own fit
   CHECK(one.steps >= 1);
   CHECK(one.rms < one.start_rms);
   CHECK(three.steps < one.steps);  // the lockstep carries on without a fit that stopped
-  CHECK_THROWS_AS(fit_anchor_values_to_vertices(rig, std::vector<VertexFitExample>(5, {&a.T, &a.R, &sa, &a.example}), u),
-                  InputError);
+  CHECK_THROWS_AS(
+      fit_anchor_values_to_vertices(rig, std::vector<VertexFitExample>(5, {&a.T, &a.R, &sa, &a.example}), u),
+      InternalError);
 }
