@@ -5,20 +5,20 @@
 
 namespace deform {
 namespace {
-void check(const Eigen::MatrixXd& V, const SparseWeights& w, const BoneTransforms& T) {
+void check(const Eigen::MatrixXd& V, const SparseWeights& w, const BoneTransforms& T, const char* where) {
   if (w.rows() != V.rows())
-    throw InputError("", "skinning got weights for " + std::to_string(w.rows()) + " vertices; the mesh has " +
-                             std::to_string(V.rows()));
+    throw InternalError(where, "skinning got weights for " + std::to_string(w.rows()) + " vertices; the mesh has " +
+                                   std::to_string(V.rows()));
   for (int b : w.bone)
     if (b < 0 || b >= static_cast<int>(T.size()))
-      throw InputError("", "a vertex weight names bone " + std::to_string(b) + "; the pose has " +
-                               std::to_string(T.size()) + " transforms");
+      throw InternalError(where, "a vertex weight names bone " + std::to_string(b) + "; the pose has " +
+                                     std::to_string(T.size()) + " transforms");
 }
 }  // namespace
 
 Eigen::MatrixXd linear_blend_skinning(const Eigen::MatrixXd& V, const SparseWeights& weights,
                                       const BoneTransforms& transforms) {
-  check(V, weights, transforms);
+  check(V, weights, transforms, "linear_blend_skinning");
   Eigen::MatrixXd out(V.rows(), 3);
   parallel_for(V.rows(), 4096, [&](long begin, long end) {
     for (long i = begin; i < end; ++i) {
@@ -33,7 +33,7 @@ Eigen::MatrixXd linear_blend_skinning(const Eigen::MatrixXd& V, const SparseWeig
 
 Eigen::MatrixXd dual_quaternion_skinning(const Eigen::MatrixXd& V, const SparseWeights& weights,
                                          const BoneTransforms& transforms) {
-  check(V, weights, transforms);
+  check(V, weights, transforms, "dual_quaternion_skinning");
   // Bone dual quaternions q0 + eps qe with qe = 0.5 t q0 (t as a pure quaternion).
   const size_t nb = transforms.size();
   std::vector<Eigen::Quaterniond> q0(nb), qe(nb);

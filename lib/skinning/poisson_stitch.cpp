@@ -245,8 +245,9 @@ Eigen::MatrixXd PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& 
 
 void PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S, Eigen::MatrixXd& b) const {
   if (static_cast<long>(S.size()) != F_.rows())
-    throw InputError("", "Poisson stitching got " + std::to_string(S.size()) + " face gradients; the mesh has " +
-                             std::to_string(F_.rows()) + " faces");
+    throw InternalError("PoissonStitcher::divergence", "Poisson stitching got " + std::to_string(S.size()) +
+                                                           " face gradients; the mesh has " +
+                                                           std::to_string(F_.rows()) + " faces");
   b.resize(nv_, 3);
   // Gather per vertex (not scatter per face): each row is written by one thread, so the sums are
   // deterministic for any thread count.
@@ -282,8 +283,9 @@ Eigen::MatrixXd PoissonStitcher::solve(const std::vector<Eigen::Matrix3d>& S, co
 Eigen::MatrixXd PoissonStitcher::solve_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
                                                     const Eigen::MatrixXd& pin_targets, PoissonStats* stats) const {
   if (terms.rows() != 3 * F_.rows())
-    throw InputError("", "Poisson stitching got " + std::to_string(terms.rows()) + " corner terms; the mesh has " +
-                             std::to_string(3 * F_.rows()) + " corners");
+    throw InternalError("PoissonStitcher::solve_corner_terms", "Poisson stitching got " + std::to_string(terms.rows()) +
+                                                                   " corner terms; the mesh has " +
+                                                                   std::to_string(3 * F_.rows()) + " corners");
   Eigen::MatrixXd b(nv_, 3);
   // The same per-vertex gather as divergence(), the products already done by the caller.
   parallel_for(nv_, 4096, [&](long begin, long end) {
@@ -304,9 +306,10 @@ Eigen::MatrixXd PoissonStitcher::solve_corner_terms(const Eigen::Matrix<double, 
 Eigen::MatrixXd PoissonStitcher::solve_divergence(const Eigen::MatrixXd& b, const Eigen::MatrixXd& pin_targets,
                                                   PoissonStats* stats) const {
   if (pin_targets.rows() != static_cast<long>(pins_.size()) || pin_targets.cols() != 3)
-    throw InputError("", "Poisson stitching got " + std::to_string(pin_targets.rows()) + " by " +
-                             std::to_string(pin_targets.cols()) + " pin targets; it has " +
-                             std::to_string(pins_.size()) + " pins (by 3)");
+    throw InternalError("PoissonStitcher::solve_divergence",
+                        "Poisson stitching got " + std::to_string(pin_targets.rows()) + " by " +
+                            std::to_string(pin_targets.cols()) + " pin targets; it has " +
+                            std::to_string(pins_.size()) + " pins (by 3)");
   // Fixed values: the pins' targets (root-handle), or 0 for the one vertex per component whose
   // translation is corrected afterwards (translation mode).
   RowMatrix3 xp(fixed_.size(), 3);

@@ -161,7 +161,7 @@ class PoissonStitcher {
   /// @param b     1 to 4 pointers to #V by 3
   /// @param X     as many outputs, #V by 3 (resized if needed); none may alias a b
   /// @param work  scratch, kept by the caller between calls
-  /// @throws InputError for a wrong count or size
+  /// @throws InternalError for a wrong count or size (a bug in the caller)
   void solve_reduced(const std::vector<const Eigen::MatrixXd*>& b, const std::vector<Eigen::MatrixXd*>& X,
                      std::vector<double>& work) const;
 

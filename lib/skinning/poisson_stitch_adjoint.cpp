@@ -18,12 +18,14 @@ void PoissonStitcher::solve_reduced(const std::vector<const Eigen::MatrixXd*>& b
                                     std::vector<double>& work) const {
   const int k = static_cast<int>(b.size());
   if (k < 1 || k > 4 || X.size() != b.size())
-    throw InputError("", "batched Poisson solve got " + std::to_string(b.size()) + " right-hand sides and " +
-                             std::to_string(X.size()) + " outputs; it takes 1 to 4 of each");
+    throw InternalError("PoissonStitcher::solve_reduced", "batched Poisson solve got " + std::to_string(b.size()) +
+                                                              " right-hand sides and " + std::to_string(X.size()) +
+                                                              " outputs; it takes 1 to 4 of each");
   for (const Eigen::MatrixXd* m : b)
     if (m->rows() != nv_ || m->cols() != 3)
-      throw InputError("", "Poisson solve got a " + std::to_string(m->rows()) + " by " + std::to_string(m->cols()) +
-                               " right-hand side; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
+      throw InternalError("PoissonStitcher::solve_reduced",
+                          "Poisson solve got a " + std::to_string(m->rows()) + " by " + std::to_string(m->cols()) +
+                              " right-hand side; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
   const int cols = 3 * k;
   work.resize(static_cast<size_t>(nfree_) * cols);
   for (int i = 0; i < nfree_; ++i) {
@@ -51,8 +53,9 @@ void PoissonStitcher::solve_reduced(const std::vector<const Eigen::MatrixXd*>& b
 
 std::vector<Eigen::Matrix3d> PoissonStitcher::divergence_adjoint(const Eigen::MatrixXd& y) const {
   if (y.rows() != nv_ || y.cols() != 3)
-    throw InputError("", "divergence adjoint got " + std::to_string(y.rows()) + " by " + std::to_string(y.cols()) +
-                             " values; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
+    throw InternalError("PoissonStitcher::divergence_adjoint",
+                        "divergence adjoint got " + std::to_string(y.rows()) + " by " + std::to_string(y.cols()) +
+                            " values; the mesh has " + std::to_string(nv_) + " vertices (by 3)");
   std::vector<Eigen::Matrix3d> G(F_.rows());
   // Per face, no sums across faces: the same bytes for any thread count.
   parallel_for(static_cast<long>(F_.rows()), 4096, [&](long begin, long end) {

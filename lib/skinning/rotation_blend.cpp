@@ -32,8 +32,9 @@ Eigen::Vector3d rotation_vector_near(const Eigen::Quaterniond& q, const Eigen::V
 std::vector<Eigen::Vector3d> unwrapped_rotation_vectors(const Skeleton& skeleton, const Eigen::MatrixXd& rotvecs) {
   const int nb = skeleton.bone_count();
   if (rotvecs.rows() != nb || rotvecs.cols() != 3)
-    throw InputError("", "the pose has " + std::to_string(rotvecs.rows()) + " rotation vectors; the skeleton has " +
-                             std::to_string(nb) + " bones");
+    throw InternalError("unwrapped_rotation_vectors", "the pose has " + std::to_string(rotvecs.rows()) +
+                                                          " rotation vectors; the skeleton has " + std::to_string(nb) +
+                                                          " bones");
   std::vector<Eigen::Vector3d> a(nb);
   for (int i = 0; i < nb; ++i) {
     const int b = skeleton.order(i), p = skeleton.bone_parent(b);
@@ -47,16 +48,16 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
                                              const std::vector<Eigen::Vector3d>* unwrapped) {
   const int nb = static_cast<int>(rotations.size());
   if (unwrapped && static_cast<int>(unwrapped->size()) != nb)
-    throw InputError("", "blend_rotations got " + std::to_string(unwrapped->size()) + " unwrapping hints for " +
-                             std::to_string(nb) + " bones");
+    throw InternalError("blend_rotations", "blend_rotations got " + std::to_string(unwrapped->size()) +
+                                               " unwrapping hints for " + std::to_string(nb) + " bones");
   auto relative = [&](int a, int b) -> Eigen::Vector3d {
     const Eigen::Quaterniond r = rotations[a].conjugate() * rotations[b];
     return unwrapped ? rotation_vector_near(r, (*unwrapped)[b] - (*unwrapped)[a]) : rotation_vector_from_quaternion(r);
   };
   for (int b : weights.bone)
     if (b < 0 || b >= nb)
-      throw InputError("", "a face weight names bone " + std::to_string(b) + "; the pose has " + std::to_string(nb) +
-                               " rotations");
+      throw InternalError("blend_rotations", "a face weight names bone " + std::to_string(b) + "; the pose has " +
+                                                 std::to_string(nb) + " rotations");
   // log(R_a^{-1} R_b) depends only on the bone pair: with tens of bones a #B x #B table per frame
   // (784 logs for the human) replaces an atan2 per face and weight.
   const bool table = nb <= 256;

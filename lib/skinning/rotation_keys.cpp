@@ -7,16 +7,18 @@
 namespace deform {
 
 Eigen::MatrixXd interpolate_rotation_keys(const std::vector<RotationKey>& keys, double frame) {
-  if (keys.empty()) throw InputError("", "a keyframed pose needs at least one key");
+  if (keys.empty()) throw InternalError("interpolate_rotation_keys", "a keyframed pose needs at least one key");
   for (size_t i = 0; i < keys.size(); ++i) {
     if (keys[i].rotvec.cols() != 3 || keys[i].rotvec.rows() != keys[0].rotvec.rows())
-      throw InputError("", "key " + std::to_string(i) + " has " + std::to_string(keys[i].rotvec.rows()) + " by " +
-                               std::to_string(keys[i].rotvec.cols()) + " rotation vectors; key 0 has " +
-                               std::to_string(keys[0].rotvec.rows()) + " by 3");
+      throw InternalError("interpolate_rotation_keys",
+                          "key " + std::to_string(i) + " has " + std::to_string(keys[i].rotvec.rows()) + " by " +
+                              std::to_string(keys[i].rotvec.cols()) + " rotation vectors; key 0 has " +
+                              std::to_string(keys[0].rotvec.rows()) + " by 3");
     if (i > 0 && !(keys[i].frame > keys[i - 1].frame))
-      throw InputError("", "key " + std::to_string(i) + " (frame " + std::to_string(keys[i].frame) +
-                               ") does not come after key " + std::to_string(i - 1) + " (frame " +
-                               std::to_string(keys[i - 1].frame) + ")");
+      throw InternalError("interpolate_rotation_keys", "key " + std::to_string(i) + " (frame " +
+                                                           std::to_string(keys[i].frame) +
+                                                           ") does not come after key " + std::to_string(i - 1) +
+                                                           " (frame " + std::to_string(keys[i - 1].frame) + ")");
   }
   if (frame <= keys.front().frame) return keys.front().rotvec;
   if (frame >= keys.back().frame) return keys.back().rotvec;

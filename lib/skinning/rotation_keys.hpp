@@ -21,7 +21,8 @@ struct RotationKey {
 /// @param keys   keys sorted by strictly increasing frame, each #B by 3
 /// @param frame  frame to evaluate
 /// @return       #B by 3 rotation vectors
-/// @throws InputError for no keys, keys out of order, or keys with different bone counts
+/// @throws InternalError for no keys, keys out of order, or keys with different bone counts (the
+///         job parser refuses such keys, so these are bugs)
 Eigen::MatrixXd interpolate_rotation_keys(const std::vector<RotationKey>& keys, double frame);
 
 /// Quaternion of a rotation vector (exp map); the zero vector gives the identity.

@@ -80,8 +80,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
 std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {
   if (static_cast<int>(transforms.size()) != skeleton_.bone_count())
-    throw InputError("", "the pose has " + std::to_string(transforms.size()) + " transforms; the skeleton has " +
-                             std::to_string(skeleton_.bone_count()) + " bones");
+    throw InternalError("SkeletalDeformer::face_rotations", "the pose has " + std::to_string(transforms.size()) +
+                                                                " transforms; the skeleton has " +
+                                                                std::to_string(skeleton_.bone_count()) + " bones");
   return blend_rotations(face_weights_, bone_rotations(transforms), unwrapped);
 }
 

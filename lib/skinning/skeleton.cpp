@@ -61,8 +61,8 @@ BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Ei
                                   const Eigen::Vector3d& root_translation) {
   const int nb = skeleton.bone_count();
   if (static_cast<int>(relative.size()) != nb)
-    throw InputError("", "the pose has " + std::to_string(relative.size()) + " rotations; the skeleton has " +
-                             std::to_string(nb) + " bones");
+    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) +
+                                                  " rotations; the skeleton has " + std::to_string(nb) + " bones");
   BoneTransforms T(nb);
   for (int i = 0; i < nb; ++i) {
     const int b = skeleton.order(i), p = skeleton.bone_parent(b);

@@ -46,7 +46,7 @@ using BoneTransforms = std::vector<Eigen::Isometry3d>;
 /// @param relative          #B unit quaternions, each relative to the parent bone
 /// @param root_translation  translation applied to every root bone after its rotation (default 0)
 /// @return                  #B absolute transforms; the identity pose gives #B identities
-/// @throws InputError if relative.size() != #B
+/// @throws InternalError if relative.size() != #B (the pose readers check what users give)
 BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
                                   const Eigen::Vector3d& root_translation = Eigen::Vector3d::Zero());
 

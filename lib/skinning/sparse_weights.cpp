@@ -14,7 +14,8 @@ Eigen::MatrixXd SparseWeights::dense(int bones) const {
 }
 
 SparseWeights truncate_rows(long rows, int cols, const std::function<void(long, double*)>& fill_row, double cutoff) {
-  if (!(cutoff > 0)) throw InputError("", "the weight cut-off must be in (0, 1]; it is " + std::to_string(cutoff));
+  if (!(cutoff > 0))
+    throw InternalError("truncate_rows", "the weight cut-off must be in (0, 1]; it is " + std::to_string(cutoff));
   const bool truncate = cutoff < 1.0;
   SparseWeights s;
   s.offset.reserve(rows + 1);

@@ -27,6 +27,7 @@ struct SparseWeights {
 /// @param W       #rows by #B dense weights (rows summing to 1 where a handle reaches)
 /// @param cutoff  in (0, 1]; values above 1 act as 1
 /// @return        the truncated rows
+/// @throws InternalError if cutoff is not positive (the job parser refuses such a cut-off)
 SparseWeights truncate_weights(const Eigen::MatrixXd& W, double cutoff);
 
 /// The same truncation of rows produced on the fly, so no dense #rows by #B matrix is built (its
@@ -37,6 +38,7 @@ SparseWeights truncate_weights(const Eigen::MatrixXd& W, double cutoff);
 /// @param fill_row  fill_row(r, out) writes row r's #B weights to out[0 .. cols)
 /// @param cutoff    as in truncate_weights
 /// @return          identical to truncate_weights of the dense matrix of those rows
+/// @throws InternalError as truncate_weights
 SparseWeights truncate_rows(long rows, int cols, const std::function<void(long, double*)>& fill_row, double cutoff);
 
 }  // namespace deform

@@ -162,5 +162,5 @@ TEST_CASE("stitching from corner terms equals stitching the per-face matrices") 
     CHECK(b.relative_residual < 1e-10);
   }
   const PoissonStitcher ps(mesh, L, {0}, PinMode::kTranslation);
-  CHECK_THROWS_AS(ps.solve_corner_terms(terms.topRows(6), mesh.V.topRows(1)), InputError);
+  CHECK_THROWS_AS(ps.solve_corner_terms(terms.topRows(6), mesh.V.topRows(1)), InternalError);
 }

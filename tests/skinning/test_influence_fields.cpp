@@ -102,7 +102,7 @@ TEST_CASE("truncation keeps the largest weights up to the cut-off; 1.0 disables 
   const SparseWeights u = truncate_weights(W, 1.0);
   REQUIRE((u.dense(3) - W).cwiseAbs().maxCoeff() == 0.0);
   REQUIRE(u.count(0) == 2);  // the exact zero is not stored
-  REQUIRE_THROWS_AS(truncate_weights(W, 0.0), InputError);
+  REQUIRE_THROWS_AS(truncate_weights(W, 0.0), InternalError);  // the job parser refuses it first
 }
 
 TEST_CASE("a mesh part without a handle vertex is refused, naming the component") {
