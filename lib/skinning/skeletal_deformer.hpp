@@ -18,7 +18,9 @@ namespace deform {
 /// Precompute parameters.
 struct SkinningOptions {
   double cutoff = 0.95;               ///< face-field truncation (section 2.5); 1.0 disables
-  PinMode pin = PinMode::kRootHandle; ///< the thesis pins the root handle rigidly
+  /// Translation, a job's default (`pin` in the job file); kRootHandle pins the root handle
+  /// rigidly, as the thesis does.
+  PinMode pin = PinMode::kTranslation;
   int root_bone = -1;                 ///< bone whose handle is pinned; -1 = default_root_bone
   /// Who factors the Poisson system: by size (no job field; tests force a backend).
   PoissonBackend backend = PoissonBackend::kBySize;

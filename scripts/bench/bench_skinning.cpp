@@ -263,7 +263,7 @@ int main(int argc, char** argv) {
     // vectors, unwrapped for Poisson), and the human sequence.
     {
       Rig cyl = load_set("cylinder", data + "/cylinder");
-      const SkeletalDeformer d(cyl.mesh, cyl.skel, cyl.handles);
+      const SkeletalDeformer d(cyl.mesh, cyl.skel, cyl.handles, SkinningOptions{0.95, PinMode::kRootHandle, -1});
       const Eigen::Vector3d axis =
           (cyl.skel.joints.row(cyl.skel.bones(1, 1)) - cyl.skel.joints.row(cyl.skel.bones(1, 0))).transpose().normalized();
       for (double deg : {90.0, 180.0, 360.0}) {
@@ -278,7 +278,7 @@ int main(int argc, char** argv) {
     }
     {
       Rig h = load_set("human", data + "/context-aware");
-      const SkeletalDeformer d(h.mesh, h.skel, h.handles);
+      const SkeletalDeformer d(h.mesh, h.skel, h.handles, SkinningOptions{0.95, PinMode::kRootHandle, -1});
       const double v0 = signed_volume(h.mesh.V, h.mesh.F);
       double vmin[3] = {1e300, 1e300, 1e300}, vmax[3] = {0, 0, 0}, emin[3] = {1e300, 1e300, 1e300};
       for (int f = 0; f < nf; ++f) {

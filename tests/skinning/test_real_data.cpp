@@ -4,13 +4,14 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
-#include "skinning/rotation_blend.hpp"
-#include "skinning/rotation_keys.hpp"
+#include "mesh/bounding_box.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
 #include "skinning/deformation_quality.hpp"
 #include "skinning/handles.hpp"
+#include "skinning/rotation_blend.hpp"
+#include "skinning/rotation_keys.hpp"
 #include "skinning/skeletal_deformer.hpp"
 
 using namespace deform;
@@ -32,7 +33,10 @@ Set load(const std::string& name) {
                                   s.skel.bone_count(), dir + "handles.dmat");
   return s;
 }
-double diag(const Eigen::MatrixXd& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+double diag(const Eigen::MatrixXd& V) { return bounding_box_diagonal(V); }
+// These tests were written against the thesis's pins (the root handle held rigidly), which the
+// rig's options no longer default to (a job's default is translation).
+const SkinningOptions kRootHandlePins{0.95, PinMode::kRootHandle, -1};
 double mean_dist(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) { return (A - B).rowwise().norm().mean(); }
 }  // namespace
 
@@ -40,7 +44,7 @@ TEST_CASE("human: fields are a partition of unity, bones without handles are rep
   const Set s = load("context-aware");
   REQUIRE(s.mesh.V.rows() == 18453);
   REQUIRE(s.skel.bone_count() == 28);
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
   // handles.dmat holds no vertex of bones 1, 2, 12, 13 (counted from the file)
   REQUIRE(d.fields().bones_without_handle == std::vector<int>{1, 2, 12, 13});
   REQUIRE((d.fields().W.rowwise().sum().array() - 1).abs().maxCoeff() < 1e-10);
@@ -58,7 +62,7 @@ TEST_CASE("human: the FK convention poses the rest mesh onto the given examples"
   // changes. LBS with the right convention lands close; the conjugated quaternions (rotations read
   // in the opposite sense) land far, which tells the conventions apart by numbers.
   const Set s = load("context-aware");
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
   const double dg = diag(s.mesh.V);
   for (int e = 0; e < 4; ++e) {
     const TriMesh ex = read_mesh(kData + "context-aware/eg" + std::to_string(e) + ".obj");
@@ -81,7 +85,7 @@ TEST_CASE("human: the FK convention poses the rest mesh onto the given examples"
 
 TEST_CASE("human: all 394 frames of pose.dmat run with small residuals and no collapse") {
   const Set s = load("context-aware");
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
   const Eigen::MatrixXd Q = read_dmat(kData + "context-aware/pose.dmat");
   const int frames = pose_frame_count(Q, 28);
   REQUIRE(frames == 394);
@@ -108,7 +112,7 @@ TEST_CASE("human: all 394 frames of pose.dmat run with small residuals and no co
 TEST_CASE("hand: the target pose keeps bone lengths and the skin close to LBS") {
   const Set s = load("hand");
   REQUIRE(s.skel.bone_count() == 20);
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
   const Eigen::MatrixXd Q = read_dmat(kData + "hand/pose_target.dmat");
   const BoneTransforms T = forward_kinematics(s.skel, pose_frame(Q, 20, 0));
   const Eigen::MatrixXd P = posed_bone_endpoints(s.skel, T);
@@ -181,7 +185,7 @@ TEST_CASE("cylinder: a 360-degree twist given as a rotation vector turns the mid
 
 TEST_CASE("posing is bitwise identical for any thread count") {
   const Set s = load("hand");
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
   const BoneTransforms T = forward_kinematics(s.skel, pose_frame(read_dmat(kData + "hand/pose_target.dmat"), 20, 0));
   set_thread_count(1);
   const Eigen::MatrixXd a = d.pose(T), la = d.linear_blend(T), qa = d.dual_quaternion(T);
@@ -195,11 +199,11 @@ TEST_CASE("posing is bitwise identical for any thread count") {
 
 TEST_CASE("a rig built from cached fields poses exactly like the solved one") {
   const Set s = load("hand");
-  const SkeletalDeformer d(s.mesh, s.skel, s.handles);
-  const SkeletalDeformer c(s.mesh, s.skel, s.handles, d.fields().W);
+  const SkeletalDeformer d(s.mesh, s.skel, s.handles, kRootHandlePins);
+  const SkeletalDeformer c(s.mesh, s.skel, s.handles, d.fields().W, kRootHandlePins);
   const BoneTransforms T = forward_kinematics(s.skel, pose_frame(read_dmat(kData + "hand/pose_target.dmat"), 20, 0));
   REQUIRE((d.pose(T).array() == c.pose(T).array()).all());
   REQUIRE(c.fields().bones_without_handle == d.fields().bones_without_handle);
-  CHECK_THROWS_WITH(SkeletalDeformer(s.mesh, s.skel, s.handles, Eigen::MatrixXd::Zero(3, 20)),
+  CHECK_THROWS_WITH(SkeletalDeformer(s.mesh, s.skel, s.handles, Eigen::MatrixXd::Zero(3, 20), kRootHandlePins),
                     Catch::Contains("3 by 20") && Catch::Contains("4780 by 20"));
 }
