@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace deform {
@@ -47,35 +48,28 @@ double bbox_diagonal(const Eigen::VectorXcd& z) {
   return std::hypot(x1 - x0, y1 - y0);
 }
 
-}  // namespace
-
-double signed_area(const Eigen::VectorXcd& z) {
-  const long n = z.size();
-  double a = 0;
-  for (long j = 0; j < n; ++j) a += cross(z[j], z[(j + 1) % n]);
-  return 0.5 * a;
+[[noreturn]] void refuse_cage(const std::string& source_name, const std::string& msg) {
+  throw InputError(source_name, "cage: " + msg);
 }
 
-double cage_scale(const Cage& cage) { return bbox_diagonal(cage.z); }
-
-Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
+/// Refuses an edge of length <= tol (vertices j and j + 1 coincide).
+void check_edge_lengths(const Eigen::VectorXcd& points, double tol, const std::string& source_name) {
   const long n = points.size();
-  auto fail = [&](const std::string& msg) { throw InputError(source_name, "cage: " + msg); };
-  if (n < 3) fail("has " + std::to_string(n) + " vertices; a cage needs at least 3");
-  for (long j = 0; j < n; ++j)
-    if (!std::isfinite(points[j].real()) || !std::isfinite(points[j].imag()))
-      fail("vertex " + std::to_string(j) + " is not a finite number (NaN or infinite)");
-  const double tol = 1e-12 * bbox_diagonal(points);
-  // Zero-length edges first: they are the common case of a repeated vertex and name the edge.
   for (long j = 0; j < n; ++j) {
     const long k = (j + 1) % n;
     if (std::abs(points[k] - points[j]) <= tol)
-      fail("edge " + std::to_string(j) + "-" + std::to_string(k) + " has zero length (vertices " +
-           std::to_string(j) + " and " + std::to_string(k) + " coincide at " + fmt_point(points[j]) + ")");
+      refuse_cage(source_name, "edge " + std::to_string(j) + "-" + std::to_string(k) + " has zero length (vertices " +
+                                   std::to_string(j) + " and " + std::to_string(k) + " coincide at " +
+                                   fmt_point(points[j]) + ")");
   }
+}
+
+/// Refuses two non-adjacent vertices within tol of each other, naming the smallest such pair (i, j).
+void check_repeated_vertices(const Eigen::VectorXcd& points, double tol, const std::string& source_name) {
   // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs: a
   // 20,000-vertex silhouette cage took 7 s here before. The smallest offending pair is reported, as
   // the all-pairs loop did.
+  const long n = points.size();
   std::vector<long> by_x(static_cast<size_t>(n));
   for (long j = 0; j < n; ++j) by_x[static_cast<size_t>(j)] = j;
   std::sort(by_x.begin(), by_x.end(), [&](long a, long b) { return points[a].real() < points[b].real(); });
@@ -86,21 +80,26 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
       if (j - i >= 2 && std::abs(points[i] - points[j]) <= tol) repeated = std::min(repeated, {i, j});
     }
   if (repeated.first < n)
-    fail("vertices " + std::to_string(repeated.first) + " and " + std::to_string(repeated.second) +
-         " are repeated at " + fmt_point(points[repeated.first]));
-  const double area = signed_area(points);
-  const double diag = tol / 1e-12;
-  if (std::abs(area) <= 1e-12 * diag * diag)
-    fail("has zero area (its vertices are collinear)");
-  // Adjacent edges meet at their shared vertex; they are bad only if the second folds back onto the
-  // first (collinear, opposite directions), which makes the polygon overlap itself.
+    refuse_cage(source_name, "vertices " + std::to_string(repeated.first) + " and " + std::to_string(repeated.second) +
+                                 " are repeated at " + fmt_point(points[repeated.first]));
+}
+
+/// Adjacent edges meet at their shared vertex; they are bad only if the second folds back onto the
+/// first (collinear, opposite directions), which makes the polygon overlap itself.
+void check_fold_backs(const Eigen::VectorXcd& points, const std::string& source_name) {
+  const long n = points.size();
   for (long j = 0; j < n; ++j) {
     const long p = (j + n - 1) % n, q = (j + 1) % n;
     const auto u = points[j] - points[p], v = points[q] - points[j];
     if (std::abs(cross(u, v)) <= 1e-12 * std::abs(u) * std::abs(v) && dot(u, v) < 0)
-      fail("edges " + std::to_string(p) + "-" + std::to_string(j) + " and " + std::to_string(j) + "-" +
-           std::to_string(q) + " fold back onto each other at vertex " + std::to_string(j));
+      refuse_cage(source_name, "edges " + std::to_string(p) + "-" + std::to_string(j) + " and " + std::to_string(j) +
+                                   "-" + std::to_string(q) + " fold back onto each other at vertex " + std::to_string(j));
   }
+}
+
+/// Refuses two non-adjacent edges that cross or come within tol, naming the smallest such pair.
+void check_crossings(const Eigen::VectorXcd& points, double tol, const std::string& source_name) {
+  const long n = points.size();
   // Edges by the left end of their x extent; only edges whose x extents overlap (within tol) can meet.
   auto lo_x = [&](long e) { return std::min(points[e].real(), points[(e + 1) % n].real()); };
   auto hi_x = [&](long e) { return std::max(points[e].real(), points[(e + 1) % n].real()); };
@@ -120,19 +119,54 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
     }
   if (crossing.first < n) {
     const long i = crossing.first, j = crossing.second;
-    fail("is self-intersecting: edge " + std::to_string(i) + "-" + std::to_string((i + 1) % n) + " meets edge " +
-         std::to_string(j) + "-" + std::to_string((j + 1) % n));
+    refuse_cage(source_name, "is self-intersecting: edge " + std::to_string(i) + "-" + std::to_string((i + 1) % n) +
+                                 " meets edge " + std::to_string(j) + "-" + std::to_string((j + 1) % n));
   }
+}
+
+}  // namespace
+
+double signed_area(const Eigen::VectorXcd& z) {
+  const long n = z.size();
+  double a = 0;
+  for (long j = 0; j < n; ++j) a += cross(z[j], z[(j + 1) % n]);
+  return 0.5 * a;
+}
+
+double cage_scale(const Cage& cage) { return bbox_diagonal(cage.z); }
+
+Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
+  const long n = points.size();
+  if (n < 3) refuse_cage(source_name, "has " + std::to_string(n) + " vertices; a cage needs at least 3");
+  for (long j = 0; j < n; ++j)
+    if (!std::isfinite(points[j].real()) || !std::isfinite(points[j].imag()))
+      refuse_cage(source_name, "vertex " + std::to_string(j) + " is not a finite number (NaN or infinite)");
+  const double tol = 1e-12 * bbox_diagonal(points);
+  // Zero-length edges first: they are the common case of a repeated vertex and name the edge.
+  check_edge_lengths(points, tol, source_name);
+  check_repeated_vertices(points, tol, source_name);
+  const double area = signed_area(points);
+  const double diag = tol / 1e-12;
+  if (std::abs(area) <= 1e-12 * diag * diag) refuse_cage(source_name, "has zero area (its vertices are collinear)");
+  check_fold_backs(points, source_name);
+  check_crossings(points, tol, source_name);
   Cage cage;
   cage.was_clockwise = area < 0;
   cage.z = cage.was_clockwise ? Eigen::VectorXcd(points.reverse()) : points;
   return cage;
 }
 
+void refuse_cage_point(long index, std::complex<double> z, const std::string& why) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "point " << index << " at (" << z.real() << ", " << z.imag() << ") " << why;
+  throw InputError("", s.str());
+}
+
 Eigen::VectorXcd orient_like(const Cage& cage, const Eigen::VectorXcd& values) {
   if (values.size() != cage.z.size())
-    throw InputError("", "cage: has " + std::to_string(values.size()) + " vertices; the source cage has " +
-                             std::to_string(cage.z.size()));
+    throw InternalError("orient_like", "has " + std::to_string(values.size()) + " vertices; the source cage has " +
+                                           std::to_string(cage.z.size()));
   return cage.was_clockwise ? Eigen::VectorXcd(values.reverse()) : values;
 }
 
@@ -160,5 +194,32 @@ Eigen::Array<bool, Eigen::Dynamic, 1> inside_cage(const Cage& cage, const Eigen:
   }
   return in;
 }
+
+double boundary_distance(const Cage& cage, std::complex<double> z) {
+  const long n = cage.z.size();
+  double dist = 1e300;
+  for (long j = 0; j < n; ++j) {
+    const std::complex<double> a = cage.z[j], e = cage.z[(j + 1) % n] - a;
+    const double t = std::clamp(std::real((z - a) / e), 0.0, 1.0);
+    dist = std::min(dist, std::abs(z - (a + t * e)));
+  }
+  return dist;
+}
+
+bool strictly_inside(const Cage& cage, std::complex<double> z) {
+  if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
+  Eigen::VectorXcd one(1);
+  one[0] = z;
+  if (!inside_cage(cage, one)[0]) return false;
+  return boundary_distance(cage, z) > 1e-9 * cage_scale(cage);
+}
+
+double turning_angle(const Eigen::VectorXcd& z, long v) {
+  const long n = z.size();
+  const std::complex<double> in = z[v] - z[(v + n - 1) % n], out = z[(v + 1) % n] - z[v];
+  return std::arg(out / in);
+}
+
+double interior_angle(const Eigen::VectorXcd& z, long v) { return kPi - turning_angle(z, v); }
 
 }  // namespace deform

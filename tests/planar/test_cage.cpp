@@ -43,7 +43,7 @@ TEST_CASE("a clockwise cage is reversed, and keyframe cages and indices follow t
     CHECK(t[cage_index(c, i)] == target[i]);
     CHECK(c.z[cage_index(c, i)] == cw[i]);
   }
-  CHECK_THROWS_AS(orient_like(c, Eigen::VectorXcd::Zero(3)), InputError);
+  CHECK_THROWS_AS(orient_like(c, Eigen::VectorXcd::Zero(3)), InternalError);
 }
 
 TEST_CASE("the giraffe-like test polygon is a valid simple cage") {
