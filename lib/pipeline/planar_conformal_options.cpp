@@ -165,19 +165,4 @@ std::string refined_cage_mismatch(const Blob& b, const std::string& p, int n) {
   return "";
 }
 
-bool strictly_inside(const Cage& cage, std::complex<double> z) {
-  if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
-  Eigen::VectorXcd one(1);
-  one[0] = z;
-  if (!inside_cage(cage, one)[0]) return false;
-  const long n = cage.z.size();
-  double dist = 1e300;
-  for (long j = 0; j < n; ++j) {
-    const std::complex<double> a = cage.z[j], b = cage.z[(j + 1) % n];
-    const double t = std::clamp(std::real((z - a) / (b - a)), 0.0, 1.0);
-    dist = std::min(dist, std::abs(z - (a + t * (b - a))));
-  }
-  return dist > 1e-9 * cage_scale(cage);
-}
-
 }  // namespace deform

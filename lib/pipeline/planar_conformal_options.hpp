@@ -48,7 +48,4 @@ RefinedCage get_refined_cage(const Blob& blob, const std::string& prefix);
 /// says nothing of this; an index past the refined vertices would be read out of bounds).
 std::string refined_cage_mismatch(const Blob& blob, const std::string& prefix, int n);
 
-/// True if z lies inside the cage and farther than 1e-9 * cage_scale from its boundary.
-bool strictly_inside(const Cage& cage, std::complex<double> z);
-
 }  // namespace deform
