@@ -2,30 +2,47 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/constants.hpp"
 #include "core/parallel.hpp"
 
 namespace deform {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
-
-[[noreturn]] void refuse_point(long i, cd z, const char* why) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "point " << i << " at (" << z.real() << ", " << z.imag() << ") " << why;
-  throw InputError("", s.str());
-}
 
 /// Per-cage constants: A[j] = z_j - z_{j-1} (the edge arriving at z_j), its inverse and length.
 struct EdgeData {
   Eigen::VectorXcd A, invA;
   Eigen::VectorXd lenA;
 };
+
+/// Edge j's terms (it runs z_j -> z_k, subtending `angle` at z) of a row of order 0..3.
+void add_edge_terms(const EdgeData& ed, int order, long j, long k, double angle, const std::vector<cd>& B,
+                    const std::vector<double>& lb, cd* row) {
+  if (order <= 1) {
+    const cd LA = cd(0.5 * (lb[k] - lb[j]), angle) * ed.invA[k];  // log(B_k/B_j) / A_k
+    if (order == 0) {  // eq. 3.8, edge j's two terms
+      row[j] += B[k] * LA;
+      row[k] -= B[j] * LA;
+    } else {  // Appendix C: C'_j = (-L_{j,j+1}/A_{j+1} + L_{j-1,j}/A_j) / (2 pi i)
+      row[j] -= LA;
+      row[k] += LA;
+    }
+  } else {
+    const cd p = B[j] * B[k];
+    if (order == 2) {  // eq. 3.13: C''_j = (1/(B_{j-1} B_j) - 1/(B_j B_{j+1})) / (2 pi i)
+      const cd T = 1.0 / p;
+      row[j] -= T;
+      row[k] += T;
+    } else {  // Appendix E, grouped per edge: (B_j + B_{j+1}) / (B_j B_{j+1})^2
+      const cd U = (B[j] + B[k]) / (p * p);
+      row[j] -= U;
+      row[k] += U;
+    }
+  }
+}
 
 /// One row of the coordinates (order 0) or of derivative `order` (1..3) at point z.
 /// `B`, `lb` are scratch of size n. Writes n values to `row` (contiguous).
@@ -42,7 +59,7 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const EdgeData& ed, double tol
   }
   for (long j = 0; j < n; ++j) row[j] = 0;
   if (vertex >= 0 && order > 0)
-    refuse_point(index, z, "lies at a cage vertex, where the derivative coordinates are singular");
+    refuse_cage_point(index, z, "lies at a cage vertex, where the derivative coordinates are singular");
   double winding = 0;  // sum of the angles the edges subtend: 2*pi inside, 0 outside
   for (long j = 0; j < n; ++j) {
     const long k = (j + 1) % n;  // edge j runs z_j -> z_k; A[k] = z_k - z_j
@@ -59,27 +76,7 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const EdgeData& ed, double tol
     if (angle < 0 && P.real() < 0 && std::abs((std::conj(B[j]) * ed.A[k]).imag()) <= tol * ed.lenA[k])
       angle += 2 * kPi;
     winding += angle;
-    if (order <= 1) {
-      const cd LA = cd(0.5 * (lb[k] - lb[j]), angle) * ed.invA[k];  // log(B_k/B_j) / A_k
-      if (order == 0) {  // eq. 3.8, edge j's two terms
-        row[j] += B[k] * LA;
-        row[k] -= B[j] * LA;
-      } else {  // Appendix C: C'_j = (-L_{j,j+1}/A_{j+1} + L_{j-1,j}/A_j) / (2 pi i)
-        row[j] -= LA;
-        row[k] += LA;
-      }
-    } else {
-      const cd p = B[j] * B[k];
-      if (order == 2) {  // eq. 3.13: C''_j = (1/(B_{j-1} B_j) - 1/(B_j B_{j+1})) / (2 pi i)
-        const cd T = 1.0 / p;
-        row[j] -= T;
-        row[k] += T;
-      } else {  // Appendix E, grouped per edge: (B_j + B_{j+1}) / (B_j B_{j+1})^2
-        const cd U = (B[j] + B[k]) / (p * p);
-        row[j] -= U;
-        row[k] += U;
-      }
-    }
+    add_edge_terms(ed, order, j, k, angle, B, lb, row);
   }
   if (vertex >= 0) {
     // Limit at z_v (Appendix B): B_v log B_v -> 0 kills the neighbours' singular terms; for C_v the
@@ -92,7 +89,7 @@ void cauchy_green_row(const Eigen::VectorXcd& zc, const EdgeData& ed, double tol
     if (interior <= 0) interior += 2 * kPi;
     row[v] += cd(std::log(std::abs(out) / std::abs(back)), 2 * kPi - interior);
   } else if (winding < kPi) {
-    refuse_point(index, z, "lies outside the cage; Cauchy-Green coordinates are defined inside it and on it");
+    refuse_cage_point(index, z, "lies outside the cage; Cauchy-Green coordinates are defined inside it and on it");
   }
   const cd inv2pii = 1.0 / cd(0, 2 * kPi);
   for (long j = 0; j < n; ++j) row[j] *= inv2pii;

@@ -13,12 +13,12 @@ CoordinateField coordinate_field(const Cage& cage, const Eigen::MatrixXcd& combi
                                  double spacing, int width, int height) {
   const long n = cage.z.size();
   if (combine.size() > 0 && combine.rows() != n)
-    throw InputError("", "coordinate field: the combination matrix has " + std::to_string(combine.rows()) +
-                             " rows; the cage has " + std::to_string(n) + " vertices");
+    throw InternalError("coordinate_field", "the combination matrix has " + std::to_string(combine.rows()) +
+                                                " rows; the cage has " + std::to_string(n) + " vertices");
   const long s = combine.size() > 0 ? combine.cols() : n;
   if (j < 0 || j >= s)
-    throw InputError("", "coordinate field: function " + std::to_string(j) + " does not exist (there are " +
-                             std::to_string(s) + ")");
+    throw InternalError("coordinate_field", "function " + std::to_string(j) + " does not exist (there are " +
+                                                std::to_string(s) + ")");
   Eigen::VectorXcd column = combine.size() > 0 ? Eigen::VectorXcd(combine.col(j)) : Eigen::VectorXcd::Unit(n, j);
   CoordinateField f;
   f.width = width;

@@ -24,7 +24,7 @@ struct CoordinateField {
 /// @param cage     n vertices
 /// @param combine  empty, or n by s
 /// @param j        function index, 0 <= j < (combine empty ? n : s)
-/// @throws InputError("", ...) for j out of range or a bad combine shape
+/// @throws InternalError for j out of range or a bad combine shape (callers check --function)
 CoordinateField coordinate_field(const Cage& cage, const Eigen::MatrixXcd& combine, int j,
                                  std::complex<double> origin, double spacing, int width, int height);
 

@@ -17,10 +17,10 @@ double controls_scale(const Eigen::VectorXcd& c) {
 }
 
 void check_controls(const Eigen::VectorXcd& controls, double alpha) {
-  if (!(alpha > 0)) throw InputError("", "MLS: alpha must be positive");
+  if (!(alpha > 0)) throw InternalError("mls", "alpha must be positive");
   if (controls.size() < 2 || !(controls_scale(controls) > 0))
-    throw InputError("", "MLS: needs at least 2 distinct control points (a similarity has 2 complex unknowns)");
-  if (!controls.allFinite()) throw InputError("", "MLS: a control point is not a finite number");
+    throw InternalError("mls", "needs at least 2 distinct control points (a similarity has 2 complex unknowns)");
+  if (!controls.allFinite()) throw InternalError("mls", "a control point is not a finite number");
 }
 
 /// Floor of log(w / w_nearest) for alpha != 1 (see mls_coordinates).
@@ -132,8 +132,8 @@ void warp_driver(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targe
                  PointFn point, cd* out) {
   check_controls(controls, alpha);
   if (targets.size() != controls.size())
-    throw InputError("", "MLS: " + std::to_string(targets.size()) + " targets for " +
-                             std::to_string(controls.size()) + " control points");
+    throw InternalError("mls", std::to_string(targets.size()) + " targets for " + std::to_string(controls.size()) +
+                                   " control points");
   const long p = controls.size();
   // Work relative to the controls' bounding-box centre o: the sums then hold magnitudes of the
   // image size, not of its absolute position, so sum w q conj(p) - conj(z) sum w q cancels less.

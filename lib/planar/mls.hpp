@@ -18,7 +18,8 @@ namespace deform {
 /// @param points    m evaluation points
 /// @param alpha     weight exponent > 0 (Schaefer et al. use 1)
 /// @return          m by p complex coordinates; rows sum to 1 and reproduce their point
-/// @throws InputError("", ...) for fewer than 2 distinct controls or alpha <= 0
+/// @throws InternalError for fewer than 2 distinct or non-finite controls, or alpha <= 0 (the job
+///         parser refuses each, naming its field)
 Eigen::MatrixXcd mls_coordinates(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& points,
                                  double alpha = 1);
 
@@ -35,6 +36,7 @@ Eigen::MatrixXcd mls_coordinates(const Eigen::VectorXcd& controls, const Eigen::
 /// @param points    m points
 /// @param alpha     weight exponent > 0; alpha = 1 avoids a pow per weight
 /// @return          m warped points
+/// @throws InternalError as mls_coordinates, and for a target count other than p
 Eigen::VectorXcd mls_warp(const Eigen::VectorXcd& controls, const Eigen::VectorXcd& targets,
                           const Eigen::VectorXcd& points, double alpha = 1);
 

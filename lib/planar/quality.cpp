@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planar/cauchy_green.hpp"
+#include "planar/derivative_sample.hpp"
 
 namespace deform {
 
@@ -60,11 +61,7 @@ double conformal_distortion(const Eigen::VectorXcd& fz, const Eigen::VectorXcd& 
 QualityContext make_quality_context(const Cage& cage, const Eigen::VectorXcd& shape, long max_points, double per_edge) {
   QualityContext q;
   q.fit = make_boundary_fit(cage, per_edge);
-  const Eigen::VectorXi keep = points_off_vertices(cage, shape);
-  const long stride = std::max<long>(1, (keep.size() + max_points - 1) / std::max<long>(1, max_points));
-  Eigen::VectorXcd pts((keep.size() + stride - 1) / stride);
-  for (long i = 0; i < pts.size(); ++i) pts[i] = shape[keep[i * stride]];
-  q.D1 = cauchy_green_d1(cage, pts);
+  q.D1 = cauchy_green_d1(cage, derivative_sample_points(cage, shape, max_points));
   return q;
 }
 

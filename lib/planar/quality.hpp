@@ -66,10 +66,11 @@ struct QualityContext {
 
 /// @param cage        source cage, n vertices
 /// @param shape       m shape points (mesh vertices or pixels) inside the cage or on it
-/// @param max_points  |g'| is checked on at most this many of them (every ceil(m / max_points)-th
-///                    point off the cage vertices), since D1 costs as much memory as the map itself
+/// @param max_points  |g'| is checked on at most this many of them, >= 1 (derivative_sample_points:
+///                    every ceil(m / max_points)-th point off the cage vertices; the jobs use
+///                    kDerivativeSamples), since D1 costs as much memory as the map itself
 /// @param per_edge    boundary samples per edge for the fit error
-QualityContext make_quality_context(const Cage& cage, const Eigen::VectorXcd& shape, long max_points = 20000,
+QualityContext make_quality_context(const Cage& cage, const Eigen::VectorXcd& shape, long max_points,
                                     double per_edge = 24);
 
 /// The per-frame figures of report.json for a holomorphic map g = sum_j C_j c_j.

@@ -37,12 +37,12 @@ using Point = K::Point_2;
 }  // namespace
 
 PlanarMesh triangulate_cage(const Cage& cage, double max_edge_length) {
-  if (!(max_edge_length > 0)) throw InputError("", "triangulation: max_edge_length must be positive");
+  if (!(max_edge_length > 0)) throw InternalError("triangulate_cage", "max_edge_length must be positive");
   const long n = cage.z.size();
   double perimeter = 0;
   for (long j = 0; j < n; ++j) perimeter += std::abs(cage.z[(j + 1) % n] - cage.z[j]);
   if (perimeter / max_edge_length > 2e7)
-    throw InputError("", "triangulation: max_edge_length is too small for the cage (over 20 million boundary points)");
+    throw InternalError("triangulate_cage", "max_edge_length is too small for the cage (over 20 million boundary points)");
 
   CDT cdt;
   std::vector<CDT::Vertex_handle> corner(n);

@@ -24,8 +24,8 @@ struct PlanarMesh {
 /// @param cage             n vertices, counter-clockwise
 /// @param max_edge_length  target edge length in cage units (pixels), > 0
 /// @return                 the mesh; deterministic for the same input
-/// @throws InputError("", ...) if max_edge_length is not positive or would create more than 20
-///         million boundary points
+/// @throws InternalError if max_edge_length is not positive or would create more than 20 million
+///         boundary points (the job's /density is checked against both before)
 PlanarMesh triangulate_cage(const Cage& cage, double max_edge_length);
 
 }  // namespace deform

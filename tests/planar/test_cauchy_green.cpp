@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "fixtures.hpp"
 #include "planar/cauchy_green.hpp"
@@ -8,7 +9,6 @@ using namespace deform;
 using deform::test::cd;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 /// Cauchy integral (eq. 3.7) of the piecewise-linear boundary function with vertex values f,
 /// by composite 5-point Gauss-Legendre quadrature: 4000 panels (20,000 points) per edge.

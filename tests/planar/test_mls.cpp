@@ -159,6 +159,7 @@ TEST_CASE("MLS refuses a single or repeated control point") {
   Eigen::VectorXcd one(1), same(3);
   one << cd(1, 1);
   same << cd(1, 1), cd(1, 1), cd(1, 1);
-  CHECK_THROWS_AS(mls_coordinates(one, one), InputError);
-  CHECK_THROWS_AS(mls_warp(same, same, one), InputError);
+  // the job parser refuses these naming the field: here a broken contract
+  CHECK_THROWS_AS(mls_coordinates(one, one), InternalError);
+  CHECK_THROWS_AS(mls_warp(same, same, one), InternalError);
 }
