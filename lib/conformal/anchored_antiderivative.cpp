@@ -107,12 +107,7 @@ Eigen::VectorXcd anchored_antiderivative(const Cage& cage, const RefinedCage& rc
                                          const Eigen::VectorXcd& points) {
   const auto inside = inside_cage(cage, points);
   for (long i = 0; i < points.size(); ++i)
-    if (!inside[i]) {
-      std::ostringstream m;
-      m.precision(10);
-      m << "point " << i << " (" << points[i].real() << ", " << points[i].imag() << ") lies outside the cage";
-      throw InputError("", m.str());
-    }
+    if (!inside[i]) refuse_cage_point(i, points[i], "lies outside the cage");
   const long a = anchor_points.size();
   SegmentIntegrator integrator(rc, log_derivative);
   Eigen::VectorXcd f(points.size());

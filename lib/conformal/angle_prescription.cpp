@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "planar/cage.hpp"
 
 namespace deform {
 namespace {
@@ -99,12 +100,10 @@ Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& 
 
 std::vector<int> changed_corners(const Cage& cage, const Eigen::VectorXi& singular,
                                  const std::vector<Eigen::VectorXd>& keys, double threshold) {
-  const long n = cage.z.size();
   std::vector<int> corners;
   for (long i = 0; i < singular.size(); ++i) {
     const long v = singular[i];
-    const cd in = cage.z[v] - cage.z[(v + n - 1) % n], out = cage.z[(v + 1) % n] - cage.z[v];
-    const double alpha = M_PI - std::arg(out / in);
+    const double alpha = interior_angle(cage.z, v);
     double worst = 0;
     for (const Eigen::VectorXd& th : keys)
       if (th.size() == 2 * singular.size()) worst = std::max(worst, std::abs(th[2 * i + 1] - th[2 * i]) / alpha);
@@ -119,8 +118,7 @@ std::vector<double> vanishing_exponents(const Cage& cage, const Eigen::VectorXi&
   std::vector<double> gamma(static_cast<size_t>(n), 0.0);
   for (long i = 0; i < singular.size(); ++i) {
     const long v = singular[i];
-    const cd in = cage.z[v] - cage.z[(v + n - 1) % n], out = cage.z[(v + 1) % n] - cage.z[v];
-    const double alpha = M_PI - std::arg(out / in);
+    const double alpha = interior_angle(cage.z, v);
     for (const Eigen::VectorXd& th : keys)
       if (th.size() == 2 * singular.size())
         gamma[static_cast<size_t>(v)] = std::max(gamma[static_cast<size_t>(v)], -(th[2 * i + 1] - th[2 * i]) / alpha);

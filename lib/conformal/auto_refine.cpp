@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,70 @@ BoundarySystem solve_on(const Cage& cage, const Eigen::VectorXi& singular, Refin
   return b;
 }
 
+/// One refinement the automatic mode may try.
+struct Candidate {
+  RefineOptions::Mode mode;
+  int pieces, levels, family, s;
+};
+constexpr int kFamilyLevels[kFamilies] = {0, 4, 8, 12};  // family f grades kFamilyLevels[f] levels (0: uniform)
+
+/// Every refinement of 1..64 n pieces in every family within opt.max_functions, by increasing s
+/// (stable: by pieces, then family, at equal s); the n-piece uniform one if none fits.
+std::vector<Candidate> refinement_candidates(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt) {
+  const int n = static_cast<int>(cage.z.size());
+  std::vector<Candidate> cand;
+  for (int mult : {1, 2, 4, 8, 16, 32, 64}) {
+    const int pieces = mult * n;
+    for (int f = 0; f < kFamilies; ++f) {
+      const auto mode = f == 0 ? RefineOptions::Mode::uniform : RefineOptions::Mode::graded;
+      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, kFamilyLevels[f], opt.ratio, opt.corners);
+      if (rc.functions <= opt.max_functions) cand.push_back({mode, pieces, kFamilyLevels[f], f, rc.functions});
+    }
+  }
+  if (cand.empty()) cand.push_back({RefineOptions::Mode::uniform, n, 0, 0, 0});
+  std::stable_sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.s < b.s; });
+  return cand;
+}
+
+/// How one family of candidates has fared.
+struct Family {
+  int solved = 0;         // candidates solved
+  double residual = 0;    // the last one's residual
+  double gain = 0;        // and its gain over the one before (0: first)
+  std::string stopped;    // why its larger candidates are skipped (empty: still tried)
+};
+
+/// After candidate c of family F solved to residual res: whether the family stops (F.stopped set),
+/// and its record updated. solved holds every (family, pieces) residual so far, c's included;
+/// largest is the pieces of c's family's largest candidate.
+void update_family(Family& F, const Candidate& c, double res, const std::map<std::pair<int, int>, double>& solved,
+                   int largest, const RefineOptions& opt) {
+  char line[200];
+  // rule 1: grading deeper must pay at equal pieces
+  if (c.family > 0) {
+    const auto shallower = solved.find({c.family - 1, c.pieces});
+    if (shallower != solved.end() && res * kClearGain > shallower->second) {
+      std::snprintf(line, sizeof line, "%d levels no better than %d at %d pieces", c.levels,
+                    kFamilyLevels[c.family - 1], c.pieces);
+      F.stopped = line;
+    }
+  }
+  // rule 2: once a family's gain per doubling of pieces has stopped growing (from its fourth
+  // candidate on: the first doublings are pre-asymptotic, their gains erratic), its last gain,
+  // extrapolated to its largest candidate, must come within kPredictionMargin of the tolerance
+  const double gain = F.solved > 0 ? std::max(F.residual / res, 1.0) : 0.0;
+  if (F.stopped.empty() && F.solved >= 3 && gain <= F.gain && c.pieces < largest) {
+    const double predicted = res * std::pow(gain, -std::log2(double(largest) / c.pieces));
+    if (predicted > kPredictionMargin * opt.tolerance) {
+      std::snprintf(line, sizeof line, "predicted %.2g at %d pieces", predicted, largest);
+      F.stopped = line;
+    }
+  }
+  F.gain = gain;
+  ++F.solved;
+  F.residual = res;
+}
+
 }  // namespace
 
 BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
@@ -48,32 +113,9 @@ BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& si
   const int n = static_cast<int>(cage.z.size());
   if (opt.mode != RefineOptions::Mode::automatic)
     return solve_on(cage, singular, opt.mode, opt.pieces > 0 ? opt.pieces : 4 * n, opt.levels, opt, data);
-
-  struct Candidate {
-    RefineOptions::Mode mode;
-    int pieces, levels, family, s;
-  };
-  constexpr int kLevels[kFamilies] = {0, 4, 8, 12};  // family f grades kLevels[f] levels (0: uniform)
-  std::vector<Candidate> cand;
-  for (int mult : {1, 2, 4, 8, 16, 32, 64}) {
-    const int pieces = mult * n;
-    for (int f = 0; f < kFamilies; ++f) {
-      const auto mode = f == 0 ? RefineOptions::Mode::uniform : RefineOptions::Mode::graded;
-      const RefinedCage rc = refine_cage(cage, singular, mode, pieces, kLevels[f], opt.ratio, opt.corners);
-      if (rc.functions <= opt.max_functions) cand.push_back({mode, pieces, kLevels[f], f, rc.functions});
-    }
-  }
-  if (cand.empty()) cand.push_back({RefineOptions::Mode::uniform, n, 0, 0, 0});
-  std::stable_sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.s < b.s; });
+  const std::vector<Candidate> cand = refinement_candidates(cage, singular, opt);
   int largest[kFamilies] = {0, 0, 0, 0};  // pieces of each family's largest candidate
   for (const Candidate& c : cand) largest[c.family] = std::max(largest[c.family], c.pieces);
-
-  struct Family {
-    int solved = 0;         // candidates solved
-    double residual = 0;    // the last one's residual
-    double gain = 0;        // and its gain over the one before (0: first)
-    std::string stopped;    // why its larger candidates are skipped (empty: still tried)
-  };
   Family fam[kFamilies];
   std::map<std::pair<int, int>, double> solved;  // (family, pieces) -> residual
   BoundarySystem best;
@@ -99,29 +141,7 @@ BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& si
     }
     if (best.report.residual <= opt.tolerance) break;
     solved[{c.family, c.pieces}] = res;
-    // rule 1: grading deeper must pay at equal pieces
-    if (c.family > 0) {
-      const auto shallower = solved.find({c.family - 1, c.pieces});
-      if (shallower != solved.end() && res * kClearGain > shallower->second) {
-        std::snprintf(line, sizeof line, "%d levels no better than %d at %d pieces", c.levels, kLevels[c.family - 1],
-                      c.pieces);
-        F.stopped = line;
-      }
-    }
-    // rule 2: once a family's gain per doubling of pieces has stopped growing (from its fourth
-    // candidate on: the first doublings are pre-asymptotic, their gains erratic), its last gain,
-    // extrapolated to its largest candidate, must come within kPredictionMargin of the tolerance
-    const double gain = F.solved > 0 ? std::max(F.residual / res, 1.0) : 0.0;
-    if (F.stopped.empty() && F.solved >= 3 && gain <= F.gain && c.pieces < largest[c.family]) {
-      const double predicted = res * std::pow(gain, -std::log2(double(largest[c.family]) / c.pieces));
-      if (predicted > kPredictionMargin * opt.tolerance) {
-        std::snprintf(line, sizeof line, "predicted %.2g at %d pieces", predicted, largest[c.family]);
-        F.stopped = line;
-      }
-    }
-    F.gain = gain;
-    ++F.solved;
-    F.residual = res;
+    update_family(F, c, res, solved, largest[c.family], opt);
   }
   best.report.tolerance = opt.tolerance;
   best.report.met = best.report.residual <= opt.tolerance;

@@ -2,11 +2,27 @@
 
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
+
+#include "core/constants.hpp"
 
 namespace deform {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+
+/// P_n'(t) by the three-term recurrence, P_n(t) to `pn` (Newton's step toward a root of P_n).
+double legendre_derivative(int n, double t, double& pn) {
+  double p0 = 1, p1 = t;
+  for (int k = 2; k <= n; ++k) {
+    const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+    p0 = p1;
+    p1 = p2;
+  }
+  if (n == 1) p0 = 1;
+  pn = p1;
+  return n * (t * p1 - p0) / (t * t - 1);
+}
+
 }  // namespace
 
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
@@ -15,28 +31,14 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   for (int i = 0; i < n; ++i) {
     double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1;
     for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      if (n == 1) p0 = 1;
-      dp = n * (t * p1 - p0) / (t * t - 1);
-      const double dt = p1 / dp;
+      double pn;
+      dp = legendre_derivative(n, t, pn);
+      const double dt = pn / dp;
       t -= dt;
       if (std::abs(dt) < 1e-16) break;
     }
-    {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      if (n == 1) p0 = 1;
-      dp = n * (t * p1 - p0) / (t * t - 1);
-    }
+    double pn;
+    dp = legendre_derivative(n, t, pn);  // P_n' at the converged root, for its weight
     x[n - 1 - i] = 0.5 * (1 + t);
     w[n - 1 - i] = 1.0 / ((1 - t * t) * dp * dp);  // 2/((1-t^2) P'^2) on (-1,1), halved for (0,1)
   }
@@ -162,54 +164,60 @@ struct ProductRule {
 constexpr int kRulePoints = 10;  // Gauss-Legendre points per interval (omega smooth there)
 constexpr int kLevels = 60;      // geometric levels toward a singular end, the rest in closed form
 
-ProductRule product_rule(int per_piece) {
-  ProductRule R;
-  const int n = R.n = per_piece;
-  std::vector<double> w, gx, gw;
-  gauss_legendre(n, R.x, w);
-  gauss_legendre(kRulePoints, gx, gw);
-  const std::vector<double>& x = R.x;
-  // l_g(t) = prod_{h != g} (t - x_h) / (x_g - x_h), in the first barycentric form ell(t) lambda_g /
-  // (t - x_g), ell(t) = prod_h (t - x_h), lambda_g = 1 / prod_{h != g} (x_g - x_h): O(n) per point
-  // (backward stable like the product form, Higham 2004)
-  std::vector<double> lambda(n);
-  for (int g = 0; g < n; ++g) {
-    double v = 1;
-    for (int h = 0; h < n; ++h)
-      if (h != g) v *= x[g] - x[h];
-    lambda[g] = 1 / v;
+/// Builds a ProductRule point by point: the Lagrange basis of the n nodes, and the rows of L that
+/// grow with every quadrature point added.
+class ProductRuleBuilder {
+ public:
+  explicit ProductRuleBuilder(int per_piece) {
+    const int n = R.n = per_piece;
+    gauss_legendre(n, R.x, w_);
+    gauss_legendre(kRulePoints, gx_, gw_);
+    const std::vector<double>& x = R.x;
+    // l_g(t) = prod_{h != g} (t - x_h) / (x_g - x_h), in the first barycentric form ell(t) lambda_g /
+    // (t - x_g), ell(t) = prod_h (t - x_h), lambda_g = 1 / prod_{h != g} (x_g - x_h): O(n) per point
+    // (backward stable like the product form, Higham 2004)
+    lambda_.resize(n);
+    for (int g = 0; g < n; ++g) {
+      double v = 1;
+      for (int h = 0; h < n; ++h)
+        if (h != g) v *= x[g] - x[h];
+      lambda_[g] = 1 / v;
+    }
   }
-  std::vector<double> rows;  // L, row-major, grown per point
-  const auto lagrange = [&](double t, double* l) {
+
+  /// The n Lagrange values l_g(t).
+  void lagrange(double t, double* l) const {
+    const int n = R.n;
+    const std::vector<double>& x = R.x;
     double ell = 1;
     int at = -1;
     for (int h = 0; h < n; ++h) {
       ell *= t - x[h];
       if (t == x[h]) at = h;
     }
-    for (int g = 0; g < n; ++g) l[g] = at >= 0 ? (g == at ? 1 : 0) : ell * lambda[g] / (t - x[g]);
-  };
-  // the points of [u0, u1], given by distances from the end they may lie next to (u from 0, or from 1
-  // when from_end): 1 - 2^-59 rounds to 1, so the log at that end takes the distance itself
-  const auto add = [&](double u0, double u1, bool from_end) {
+    for (int g = 0; g < n; ++g) l[g] = at >= 0 ? (g == at ? 1 : 0) : ell * lambda_[g] / (t - x[g]);
+  }
+
+  /// The points of [u0, u1], given by distances from the end they may lie next to (u from 0, or from
+  /// 1 when from_end): 1 - 2^-59 rounds to 1, so the log at that end takes the distance itself.
+  void add(double u0, double u1, bool from_end) {
+    const int n = R.n;
     for (int i = 0; i < kRulePoints; ++i) {
-      const double u = u0 + gx[i] * (u1 - u0);
+      const double u = u0 + gx_[i] * (u1 - u0);
       const double t = from_end ? 1 - u : u;
-      R.base.push_back(gw[i] * (u1 - u0));
+      R.base.push_back(gw_[i] * (u1 - u0));
       R.log_t.push_back(from_end ? std::log1p(-u) : std::log(u));
       R.log_rest.push_back(from_end ? std::log(u) : std::log1p(-u));
-      rows.resize(rows.size() + n);
-      lagrange(t, rows.data() + rows.size() - n);
+      rows_.resize(rows_.size() + n);
+      lagrange(t, rows_.data() + rows_.size() - n);
     }
-  };
-  const auto count = [&] { return static_cast<long>(R.base.size()); };
-  for (int i = 0; i <= n; ++i) {  // interval i: [x_{i-1}, x_i], x_{-1} = 0, x_n = 1
-    R.plain.push_back(count());
-    add(i == 0 ? 0 : x[i - 1], i == n ? 1 : x[i], false);
   }
-  R.plain.push_back(count());
-  // [a, b] with a singular end: geometric pieces toward it
-  const auto graded = [&](double a, double b, bool toward_a, long range[2]) {
+
+  long count() const { return static_cast<long>(R.base.size()); }
+
+  /// [a, b] with a singular end: geometric pieces toward it; the points' range goes to `range`.
+  /// @return  the closed-form tail's length
+  double graded(double a, double b, bool toward_a, long range[2]) {
     range[0] = count();
     const double len = b - a;
     double far = 1;
@@ -223,15 +231,38 @@ ProductRule product_rule(int per_piece) {
     }
     range[1] = count();
     return far * len;
-  };
-  R.eps_a = graded(0, x[0], true, R.graded_a);
-  R.eps_b = graded(x[n - 1], 1, false, R.graded_b);
-  R.L = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), count(), n);
-  R.l_at_0.resize(n);
-  R.l_at_1.resize(n);
-  lagrange(0, R.l_at_0.data());
-  lagrange(1, R.l_at_1.data());
-  return R;
+  }
+
+  /// The rule: L from the rows, and the Lagrange values at both ends for the tails.
+  ProductRule finish() {
+    const int n = R.n;
+    R.L = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows_.data(), count(), n);
+    R.l_at_0.resize(n);
+    R.l_at_1.resize(n);
+    lagrange(0, R.l_at_0.data());
+    lagrange(1, R.l_at_1.data());
+    return std::move(R);
+  }
+
+  ProductRule R;
+
+ private:
+  std::vector<double> w_, gx_, gw_, lambda_;
+  std::vector<double> rows_;  // L, row-major, grown per point
+};
+
+ProductRule product_rule(int per_piece) {
+  ProductRuleBuilder b(per_piece);
+  const int n = per_piece;
+  const std::vector<double>& x = b.R.x;
+  for (int i = 0; i <= n; ++i) {  // interval i: [x_{i-1}, x_i], x_{-1} = 0, x_n = 1
+    b.R.plain.push_back(b.count());
+    b.add(i == 0 ? 0 : x[i - 1], i == n ? 1 : x[i], false);
+  }
+  b.R.plain.push_back(b.count());
+  b.R.eps_a = b.graded(0, x[0], true, b.R.graded_a);
+  b.R.eps_b = b.graded(x[n - 1], 1, false, b.R.graded_b);
+  return b.finish();
 }
 
 /// singular_integration on a prebuilt rule.

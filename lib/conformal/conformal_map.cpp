@@ -6,23 +6,12 @@
 
 #include "conformal/generalized_cauchy.hpp"
 #include "core/error.hpp"
+#include "planar/cage.hpp"
 
 namespace deform {
 namespace {
 using cd = std::complex<double>;
 
-bool strictly_inside(const Cage& cage, cd z) {
-  Eigen::VectorXcd one(1);
-  one[0] = z;
-  if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || !inside_cage(cage, one)[0]) return false;
-  const long n = cage.z.size();
-  for (long j = 0; j < n; ++j) {
-    const cd a = cage.z[j], b = cage.z[(j + 1) % n];
-    const double t = std::clamp(std::real((z - a) / (b - a)), 0.0, 1.0);
-    if (std::abs(z - (a + t * (b - a))) <= 1e-9 * cage_scale(cage)) return false;
-  }
-  return true;
-}
 /// The exponent gamma of f' ~ |w - z_j|^gamma at every refined vertex: at singular vertex i, of
 /// interior angle alpha (pi minus the turning angle, in (0, 2 pi)), theta jumps by theta^+ - theta^-,
 /// which turns the image's boundary further by that much: the image angle is beta = alpha - (theta^+ -
@@ -33,13 +22,58 @@ Eigen::VectorXd corner_exponents(const RefinedCage& rc, const Eigen::VectorXd& t
   Eigen::VectorXd gamma = Eigen::VectorXd::Zero(r);
   for (long i = 0; i < rc.vertex_of.size(); ++i) {
     const long j = rc.vertex_of[i];
-    const cd in = rc.z[j] - rc.z[(j + r - 1) % r], out = rc.z[(j + 1) % r] - rc.z[j];
-    const double alpha = M_PI - std::arg(out / in);
+    const double alpha = interior_angle(rc.z, j);
     const double jump = theta[2 * i + 1] - theta[2 * i];
     gamma[j] = std::max(-jump / alpha, -1 + 1e-6);
     if (std::abs(gamma[j]) < 1e-12) gamma[j] = 0;
   }
   return gamma;
+}
+
+/// The weights of the boundary fit of f (boundary_integral): the samples' Gauss weights per piece
+/// length, raised near the corners where f' vanishes (opt.vanishing).
+Eigen::VectorXd boundary_fit_weights(const Cage& cage, const RefineOptions& opt, const RefinedCage& refined,
+                                     const BoundaryQuadrature& samples) {
+  // Every piece weighs the same in the fit of f (the samples' Gauss weights without the piece's
+  // length): with arc-length weights the tiny graded pieces at a corner count for nothing, their
+  // values are left free, and f' = (value error) / (piece length) there may point anywhere
+  // (tests/conformal/test_bar_triangle.cpp: with both this and the corner quadrature undone, 4.1
+  // degrees of direction error on the edges and a mapped point 30% of its edge off the line). The
+  // Dirichlet fit of theta keeps its arc-length weights (4.5).
+  Eigen::VectorXd wfit = samples.weight;
+  {
+    const long r = refined.z.size(), per = wfit.size() / r;
+    for (long i = 0; i < wfit.size(); ++i) {
+      const long j = i / per;
+      wfit[i] /= std::abs(refined.z[(j + 1) % r] - refined.z[j]);
+    }
+  }
+  // At a corner a key opens, f' ~ r^gamma vanishes (gamma > 0: the bar's corners the triangle
+  // flattens, 1.43 and 0.70), and the image edge's direction there is arg f' of the fit: with every
+  // piece weighing the same, the fit's error is about uniform in absolute terms (~5e-7 of max |f'|
+  // on the bar), which 1.3 px from the corner (5% of its edge, |f'| ~ 7e-7) is larger than f'
+  // itself: 77 degrees off, although exp(g) there has the prescribed direction to 1e-5 rad and the
+  // chords of the mapped points agree with f' of the fit (the map is off, not its evaluation). More
+  // samples, finer or slower grading, or weights by piece length alone do not cure it (16 samples
+  // per piece: 81 degrees; ratio 0.7: 23). So the samples within rho (the corner's shorter edge) of
+  // it weigh (rho / r)^(2 gamma + 1) more: the fit's error relative to f' ~ r^gamma over pieces ~ r
+  // long (every piece already weighs the same) stays small. r is capped below at rho / 10: the
+  // in-between frames, whose exponents are smaller (theta blends, 4.3.3), pay for weights sized for
+  // the key (a cap of rho / 1000: 3.0 degrees in the second frame of the bar, where no weights give
+  // 0.04; rho / 10: 0.12). Measured on the bar (tests/conformal/test_bar_triangle.cpp), the worst
+  // edge direction over all 34 edges and 8 frames: 0.76 degrees (exponent 2 gamma: 2.7, 2 gamma + 2:
+  // 0.95; without the weights 77).
+  const long n = cage.z.size();
+  for (long v = 0; v < n && v < static_cast<long>(opt.vanishing.size()); ++v) {
+    const double gamma = opt.vanishing[static_cast<size_t>(v)];
+    if (!(gamma > 0) || !std::isfinite(gamma)) continue;
+    const double rho = std::min(std::abs(cage.z[v] - cage.z[(v + n - 1) % n]), std::abs(cage.z[(v + 1) % n] - cage.z[v]));
+    for (long i = 0; i < wfit.size(); ++i) {
+      const double r = std::max(std::abs(samples.w[i] - cage.z[v]), 0.1 * rho);
+      if (r < rho) wfit[i] *= std::pow(rho / r, 2 * gamma + 1);
+    }
+  }
+  return wfit;
 }
 
 }  // namespace
@@ -53,7 +87,7 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
     m.precision(10);
     m << "the anchor point (" << anchor_point->real() << ", " << anchor_point->imag()
       << ") is not strictly inside the cage";
-    throw InputError("", m.str());
+    throw InternalError("build_conformal", m.str());
   }
   // the Dirichlet system of theta's 2p basis functions (the columns of S, 4.8)
   BoundarySystem b = build_boundary_system(
@@ -67,46 +101,7 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
   if (method == AntiderivativeMethod::derivative_fit) {
     pre.antiderivative = factor_antiderivative(generalized_cauchy_d1(pre.refined, b.samples.w), b.samples.weight);
   } else {
-    // Every piece weighs the same in the fit of f (the samples' Gauss weights without the piece's
-    // length): with arc-length weights the tiny graded pieces at a corner count for nothing, their
-    // values are left free, and f' = (value error) / (piece length) there may point anywhere
-    // (tests/conformal/test_bar_triangle.cpp: with both this and the corner quadrature undone, 4.1
-    // degrees of direction error on the edges and a mapped point 30% of its edge off the line). The
-    // Dirichlet fit of theta keeps its arc-length weights (4.5).
-    Eigen::VectorXd wfit = b.samples.weight;
-    {
-      const long r = pre.refined.z.size(), per = wfit.size() / r;
-      for (long i = 0; i < wfit.size(); ++i) {
-        const long j = i / per;
-        wfit[i] /= std::abs(pre.refined.z[(j + 1) % r] - pre.refined.z[j]);
-      }
-    }
-    // At a corner a key opens, f' ~ r^gamma vanishes (gamma > 0: the bar's corners the triangle
-    // flattens, 1.43 and 0.70), and the image edge's direction there is arg f' of the fit: with every
-    // piece weighing the same, the fit's error is about uniform in absolute terms (~5e-7 of max |f'|
-    // on the bar), which 1.3 px from the corner (5% of its edge, |f'| ~ 7e-7) is larger than f'
-    // itself: 77 degrees off, although exp(g) there has the prescribed direction to 1e-5 rad and the
-    // chords of the mapped points agree with f' of the fit (the map is off, not its evaluation). More
-    // samples, finer or slower grading, or weights by piece length alone do not cure it (16 samples
-    // per piece: 81 degrees; ratio 0.7: 23). So the samples within rho (the corner's shorter edge) of
-    // it weigh (rho / r)^(2 gamma + 1) more: the fit's error relative to f' ~ r^gamma over pieces ~ r
-    // long (every piece already weighs the same) stays small. r is capped below at rho / 10: the
-    // in-between frames, whose exponents are smaller (theta blends, 4.3.3), pay for weights sized for
-    // the key (a cap of rho / 1000: 3.0 degrees in the second frame of the bar, where no weights give
-    // 0.04; rho / 10: 0.12). Measured on the bar (tests/conformal/test_bar_triangle.cpp), the worst
-    // edge direction over all 34 edges and 8 frames: 0.76 degrees (exponent 2 gamma: 2.7, 2 gamma + 2:
-    // 0.95; without the weights 77).
-    const long n = cage.z.size();
-    for (long v = 0; v < n && v < static_cast<long>(opt.vanishing.size()); ++v) {
-      const double gamma = opt.vanishing[static_cast<size_t>(v)];
-      if (!(gamma > 0) || !std::isfinite(gamma)) continue;
-      const double rho = std::min(std::abs(cage.z[v] - cage.z[(v + n - 1) % n]), std::abs(cage.z[(v + 1) % n] - cage.z[v]));
-      for (long i = 0; i < wfit.size(); ++i) {
-        const double r = std::max(std::abs(b.samples.w[i] - cage.z[v]), 0.1 * rho);
-        if (r < rho) wfit[i] *= std::pow(rho / r, 2 * gamma + 1);
-      }
-    }
-    pre.antiderivative = factor_boundary_fit(b.coords, wfit);
+    pre.antiderivative = factor_boundary_fit(b.coords, boundary_fit_weights(cage, opt, pre.refined, b.samples));
     pre.integration = gauss_integration(static_cast<int>(b.samples.w.size() / pre.refined.z.size()));
   }
   pre.samples = std::move(b.samples);
@@ -128,9 +123,9 @@ Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Ei
   if (theta.size() != p2) {
     m << "has " << theta.size() << " angles; the cage has " << p2 / 2 << " singular vertices (" << p2
       << " angles: one before and one after each)";
-    throw InputError("", m.str());
+    throw InternalError("conformal_coefficients", m.str());
   }
-  if (!theta.allFinite()) throw InputError("", "an angle is not finite");
+  if (!theta.allFinite()) throw InternalError("conformal_coefficients", "an angle is not finite");
   // g = Log f' = i H(theta) at the samples; its real part's constant is the free global scale, so it is
   // shifted to a maximum of 0 before exp (no overflow for any theta)
   Eigen::VectorXcd g = cd(0, 1) * (pre.hilbert_at_samples * theta.cast<cd>());
@@ -146,11 +141,11 @@ Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Ei
   double lambda;
   cd shift;
   if (placement.mode == Placement::Mode::anchor) {
-    if (pre.anchor_coords.rows() != 1) throw InputError("", "the map is placed by an anchor, but no anchor point was given");
+    if (pre.anchor_coords.rows() != 1) throw InternalError("conformal_coefficients", "the map is placed by an anchor, but no anchor point was given");
     if (!(placement.scale > 0) || !std::isfinite(placement.scale))
-      throw InputError("", "the anchor's scale must be a finite number > 0");
+      throw InternalError("conformal_coefficients", "the anchor's scale must be a finite number > 0");
     if (!std::isfinite(placement.target.real()) || !std::isfinite(placement.target.imag()))
-      throw InputError("", "the anchor's target is not finite");
+      throw InternalError("conformal_coefficients", "the anchor's target is not finite");
     const cd fa = (pre.anchor_coords * d)(0, 0), dfa = (pre.anchor_derivs * d)(0, 0);
     if (!(std::abs(dfa) > 0)) throw RuntimeFailure("conformal map: the derivative vanished at the anchor point");
     lambda = placement.scale / std::abs(dfa);
@@ -159,9 +154,9 @@ Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Ei
     const long n = pre.vertex_coords.rows();
     if (placement.cage.size() != n) {
       m << "the target cage has " << placement.cage.size() << " vertices; the cage has " << n;
-      throw InputError("", m.str());
+      throw InternalError("conformal_coefficients", m.str());
     }
-    if (!placement.cage.allFinite()) throw InputError("", "the target cage has a non-finite coordinate");
+    if (!placement.cage.allFinite()) throw InternalError("conformal_coefficients", "the target cage has a non-finite coordinate");
     const Eigen::VectorXcd v = pre.vertex_coords * d;
     const cd vm = v.mean(), qm = placement.cage.mean();
     double num = 0, den = 0, qq = 0;

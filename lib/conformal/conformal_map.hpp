@@ -48,8 +48,9 @@ struct ConformalPrecompute {
 /// @param points        m points inside the cage or on it (a singular vertex is evaluated just inside)
 /// @param anchor_point  the anchor (4.7.1) if the job places the map by one
 /// @param method        how f is recovered from f'
-/// @throws InputError("", ...) for a bad singular list, a point outside the cage, or an anchor point
-///         not strictly inside the cage
+/// @throws InputError("", ...) for a bad singular list or a point outside the cage; InternalError for
+///         an anchor point not strictly inside the cage (strictly_inside: callers check the job's
+///         anchor, naming its field, before they build)
 ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
                                     const Eigen::VectorXcd& points,
                                     const std::optional<std::complex<double>>& anchor_point = std::nullopt,
@@ -73,9 +74,10 @@ struct Placement {
 /// @param residual   if given: the antiderivative fit's residual (relative arc-length RMS on the
 ///                   boundary of f' for derivative_fit, of f for boundary_integral)
 /// @return           s coefficients; map_points(pre.coords, c) gives the mapped points
-/// @throws InputError("", ...) for a wrong number of angles, non-finite angles, a non-positive
-///         scale, or a placement the precompute cannot serve (anchor without an anchor point, a
-///         target cage of the wrong size)
+/// @throws InternalError for a wrong number of angles, non-finite angles, a non-positive or
+///         non-finite scale or target, or a placement the precompute cannot serve (anchor without an
+///         anchor point, a target cage of the wrong size): the callers build theta and the placement
+///         from a job they have checked, so any of these is a bug
 Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Eigen::VectorXd& theta,
                                         const Placement& placement, double* residual = nullptr);
 

@@ -10,7 +10,7 @@ DirichletSolution solve_dirichlet(const Cage& cage, const Eigen::VectorXi& singu
   BoundarySystem b = build_boundary_system(cage, singular, opt, [&](const RefinedCage&, const BoundaryQuadrature& q) {
     Eigen::MatrixXd d(q.w.size(), 1);
     for (long i = 0; i < q.w.size(); ++i) d(i, 0) = u(q.w[i]);
-    if (!d.allFinite()) throw InputError("", "the Dirichlet boundary data is not finite at every boundary sample");
+    if (!d.allFinite()) throw InternalError("solve_dirichlet", "the Dirichlet boundary data is not finite at every boundary sample");
     return d;
   });
   DirichletSolution sol;

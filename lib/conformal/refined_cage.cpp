@@ -5,19 +5,10 @@
 #include <sstream>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace deform {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-/// Exterior (turning) angle at vertex v of a counter-clockwise polygon, in (-pi, pi).
-double turning(const Eigen::VectorXcd& z, long v) {
-  const long n = z.size();
-  const std::complex<double> in = z[v] - z[(v + n - 1) % n], out = z[(v + 1) % n] - z[v];
-  return std::arg(out / in);
-}
-}  // namespace
 
 Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular, const std::string& where) {
   const long n = cage.z.size();
@@ -48,7 +39,7 @@ RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular_in, Re
   for (long i = 0; i < singular.size(); ++i) is_sing[singular[i]] = 1;
   const bool graded = mode == RefineOptions::Mode::graded && levels > 0;
   if (corners.empty())
-    for (long v = 0; v < n; ++v) corner[v] = is_sing[v] || std::abs(turning(cage.z, v)) > 15.0 * kPi / 180;
+    for (long v = 0; v < n; ++v) corner[v] = is_sing[v] || std::abs(turning_angle(cage.z, v)) > 15.0 * kPi / 180;
   else
     for (int v : corners)
       if (v >= 0 && v < n) corner[v] = 1;

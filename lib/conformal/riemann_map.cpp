@@ -6,13 +6,14 @@
 
 #include "conformal/anchored_antiderivative.hpp"
 #include "conformal/generalized_cauchy.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/row_blocked_product.hpp"
+#include "planar/cage.hpp"
 
 namespace deform {
 namespace {
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::VectorXcd raw_points(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
@@ -85,46 +86,36 @@ BoundaryIntegrals integrate_to_anchors(const RefinedCage& rc, const BoundaryQuad
   return out;
 }
 
-}  // namespace
-
-RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt) {
-  // strictly inside: away from the boundary by more than the coincidence tolerance
-  const long n = cage.z.size();
-  double dist = 1e300;
-  for (long j = 0; j < n; ++j) {
-    const std::complex<double> a = cage.z[j], b = cage.z[(j + 1) % n];
-    const double t = std::clamp(std::real((centre - a) / (b - a)), 0.0, 1.0);
-    dist = std::min(dist, std::abs(centre - (a + t * (b - a))));
-  }
-  Eigen::VectorXcd c1(1);
-  c1[0] = centre;
-  if (!std::isfinite(centre.real()) || !std::isfinite(centre.imag()) || !inside_cage(cage, c1)[0] ||
-      dist <= 1e-9 * cage_scale(cage)) {
-    std::ostringstream m;
-    m.precision(10);
-    m << "the Riemann map's centre (" << centre.real() << ", " << centre.imag() << ") is not strictly inside the cage";
-    throw InputError("", m.str());
-  }
-  // 1. g of eq. 4.9: u = -log|w - z0| on the boundary; v = Im g gives arg f(w) = arg(w - z0) + v(w)
-  const BoundarySystem b1 = build_boundary_system(cage, Eigen::VectorXi(), opt, [&](const RefinedCage&, const BoundaryQuadrature& q) {
+/// Step 1 of eq. 4.9: the harmonic g with Re g = u = -log|w - z0| on the boundary (no singular
+/// vertices); v = Im g gives arg f(w) = arg(w - z0) + v(w).
+BoundarySystem solve_log_modulus(const Cage& cage, cd centre, const RefineOptions& opt) {
+  return build_boundary_system(cage, Eigen::VectorXi(), opt, [&](const RefinedCage&, const BoundaryQuadrature& q) {
     Eigen::MatrixXd u(q.w.size(), 1);
     for (long i = 0; i < q.w.size(); ++i) u(i, 0) = -std::log(std::abs(q.w[i] - centre));
     return u;
   });
-  Eigen::VectorXcd g = b1.solution.col(0);
+}
 
-  // 2. arg f'(w) = arg f(w) + pi/2 - arg T(w), unwrapped along the boundary: the winding of
-  // arg(w - z0) and of the tangent's angle cancel over the loop, leaving jumps alpha - pi at the corners
+/// The angle of every cage edge's tangent, unwrapped along the boundary from edge 0's: edge e's is
+/// edge e - 1's plus the turning angle at vertex e.
+Eigen::VectorXd edge_tangents(const Cage& cage) {
+  const long n = cage.z.size();
   Eigen::VectorXd tangent(n);
-  Eigen::VectorXd alpha(n);  // interior angles
-  for (long e = 0; e < n; ++e) {
-    const cd in = cage.z[e] - cage.z[(e + n - 1) % n], out = cage.z[(e + 1) % n] - cage.z[e];
-    alpha[e] = kPi - std::arg(out / in);
-    tangent[e] = e == 0 ? std::arg(out) : tangent[e - 1] + std::arg(out / in);
-  }
+  tangent[0] = std::arg(cage.z[1] - cage.z[0]);
+  for (long e = 1; e < n; ++e) tangent[e] = tangent[e - 1] + turning_angle(cage.z, e);
+  return tangent;
+}
+
+/// Step 2: arg f'(w) = arg f(w) + pi/2 - arg T(w), unwrapped along the boundary: the winding of
+/// arg(w - z0) and of the tangent's angle cancel over the loop, leaving jumps alpha - pi at the
+/// corners, so every cage vertex is singular. b1 and g are step 1's system and solution.
+BoundarySystem solve_derivative_argument(const Cage& cage, cd centre, const RefineOptions& opt, const BoundarySystem& b1,
+                                         const Eigen::VectorXcd& g) {
+  const long n = cage.z.size();
+  const Eigen::VectorXd tangent = edge_tangents(cage);
   Eigen::VectorXi every(n);
   for (long e = 0; e < n; ++e) every[e] = static_cast<int>(e);
-  BoundarySystem b2 = build_boundary_system(cage, every, opt, [&](const RefinedCage& rc, const BoundaryQuadrature& q) {
+  return build_boundary_system(cage, every, opt, [&](const RefinedCage& rc, const BoundaryQuadrature& q) {
     const Eigen::VectorXd v = (generalized_cauchy(b1.refined, q.w) * g).imag();
     Eigen::MatrixXd theta(q.w.size(), 1);
     double around = 0;
@@ -134,17 +125,99 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
     }
     return theta;
   });
+}
+
+/// eq. 4.9 direct: Im g(z0) = 0 makes f_direct'(z0) = exp(u(z0)) real positive, as the automorphism
+/// makes f_log's; eps, its boundary error, bounds its interior error (maximum principle).
+void set_direct_map(RiemannSolution& sol, const BoundarySystem& b1, const Eigen::VectorXcd& g, const Eigen::VectorXcd& c1) {
+  sol.direct_coefficients = g;
+  sol.direct_coefficients.array() -= cd(0, (generalized_cauchy(b1.refined, c1) * g)[0].imag());
+  sol.direct_error = ((b1.coords * g).real() - b1.data.col(0)).cwiseAbs().maxCoeff();
+  sol.direct_refined = b1.refined;
+}
+
+/// The exponent gamma = pi / alpha - 1 of f' ~ r^gamma at every refined vertex that is a cage corner
+/// of interior angle alpha (thesis 4.3.1); 0 elsewhere and at straight vertices.
+Eigen::VectorXd corner_gamma(const Cage& cage, const RefinedCage& rc) {
+  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(rc.z.size());
+  for (long i = 0; i < rc.vertex_of.size(); ++i) {
+    const double a = interior_angle(cage.z, rc.singular[i]);
+    if (std::abs(a - kPi) > 1e-12) gamma[rc.vertex_of[i]] = kPi / a - 1;
+  }
+  return gamma;
+}
+
+/// The angle's origin phi0 of the anchors on the circle: it aligns the circle's tangent i e^{i phi}
+/// with the direction of f' T at the samples (their circular mean, weighted by image arc length).
+/// hs = h at the samples, scaled so that the loop's image length is 2 pi; L the unscaled length.
+double anchor_origin(const RefinedCage& rc, const BoundaryQuadrature& samples, const Eigen::VectorXcd& hs,
+                     const BoundaryIntegrals& bi, double L) {
+  const long na = bi.F.size();
+  const long per = samples.w.size() / rc.z.size();
+  cd mean = 0;
+  for (long i = 0; i < na; ++i) {
+    if (i % (per + 1) == 0) continue;  // vertices: f' has no direction at a corner
+    const long l = (i / (per + 1)) * per + (i % (per + 1)) - 1;
+    const cd T = rc.z[(samples.piece[l] + 1) % rc.z.size()] - rc.z[samples.piece[l]];
+    const double dir = hs[l].imag() + std::arg(T);
+    mean += (bi.arc[i + 1] - bi.arc[i]) * std::polar(1.0, dir - kPi / 2 - 2 * kPi * bi.arc[i] / L);
+  }
+  return std::arg(mean);
+}
+
+/// The anchors' images: on the unit circle at phi0 plus 2 pi times their image arc length over L.
+void place_anchors(RiemannSolution& sol, const BoundaryIntegrals& bi, double phi0, double L) {
+  const long na = bi.F.size();
+  sol.anchor_points = bi.points;
+  sol.anchor_angles.resize(na);
+  sol.anchor_values.resize(na);
+  for (long i = 0; i < na; ++i) {
+    sol.anchor_angles[i] = phi0 + 2 * kPi * bi.arc[i] / L;
+    sol.anchor_values[i] = std::polar(1.0, sol.anchor_angles[i]);
+  }
+}
+
+/// The integrated derivative's boundary F, translated onto the anchors (least squares, weighted by
+/// image arc length) and taken through the automorphism: its largest distance from the circle.
+double boundary_modulus_error(const RiemannSolution& sol, const BoundaryIntegrals& bi, double L) {
+  const long na = bi.F.size();
+  const cd w0 = sol.mobius_centre;
+  cd shift = 0;
+  double total = 0;
+  for (long i = 0; i < na; ++i) {
+    const double len = bi.arc[i + 1] - bi.arc[i];
+    shift += len * (sol.anchor_values[i] - 2 * kPi / L * bi.F[i]);
+    total += len;
+  }
+  shift /= total;
+  double off = 0;
+  for (long i = 0; i < na; ++i) {
+    const cd w = 2 * kPi / L * bi.F[i] + shift;
+    off = std::max(off, std::abs(std::abs(sol.mobius_rotation * (w - w0) / (1.0 - std::conj(w0) * w)) - 1));
+  }
+  return off;
+}
+
+}  // namespace
+
+RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt) {
+  if (!strictly_inside(cage, centre)) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "the Riemann map's centre (" << centre.real() << ", " << centre.imag() << ") is not strictly inside the cage";
+    throw InternalError("solve_riemann", m.str());
+  }
+  Eigen::VectorXcd c1(1);
+  c1[0] = centre;
+  const BoundarySystem b1 = solve_log_modulus(cage, centre, opt);
+  const Eigen::VectorXcd g = b1.solution.col(0);
+  BoundarySystem b2 = solve_derivative_argument(cage, centre, opt, b1, g);
 
   RiemannSolution sol;
   sol.cage = cage;
   sol.centre = centre;
   sol.report = b1.report;
-  // eq. 4.9 direct: Im g(z0) = 0 makes f_direct'(z0) = exp(u(z0)) real positive, as the automorphism
-  // below makes f_log's; eps, its boundary error, bounds its interior error (maximum principle)
-  sol.direct_coefficients = g;
-  sol.direct_coefficients.array() -= cd(0, (generalized_cauchy(b1.refined, c1) * g)[0].imag());
-  sol.direct_error = ((b1.coords * g).real() - b1.data.col(0)).cwiseAbs().maxCoeff();
-  sol.direct_refined = b1.refined;
+  set_direct_map(sol, b1, g, c1);
   sol.derivative_report = b2.report;
   sol.refined = std::move(b2.refined);
   const RefinedCage& rc = sol.refined;
@@ -155,42 +228,18 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
   hs.array() -= hs.real().maxCoeff();
 
   // 3. the boundary's images: on the unit circle at the angle of their image arc length from vertex 0
-  // (relative accuracy: |f'| = exp(Re h)), exp(h) scaled so that the loop's is 2 pi. The angle's
-  // origin phi0 aligns the circle's tangent i e^{i phi} with the direction of f' T at the samples
-  // (their circular mean, weighted by image arc length). A boundary point's image taken from the
-  // integral of f' instead (F, the integrated derivative's boundary) is off the circle by the fits'
-  // error (1e-4..1e-3 on the horse): at a convex hoof corner, where the three images of a triangle
-  // with all vertices on the boundary are ~1e-7 apart and their exact triangle is a sliver of
-  // relative area 1e-8, the off-circle error made it fold.
-  Eigen::VectorXd gamma = Eigen::VectorXd::Zero(rc.z.size());
-  for (long i = 0; i < rc.vertex_of.size(); ++i) {
-    const double a = alpha[rc.singular[i]];
-    if (std::abs(a - kPi) > 1e-12) gamma[rc.vertex_of[i]] = kPi / a - 1;
-  }
-  const BoundaryIntegrals bi = integrate_to_anchors(rc, b2.samples, hs.array().exp(), gamma);
-  const long na = bi.F.size();
-  const double L = bi.arc[na];
+  // (relative accuracy: |f'| = exp(Re h)), exp(h) scaled so that the loop's is 2 pi. A boundary
+  // point's image taken from the integral of f' instead (F, the integrated derivative's boundary) is
+  // off the circle by the fits' error (1e-4..1e-3 on the horse): at a convex hoof corner, where the
+  // three images of a triangle with all vertices on the boundary are ~1e-7 apart and their exact
+  // triangle is a sliver of relative area 1e-8, the off-circle error made it fold.
+  const BoundaryIntegrals bi = integrate_to_anchors(rc, b2.samples, hs.array().exp(), corner_gamma(cage, rc));
+  const double L = bi.arc[bi.F.size()];
   if (!(L > 0) || !std::isfinite(L)) throw RuntimeFailure("Riemann map: the boundary's image has no length");
   const double log_scale = std::log(2 * kPi / L);
   h.array() += log_scale;
   hs.array() += log_scale;
-  const long per = b2.samples.w.size() / rc.z.size();
-  cd mean = 0;
-  for (long i = 0; i < na; ++i) {
-    if (i % (per + 1) == 0) continue;  // vertices: f' has no direction at a corner
-    const long l = (i / (per + 1)) * per + (i % (per + 1)) - 1;
-    const cd T = rc.z[(b2.samples.piece[l] + 1) % rc.z.size()] - rc.z[b2.samples.piece[l]];
-    const double dir = hs[l].imag() + std::arg(T);
-    mean += (bi.arc[i + 1] - bi.arc[i]) * std::polar(1.0, dir - kPi / 2 - 2 * kPi * bi.arc[i] / L);
-  }
-  const double phi0 = std::arg(mean);
-  sol.anchor_points = bi.points;
-  sol.anchor_angles.resize(na);
-  sol.anchor_values.resize(na);
-  for (long i = 0; i < na; ++i) {
-    sol.anchor_angles[i] = phi0 + 2 * kPi * bi.arc[i] / L;
-    sol.anchor_values[i] = std::polar(1.0, sol.anchor_angles[i]);
-  }
+  place_anchors(sol, bi, anchor_origin(rc, b2.samples, hs, bi, L), L);
 
   // 4. f(z0) = 0 and f'(z0) > 0 by the disk automorphism m(w) = rot (w - w0) / (1 - conj(w0) w),
   // w0 the image of the centre: it keeps the circle and is a near-similarity at the scale of a
@@ -203,24 +252,7 @@ RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, con
   // d/dz of m(raw(z)) at z0 = rot exp(h(z0)) / (1 - |w0|^2)
   sol.mobius_centre = w0;
   sol.mobius_rotation = std::polar(1.0, -hc.imag());
-  // the integrated derivative's boundary F, translated onto the anchors (least squares, weighted by
-  // image arc length): its largest distance from the circle
-  {
-    cd shift = 0;
-    double total = 0;
-    for (long i = 0; i < na; ++i) {
-      const double len = bi.arc[i + 1] - bi.arc[i];
-      shift += len * (sol.anchor_values[i] - 2 * kPi / L * bi.F[i]);
-      total += len;
-    }
-    shift /= total;
-    double off = 0;
-    for (long i = 0; i < na; ++i) {
-      const cd w = 2 * kPi / L * bi.F[i] + shift;
-      off = std::max(off, std::abs(std::abs(sol.mobius_rotation * (w - w0) / (1.0 - std::conj(w0) * w)) - 1));
-    }
-    sol.boundary_modulus_error = off;
-  }
+  sol.boundary_modulus_error = boundary_modulus_error(sol, bi, L);
   if (!sol.coefficients.allFinite() || !sol.anchor_values.allFinite() || !sol.direct_coefficients.allFinite() ||
       !std::isfinite(sol.direct_error) || !std::isfinite(std::abs(w0)) || !(std::abs(w0) < 1))
     throw RuntimeFailure("Riemann map: the solution is not finite, or the centre's image is off the disk");
@@ -297,7 +329,7 @@ namespace {
 /// f_direct = (z - z0) exp(g) (eq. 4.9) and the blend weight w at the points (the rule: riemann_map.hpp)
 void direct_and_weight(const RiemannSolution& sol, const Eigen::VectorXcd& points, Eigen::VectorXcd& direct,
                        Eigen::VectorXd& weight) {
-  const long m = points.size(), n = sol.cage.z.size();
+  const long m = points.size();
   // in fixed row blocks: a point's value does not depend on which points are evaluated with it
   const Eigen::VectorXcd g =
       row_blocked_product(generalized_cauchy(sol.direct_refined, points), Eigen::MatrixXcd(sol.direct_coefficients)).col(0);
@@ -309,12 +341,7 @@ void direct_and_weight(const RiemannSolution& sol, const Eigen::VectorXcd& point
   const double lo = std::log(30.0), hi = std::log(3000.0);
   weight.resize(m);
   for (long i = 0; i < m; ++i) {
-    double d = 1e300;  // distance to the boundary
-    for (long j = 0; j < n; ++j) {
-      const cd a = sol.cage.z[j], E2 = sol.cage.z[(j + 1) % n] - a;
-      const double t = std::clamp(std::real((points[i] - a) / E2), 0.0, 1.0);
-      d = std::min(d, std::abs(points[i] - (a + t * E2)));
-    }
+    const double d = boundary_distance(sol.cage, points[i]);
     // |f'| = |exp(h)| |1 + conj(w0) f / rot|^2 / (1 - |w0|^2) (the automorphism's derivative at the
     // raw image, here from f_direct: an approximate factor is enough for the indicator)
     const double fprime = std::exp(h[i].real()) * std::norm(1.0 + std::conj(w0) * direct[i] / rot) / (1 - std::norm(w0));
@@ -345,12 +372,8 @@ Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorX
   // reject points outside the cage the way f_log does, also where f_log is not needed
   const auto inside = inside_cage(sol.cage, points);
   for (long i = 0; i < points.size(); ++i)
-    if (!inside[i] || !std::isfinite(points[i].real()) || !std::isfinite(points[i].imag())) {
-      std::ostringstream m;
-      m.precision(10);
-      m << "point " << i << " (" << points[i].real() << ", " << points[i].imag() << ") lies outside the cage";
-      throw InputError("", m.str());
-    }
+    if (!inside[i] || !std::isfinite(points[i].real()) || !std::isfinite(points[i].imag()))
+      refuse_cage_point(i, points[i], "lies outside the cage");
   Eigen::VectorXcd f;
   Eigen::VectorXd w;
   direct_and_weight(sol, points, f, w);

@@ -65,7 +65,8 @@ struct RiemannSolution {
 /// @param cage    n vertices, counter-clockwise
 /// @param centre  z0, strictly inside the cage
 /// @param opt     refinement of both fits (automatic: each chosen by its own boundary residual)
-/// @throws InputError("", ...) if the centre is outside the cage or on its boundary
+/// @throws InternalError if the centre is not strictly_inside the cage (callers check the job's
+///         centre, naming its field, before they solve)
 RiemannSolution solve_riemann(const Cage& cage, std::complex<double> centre, const RefineOptions& opt);
 
 /// f at m points inside the cage or on it (on the boundary |f| = 1 up to the fits' residuals):

@@ -5,12 +5,13 @@
 #include <random>
 
 #include "conformal/refined_cage.hpp"
+#include "core/constants.hpp"
 #include "planar/cage.hpp"
 
 namespace deform::test {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
+using deform::kPi;
 
 /// The L-shape of Trefethen's lightning-solver test (DESIGN.md section 8).
 inline Cage l_shape() {

@@ -185,11 +185,11 @@ TEST_CASE("bad conformal inputs are refused with clear errors") {
   const Eigen::VectorXcd pts = inside_points(cage, 10, 0.1);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 0, 4).finished(), graded(8, 2), pts), InputError);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 1, 1).finished(), graded(8, 2), pts), InputError);
-  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(1) << 1).finished(), graded(8, 2), pts, cd(3, 0)), InputError);
+  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(1) << 1).finished(), graded(8, 2), pts, cd(3, 0)), InternalError);
   const ConformalPrecompute pre = build_conformal(cage, (Eigen::VectorXi(2) << 0, 1).finished(), graded(8, 2), pts,
                                                   cd(0, 0));
   Placement pl;
-  CHECK_THROWS_AS(conformal_coefficients(pre, Eigen::VectorXd::Zero(3), pl), InputError);
+  CHECK_THROWS_AS(conformal_coefficients(pre, Eigen::VectorXd::Zero(3), pl), InternalError);
   CHECK_THROWS_AS(theta_from_handles(cage, pre.refined.singular, {{2, 1, 0}}), InputError);
   CHECK_THROWS_AS(theta_from_target_cage(cage, pre.refined.singular, Eigen::VectorXcd::Zero(3), Eigen::VectorXd()),
                   InputError);

@@ -90,8 +90,9 @@ TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a c
   CHECK((f.cwiseAbs().array() - 1.0).abs().maxCoeff() < 1e-4);
   const Eigen::VectorXcd in = riemann_points(sol, inside_points(cage, 50, 0.01));
   CHECK(in.cwiseAbs().maxCoeff() < 1);
-  CHECK_THROWS_AS(solve_riemann(cage, cd(5, 5), opt), InputError);
-  CHECK_THROWS_AS(solve_riemann(cage, cage.z[2], opt), InputError);
+  // the job's centre is checked by the caller (strictly_inside): here a broken contract
+  CHECK_THROWS_AS(solve_riemann(cage, cd(5, 5), opt), InternalError);
+  CHECK_THROWS_AS(solve_riemann(cage, cage.z[2], opt), InternalError);
 }
 
 namespace {
