@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "raster/exr_file.hpp"
 
 namespace deform {
 
 void complex_colour(std::complex<double> z, double scale, float out[3]) {
-  const double pi = 3.14159265358979323846;
-  double h = std::arg(z) / (2 * pi);  // (-1/2, 1/2]
+  double h = std::arg(z) / (2 * kPi);  // (-1/2, 1/2]
   if (h < 0) h += 1;
   const double v = scale > 0 ? std::min(1.0, std::abs(z) / scale) : 0.0;
   // HSV -> RGB with S = 1.

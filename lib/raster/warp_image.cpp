@@ -110,6 +110,197 @@ bool setup_tri(const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy, con
   return true;
 }
 
+/// The live faces binned into the tiles they touch, in face order (CSR), so that each tile draws its
+/// faces in painter's order.
+struct TileBins {
+  int tiles_x = 0, tiles_y = 0;
+  long ntiles = 0;
+  int ts = 0;               ///< samples per tile side, kTile * N
+  std::vector<long> start;  ///< ntiles + 1 offsets into bin
+  std::vector<int> bin;     ///< face indices, per tile in increasing order
+};
+
+TileBins bin_faces(const std::vector<Tri>& tris, const std::vector<unsigned char>& live, int W, int H, int N) {
+  TileBins tb;
+  tb.tiles_x = (W + kTile - 1) / kTile;
+  tb.tiles_y = (H + kTile - 1) / kTile;
+  tb.ntiles = static_cast<long>(tb.tiles_x) * tb.tiles_y;
+  tb.ts = kTile * N;
+  const long nf = static_cast<long>(tris.size()), ntiles = tb.ntiles;
+  const int ts = tb.ts, tiles_x = tb.tiles_x;
+  tb.start.assign(ntiles + 1, 0);
+  auto for_tiles = [&](const Tri& t, auto&& fn) {
+    for (int ty = t.ky0 / ts; ty <= t.ky1 / ts; ++ty)
+      for (int tx = t.kx0 / ts; tx <= t.kx1 / ts; ++tx) fn(static_cast<long>(ty) * tiles_x + tx);
+  };
+  for (long f = 0; f < nf; ++f)
+    if (live[f]) for_tiles(tris[f], [&](long tile) { ++tb.start[tile + 1]; });
+  for (long i = 0; i < ntiles; ++i) tb.start[i + 1] += tb.start[i];
+  tb.bin.resize(tb.start[ntiles]);
+  std::vector<long> fill(tb.start.begin(), tb.start.end() - 1);
+  for (long f = 0; f < nf; ++f)
+    if (live[f]) for_tiles(tris[f], [&](long tile) { tb.bin[fill[tile]++] = static_cast<int>(f); });
+  return tb;
+}
+
+/// Clip the span [lo, hi] of one sample row to the half-line E(k) = A k + re >= 0 of one edge (A is
+/// 32 times the edge's A), ke the tracked estimate of the crossing k* = -re / A. An empty span is
+/// left with hi < lo.
+void clip_to_edge(i64 A, i64 re, double ke, i64& lo, i64& hi) {
+  // The early-outs test E exactly at the span ends, so an inexact k* (near-horizontal edges
+  // make it huge) costs at most extra steps, never a wrong sample.
+  if (A == 0) {
+    if (re < 0) hi = lo - 1;
+  } else if (A > 0) {  // E grows with k: inside for k >= k*
+    if (A * lo + re >= 0) return;
+    if (A * hi + re < 0) {
+      hi = lo - 1;
+      return;
+    }
+    i64 k = static_cast<i64>(std::ceil(std::clamp(ke, lo + 1.0, static_cast<double>(hi))));
+    while (A * k + re < 0) ++k;         // stops at hi: E(hi) >= 0
+    while (A * (k - 1) + re >= 0) --k;  // stops above lo: E(lo) < 0
+    lo = k;
+  } else {  // E falls with k: inside for k <= k*
+    if (A * hi + re >= 0) return;
+    if (A * lo + re < 0) {
+      hi = lo - 1;
+      return;
+    }
+    i64 k = static_cast<i64>(std::floor(std::clamp(ke, static_cast<double>(lo), hi - 1.0)));
+    while (A * k + re < 0) --k;         // stops at lo: E(lo) >= 0
+    while (A * (k + 1) + re >= 0) ++k;  // stops below hi: E(hi) < 0
+    hi = k;
+  }
+}
+
+/// One tile's place in the frame: its pixels [px0, px0 + pw) x [py0, py0 + ph) and their samples
+/// [kx0, kx1] x [ky0, ky1].
+struct TileFrame {
+  int px0, py0, pw, ph, kx0, ky0, kx1, ky1;
+};
+
+/// Face f writes its index into the owner buffer (ts samples a row, the tile's sample (kx0, ky0) at
+/// 0) at every sample of [ax, bx] x [ay, by] it owns: later faces overwrite, so the higher index wins.
+void draw_face(const Tri& t, int f, int ax, int bx, int ay, int by, const TileFrame& tf, int ts, std::vector<int>& owner) {
+  // The owned samples of a row form one span: intersect the three half-lines E_e(k) >= 0, with
+  // E_e(k) = 32 A k + r exact in integers. The crossing k* = -r / 32A moves by -B/A per sample row:
+  // track it in floating point (an int64 division per edge and row cost ~40 cycles), and make the
+  // span exact by testing E in integers at its ends (rarely more than one step).
+  i64 r[3], a32[3];
+  double kd[3], dkd[3];
+  for (int e = 0; e < 3; ++e) {
+    const i64 Y0 = static_cast<i64>(ay) * kStep + kHalf;
+    r[e] = t.B[e] * Y0 + t.C[e] + t.A[e] * kHalf;
+    a32[e] = kStep * t.A[e];
+    kd[e] = t.A[e] != 0 ? -static_cast<double>(r[e]) / static_cast<double>(a32[e]) : 0.0;
+    dkd[e] = t.A[e] != 0 ? -static_cast<double>(t.B[e]) / static_cast<double>(t.A[e]) : 0.0;
+  }
+  for (int ky = ay; ky <= by; ++ky) {
+    i64 lo = ax, hi = bx;
+    for (int e = 0; e < 3; ++e) {
+      const i64 A = a32[e], re = r[e];
+      const double ke = kd[e];
+      r[e] += kStep * t.B[e];
+      kd[e] += dkd[e];
+      if (lo > hi) continue;
+      clip_to_edge(A, re, ke, lo, hi);
+    }
+    if (lo > hi) continue;
+    int* row = owner.data() + static_cast<long>(ky - tf.ky0) * ts - tf.kx0;
+    std::fill(row + lo, row + hi + 1, f);  // later faces overwrite: higher index wins
+  }
+}
+
+/// The faces owning the N x N samples of tile pixel (x, y), and how many samples each owns, in the
+/// order of their first sample (row by row). Returns their number (0: no face covers the pixel).
+int pixel_owners(const std::vector<int>& owner, int x, int y, int N, int ts, int ids[256], int counts[256]) {
+  int n = 0;
+  const int* first = owner.data() + static_cast<long>(y * N) * ts + x * N;
+  bool uniform = true;  // the common case inside a triangle: one owner for all samples
+  for (int sy = 0; sy < N && uniform; ++sy)
+    for (int sx = 0; sx < N; ++sx) uniform &= first[static_cast<long>(sy) * ts + sx] == first[0];
+  if (uniform) {
+    if (first[0] < 0) return 0;
+    ids[0] = first[0], counts[0] = N * N, n = 1;
+  }
+  for (int sy = 0; sy < N && !uniform; ++sy) {
+    const int* row = owner.data() + static_cast<long>(y * N + sy) * ts + x * N;
+    for (int sx = 0; sx < N; ++sx) {
+      const int f = row[sx];
+      if (f < 0) continue;
+      int k = 0;
+      while (k < n && ids[k] != f) ++k;
+      if (k == n) ids[n] = f, counts[n++] = 0;
+      ++counts[k];
+    }
+  }
+  return n;
+}
+
+/// Draws the tiles of one frame: every tile writes only its own pixels of `out`.
+class TileRenderer {
+ public:
+  TileRenderer(const MipPyramid& mip, const std::vector<Tri>& tris, const TileBins& bins, int W, int H, int N, Image& out)
+      : mip_(mip), tris_(tris), bins_(bins), W_(W), H_(H), N_(N), out_(out),
+        inv_samples_(1.0f / static_cast<float>(N * N)) {}
+
+  /// Clear tile `tile`, rasterize its faces into `owner` (ts^2 scratch) and shade its pixels.
+  void draw(long tile, std::vector<int>& owner) const {
+    const int N = N_;
+    const int tx = static_cast<int>(tile % bins_.tiles_x), ty = static_cast<int>(tile / bins_.tiles_x);
+    TileFrame tf;
+    tf.px0 = tx * kTile;
+    tf.py0 = ty * kTile;
+    tf.pw = std::min(kTile, W_ - tf.px0);
+    tf.ph = std::min(kTile, H_ - tf.py0);
+    for (int y = 0; y < tf.ph; ++y) std::fill_n(out_.pixel(tf.px0, tf.py0 + y), 4 * tf.pw, 0.0f);
+    if (bins_.start[tile] == bins_.start[tile + 1]) return;
+    tf.kx0 = tf.px0 * N;
+    tf.ky0 = tf.py0 * N;
+    tf.kx1 = tf.kx0 + tf.pw * N - 1;
+    tf.ky1 = tf.ky0 + tf.ph * N - 1;
+    std::fill(owner.begin(), owner.end(), -1);
+    for (long i = bins_.start[tile]; i < bins_.start[tile + 1]; ++i) {
+      const int f = bins_.bin[i];
+      const Tri& t = tris_[f];
+      const int ax = std::max(t.kx0, tf.kx0), bx = std::min(t.kx1, tf.kx1);
+      const int ay = std::max(t.ky0, tf.ky0), by = std::min(t.ky1, tf.ky1);
+      if (ax > bx || ay > by) continue;
+      draw_face(t, f, ax, bx, ay, by, tf, bins_.ts, owner);
+    }
+    resolve(tf, owner);
+  }
+
+ private:
+  /// Shade each owning face once per pixel, weighted by its share of the samples.
+  void resolve(const TileFrame& tf, const std::vector<int>& owner) const {
+    const int N = N_;
+    int ids[256], counts[256];
+    for (int y = 0; y < tf.ph; ++y)
+      for (int x = 0; x < tf.pw; ++x) {
+        const int n = pixel_owners(owner, x, y, N, bins_.ts, ids, counts);
+        if (n == 0) continue;
+        const double cx = tf.px0 + x + 0.5, cy = tf.py0 + y + 0.5;
+        float* d = out_.pixel(tf.px0 + x, tf.py0 + y);
+        for (int k = 0; k < n; ++k) {
+          const Tri& t = tris_[ids[k]];
+          float c[4];
+          sample_footprint(mip_, t.fp, t.ox + t.J[0] * cx + t.J[1] * cy, t.oy + t.J[2] * cx + t.J[3] * cy, c);
+          const float w = counts[k] == N * N ? 1.0f : counts[k] * inv_samples_;
+          for (int ch = 0; ch < 4; ++ch) d[ch] += w * c[ch];
+        }
+      }
+  }
+
+  const MipPyramid& mip_;
+  const std::vector<Tri>& tris_;
+  const TileBins& bins_;
+  const int W_, H_, N_;
+  Image& out_;
+  const float inv_samples_;
+};
+
 }  // namespace
 
 Image warp_image(const Image& src, const Eigen::MatrixXd& src_uv, const Eigen::MatrixXd& dst_xy,
@@ -147,138 +338,19 @@ void warp_image_into(const MipPyramid& mip, const Eigen::MatrixXd& src_uv, const
       live[f] = setup_tri(src_uv, dst_xy, idx, N, W, H, levels, opt, tris[f]);
     }
   });
-
-  // Bin faces into tiles in face order (CSR), so each tile draws its faces in painter's order.
-  const int tiles_x = (W + kTile - 1) / kTile, tiles_y = (H + kTile - 1) / kTile;
-  const long ntiles = static_cast<long>(tiles_x) * tiles_y;
-  const int ts = kTile * N;  // samples per tile side
-  std::vector<long> start(ntiles + 1, 0);
-  auto for_tiles = [&](const Tri& t, auto&& fn) {
-    for (int ty = t.ky0 / ts; ty <= t.ky1 / ts; ++ty)
-      for (int tx = t.kx0 / ts; tx <= t.kx1 / ts; ++tx) fn(static_cast<long>(ty) * tiles_x + tx);
-  };
-  for (long f = 0; f < nf; ++f)
-    if (live[f]) for_tiles(tris[f], [&](long tile) { ++start[tile + 1]; });
-  for (long i = 0; i < ntiles; ++i) start[i + 1] += start[i];
-  std::vector<int> bin(start[ntiles]);
-  {
-    std::vector<long> fill(start.begin(), start.end() - 1);
-    for (long f = 0; f < nf; ++f)
-      if (live[f]) for_tiles(tris[f], [&](long tile) { bin[fill[tile]++] = static_cast<int>(f); });
-  }
+  const TileBins bins = bin_faces(tris, live, W, H, N);
 
   if (out.width != W || out.height != H || out.rgba.size() != static_cast<size_t>(W) * H * 4)
     out = Image(W, H);
-  const float inv_samples = 1.0f / static_cast<float>(N * N);
-  auto draw_tile = [&](long tile, std::vector<int>& owner) {
-    const int tx = static_cast<int>(tile % tiles_x), ty = static_cast<int>(tile / tiles_x);
-    const int px0 = tx * kTile, py0 = ty * kTile;
-    const int pw = std::min(kTile, W - px0), ph = std::min(kTile, H - py0);
-    for (int y = 0; y < ph; ++y) std::fill_n(out.pixel(px0, py0 + y), 4 * pw, 0.0f);
-    if (start[tile] == start[tile + 1]) return;
-    const int kx0 = px0 * N, ky0 = py0 * N, kx1 = kx0 + pw * N - 1, ky1 = ky0 + ph * N - 1;
-    std::fill(owner.begin(), owner.end(), -1);
-    for (long i = start[tile]; i < start[tile + 1]; ++i) {
-      const int f = bin[i];
-      const Tri& t = tris[f];
-      const int ax = std::max(t.kx0, kx0), bx = std::min(t.kx1, kx1);
-      const int ay = std::max(t.ky0, ky0), by = std::min(t.ky1, ky1);
-      if (ax > bx || ay > by) continue;
-      // The owned samples of a row form one span: intersect the three half-lines E_e(k) >= 0, with
-      // E_e(k) = 32 A k + r exact in integers. The crossing k* = -r / 32A moves by -B/A per sample row:
-      // track it in floating point (an int64 division per edge and row cost ~40 cycles), and make the
-      // span exact by testing E in integers at its ends (rarely more than one step).
-      i64 r[3], a32[3];
-      double kd[3], dkd[3];
-      for (int e = 0; e < 3; ++e) {
-        const i64 Y0 = static_cast<i64>(ay) * kStep + kHalf;
-        r[e] = t.B[e] * Y0 + t.C[e] + t.A[e] * kHalf;
-        a32[e] = kStep * t.A[e];
-        kd[e] = t.A[e] != 0 ? -static_cast<double>(r[e]) / static_cast<double>(a32[e]) : 0.0;
-        dkd[e] = t.A[e] != 0 ? -static_cast<double>(t.B[e]) / static_cast<double>(t.A[e]) : 0.0;
-      }
-      for (int ky = ay; ky <= by; ++ky) {
-        i64 lo = ax, hi = bx;
-        for (int e = 0; e < 3; ++e) {
-          const i64 A = a32[e], re = r[e];
-          const double ke = kd[e];
-          r[e] += kStep * t.B[e];
-          kd[e] += dkd[e];
-          if (lo > hi) continue;
-          // The early-outs test E exactly at the span ends, so an inexact k* (near-horizontal edges
-          // make it huge) costs at most extra steps, never a wrong sample.
-          if (A == 0) {
-            if (re < 0) hi = lo - 1;
-          } else if (A > 0) {  // E grows with k: inside for k >= k*
-            if (A * lo + re >= 0) continue;
-            if (A * hi + re < 0) {
-              hi = lo - 1;
-              continue;
-            }
-            i64 k = static_cast<i64>(std::ceil(std::clamp(ke, lo + 1.0, static_cast<double>(hi))));
-            while (A * k + re < 0) ++k;         // stops at hi: E(hi) >= 0
-            while (A * (k - 1) + re >= 0) --k;  // stops above lo: E(lo) < 0
-            lo = k;
-          } else {  // E falls with k: inside for k <= k*
-            if (A * hi + re >= 0) continue;
-            if (A * lo + re < 0) {
-              hi = lo - 1;
-              continue;
-            }
-            i64 k = static_cast<i64>(std::floor(std::clamp(ke, static_cast<double>(lo), hi - 1.0)));
-            while (A * k + re < 0) --k;         // stops at lo: E(lo) >= 0
-            while (A * (k + 1) + re >= 0) ++k;  // stops below hi: E(hi) < 0
-            hi = k;
-          }
-        }
-        if (lo > hi) continue;
-        int* row = owner.data() + static_cast<long>(ky - ky0) * ts - kx0;
-        std::fill(row + lo, row + hi + 1, f);  // later faces overwrite: higher index wins
-      }
-    }
-    // Resolve: shade each owning face once per pixel, weighted by its share of the samples.
-    int ids[256], counts[256];
-    for (int y = 0; y < ph; ++y)
-      for (int x = 0; x < pw; ++x) {
-        int n = 0;
-        const int* first = owner.data() + static_cast<long>(y * N) * ts + x * N;
-        bool uniform = true;  // the common case inside a triangle: one owner for all samples
-        for (int sy = 0; sy < N && uniform; ++sy)
-          for (int sx = 0; sx < N; ++sx) uniform &= first[static_cast<long>(sy) * ts + sx] == first[0];
-        if (uniform) {
-          if (first[0] < 0) continue;
-          ids[0] = first[0], counts[0] = N * N, n = 1;
-        }
-        for (int sy = 0; sy < N && !uniform; ++sy) {
-          const int* row = owner.data() + static_cast<long>(y * N + sy) * ts + x * N;
-          for (int sx = 0; sx < N; ++sx) {
-            const int f = row[sx];
-            if (f < 0) continue;
-            int k = 0;
-            while (k < n && ids[k] != f) ++k;
-            if (k == n) ids[n] = f, counts[n++] = 0;
-            ++counts[k];
-          }
-        }
-        if (n == 0) continue;
-        const double cx = px0 + x + 0.5, cy = py0 + y + 0.5;
-        float* d = out.pixel(px0 + x, py0 + y);
-        for (int k = 0; k < n; ++k) {
-          const Tri& t = tris[ids[k]];
-          float c[4];
-          sample_footprint(mip, t.fp, t.ox + t.J[0] * cx + t.J[1] * cy, t.oy + t.J[2] * cx + t.J[3] * cy, c);
-          const float w = counts[k] == N * N ? 1.0f : counts[k] * inv_samples;
-          for (int ch = 0; ch < 4; ++ch) d[ch] += w * c[ch];
-        }
-      }
-  };
+  const TileRenderer renderer(mip, tris, bins, W, H, N, out);
   // Tiles are dealt round-robin to the workers (a shape often fills only part of the frame); every tile
   // writes only its own pixels, so the image does not depend on the thread count.
+  const long ntiles = bins.ntiles;
   const long workers = std::max<long>(1, std::min<long>(thread_count(), ntiles));
   parallel_for(workers, 1, [&](long b, long e) {
-    std::vector<int> owner(static_cast<size_t>(ts) * ts);
+    std::vector<int> owner(static_cast<size_t>(bins.ts) * bins.ts);
     for (long w = b; w < e; ++w)
-      for (long tile = w; tile < ntiles; tile += workers) draw_tile(tile, owner);
+      for (long tile = w; tile < ntiles; tile += workers) renderer.draw(tile, owner);
   });
 }
 
