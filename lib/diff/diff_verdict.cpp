@@ -131,6 +131,54 @@ Verdict image_verdict(const ImageDiff& d, const DiffThresholds& t) {
   return Verdict::pass;
 }
 
+namespace {
+
+/// A file only one of the folders holds: a failure.
+/// @param present  the folder that holds it, `absent` the one that does not
+FileDiff only_in(const std::string& name, const std::string& path, bool in_a, const std::string& present,
+                 const std::string& absent) {
+  FileDiff fd;
+  fd.name = name;
+  (in_a ? fd.path_a : fd.path_b) = path;
+  fd.kind = FileDiff::Kind::missing;
+  fd.verdict = Verdict::fail;
+  fd.message = "only in " + present + " (missing in " + absent + ")";
+  return fd;
+}
+
+/// Both folders' mesh and image files, matched by relative path (sorted), into r.files; the other
+/// files of either into r.skipped (sorted, once each).
+void diff_folders(const std::string& a, const std::string& b, const DiffThresholds& t, DiffReport& r) {
+  std::vector<std::string> skipped_b;
+  std::map<std::string, std::string> fa, fb;
+  try {
+    fa = list_folder(a, r.skipped);
+    fb = list_folder(b, skipped_b);
+  } catch (const fs::filesystem_error& e) {
+    r.files.push_back(unreadable("", a, b, std::string("cannot list folder: ") + e.what()));
+  }
+  for (const std::string& s : skipped_b)
+    if (std::find(r.skipped.begin(), r.skipped.end(), s) == r.skipped.end()) r.skipped.push_back(s);
+  std::sort(r.skipped.begin(), r.skipped.end());
+  auto ia = fa.begin();
+  auto ib = fb.begin();
+  while (ia != fa.end() || ib != fb.end()) {
+    if (ib == fb.end() || (ia != fa.end() && ia->first < ib->first)) {
+      r.files.push_back(only_in(ia->first, ia->second, true, a, b));
+      ++ia;
+    } else if (ia == fa.end() || ib->first < ia->first) {
+      r.files.push_back(only_in(ib->first, ib->second, false, b, a));
+      ++ib;
+    } else {
+      r.files.push_back(compare_files(ia->first, ia->second, ib->second, t));
+      ++ia;
+      ++ib;
+    }
+  }
+}
+
+}  // namespace
+
 DiffReport diff_paths(const std::string& a, const std::string& b, const DiffThresholds& t) {
   DiffReport r;
   r.path_a = a;
@@ -149,44 +197,7 @@ DiffReport diff_paths(const std::string& a, const std::string& b, const DiffThre
   } else if (!da) {
     r.files.push_back(compare_files(fs::path(a).filename().string(), a, b, t));
   } else {
-    std::vector<std::string> skipped_b;
-    std::map<std::string, std::string> fa, fb;
-    try {
-      fa = list_folder(a, r.skipped);
-      fb = list_folder(b, skipped_b);
-    } catch (const fs::filesystem_error& e) {
-      r.files.push_back(unreadable("", a, b, std::string("cannot list folder: ") + e.what()));
-    }
-    for (const std::string& s : skipped_b)
-      if (std::find(r.skipped.begin(), r.skipped.end(), s) == r.skipped.end()) r.skipped.push_back(s);
-    std::sort(r.skipped.begin(), r.skipped.end());
-    auto ia = fa.begin();
-    auto ib = fb.begin();
-    while (ia != fa.end() || ib != fb.end()) {
-      if (ib == fb.end() || (ia != fa.end() && ia->first < ib->first)) {
-        FileDiff fd;
-        fd.name = ia->first;
-        fd.path_a = ia->second;
-        fd.kind = FileDiff::Kind::missing;
-        fd.verdict = Verdict::fail;
-        fd.message = "only in " + a + " (missing in " + b + ")";
-        r.files.push_back(fd);
-        ++ia;
-      } else if (ia == fa.end() || ib->first < ia->first) {
-        FileDiff fd;
-        fd.name = ib->first;
-        fd.path_b = ib->second;
-        fd.kind = FileDiff::Kind::missing;
-        fd.verdict = Verdict::fail;
-        fd.message = "only in " + b + " (missing in " + a + ")";
-        r.files.push_back(fd);
-        ++ib;
-      } else {
-        r.files.push_back(compare_files(ia->first, ia->second, ib->second, t));
-        ++ia;
-        ++ib;
-      }
-    }
+    diff_folders(a, b, t, r);
   }
   for (const FileDiff& f : r.files) r.verdict = worst(r.verdict, f.verdict);
   return r;

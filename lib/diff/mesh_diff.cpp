@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/parallel.hpp"
 #include "diff/triangle_tree.hpp"
 
@@ -58,6 +59,49 @@ bool valid_indices(const TriMesh& m) {
   return m.F.size() == 0 || (m.F.minCoeff() >= 0 && m.F.maxCoeff() < m.V.rows());
 }
 
+/// Per-vertex displacement figures of two meshes with the same counts: mean, rms, max (and where),
+/// the vertices over the warn and fail distances (a non-finite vertex counts as over both).
+void vertex_errors(const TriMesh& a, const TriMesh& b, double warn, double fail, MeshDiff& d) {
+  double sum = 0, sum2 = 0;
+  long n = 0;
+  for (Eigen::Index i = 0; i < a.V.rows(); ++i) {
+    if (!a.V.row(i).allFinite() || !b.V.row(i).allFinite()) {
+      ++d.over_warn;
+      ++d.over_fail;
+      continue;
+    }
+    const double e = (b.V.row(i) - a.V.row(i)).norm();
+    d.over_warn += e > warn;
+    d.over_fail += e > fail;
+    sum += e;
+    sum2 += e * e;
+    ++n;
+    if (e > d.max) {
+      d.max = e;
+      d.worst_vertex = i;
+    }
+  }
+  d.mean = n ? sum / n : 0.0;
+  d.rms = n ? std::sqrt(sum2 / n) : 0.0;
+  d.max_rel_bbox = d.bbox_diagonal > 0 ? d.max / d.bbox_diagonal : (d.max > 0 ? INFINITY : 0.0);
+}
+
+/// The largest angle between corresponding face normals of two meshes with the same faces, in
+/// degrees (faces without a normal on either side skipped), and where.
+void normal_deviation(const TriMesh& a, const TriMesh& b, MeshDiff& d) {
+  double worst = 0;  // compare cosines via atan2 of |n_a x n_b| and n_a . n_b: accurate near 0
+  for (Eigen::Index f = 0; f < a.F.rows(); ++f) {
+    const Eigen::Vector3d na = face_normal(a, f), nb = face_normal(b, f);
+    if (na.isZero(0) || nb.isZero(0)) continue;
+    const double ang = std::atan2(na.cross(nb).norm(), na.dot(nb));
+    if (ang > worst) {
+      worst = ang;
+      d.worst_face = f;
+    }
+  }
+  d.normal_deviation_deg = worst * 180.0 / kPi;
+}
+
 }  // namespace
 
 MeshDiff diff_meshes(const TriMesh& a, const TriMesh& b, double warn, double fail) {
@@ -71,56 +115,20 @@ MeshDiff diff_meshes(const TriMesh& a, const TriMesh& b, double warn, double fai
   d.topology_equal = d.counts_equal && a.F == b.F;
   d.nan_count = count_nonfinite(a.V) + count_nonfinite(b.V);
   d.bbox_diagonal = bbox_diagonal(a.V);
-
-  if (d.counts_equal) {
-    double sum = 0, sum2 = 0;
-    long n = 0;
-    for (Eigen::Index i = 0; i < a.V.rows(); ++i) {
-      if (!a.V.row(i).allFinite() || !b.V.row(i).allFinite()) {
-        ++d.over_warn;
-        ++d.over_fail;
-        continue;
-      }
-      const double e = (b.V.row(i) - a.V.row(i)).norm();
-      d.over_warn += e > warn;
-      d.over_fail += e > fail;
-      sum += e;
-      sum2 += e * e;
-      ++n;
-      if (e > d.max) {
-        d.max = e;
-        d.worst_vertex = i;
-      }
-    }
-    d.mean = n ? sum / n : 0.0;
-    d.rms = n ? std::sqrt(sum2 / n) : 0.0;
-    d.max_rel_bbox = d.bbox_diagonal > 0 ? d.max / d.bbox_diagonal : (d.max > 0 ? INFINITY : 0.0);
-  } else {
+  if (d.counts_equal)
+    vertex_errors(a, b, warn, fail, d);
+  else
     d.max = d.mean = d.rms = d.max_rel_bbox = nan;
-  }
-
   // Without faces on either side there is no surface to measure to (the tree's distance is inf).
   if (valid_indices(a) && valid_indices(b) && a.F.rows() > 0 && b.F.rows() > 0) {
     d.hausdorff = std::max(one_sided_distance(a, b), one_sided_distance(b, a));
   } else {
     d.hausdorff = nan;
   }
-
-  if (d.topology_equal) {
-    double worst = 0;  // compare cosines via atan2 of |n_a x n_b| and n_a . n_b: accurate near 0
-    for (Eigen::Index f = 0; f < a.F.rows(); ++f) {
-      const Eigen::Vector3d na = face_normal(a, f), nb = face_normal(b, f);
-      if (na.isZero(0) || nb.isZero(0)) continue;
-      const double ang = std::atan2(na.cross(nb).norm(), na.dot(nb));
-      if (ang > worst) {
-        worst = ang;
-        d.worst_face = f;
-      }
-    }
-    d.normal_deviation_deg = worst * 180.0 / M_PI;
-  } else {
+  if (d.topology_equal)
+    normal_deviation(a, b, d);
+  else
     d.normal_deviation_deg = nan;
-  }
   return d;
 }
 
