@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/constants.hpp"
-#include "core/parallel.hpp"
+#include "planar/coordinate_rows.hpp"
 
 namespace deform {
 namespace {
@@ -194,19 +194,10 @@ Eigen::MatrixXcd evaluate(const RefinedCage& rc, const Eigen::VectorXcd& points,
   pd.invE = pd.E.cwiseInverse();
   pd.lenE = pd.E.cwiseAbs();
   const double tol = 1e-12 * rc.scale;
-  Eigen::MatrixXcd K(m, s);
-  const long group = 64;  // rows per row-major buffer (one row of column-major K spans s cache lines)
-  parallel_for((m + group - 1) / group, 2, [&](long b, long e) {
-    std::vector<cd> B(r);
-    std::vector<double> lb(r);
-    Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> buf(group, s);
-    for (long g = b; g < e; ++g) {
-      const long i0 = g * group, len = std::min(group, m - i0);
-      for (long q = 0; q < len; ++q) gc_row(rc, pd, tol, order, i0 + q, points[i0 + q], B, lb, buf.row(q).data());
-      K.middleRows(i0, len) = buf.topRows(len);
-    }
+  // one row of column-major K spans s cache lines: rows in groups (coordinate_rows)
+  return coordinate_rows(m, s, r, 2, [&](long i, std::vector<cd>& B, std::vector<double>& lb, cd* row) {
+    gc_row(rc, pd, tol, order, i, points[i], B, lb, row);
   });
-  return K;
 }
 
 }  // namespace

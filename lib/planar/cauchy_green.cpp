@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/constants.hpp"
-#include "core/parallel.hpp"
+#include "planar/coordinate_rows.hpp"
 
 namespace deform {
 namespace {
@@ -103,22 +103,9 @@ Eigen::MatrixXcd evaluate(const Cage& cage, const Eigen::VectorXcd& points, int 
   ed.invA = ed.A.cwiseInverse();
   ed.lenA = ed.A.cwiseAbs();
   const double tol = 1e-12 * cage_scale(cage);
-  Eigen::MatrixXcd K(m, n);
-  // Rows are computed 64 at a time into a row-major buffer and copied as a block: writing one row of
-  // the column-major K touches n far-apart cache lines.
-  const long group = 64;
-  parallel_for((m + group - 1) / group, 4, [&](long b, long e) {
-    std::vector<cd> B(n);
-    std::vector<double> lb(n);
-    Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> buf(group, n);
-    for (long g = b; g < e; ++g) {
-      const long i0 = g * group, len = std::min(group, m - i0);
-      for (long r = 0; r < len; ++r)
-        cauchy_green_row(cage.z, ed, tol, order, i0 + r, points[i0 + r], B, lb, buf.row(r).data());
-      K.middleRows(i0, len) = buf.topRows(len);
-    }
+  return coordinate_rows(m, n, n, 4, [&](long i, std::vector<cd>& B, std::vector<double>& lb, cd* row) {
+    cauchy_green_row(cage.z, ed, tol, order, i, points[i], B, lb, row);
   });
-  return K;
 }
 
 }  // namespace
