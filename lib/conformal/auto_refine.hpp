@@ -60,7 +60,7 @@ using BoundaryData = std::function<Eigen::MatrixXd(const RefinedCage&, const Bou
 /// @param singular  p singular vertex indices
 /// @param opt       refinement options
 /// @param data      the problem's boundary data on a refinement
-/// @throws InputError("", ...) for a bad singular list
+/// @throws InternalError for a bad singular list (check_singular)
 BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
                                      const BoundaryData& data);
 

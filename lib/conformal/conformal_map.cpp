@@ -76,12 +76,55 @@ Eigen::VectorXd boundary_fit_weights(const Cage& cage, const RefineOptions& opt,
   return wfit;
 }
 
+/// The scale lambda and shift of f = lambda d + shift that meet the anchor (4.7.2): f(anchor) =
+/// target, |f'(anchor)| = scale.
+void place_by_anchor(const ConformalPrecompute& pre, const Eigen::VectorXcd& d, const Placement& placement,
+                     double& lambda, cd& shift) {
+  const char* where = "conformal_coefficients";
+  if (pre.anchor_coords.rows() != 1) throw InternalError(where, "the map is placed by an anchor, but no anchor point was given");
+  if (!(placement.scale > 0) || !std::isfinite(placement.scale))
+    throw InternalError(where, "the anchor's scale must be a finite number > 0");
+  if (!std::isfinite(placement.target.real()) || !std::isfinite(placement.target.imag()))
+    throw InternalError(where, "the anchor's target is not finite");
+  const cd fa = (pre.anchor_coords * d)(0, 0), dfa = (pre.anchor_derivs * d)(0, 0);
+  if (!(std::abs(dfa) > 0)) throw RuntimeFailure("conformal map: the derivative vanished at the anchor point");
+  lambda = placement.scale / std::abs(dfa);
+  shift = placement.target - lambda * fa;
+}
+
+/// The scale lambda and shift of f = lambda d + shift that fit the mapped cage vertices to the
+/// target cage in least squares (4.7.2).
+void place_by_cage(const ConformalPrecompute& pre, const Eigen::VectorXcd& d, const Placement& placement,
+                   double& lambda, cd& shift) {
+  const char* where = "conformal_coefficients";
+  const long n = pre.vertex_coords.rows();
+  if (placement.cage.size() != n) {
+    std::ostringstream m;
+    m << "the target cage has " << placement.cage.size() << " vertices; the cage has " << n;
+    throw InternalError(where, m.str());
+  }
+  if (!placement.cage.allFinite()) throw InternalError(where, "the target cage has a non-finite coordinate");
+  const Eigen::VectorXcd v = pre.vertex_coords * d;
+  const cd vm = v.mean(), qm = placement.cage.mean();
+  double num = 0, den = 0, qq = 0;
+  for (long i = 0; i < n; ++i) {
+    num += std::real(std::conj(v[i] - vm) * (placement.cage[i] - qm));
+    den += std::norm(v[i] - vm);
+    qq += std::norm(placement.cage[i] - qm);
+  }
+  if (!(den > 0)) throw RuntimeFailure("conformal map: the mapped cage vertices coincide");
+  // scale >= 0 by construction of the rotation (theta); a negative fit means the target disagrees
+  // with the angles by a half turn: fall back to matching the spread
+  lambda = num > 0 ? num / den : std::sqrt(qq / den);
+  shift = qm - lambda * vm;
+}
+
 }  // namespace
 
 ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& singular_in, const RefineOptions& opt,
                                     const Eigen::VectorXcd& points, const std::optional<cd>& anchor_point,
                                     AntiderivativeMethod method) {
-  const Eigen::VectorXi singular = check_singular(cage, singular_in, "");
+  const Eigen::VectorXi singular = check_singular(cage, singular_in);
   if (anchor_point && !strictly_inside(cage, *anchor_point)) {
     std::ostringstream m;
     m.precision(10);
@@ -119,8 +162,8 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
 Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Eigen::VectorXd& theta,
                                         const Placement& placement, double* residual) {
   const long p2 = pre.hilbert_at_samples.cols();
-  std::ostringstream m;
   if (theta.size() != p2) {
+    std::ostringstream m;
     m << "has " << theta.size() << " angles; the cage has " << p2 / 2 << " singular vertices (" << p2
       << " angles: one before and one after each)";
     throw InternalError("conformal_coefficients", m.str());
@@ -140,37 +183,10 @@ Eigen::VectorXcd conformal_coefficients(const ConformalPrecompute& pre, const Ei
                                  residual);
   double lambda;
   cd shift;
-  if (placement.mode == Placement::Mode::anchor) {
-    if (pre.anchor_coords.rows() != 1) throw InternalError("conformal_coefficients", "the map is placed by an anchor, but no anchor point was given");
-    if (!(placement.scale > 0) || !std::isfinite(placement.scale))
-      throw InternalError("conformal_coefficients", "the anchor's scale must be a finite number > 0");
-    if (!std::isfinite(placement.target.real()) || !std::isfinite(placement.target.imag()))
-      throw InternalError("conformal_coefficients", "the anchor's target is not finite");
-    const cd fa = (pre.anchor_coords * d)(0, 0), dfa = (pre.anchor_derivs * d)(0, 0);
-    if (!(std::abs(dfa) > 0)) throw RuntimeFailure("conformal map: the derivative vanished at the anchor point");
-    lambda = placement.scale / std::abs(dfa);
-    shift = placement.target - lambda * fa;
-  } else {
-    const long n = pre.vertex_coords.rows();
-    if (placement.cage.size() != n) {
-      m << "the target cage has " << placement.cage.size() << " vertices; the cage has " << n;
-      throw InternalError("conformal_coefficients", m.str());
-    }
-    if (!placement.cage.allFinite()) throw InternalError("conformal_coefficients", "the target cage has a non-finite coordinate");
-    const Eigen::VectorXcd v = pre.vertex_coords * d;
-    const cd vm = v.mean(), qm = placement.cage.mean();
-    double num = 0, den = 0, qq = 0;
-    for (long i = 0; i < n; ++i) {
-      num += std::real(std::conj(v[i] - vm) * (placement.cage[i] - qm));
-      den += std::norm(v[i] - vm);
-      qq += std::norm(placement.cage[i] - qm);
-    }
-    if (!(den > 0)) throw RuntimeFailure("conformal map: the mapped cage vertices coincide");
-    // scale >= 0 by construction of the rotation (theta); a negative fit means the target disagrees
-    // with the angles by a half turn: fall back to matching the spread
-    lambda = num > 0 ? num / den : std::sqrt(qq / den);
-    shift = qm - lambda * vm;
-  }
+  if (placement.mode == Placement::Mode::anchor)
+    place_by_anchor(pre, d, placement, lambda, shift);
+  else
+    place_by_cage(pre, d, placement, lambda, shift);
   // sum_c C_c = 1 (constant reproduction): a translation is added to every coefficient
   Eigen::VectorXcd c = lambda * d;
   c.array() += shift;

@@ -48,8 +48,8 @@ struct ConformalPrecompute {
 /// @param points        m points inside the cage or on it (a singular vertex is evaluated just inside)
 /// @param anchor_point  the anchor (4.7.1) if the job places the map by one
 /// @param method        how f is recovered from f'
-/// @throws InputError("", ...) for a bad singular list or a point outside the cage; InternalError for
-///         an anchor point not strictly inside the cage (strictly_inside: callers check the job's
+/// @throws InputError("", ...) for a point outside the cage; InternalError for a bad singular list
+///         (check_singular) or an anchor point not strictly inside the cage (strictly_inside: callers check the job's
 ///         anchor, naming its field, before they build)
 ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
                                     const Eigen::VectorXcd& points,

@@ -22,7 +22,7 @@ struct DirichletSolution {
 /// @param singular  p vertices where the basis may jump (data with jumps there; none for continuous data)
 /// @param opt       refinement (automatic: chosen by the boundary residual of this u)
 /// @param u         boundary data, evaluated at the samples (finite)
-/// @throws InputError("", ...) for a bad singular list; InternalError for non-finite data
+/// @throws InternalError for a bad singular list (check_singular) or non-finite data
 DirichletSolution solve_dirichlet(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
                                   const std::function<double(std::complex<double>)>& u);
 

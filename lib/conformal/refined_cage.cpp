@@ -10,21 +10,21 @@
 
 namespace deform {
 
-Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular, const std::string& where) {
+Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular) {
   const long n = cage.z.size();
   std::vector<int> s(singular.data(), singular.data() + singular.size());
   for (size_t i = 0; i < s.size(); ++i)
     if (s[i] < 0 || s[i] >= n) {
       std::ostringstream m;
       m << "singular vertex " << s[i] << " (entry " << i << ") is outside the cage's vertex range 0.." << n - 1;
-      throw InputError(where, m.str());
+      throw InternalError("check_singular", m.str());
     }
   std::sort(s.begin(), s.end());
   for (size_t i = 1; i < s.size(); ++i)
     if (s[i] == s[i - 1]) {
       std::ostringstream m;
       m << "singular vertex " << s[i] << " is listed twice";
-      throw InputError(where, m.str());
+      throw InternalError("check_singular", m.str());
     }
   Eigen::VectorXi out(s.size());
   for (size_t i = 0; i < s.size(); ++i) out[i] = s[i];
@@ -34,7 +34,7 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular_in, RefineOptions::Mode mode, int pieces,
                         int levels, double ratio, const std::vector<int>& corners) {
   const long n = cage.z.size();
-  const Eigen::VectorXi singular = check_singular(cage, singular_in, "");
+  const Eigen::VectorXi singular = check_singular(cage, singular_in);
   std::vector<char> is_sing(n, 0), corner(n, 0);
   for (long i = 0; i < singular.size(); ++i) is_sing[singular[i]] = 1;
   const bool graded = mode == RefineOptions::Mode::graded && levels > 0;

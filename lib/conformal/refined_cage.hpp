@@ -53,14 +53,13 @@ struct RefinedCage {
   bool is_singular(int j) const { return cv_minus[j] != cv_plus[j]; }
 };
 
-/// Validate a singular vertex list.
+/// Validate a singular vertex list (a job's list is checked, with its field named, before it gets here).
 ///
 /// @param cage      n vertices
 /// @param singular  indices into cage.z (0-based, cage order)
-/// @param where     source name for the message (file or JSON path)
 /// @return          the indices, ascending
-/// @throws InputError(where, ...) for an index outside [0, n) or a repeated index
-Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular, const std::string& where);
+/// @throws InternalError for an index outside [0, n) or a repeated index
+Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular);
 
 /// Refine a cage with virtual vertices.
 ///
@@ -80,7 +79,7 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 /// @param corners   graded: the vertices to grade toward (indices outside [0, n) ignored); empty: the
 ///                  default corners above
 /// @return          r >= n vertices and the basis layout, s = 2 r + p
-/// @throws InputError("", ...) for a bad singular list
+/// @throws InternalError for a bad singular list (check_singular)
 RefinedCage refine_cage(const Cage& cage, const Eigen::VectorXi& singular, RefineOptions::Mode mode, int pieces,
                         int levels, double ratio, const std::vector<int>& corners = {});
 

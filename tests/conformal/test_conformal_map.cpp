@@ -183,8 +183,8 @@ TEST_CASE("a finite tension bends a target edge outward into an arc and relaxes 
 TEST_CASE("bad conformal inputs are refused with clear errors") {
   const Cage cage = square();
   const Eigen::VectorXcd pts = inside_points(cage, 10, 0.1);
-  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 0, 4).finished(), graded(8, 2), pts), InputError);
-  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 1, 1).finished(), graded(8, 2), pts), InputError);
+  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 0, 4).finished(), graded(8, 2), pts), InternalError);
+  CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 1, 1).finished(), graded(8, 2), pts), InternalError);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(1) << 1).finished(), graded(8, 2), pts, cd(3, 0)), InternalError);
   const ConformalPrecompute pre = build_conformal(cage, (Eigen::VectorXi(2) << 0, 1).finished(), graded(8, 2), pts,
                                                   cd(0, 0));
