@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "core/constants.hpp"
 #include "core/parallel.hpp"
 #include "fixtures.hpp"
 #include "planar/cauchy_green.hpp"
@@ -44,7 +45,7 @@ void check_mesh(const Cage& cage, const PlanarMesh& mesh, double h) {
       CHECK(std::abs(mesh.z[u] - mesh.z[v]) <= h * (1 + 1e-9));
       ++edge_count[{std::min(u, v), std::max(u, v)}];
       const cd p = mesh.z[u], q = mesh.z[v], r = mesh.z[mesh.F(f, (k + 2) % 3)];
-      min_angle = std::min(min_angle, std::abs(std::arg((q - p) / (r - p))) * 180 / 3.14159265358979);
+      min_angle = std::min(min_angle, std::abs(std::arg((q - p) / (r - p))) * 180 / kPi);
     }
   }
   // the mesh covers exactly the cage: equal area, and every boundary edge lies on a cage edge
@@ -69,7 +70,7 @@ void check_mesh(const Cage& cage, const PlanarMesh& mesh, double h) {
   double corner = 180;
   for (long j = 0; j < n; ++j) {
     const cd a = cage.z[j], b = cage.z[(j + 1) % n], p = cage.z[(j + n - 1) % n];
-    double ang = std::arg((p - a) / (b - a)) * 180 / 3.14159265358979;
+    double ang = std::arg((p - a) / (b - a)) * 180 / kPi;
     if (ang <= 0) ang += 360;
     corner = std::min(corner, ang);
   }

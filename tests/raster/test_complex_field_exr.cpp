@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "core/atomic_file.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "raster/complex_field_exr.hpp"
 #include "raster_test_util.hpp"
@@ -14,7 +15,7 @@ using namespace deform::test;
 
 TEST_CASE("complex_colour is HSV with hue = phase and value = |z| / scale") {
   // oracle: the HSV primaries and secondaries at S = V = 1
-  const double pi = 3.14159265358979323846;
+  const double pi = kPi;
   struct Case {
     double phase;
     float r, g, b;
