@@ -8,6 +8,7 @@
 #include "core/constants.hpp"
 #include "core/parallel.hpp"
 #include "diff/triangle_tree.hpp"
+#include "mesh/bounding_box.hpp"
 
 namespace deform {
 
@@ -28,18 +29,6 @@ double one_sided_distance(const TriMesh& from, const TriMesh& to) {
 }
 
 namespace {
-
-double bbox_diagonal(const Eigen::MatrixXd& V) {
-  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY), hi = -lo;
-  bool any = false;
-  for (Eigen::Index i = 0; i < V.rows(); ++i) {
-    if (!V.row(i).allFinite()) continue;
-    lo = lo.cwiseMin(V.row(i));
-    hi = hi.cwiseMax(V.row(i));
-    any = true;
-  }
-  return any ? (hi - lo).norm() : 0.0;
-}
 
 long count_nonfinite(const Eigen::MatrixXd& V) {
   long n = 0;
@@ -114,7 +103,7 @@ MeshDiff diff_meshes(const TriMesh& a, const TriMesh& b, double warn, double fai
   d.counts_equal = d.vertices_a == d.vertices_b && d.faces_a == d.faces_b;
   d.topology_equal = d.counts_equal && a.F == b.F;
   d.nan_count = count_nonfinite(a.V) + count_nonfinite(b.V);
-  d.bbox_diagonal = bbox_diagonal(a.V);
+  d.bbox_diagonal = bounding_box_diagonal(a.V);
   if (d.counts_equal)
     vertex_errors(a, b, warn, fail, d);
   else

@@ -3,19 +3,13 @@
 #include <algorithm>
 
 #include "planar/cauchy_green.hpp"
+#include "planar/derivative_sample.hpp"
 #include "planar/quality.hpp"
 
 namespace deform {
-namespace {
-constexpr Eigen::Index kDerivativeSamples = 20000;
-}  // namespace
 
 Eigen::MatrixXcd derivative_sample(const Cage& cage, const Eigen::VectorXcd& z) {
-  const Eigen::VectorXi off = points_off_vertices(cage, z);
-  const Eigen::Index stride = std::max<Eigen::Index>(1, (off.size() + kDerivativeSamples - 1) / kDerivativeSamples);
-  Eigen::VectorXcd zo((off.size() + stride - 1) / stride);
-  for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = z[off[i * stride]];
-  return cauchy_green_d1(cage, zo);
+  return cauchy_green_d1(cage, derivative_sample_points(cage, z));
 }
 
 void add_derivative_range(const Eigen::MatrixXcd& D1, const Eigen::VectorXcd& c, nlohmann::json& quality) {

@@ -1,5 +1,4 @@
 #include "planar_job/planar_inputs.hpp"
-#include "planar_job/planar_methods.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,6 +11,8 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/memory_budget.hpp"
+#include "planar/derivative_sample.hpp"
+#include "planar_job/planar_methods.hpp"
 
 namespace deform {
 namespace {
@@ -91,11 +92,12 @@ PlanarInputs load_planar_inputs(const Job& job) {
                                                std::to_string(static_cast<long long>(in.point_estimate)) +
                                                " points; the limit is 2e7 points: use a larger density");
   }
-  // What is held whole whatever the blocking: the derivative coordinates of up to 20,000 points and
+  // What is held whole whatever the blocking: the derivative coordinates of up to kDerivativeSamples
+  // (20,000) points and
   // the method's matrices (Szego's M is n by n), each about s columns wide. A 20,000-vertex cage
   // needs 13 GB of them; it once passed an estimate without them and was killed for memory.
   const double columns = in.method->coordinate_columns();
-  const double samples = p.mesh.empty() ? std::min(in.point_estimate, 20000.0) : 20000.0;
+  const double samples = p.mesh.empty() ? std::min(in.point_estimate, double(kDerivativeSamples)) : double(kDerivativeSamples);
   const double held = (samples + columns) * columns * 16.0;
   if (held > 0.5 * memory_budget())
     throw JobError(job.file, "/cage", "a cage of " + std::to_string(in.cage.z.size()) + " vertices (" +

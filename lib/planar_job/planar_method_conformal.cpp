@@ -13,18 +13,19 @@
 #include "conformal/angle_prescription.hpp"
 #include "conformal/conformal_map.hpp"
 #include "conformal/generalized_cauchy.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "planar_job/planar_conformal_cache.hpp"
 #include "planar_job/planar_conformal_options.hpp"
 #include "planar_job/planar_keys.hpp"
+#include "planar/derivative_sample.hpp"
 #include "planar_job/planar_method.hpp"
 #include "planar/quality.hpp"
 
 namespace deform {
 namespace {
 
-constexpr Eigen::Index kDerivativeSamples = 20000;
-constexpr double kDegree = M_PI / 180;
+constexpr double kDegree = kPi / 180;
 
 /// A key's handles as given: input vertex indices, angles in degrees.
 struct HandleKey {
@@ -148,7 +149,7 @@ class ConformalMethod : public PlanarMethod {
         }, cage_keys_.paths[k] + "/cage");
         // A cage holds directions, not turns: unwrap against the previous key, so that keys blend
         // along the shorter way round.
-        if (k > 0) th += (2 * M_PI) * ((theta_[k - 1] - th) / (2 * M_PI)).array().round().matrix();
+        if (k > 0) th += (2 * kPi) * ((theta_[k - 1] - th) / (2 * kPi)).array().round().matrix();
         theta_.push_back(th);
       }
       grade_changed_corners();
@@ -193,11 +194,7 @@ class ConformalMethod : public PlanarMethod {
     const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
     // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
     // angle changes), at most kDerivativeSamples points spread evenly.
-    const Eigen::VectorXi off = points_off_vertices(cage_, points);
-    const Eigen::Index stride = std::max<Eigen::Index>(1, (off.size() + kDerivativeSamples - 1) / kDerivativeSamples);
-    Eigen::VectorXcd zo((off.size() + stride - 1) / stride);
-    for (Eigen::Index i = 0; i < zo.size(); ++i) zo[i] = points[off[i * stride]];
-    cached.put("D1", generalized_cauchy_d1(pre.refined, zo));
+    cached.put("D1", generalized_cauchy_d1(pre.refined, derivative_sample_points(cage_, points)));
     // Edge directions: f' at 4 samples per piece (not the fit's own), theta prescribed there, and the
     // original edge each sample lies on; only samples in the middle 90% of their edge. Within the end
     // 5%, at a corner the map flattens, f' vanishes like a power of the distance and its direction is
@@ -283,7 +280,7 @@ class ConformalMethod : public PlanarMethod {
     const Eigen::VectorXd prescribed = edge_S_ * theta;
     std::vector<double> per_edge(static_cast<size_t>(cage_.z.size()), 0.0);
     for (Eigen::Index i = 0; i < fp.size(); ++i) {
-      const double dev = std::abs(std::remainder(std::arg(fp[i]) - prescribed[i], 2 * M_PI)) / kDegree;
+      const double dev = std::abs(std::remainder(std::arg(fp[i]) - prescribed[i], 2 * kPi)) / kDegree;
       double& e = per_edge[static_cast<size_t>(edge_index_[i])];
       e = std::max(e, dev);
     }

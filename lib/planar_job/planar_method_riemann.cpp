@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "conformal/riemann_map.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "planar_job/planar_conformal_options.hpp"
 #include "planar_job/planar_method.hpp"
@@ -29,7 +30,7 @@ class RiemannMethod : public PlanarMethod {
         << ") is not inside the cage: the Riemann map sends its centre to 0 and needs it strictly inside";
       throw JobError(file_, "/centre", m.str());
     }
-    radius_ = std::sqrt(std::abs(signed_area(cage.z)) / M_PI);
+    radius_ = std::sqrt(std::abs(signed_area(cage.z)) / kPi);
   }
   double coordinate_columns() const override { return max_functions(opt_, static_cast<int>(cage_.z.size()), 0); }
   void hash(ContentHash& key) const override {

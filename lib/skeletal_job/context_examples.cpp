@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "job/input_path.hpp"
 #include "mesh/dmat_io.hpp"
@@ -102,7 +103,7 @@ LoadedExample load_example(const ContextSpec& context, size_t index, const Skele
     if (static_cast<int>(spec.rotations.rows()) != bones)
       throw JobError(context.file, where + "/pose", "gives " + std::to_string(spec.rotations.rows()) +
                                                     " rotation vectors; the skeleton has " + std::to_string(bones) + " bones");
-    ex.rotvecs = spec.rotations * (M_PI / 180.0);  // the job gives degrees
+    ex.rotvecs = spec.rotations * (kPi / 180.0);  // the job gives degrees
     ex.quats = quaternions_from_rotation_vectors(ex.rotvecs);
   }
   if (ex.rotvecs.cwiseAbs().maxCoeff() < 1e-6)

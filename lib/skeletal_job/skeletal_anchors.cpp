@@ -14,6 +14,7 @@
 #include "core/log.hpp"
 #include "core/parallel.hpp"
 #include "core/stopwatch.hpp"
+#include "mesh/bounding_box.hpp"
 #include "skeletal_job/anchors_entry.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/anchor_vertex_fit.hpp"
@@ -183,8 +184,7 @@ class AnchorStage {
   void fit_in_vertex_space(AnchorStageTimes& t) {
     const auto f0 = std::chrono::steady_clock::now();
     const int A = static_cast<int>(a_.faces.size());
-    const Eigen::MatrixXd& V = pre_.in.rest.V;
-    const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();  // TODO(merge): mesh bounding_box_diagonal
+    const double diagonal = bounding_box_diagonal(pre_.in.rest.V);
     std::vector<VertexFitResult> fits(a_.examples);
     std::vector<Eigen::MatrixXd> starts(a_.examples);
     for (int j = 0; j < a_.examples; ++j) starts[j] = a_.values.middleRows(static_cast<Eigen::Index>(j) * A, A);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
@@ -101,7 +102,7 @@ SkeletalInputs load_skeletal_inputs(const Job& job) {
         if (k.bones[i] >= bones)
           throw JobError(job.file, k.json_path, "names bone " + std::to_string(k.bones[i]) + "; the skeleton has " +
                                                     std::to_string(bones) + " bones (0.." + std::to_string(bones - 1) + ")");
-        rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (M_PI / 180.0);  // the job gives degrees
+        rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (kPi / 180.0);  // the job gives degrees
       }
       in.rotation_keys.push_back(std::move(rk));
     }

@@ -11,22 +11,9 @@ int check_skeletal_rig(const Job& job, const SkeletalInputs& in) {
   const int bones = in.skeleton.bone_count();
   const std::string source = job.skeletal.handles.empty() ? job.file : job.skeletal.handles;
   const int nv = static_cast<int>(in.rest.V.rows());
-  const Eigen::VectorXi comp = vertex_components(in.rest.F, nv);
-  const int ncomp = nv ? comp.maxCoeff() + 1 : 0;
-  std::vector<int> first(ncomp, -1), size(ncomp, 0);
-  std::vector<char> reached(ncomp, 0), pinned(ncomp, 0);
-  for (int v = 0; v < nv; ++v) {
-    if (in.handles(v) >= 0) reached[comp(v)] = 1;
-    if (first[comp(v)] < 0) first[comp(v)] = v;
-    ++size[comp(v)];
-  }
-  auto part = [&](int c) {
-    return "connected component " + std::to_string(c) + " of the mesh (" + std::to_string(size[c]) +
-           " vertices, first vertex " + std::to_string(first[c]) + ")";
-  };
+  const ComponentTable parts = component_table(in.rest.F, nv);
   // In the precompute's order: the fields (every part needs a handle), then the root, then the pins.
-  for (int c = 0; c < ncomp; ++c)
-    if (!reached[c]) throw InputError(source, part(c) + " holds no handle vertex: its influence fields are undefined");
+  require_handle_in_every_component(parts, in.handles, source);
   int root = job.skeletal.root;
   if (root >= bones)
     throw JobError(job.file, "/root", "bone " + std::to_string(root) + " does not exist; the skeleton has " +
@@ -40,11 +27,12 @@ int check_skeletal_rig(const Job& job, const SkeletalInputs& in) {
       throw InputError(source, e.what());
     }
   }
+  std::vector<char> pinned(parts.count(), 0);
   for (int v = 0; v < nv; ++v)
-    if (in.handles(v) == root) pinned[comp(v)] = 1;
-  for (int c = 0; c < ncomp; ++c)
+    if (in.handles(v) == root) pinned[parts.id(v)] = 1;
+  for (int c = 0; c < parts.count(); ++c)
     if (!pinned[c])
-      throw InputError(source, part(c) + " holds no vertex of the root bone " + std::to_string(root) +
+      throw InputError(source, parts.describe(c) + " holds no vertex of the root bone " + std::to_string(root) +
                                    "'s handle: the Poisson stitching cannot pin it");
   return root;
 }

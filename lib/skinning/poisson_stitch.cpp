@@ -10,6 +10,7 @@
 #include "skinning/dirichlet_reduction.hpp"
 #include "skinning/ldlt_substitute.hpp"
 #include "skinning/mesh_components.hpp"
+#include "skinning/poisson_pins.hpp"
 #include "skinning/poisson_stitch_cholmod.hpp"
 
 namespace deform {
@@ -61,11 +62,8 @@ void PoissonStitcher::set_up(const TriMesh& rest, const std::string& source) {
       throw InputError(source, "connected component " + std::to_string(c) + " of the mesh (first vertex " +
                                    std::to_string(v) + ") holds no pinned vertex: its position is undetermined");
     }
-  if (mode == PinMode::kRootHandle) {
-    fixed_ = pins;
-  } else {
-    for (int c = 0; c < ncomp; ++c) fixed_.push_back(pins[comp_pins_[c].front()]);
-  }
+  // The whole root handle, or one pin per component (poisson_pins.hpp).
+  fixed_ = poisson_fixed_vertices(comp_, pins, mode);
   DirichletSplit split = dirichlet_split(nv_, fixed_);
   free_index_ = std::move(split.free_index);
   free_vertex_ = std::move(split.free);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "skinning/rotation_keys.hpp"
@@ -25,8 +26,8 @@ Eigen::Vector3d rotation_vector_near(const Eigen::Quaterniond& q, const Eigen::V
   else
     return v;
   // |u phi - hint|^2 is smallest at phi = u.hint; phi must be theta + 2 pi n.
-  const double n = std::round((u.dot(hint) - theta) / (2 * M_PI));
-  return u * (theta + 2 * M_PI * n);
+  const double n = std::round((u.dot(hint) - theta) / (2 * kPi));
+  return u * (theta + 2 * kPi * n);
 }
 
 std::vector<Eigen::Vector3d> unwrapped_rotation_vectors(const Skeleton& skeleton, const Eigen::MatrixXd& rotvecs) {
