@@ -38,24 +38,8 @@ class ConformalMethod : public PlanarMethod {
  public:
   explicit ConformalMethod(PlanarMethodFields& f) : file_(f.job->file), opt_(read_refine_options(f)) {
     frames_ = f.frames;
-    if (auto s = f.top.find("singular")) {
-      singular_path_ = s->path();
-      for (const JsonValue& e : s->elements()) singular_given_.push_back(e.as_int());
-      if (singular_given_.empty()) s->fail("expected at least one singular vertex");
-    }
-    if (auto a = f.top.find("anchor")) {
-      JsonObject ao(*a);
-      const auto p = ao.get("point").as_numbers(2);
-      anchor_point_ = std::complex<double>(p[0], p[1]);
-      anchor_target_ = *anchor_point_;
-      if (auto t = ao.find("target")) {
-        const auto q = t->as_numbers(2);
-        anchor_target_ = {q[0], q[1]};
-      }
-      anchor_scale_ = ao.get_number("scale", 1.0);
-      if (!(anchor_scale_ > 0)) ao.get("scale").fail("expected a scale > 0 (|f'| at the anchor point)");
-      ao.finish();
-    }
+    read_singular(f.top);
+    if (auto a = f.top.find("anchor")) read_anchor(*a);
     // All keys of one kind: target cages, or rotational handles.
     by_cage_ = !f.keys.empty() && f.keys.front().has("cage");
     for (size_t k = 0; k < f.keys.size(); ++k) {
@@ -66,65 +50,17 @@ class ConformalMethod : public PlanarMethod {
     }
     if (by_cage_) {
       cage_keys_ = read_cage_keys(f);
-      for (JsonObject& ko : f.keys) {
-        std::vector<double> t;
-        std::string path = ko.value().path() + "/tension";
-        if (auto tv = ko.find("tension")) {
-          for (const JsonValue& e : tv->elements()) {
-            if (e.raw().is_null()) {
-              t.push_back(INFINITY);  // straight
-              continue;
-            }
-            const double x = e.as_number();
-            if (x < 0) e.fail("expected a tension >= 0 (or null: a straight edge)");
-            t.push_back(x);
-          }
-        }
-        tension_given_.push_back(t);
-        tension_paths_.push_back(path);
-      }
+      for (JsonObject& ko : f.keys) read_tensions(ko);
     } else {
       if (singular_given_.empty())
         f.top.get("singular").fail("rotational handles need the singular vertices they turn");
-      for (JsonObject& ko : f.keys) {
-        HandleKey hk;
-        const JsonValue hv = ko.get("handles");
-        for (const JsonValue& e : hv.elements()) {
-          JsonObject ho(e);
-          hk.vertex.push_back(ho.get("vertex").as_int());
-          hk.rotate.push_back(ho.get_number("rotate", 0));
-          hk.open.push_back(ho.get_number("open", 0));
-          hk.paths.push_back(e.path());
-          ho.finish();
-        }
-        if (hk.vertex.size() > singular_given_.size())
-          hv.fail("has " + std::to_string(hk.vertex.size()) + " handles (two angles each); there are " +
-                  std::to_string(singular_given_.size()) + " singular vertices");
-        handle_keys_.push_back(std::move(hk));
-      }
+      for (JsonObject& ko : f.keys) read_handle_key(ko);
     }
   }
 
   void bind(const Cage& cage) override {
     cage_ = cage;
-    const int n = static_cast<int>(cage.z.size());
-    // Singular vertices: given in input order, used in cage order; a target cage makes every vertex
-    // singular unless the job lists them.
-    std::set<int> seen;
-    std::vector<int> sing;
-    for (size_t i = 0; i < singular_given_.size(); ++i) {
-      const int v = singular_given_[i];
-      const std::string at = singular_path_ + "/" + std::to_string(i);
-      if (v < 0 || v >= n)
-        throw JobError(file_, at, "vertex " + std::to_string(v) + " is out of range: the cage has " + std::to_string(n) +
-                                      " vertices (0.." + std::to_string(n - 1) + ")");
-      if (!seen.insert(v).second) throw JobError(file_, at, "vertex " + std::to_string(v) + " is listed twice");
-      sing.push_back(cage_index(cage, v));
-    }
-    if (sing.empty())
-      for (int v = 0; v < n; ++v) sing.push_back(v);
-    std::sort(sing.begin(), sing.end());
-    singular_ = Eigen::Map<Eigen::VectorXi>(sing.data(), static_cast<Eigen::Index>(sing.size()));
+    const std::set<int> singular_input = bind_singular(cage);
     if (anchor_point_ && !strictly_inside(cage, *anchor_point_)) {
       std::ostringstream m;
       m << "(" << anchor_point_->real() << ", " << anchor_point_->imag() << ") is not inside the cage";
@@ -133,43 +69,10 @@ class ConformalMethod : public PlanarMethod {
     theta_.clear();
     if (by_cage_) {
       bind_cage_keys(cage_keys_, cage, file_);
-      for (size_t k = 0; k < cage_keys_.target.size(); ++k) {
-        const std::vector<double>& tg = tension_given_[k];
-        Eigen::VectorXd tension;  // empty: all straight
-        if (!tg.empty()) {
-          if (static_cast<int>(tg.size()) != n)
-            throw JobError(file_, tension_paths_[k], "has " + std::to_string(tg.size()) + " tensions; the cage has " +
-                                                         std::to_string(n) + " edges");
-          // Input edge e runs input vertices e -> e+1; reversed, it is cage edge n - 2 - e.
-          tension.resize(n);
-          for (int e = 0; e < n; ++e) tension[cage.was_clockwise ? ((2 * n - 2 - e) % n) : e] = tg[static_cast<size_t>(e)];
-        }
-        Eigen::VectorXd th = prescribe([&] {
-          return theta_from_target_cage(cage, singular_, cage_keys_.target[k], tension, "");
-        }, cage_keys_.paths[k] + "/cage");
-        // A cage holds directions, not turns: unwrap against the previous key, so that keys blend
-        // along the shorter way round.
-        if (k > 0) th += (2 * kPi) * ((theta_[k - 1] - th) / (2 * kPi)).array().round().matrix();
-        theta_.push_back(th);
-      }
+      for (size_t k = 0; k < cage_keys_.target.size(); ++k) theta_.push_back(cage_key_theta(k));
       grade_changed_corners();
     } else {
-      for (const HandleKey& hk : handle_keys_) {
-        std::vector<RotationalHandle> handles;
-        std::set<int> named;
-        for (size_t j = 0; j < hk.vertex.size(); ++j) {
-          const int v = hk.vertex[j];
-          if (!seen.count(v))
-            throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " is not singular (see " +
-                                                               singular_path_ + ")");
-          if (!named.insert(v).second)
-            throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " has two handles in one key");
-          handles.push_back({cage_index(cage, v), hk.rotate[j] * kDegree, hk.open[j] * kDegree});
-        }
-        // Degrees are absolute and unwrapped: 1080 is three full turns, never reduced modulo 360.
-        theta_.push_back(prescribe([&] { return theta_from_handles(cage, singular_, handles, ""); },
-                                   hk.paths.empty() ? "/keys" : hk.paths.front()));
-      }
+      for (const HandleKey& hk : handle_keys_) theta_.push_back(handle_key_theta(hk, singular_input));
     }
     // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
     opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
@@ -310,6 +213,126 @@ class ConformalMethod : public PlanarMethod {
   }
 
  private:
+  void read_singular(const JsonObject& top) {
+    if (auto s = top.find("singular")) {
+      singular_path_ = s->path();
+      for (const JsonValue& e : s->elements()) singular_given_.push_back(e.as_int());
+      if (singular_given_.empty()) s->fail("expected at least one singular vertex");
+    }
+  }
+
+  void read_anchor(const JsonValue& a) {
+    JsonObject ao(a);
+    const auto p = ao.get("point").as_numbers(2);
+    anchor_point_ = std::complex<double>(p[0], p[1]);
+    anchor_target_ = *anchor_point_;
+    if (auto t = ao.find("target")) {
+      const auto q = t->as_numbers(2);
+      anchor_target_ = {q[0], q[1]};
+    }
+    anchor_scale_ = ao.get_number("scale", 1.0);
+    if (!(anchor_scale_ > 0)) ao.get("scale").fail("expected a scale > 0 (|f'| at the anchor point)");
+    ao.finish();
+  }
+
+  /// A target-cage key's per-edge tensions (4.7.2), null for a straight edge; none given = all straight.
+  void read_tensions(JsonObject& ko) {
+    std::vector<double> t;
+    std::string path = ko.value().path() + "/tension";
+    if (auto tv = ko.find("tension")) {
+      for (const JsonValue& e : tv->elements()) {
+        if (e.raw().is_null()) {
+          t.push_back(INFINITY);  // straight
+          continue;
+        }
+        const double x = e.as_number();
+        if (x < 0) e.fail("expected a tension >= 0 (or null: a straight edge)");
+        t.push_back(x);
+      }
+    }
+    tension_given_.push_back(t);
+    tension_paths_.push_back(path);
+  }
+
+  void read_handle_key(JsonObject& ko) {
+    HandleKey hk;
+    const JsonValue hv = ko.get("handles");
+    for (const JsonValue& e : hv.elements()) {
+      JsonObject ho(e);
+      hk.vertex.push_back(ho.get("vertex").as_int());
+      hk.rotate.push_back(ho.get_number("rotate", 0));
+      hk.open.push_back(ho.get_number("open", 0));
+      hk.paths.push_back(e.path());
+      ho.finish();
+    }
+    if (hk.vertex.size() > singular_given_.size())
+      hv.fail("has " + std::to_string(hk.vertex.size()) + " handles (two angles each); there are " +
+              std::to_string(singular_given_.size()) + " singular vertices");
+    handle_keys_.push_back(std::move(hk));
+  }
+
+  /// Singular vertices: given in input order, used in cage order; a target cage makes every vertex
+  /// singular unless the job lists them. @return the singular vertices as given (input indices)
+  std::set<int> bind_singular(const Cage& cage) {
+    const int n = static_cast<int>(cage.z.size());
+    std::set<int> seen;
+    std::vector<int> sing;
+    for (size_t i = 0; i < singular_given_.size(); ++i) {
+      const int v = singular_given_[i];
+      const std::string at = singular_path_ + "/" + std::to_string(i);
+      if (v < 0 || v >= n)
+        throw JobError(file_, at, "vertex " + std::to_string(v) + " is out of range: the cage has " + std::to_string(n) +
+                                      " vertices (0.." + std::to_string(n - 1) + ")");
+      if (!seen.insert(v).second) throw JobError(file_, at, "vertex " + std::to_string(v) + " is listed twice");
+      sing.push_back(cage_index(cage, v));
+    }
+    if (sing.empty())
+      for (int v = 0; v < n; ++v) sing.push_back(v);
+    std::sort(sing.begin(), sing.end());
+    singular_ = Eigen::Map<Eigen::VectorXi>(sing.data(), static_cast<Eigen::Index>(sing.size()));
+    return seen;
+  }
+
+  /// Key k's angles from its target cage (4.7.2), unwrapped against the previous key's.
+  Eigen::VectorXd cage_key_theta(size_t k) const {
+    const int n = static_cast<int>(cage_.z.size());
+    const std::vector<double>& tg = tension_given_[k];
+    Eigen::VectorXd tension;  // empty: all straight
+    if (!tg.empty()) {
+      if (static_cast<int>(tg.size()) != n)
+        throw JobError(file_, tension_paths_[k], "has " + std::to_string(tg.size()) + " tensions; the cage has " +
+                                                     std::to_string(n) + " edges");
+      // Input edge e runs input vertices e -> e+1; reversed, it is cage edge n - 2 - e.
+      tension.resize(n);
+      for (int e = 0; e < n; ++e) tension[cage_.was_clockwise ? ((2 * n - 2 - e) % n) : e] = tg[static_cast<size_t>(e)];
+    }
+    Eigen::VectorXd th = prescribe([&] {
+      return theta_from_target_cage(cage_, singular_, cage_keys_.target[k], tension, "");
+    }, cage_keys_.paths[k] + "/cage");
+    // A cage holds directions, not turns: unwrap against the previous key, so that keys blend
+    // along the shorter way round.
+    if (k > 0) th += (2 * kPi) * ((theta_[k - 1] - th) / (2 * kPi)).array().round().matrix();
+    return th;
+  }
+
+  /// A handle key's angles (4.7.1): rotate and open at singular vertices, in degrees, absolute and
+  /// unwrapped (1080 is three full turns, never reduced modulo 360).
+  Eigen::VectorXd handle_key_theta(const HandleKey& hk, const std::set<int>& singular_input) const {
+    std::vector<RotationalHandle> handles;
+    std::set<int> named;
+    for (size_t j = 0; j < hk.vertex.size(); ++j) {
+      const int v = hk.vertex[j];
+      if (!singular_input.count(v))
+        throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " is not singular (see " +
+                                                           singular_path_ + ")");
+      if (!named.insert(v).second)
+        throw JobError(file_, hk.paths[j] + "/vertex", "vertex " + std::to_string(v) + " has two handles in one key");
+      handles.push_back({cage_index(cage_, v), hk.rotate[j] * kDegree, hk.open[j] * kDegree});
+    }
+    return prescribe([&] { return theta_from_handles(cage_, singular_, handles, ""); },
+                     hk.paths.empty() ? "/keys" : hk.paths.front());
+  }
+
   // Graded refinement toward the corners whose angle some key changes (changed_corners): a target
   // cage makes every vertex singular, and grading toward all of them multiplies s (34 vertices x 2 x
   // 8 levels on the bar-to-triangle cage: s = 1402 and 24 s of precompute) where five need it.

@@ -73,7 +73,8 @@ class RiemannMethod : public PlanarMethod {
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
-    if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
+    // w = R f + centre: K has exactly the two columns of the coefficients (radius, centre).
+    if (k_columns != 2) return "K has " + std::to_string(k_columns) + " columns, the Riemann map's have 2";
     if (std::string m = refined_cage_mismatch(cached, "riemann.refined.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
     if (std::string m = report_mismatch(cached, "refinement"); !m.empty()) return m;
     if (std::string m = report_mismatch(cached, "derivative_refinement"); !m.empty()) return m;
