@@ -1,8 +1,7 @@
 // Transparent huge pages for the process's heap, set up at the start of main().
 //
-// Why: on the paravirtual VMs of a render farm a minor page fault costs ~20-40 us of CPU, and a
-// warm skeletal task faults in ~9,000 fresh 4 KB pages after main() (inputs, fields, rig, the
-// first frame's buffers): that was most of its setup (docs/PERFORMANCE.md, "Farm tasks").
+// Why: on the paravirtual VMs of a render farm minor page faults of fresh 4 KB pages were most of a
+// warm skeletal task's setup (docs/PERFORMANCE.md, "Farm tasks").
 // glibc can back its heap with huge pages itself (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), but
 // only when the variable is set before the process starts; a farm wrapper cannot be relied on.
 // So main() does the same for the main heap: blocks up to 32 MB come from the brk heap (not from

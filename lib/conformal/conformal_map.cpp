@@ -81,21 +81,13 @@ ConformalPrecompute build_conformal(const Cage& cage, const Eigen::VectorXi& sin
         wfit[i] /= std::abs(pre.refined.z[(j + 1) % r] - pre.refined.z[j]);
       }
     }
-    // At a corner a key opens, f' ~ r^gamma vanishes (gamma > 0: the bar's corners the triangle
-    // flattens, 1.43 and 0.70), and the image edge's direction there is arg f' of the fit: with every
-    // piece weighing the same, the fit's error is about uniform in absolute terms (~5e-7 of max |f'|
-    // on the bar), which 1.3 px from the corner (5% of its edge, |f'| ~ 7e-7) is larger than f'
-    // itself: 77 degrees off, although exp(g) there has the prescribed direction to 1e-5 rad and the
-    // chords of the mapped points agree with f' of the fit (the map is off, not its evaluation). More
-    // samples, finer or slower grading, or weights by piece length alone do not cure it (16 samples
-    // per piece: 81 degrees; ratio 0.7: 23). So the samples within rho (the corner's shorter edge) of
-    // it weigh (rho / r)^(2 gamma + 1) more: the fit's error relative to f' ~ r^gamma over pieces ~ r
-    // long (every piece already weighs the same) stays small. r is capped below at rho / 10: the
-    // in-between frames, whose exponents are smaller (theta blends, 4.3.3), pay for weights sized for
-    // the key (a cap of rho / 1000: 3.0 degrees in the second frame of the bar, where no weights give
-    // 0.04; rho / 10: 0.12). Measured on the bar (tests/conformal/test_bar_triangle.cpp), the worst
-    // edge direction over all 34 edges and 8 frames: 0.76 degrees (exponent 2 gamma: 2.7, 2 gamma + 2:
-    // 0.95; without the weights 77).
+    // At a corner a key opens, f' ~ r^gamma vanishes (gamma > 0), and the image edge's direction
+    // there is arg f' of the fit, whose error is about uniform in absolute terms: larger than f'
+    // itself near the corner. So the samples within rho (the corner's shorter edge) of it weigh
+    // (rho / r)^(2 gamma + 1) more: the fit's error relative to f' ~ r^gamma over pieces ~ r long
+    // stays small. r is capped below at rho / 10: in-between frames (smaller exponents, theta
+    // blends, 4.3.3) pay for weights sized for the key. Figures: docs/PERFORMANCE.md, "Figure 4.9
+    // side by side"; history: docs/PERFORMANCE_HISTORY.md, "Bar to triangle".
     const long n = cage.z.size();
     for (long v = 0; v < n && v < static_cast<long>(opt.vanishing.size()); ++v) {
       const double gamma = opt.vanishing[static_cast<size_t>(v)];

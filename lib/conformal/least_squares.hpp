@@ -20,7 +20,8 @@ struct HilbertSystem {
 /// A prefactored complex least-squares system A = Q R, solved once per frame. Q's s columns are
 /// held explicitly (not as Householder reflectors): a frame's solve is then Q^H b, one mat-vec split
 /// over both cores, and the residual b - Q Q^H b a second one, instead of s reflectors applied one
-/// after another (measured on s = 198, k = 3840: 2.2 ms of one core for the reflectors).
+/// after another (serial; docs/PERFORMANCE_HISTORY.md, "Per frame, angles -> 250,000 mapped
+/// points").
 struct AntiderivativeSystem {
   Eigen::MatrixXcd q;           ///< rows x s orthonormal columns (rows = k + 1 with a gauge row, else k)
   Eigen::MatrixXcd r;           ///< s x s upper triangular

@@ -39,7 +39,7 @@ Eigen::SparseMatrix<double> cotangent_laplacian(const TriMesh& mesh, const std::
   check_faces(mesh, source);
   const long nv = mesh.V.rows(), nf = mesh.F.rows();
   // Off-diagonal triplets plus one diagonal entry per vertex (not four per corner): half the
-  // memory, which on this VM's expensive page faults halves the assembly time.
+  // memory, and fewer fresh pages to fault in (docs/PERFORMANCE_HISTORY.md, "Mesh reading").
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(6 * nf + nv);
   Eigen::VectorXd diag = Eigen::VectorXd::Zero(nv);

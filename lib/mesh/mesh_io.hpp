@@ -14,8 +14,8 @@ struct MeshReadOptions {
   /// data (handles.dmat) no longer lines up: only on request, and the removals are in `repair_log`.
   bool repair = false;
   /// Read with OpenMesh instead of deform's own parsers.
-  /// Measured on the 18k-vertex human: OpenMesh's OBJ reader takes 47 ms against ~10 ms for
-  /// deform's parser plus all checks, it parses coordinates through float (values agree only to
+  /// Slower than deform's parser plus all checks (docs/PERFORMANCE_HISTORY.md, "Mesh reading"),
+  /// it parses coordinates through float (values agree only to
   /// float rounding, 1.2e-7 relative), and its count check can only say that something was dropped,
   /// not which face. Its PLY reader also rounds double coordinates to float, so write_ply's files
   /// would not read back exactly. Kept as the cross-check oracle of the tests. Not thread-safe:

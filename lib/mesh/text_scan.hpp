@@ -1,7 +1,7 @@
 #pragma once
 // A cursor over a whole text file for the ASCII readers (DMAT, TGF, OBJ pre-scan). std::from_chars
-// parses numbers without locale and without the allocations of iostreams: the 18k-vertex human's
-// 1.2 MB OBJ is scanned in a few milliseconds.
+// parses numbers without locale and without the allocations of iostreams
+// (docs/PERFORMANCE_HISTORY.md, "Mesh reading").
 #include <cstddef>
 #include <string>
 #include <string_view>

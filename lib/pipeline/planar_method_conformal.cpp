@@ -314,8 +314,8 @@ class ConformalMethod : public PlanarMethod {
 
  private:
   // Graded refinement toward the corners whose angle some key changes (changed_corners): a target
-  // cage makes every vertex singular, and grading toward all of them multiplies s (34 vertices x 2 x
-  // 8 levels on the bar-to-triangle cage: s = 1402 and 24 s of precompute) where five need it.
+  // cage makes every vertex singular, and grading toward all of them multiplies s where only the
+  // changed corners need it (docs/PERFORMANCE_HISTORY.md, "Conformal grading").
   void grade_changed_corners() {
     if (opt_.mode == RefineOptions::Mode::uniform || !opt_.corners.empty()) return;
     opt_.corners = changed_corners(cage_, singular_, theta_);

@@ -176,9 +176,7 @@ ContextAnchors from_blob(const Blob& b) {
 ///
 /// The squares are weighted by face area, sum_f area_f |(U d_a)(f) - d(f)|^2: the norm in which the
 /// Poisson stitch (eq. 2.3) weighs a face's gradient, so the fit spends its freedom where the
-/// vertices feel it. On the human at 2% anchors this took the distance to the 100% result over the
-/// animation from 1.47e-3 to 1.18e-3 of the diagonal (max; median 1.09e-3 to 0.94e-3; area^2:
-/// 1.25e-3, docs/PERFORMANCE.md).
+/// vertices feel it (docs/PERFORMANCE_HISTORY.md, "Context method, third pass").
 ///
 /// @param u          #F rows of the truncated bases
 /// @param anchors    #A
@@ -290,9 +288,8 @@ ContextAnchors context_anchors(const Job& job, const SkeletalPrecompute& pre, co
         area(f) = 0.5 * e1.cross(e2).norm();  // > 0: the rig refuses degenerate rest faces
       }
       a.values = fitted_anchor_values(a.bases, A, enc, area);
-      // Then in vertex space, at each example's own pose (anchor_vertex_fit.hpp), from the field fit:
-      // on the human at 2% anchors the distance to the 100% result over the animation went from
-      // 1.18e-3 to 9.3e-4 of the diagonal (max; median 9.4e-4 to 6.0e-4, docs/PERFORMANCE.md).
+      // Then in vertex space, at each example's own pose (anchor_vertex_fit.hpp), from the field
+      // fit (figures: docs/PERFORMANCE.md, "Context method"; history: its "fourth pass").
       const auto f0 = std::chrono::steady_clock::now();
       const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
       // The examples are independent: one task per group of them (the Poisson back-substitutions are

@@ -35,8 +35,7 @@ struct ContextRuntime {
   /// then blends its own reconstructed example fields with them. Blending at the anchors and spreading the blend instead (sum_i u_i a_i
   /// d_i) weights the fitted anchor values one by one: they are least-squares coefficients, not samples
   /// of a smooth field, and their cancellation breaks when neighbouring anchors get different weights
-  /// (on the human at 2% anchors 3.0e-3 of the diagonal from the 100% result over the animation,
-  /// against 1.5e-3 this way; at the example poses both are the same).
+  /// (docs/PERFORMANCE_HISTORY.md, "Context method, second pass").
   void corner_terms(const SkeletalFramePose& pose, Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms) const {
     // The frame's anchor weights in the kernel's padded rows; the buffer is the thread's own and
     // keeps its storage from frame to frame (frames run concurrently, one per thread).

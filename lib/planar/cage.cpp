@@ -73,8 +73,9 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
       fail("edge " + std::to_string(j) + "-" + std::to_string(k) + " has zero length (vertices " +
            std::to_string(j) + " and " + std::to_string(k) + " coincide at " + fmt_point(points[j]) + ")");
   }
-  // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs: a
-  // 20,000-vertex silhouette cage took 7 s here before. The smallest offending pair is reported, as
+  // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs, which
+  // are slow on large silhouette cages (docs/PERFORMANCE_HISTORY.md, "Cage checks"). The smallest
+  // offending pair is reported, as
   // the all-pairs loop did.
   std::vector<long> by_x(static_cast<size_t>(n));
   for (long j = 0; j < n; ++j) by_x[static_cast<size_t>(j)] = j;

@@ -8,8 +8,8 @@ namespace deform {
 namespace {
 
 // Rows per block: each column contributes one contiguous 64 KB run (double) per block, long enough
-// for the prefetchers; the two accumulators (2 x 64 KB) stay in L2. Measured ratios to a streaming
-// read of K: 2.3x with 256 or 512 rows, 1.5-1.8x with 1024, 1.1-1.3x with 2048-4096.
+// for the prefetchers; the two accumulators (2 x 64 KB) stay in L2 (docs/PERFORMANCE_HISTORY.md,
+// "map_points block size").
 constexpr long kRows = 4096;
 
 /// g[r] = sum_j K(r, j) c_j for rows [r0, r0 + len) of a column-major complex matrix, as real

@@ -43,7 +43,7 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
     if (!out->open(tmp, spec)) throw RuntimeFailure("cannot write " + path + ": " + out->geterror());
     // Hand OIIO 256 rows at a time: sixteen 16-row ZIP blocks for OpenEXR's pool to compress in
     // parallel, and buffers (4 MB) small enough for malloc to reuse, instead of a fresh page-faulted
-    // 32 MB buffer per frame (measured: those faults cost more than the compression). Half rows are
+    // 32 MB buffer per frame (docs/PERFORMANCE_HISTORY.md, "Raster buffers"). Half rows are
     // converted here by parallel_for; OIIO would convert on the calling thread alone, while OpenEXR's
     // workers wait.
     constexpr int kRows = 256;

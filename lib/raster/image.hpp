@@ -16,8 +16,8 @@ struct Image {
 
   Image() = default;
   /// A transparent black (0,0,0,0) image of the given size. Large buffers are backed by transparent huge
-  /// pages where Linux offers them: a 2048^2 frame is 64 MB, and faulting it in 4 KB pages cost more
-  /// than rasterizing it in our VM (16k page faults per frame).
+  /// pages where Linux offers them: a 2048^2 frame is 64 MB, whose 16k faults in 4 KB pages cost
+  /// more than rasterizing it (docs/PERFORMANCE_HISTORY.md, "Raster buffers").
   Image(int w, int h);
   /// An image from its pixels (w*h*4 premultiplied floats); keeps `Image{w, h, pixels}` working.
   Image(int w, int h, std::vector<float> pixels) : width(w), height(h), rgba(std::move(pixels)) {}

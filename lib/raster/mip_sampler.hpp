@@ -56,7 +56,7 @@ inline void sample_footprint(const MipPyramid& mip, const Footprint& fp, double 
 #endif
 
 // ---- inline definitions: these run once per output pixel and per probe, so they must inline into the
-// rasterizer's resolve loop (measured 25% of a frame as out-of-line calls).
+// rasterizer's resolve loop (docs/PERFORMANCE_HISTORY.md, "Raster buffers").
 
 DEFORM_HOT_INLINE void sample_bilinear(const Image& level, double x, double y, float out[4]) {
   const double fxs = x - 0.5, fys = y - 0.5;

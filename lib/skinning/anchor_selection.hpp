@@ -89,9 +89,9 @@ Eigen::MatrixXi dual_adjacency(const Eigen::MatrixXi& F);
 Eigen::MatrixXd harmonic_interpolation(const Eigen::SparseMatrix<double>& L, const std::vector<int>& anchors,
                                        const Eigen::MatrixXd& values);
 
-/// Most basis entries kept per face: the dual-graph bases are wide (on the human at 2% anchors a 0.95
-/// cut-off still keeps 38 per face, and the per-frame reconstruction cost follows), so the largest
-/// few carry the face; with least-squares anchor values the loss is small (docs/PERFORMANCE.md).
+/// Most basis entries kept per face: the dual-graph bases are wide, so the cut-off alone keeps many
+/// and the per-frame cost follows; the largest few carry the face (docs/PERFORMANCE_HISTORY.md,
+/// "Context method: examples").
 constexpr int kMaxBasisEntries = 8;
 
 /// Harmonic bases u_i (section 2.5): L u_i = 0, u_i(c_j) = delta_ij, stored per face truncated like

@@ -13,8 +13,9 @@ namespace deform {
 constexpr double kConditionWarning = 1e10;
 
 /// Above this many free vertices `deform validate` skips the estimate and says so: its shift-invert
-/// step factors the whole reduced Laplacian, which costs as much as a run's precompute (a 2M-vertex
-/// mesh gave no answer in 300 s), while validate should answer in seconds.
+/// step factors the whole reduced Laplacian, which costs as much as a run's precompute (minutes at
+/// 2M vertices, docs/PERFORMANCE_HISTORY.md, "Conditioning estimate"), while validate should answer
+/// in seconds.
 constexpr long kConditioningMaxVertices = 250000;
 
 /// Extreme eigenvalues of a reduced Laplacian.

@@ -12,11 +12,8 @@ enum class PoissonBackend {
   kCholmodSupernodal,  ///< CHOLMOD's supernodal Cholesky (poisson_stitch_cholmod.hpp)
 };
 
-/// From this many free vertices on, kBySize factors with CHOLMOD. Measured by
-/// `nice build/scripts/bench/bench_poisson_scale` (docs/PERFORMANCE.md, "Skeletal precompute from
-/// 26k to 2M vertices"; Debian's reference BLAS): SimplicialLDLT is faster up to 416k free vertices
-/// (7.1 s vs 10.1 s), CHOLMOD from 1.66M (73 s vs 114 s; 2.0M: 100 s vs 131 s); the crossover is
-/// between them, taken at 1M.
+/// From this many free vertices on, kBySize factors with CHOLMOD: the crossover of the two backends
+/// lies between 416k and 1.66M (docs/PERFORMANCE.md, "Skeletal precompute from 26k to 2M").
 inline constexpr long kCholmodFromFreeVertices = 1000000;
 
 /// The backend `requested` means for a system of `free_vertices` unknowns (kBySize resolved).

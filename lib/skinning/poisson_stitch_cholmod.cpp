@@ -82,11 +82,10 @@ LdltArrays cholmod_ldlt(const Eigen::SparseMatrix<double>& A_in, const char* pur
     fail(purpose, "factorization (not a supernodal L L^T)", c);
   }
   // The supernodal L L^T read straight into unit-lower L and D (L = L_unit diag(sqrt(d)): d_j =
-  // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass. cholmod_change_factor to a simplicial L D L^T
-  // builds a second full copy first: with it the stitcher's CHOLMOD path took 1.8x CHOLMOD's
-  // factorization alone at 416k vertices (bench_poisson_scale, loaded machine; fresh pages are
-  // costly faults on this VM). Supernode k holds columns super[k] .. super[k+1]-1 as a
-  // dense column-major block of nsrow rows (row indices Ls[pi[k]..]); its first nscol rows are those
+  // L_jj^2, L_unit(i, j) = L_ij / L_jj) in one pass; cholmod_change_factor would build a second
+  // full copy first (docs/PERFORMANCE_HISTORY.md, "The stitcher with each backend"). Supernode k
+  // holds columns super[k] .. super[k+1]-1 as a dense column-major block of nsrow rows (row indices
+  // Ls[pi[k]..]); its first nscol rows are those
   // columns themselves. Exact zeros of relaxed supernodes are left out.
   const int* super = static_cast<const int*>(L->super);
   const int* pi = static_cast<const int*>(L->pi);
