@@ -29,10 +29,11 @@
 #
 # Options:
 #   --max-frames N  run at most N frames per job, spread evenly over its frames, first and last
-#                   included (default 3: a quick check)
+#                   included (default 3: a quick check, about 4 minutes here; 0: no cap)
 #   --frames SPEC   only the frames of SPEC (e.g. 1-10 or 1,5,9; ranges a-b only) that a job defines,
 #                   applied to every job, before --max-frames
-#   --full          every frame of every job (no cap; the three human jobs have 394 frames each)
+#   --full          every frame of every job (no cap; the human jobs have 394 frames each): about
+#                   8 minutes on the project's loaded 2-core machine
 #   --only REGEX    only the jobs whose name matches (grep -E), e.g. '^configs/horse'
 #   --threads N     --threads for both executables (default: deform's own, all cores)
 #   --work DIR      scratch folder (default: a new mktemp -d folder); kept after the run
