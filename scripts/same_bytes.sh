@@ -36,7 +36,10 @@
 #                   8 minutes on the project's loaded 2-core machine
 #   --only REGEX    only the jobs whose name matches (grep -E), e.g. '^configs/horse'
 #   --threads N     --threads for both executables (default: deform's own, all cores)
-#   --work DIR      scratch folder (default: a new mktemp -d folder); kept after the run
+#   --work DIR      scratch folder (default: a new mktemp -d folder); kept after the run, with the
+#                   outputs of the jobs that differ (those of identical jobs are removed: a full run
+#                   writes about 6.5 GB)
+#   --keep          keep the outputs and caches of identical jobs too
 #   --keep-going    (default) every job is run even after a difference
 set -euo pipefail
 
@@ -47,6 +50,7 @@ frames_spec=""
 only=""
 threads=()
 work=""
+keep=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --max-frames) [ $# -ge 2 ] || usage; max_frames="$2"; shift 2 ;;
@@ -56,6 +60,7 @@ while [ $# -gt 0 ]; do
     --threads) [ $# -ge 2 ] || usage; threads=(--threads "$2"); shift 2 ;;
     --work) [ $# -ge 2 ] || usage; work="$2"; shift 2 ;;
     --keep-going) shift ;;
+    --keep) keep=1; shift ;;
     -h|--help) usage ;;
     -*) echo "same_bytes: unknown option $1" >&2; usage ;;
     *) break ;;
@@ -301,9 +306,11 @@ for i in "${!names[@]}"; do
   rep="$(py reports "$rb" "$ra")" || what+=("$rep")
   if [ ${#what[@]} -eq 0 ]; then
     printf 'same  %s: %d frames, %d files, report.json (%ss)\n' "$name" "$nframes" "$nfiles" "$((t1 - t0))"
+    [ "$keep" = 1 ] || rm -rf "$work/runs/$slug"
   else
     status=1
-    printf 'DIFF  %s: %d frames: %s\n' "$name" "$nframes" "$(IFS=';'; echo "${what[*]}")"
+    joined="$(printf '%s; ' "${what[@]}")"
+    printf 'DIFF  %s: %d frames: %s\n' "$name" "$nframes" "${joined%; }"
   fi
 done
 echo "same_bytes: $([ $status = 0 ] && echo "every job identical" || echo "DIFFERENCES") in $(( $(date +%s) - t_start )) s; scratch folder $work"
