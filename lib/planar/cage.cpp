@@ -66,8 +66,9 @@ void check_edge_lengths(const Eigen::VectorXcd& points, double tol, const std::s
 
 /// Refuses two non-adjacent vertices within tol of each other, naming the smallest such pair (i, j).
 void check_repeated_vertices(const Eigen::VectorXcd& points, double tol, const std::string& source_name) {
-  // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs: a
-  // 20,000-vertex silhouette cage took 7 s here before. The smallest offending pair is reported, as
+  // Pair checks by a sweep along x (candidates overlap in x within tol), not all n^2 pairs, which
+  // are slow on large silhouette cages (docs/PERFORMANCE_HISTORY.md, "Cage checks"). The smallest
+  // offending pair is reported, as
   // the all-pairs loop did.
   const long n = points.size();
   std::vector<long> by_x(static_cast<size_t>(n));

@@ -33,9 +33,7 @@ namespace {
 ///
 /// The squares are weighted by face area, sum_f area_f |(U d_a)(f) - d(f)|^2: the norm in which the
 /// Poisson stitch (eq. 2.3) weighs a face's gradient, so the fit spends its freedom where the
-/// vertices feel it. On the human at 2% anchors this took the distance to the 100% result over the
-/// animation from 1.47e-3 to 1.18e-3 of the diagonal (max; median 1.09e-3 to 0.94e-3; area^2:
-/// 1.25e-3, docs/PERFORMANCE.md).
+/// vertices feel it (docs/PERFORMANCE_HISTORY.md, "Context method, third pass").
 ///
 /// @param u          #F rows of the truncated bases
 /// @param anchors    #A
@@ -176,8 +174,8 @@ class AnchorStage {
     return area;
   }
 
-  /// The field fit refined at each example's own pose (anchor_vertex_fit.hpp); figures in
-  /// docs/PERFORMANCE.md. The examples are independent: one task per group of them (the Poisson
+  /// The field fit refined at each example's own pose (anchor_vertex_fit.hpp; figures:
+  /// docs/PERFORMANCE.md, "Context method"; history: its "fourth pass"). The examples are independent: one task per group of them (the Poisson
   /// back-substitutions are serial, so the tasks are what uses a second core), and a group's fits
   /// share each sweep of the factor (up to 4, what bounds the fit). Each fit is the same bytes in any
   /// group, so the groups may follow the thread count.
