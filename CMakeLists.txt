@@ -29,7 +29,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-# OpenMesh ships no version file (DESIGN.md section 6).
+# OpenMesh ships no version file (docs/DESIGN.md section 6).
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # OpenImageIO's exported target names /usr/include/opencv4, absent without OpenCV.

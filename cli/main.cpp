@@ -1,5 +1,5 @@
 // The `deform` executable: command-line parsing (CLI11) and the one place where errors are caught
-// and turned into messages and exit codes (DESIGN.md section 4).
+// and turned into messages and exit codes (docs/DESIGN.md section 4).
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>

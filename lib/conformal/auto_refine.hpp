@@ -1,5 +1,5 @@
 #pragma once
-// Choosing the refinement by the residual it reaches (DESIGN.md section 2): corners limit accuracy,
+// Choosing the refinement by the residual it reaches (docs/DESIGN.md section 2): corners limit accuracy,
 // geometric grading toward them helps singular problems (L-shape Dirichlet: 2.5e-4 uniform vs 5e-8
 // graded) but can stall on smooth ones (Riemann map of the square), so the automatic mode tries both
 // families at growing sizes and keeps the smallest basis that meets the requested tolerance.

@@ -1,7 +1,7 @@
 #pragma once
 // Boundary samples of the least-squares systems (thesis 4.5, 4.6, 4.8): Gauss-Legendre nodes strictly
 // inside every piece of the refined cage (never at a vertex, where the discontinuous coordinates and
-// every derivative have log singularities, DESIGN.md section 2), weighted by the arc length they stand
+// every derivative have log singularities, docs/DESIGN.md section 2), weighted by the arc length they stand
 // for, so the sums approximate the boundary integral (4.5) even where graded pieces are tiny.
 #include <Eigen/Core>
 #include <vector>

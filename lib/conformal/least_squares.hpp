@@ -1,6 +1,6 @@
 #pragma once
 // The two boundary least-squares systems of chapter 4, prefactored once by Householder QR (never the
-// normal equations, which square the condition number; DESIGN.md section 2):
+// normal equations, which square the condition number; docs/DESIGN.md section 2):
 //  - the Dirichlet / Hilbert system (eq. 4.6): real, k x 2s, unknowns (Re f_c, Im f_c) interleaved;
 //    co-rank one (an imaginary constant has zero real part), fixed by one extra row sum_c Im f_c = 0;
 //  - the antiderivative system (eq. 4.7): complex, k x s; co-rank one (a constant has zero

@@ -19,7 +19,7 @@ struct RefineOptions {
   int pieces = 0;
   /// graded: geometric levels toward each corner (the piece touching a corner split `levels` times)
   int levels = 8;
-  /// graded: length ratio between successive pieces toward a corner (DESIGN.md section 2: ~0.35)
+  /// graded: length ratio between successive pieces toward a corner (docs/DESIGN.md section 2: ~0.35)
   double ratio = 0.35;
   /// boundary samples per piece (Gauss-Legendre nodes, strictly inside the piece)
   int samples = 8;
@@ -68,7 +68,7 @@ Eigen::VectorXi check_singular(const Cage& cage, const Eigen::VectorXi& singular
 /// where the boundary turns by more than 15 degrees) split geometrically toward it: breakpoints at
 /// h ratio, h ratio^2, ..., h ratio^levels from the corner (h the uniform piece length; none closer than
 /// 1e-9 of the cage scale), as hp boundary
-/// elements cluster their unknowns where the solution is singular (DESIGN.md section 2).
+/// elements cluster their unknowns where the solution is singular (docs/DESIGN.md section 2).
 ///
 /// @param cage      n vertices, counter-clockwise
 /// @param singular  p singular vertex indices (checked by check_singular)

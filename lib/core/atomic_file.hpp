@@ -1,6 +1,6 @@
 #pragma once
 // Every output is written to a temporary name in its target folder and renamed into place, so that a
-// killed farm task leaves no half-written frame (DESIGN.md section 4). Temporaries are named
+// killed farm task leaves no half-written frame (docs/DESIGN.md section 4). Temporaries are named
 // `.NAME.tmp-PID-N` and hold an flock() while they are written: a stop signal removes the process's
 // own (remove_pending_temporaries), and the next run removes those of dead processes
 // (sweep_stale_temporaries); the lock tells a dead writer from a live one on another farm node.

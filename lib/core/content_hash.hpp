@@ -1,5 +1,5 @@
 #pragma once
-// 64-bit content hashes for the stage cache keys (DESIGN.md section 4) and cache-file checksums.
+// 64-bit content hashes for the stage cache keys (docs/DESIGN.md section 4) and cache-file checksums.
 // Not cryptographic: it detects changed inputs and truncated or corrupt files.
 #include <cstdint>
 #include <string>

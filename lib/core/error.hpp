@@ -1,5 +1,5 @@
 #pragma once
-// Errors carry a user-facing message and the exit code the CLI returns (DESIGN.md section 4).
+// Errors carry a user-facing message and the exit code the CLI returns (docs/DESIGN.md section 4).
 // They are thrown where the problem is found and caught once, in cli/.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Farm frame specifications (DESIGN.md section 4): `1-100`, `1001-1100x2`, `1,3,7-9`, `-5--1`.
+// Farm frame specifications (docs/DESIGN.md section 4): `1-100`, `1001-1100x2`, `1,3,7-9`, `-5--1`.
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Output file patterns with a frame token (DESIGN.md section 4): `#` runs pad to 4 digits per `#`
-// (`####` = 4 digits, `#` = 4 digits), `@` runs pad to one digit per `@`, printf `%0Nd` / `%d`.
+// Output file patterns with a frame token (docs/DESIGN.md section 4): a lone `#` pads to 4 digits and
+// a run of n `#` to n digits, `@` runs pad to one digit per `@`, printf `%0Nd` / `%d`.
 #include <string>
 
 namespace deform {

@@ -1,6 +1,6 @@
 #pragma once
 // `deform diff A B`: compare two output files or two output folders and decide pass / warn / fail
-// the way OpenImageIO's idiff does (DESIGN.md section 5).
+// the way OpenImageIO's idiff does (docs/DESIGN.md section 5).
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>

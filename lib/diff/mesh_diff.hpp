@@ -1,5 +1,5 @@
 #pragma once
-// Mesh comparison figures of `deform diff` (DESIGN.md section 5).
+// Mesh comparison figures of `deform diff` (docs/DESIGN.md section 5).
 #include <Eigen/Core>
 
 #include "mesh/tri_mesh.hpp"

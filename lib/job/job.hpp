@@ -1,5 +1,5 @@
 #pragma once
-// A parsed, validated job file (DESIGN.md section 3; every field documented in configs/README.md and
+// A parsed, validated job file (docs/DESIGN.md section 3; every field documented in configs/README.md and
 // configs/schema.json). Paths are absolute, resolved against the job file's folder.
 #include <Eigen/Core>
 #include <memory>

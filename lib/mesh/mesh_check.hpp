@@ -1,5 +1,5 @@
 #pragma once
-// Validity checks of a triangle mesh before any solver sees it (DESIGN.md section 2): degenerate
+// Validity checks of a triangle mesh before any solver sees it (docs/DESIGN.md section 2): degenerate
 // triangles give infinite cotangents, non-manifold configurations break the half-edge assumptions
 // of the Laplacian and of OpenMesh, NaN coordinates poison every solve.
 #include <Eigen/Core>

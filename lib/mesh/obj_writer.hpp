@@ -1,5 +1,5 @@
 #pragma once
-// Mesh output: OBJ for every frame of a sequence (DESIGN.md section 5: same vertex order and count
+// Mesh output: OBJ for every frame of a sequence (docs/DESIGN.md section 5: same vertex order and count
 // every frame, round-trip digits, fast formatting) and binary PLY for compact exchange.
 #include <Eigen/Core>
 #include <string>

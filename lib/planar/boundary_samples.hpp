@@ -9,7 +9,7 @@
 namespace deform {
 
 /// Midpoint samples strictly inside the edges (never at vertices, where derivative coordinates are
-/// singular, DESIGN.md section 2), each carrying the arc length it stands for.
+/// singular, docs/DESIGN.md section 2), each carrying the arc length it stands for.
 struct BoundarySamples {
   Eigen::VectorXcd w;       ///< k sample points, w = H z
   Eigen::VectorXd length;   ///< k arc lengths (quadrature weights of the boundary integral)

@@ -1,6 +1,6 @@
 #pragma once
 // The cage of a planar deformation: a simple polygon z_1..z_n, counter-clockwise (thesis 3.2.1,
-// DESIGN.md section 1 "Planar"). Every coordinate of this module is defined relative to one.
+// docs/DESIGN.md section 1 "Planar"). Every coordinate of this module is defined relative to one.
 #include <Eigen/Core>
 #include <complex>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Per-frame quality figures of a planar map (DESIGN.md section 5, report.json): fit of the mapped
+// Per-frame quality figures of a planar map (docs/DESIGN.md section 5, report.json): fit of the mapped
 // boundary to the target cage, the range of |g'| (foldover check), conformal distortion.
 #include <Eigen/Core>
 

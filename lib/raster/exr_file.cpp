@@ -27,7 +27,7 @@ void write_exr_channels(const std::string& path, const ExrLayout& layout, const 
   spec.channelnames = layout.channels;
   spec.alpha_channel = layout.alpha_channel;
   spec.attribute("compression", layout.compression);
-  // Reproducible bytes (DESIGN.md section 5): a fixed DateTime, nothing naming the host or the version.
+  // Reproducible bytes (docs/DESIGN.md section 5): a fixed DateTime, nothing naming the host or the version.
   spec.attribute("DateTime", "1970:01:01 00:00:00");
   spec.erase_attribute("Software");
   spec.erase_attribute("HostComputer");

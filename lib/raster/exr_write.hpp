@@ -1,5 +1,5 @@
 #pragma once
-// Deterministic OpenEXR output of warped frames (DESIGN.md section 5).
+// Deterministic OpenEXR output of warped frames (docs/DESIGN.md section 5).
 #include <string>
 
 #include "raster/image.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Condition estimate of a Dirichlet-constrained cotangent Laplacian for `deform validate`
-// (DESIGN.md section 6): refuse a degenerate mesh before a farm spends hours on it.
+// (docs/DESIGN.md section 6): refuse a degenerate mesh before a farm spends hours on it.
 #include <Eigen/SparseCore>
 #include <vector>
 

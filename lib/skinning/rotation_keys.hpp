@@ -1,6 +1,6 @@
 #pragma once
 // Keyframed poses as rotation vectors (axis * angle): unlike quaternions they express turns beyond
-// 180 degrees per key, so the 360-degree bend of thesis Figure 2.6 is a pose (DESIGN.md section 2).
+// 180 degrees per key, so the 360-degree bend of thesis Figure 2.6 is a pose (docs/DESIGN.md section 2).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The stage cache (DESIGN.md section 4): a stage's result is stored as a checksummed Blob in a file
+// The stage cache (docs/DESIGN.md section 4): a stage's result is stored as a checksummed Blob in a file
 // named by a content hash of its inputs (file contents, not paths), parameters, the tool version and
 // the stage's algorithm revision (stage_revisions.hpp), so farm tasks for different frame
 // chunks reuse one precompute. An entry is used only if it is intact (checksum), readable, and fits

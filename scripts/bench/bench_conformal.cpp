@@ -7,7 +7,7 @@
 //              mat-vec), each part on its own, beside a streaming read of the coordinate matrix on the
 //              same threads (the memory-bandwidth floor of the product), with CPU times and the load;
 //  coefficients: the angles -> coefficients step alone on a tiny shape (to profile it);
-//  lshape:     the L-shape Dirichlet problem (DESIGN.md section 8) beside P1 finite elements on CGAL
+//  lshape:     the L-shape Dirichlet problem (docs/DESIGN.md section 8) beside P1 finite elements on CGAL
 //              triangulations (Eigen sparse LDLT), accuracy at 0.99+0.99i and time.
 // Prints markdown table rows with medians.
 #include <Eigen/SVD>

@@ -13,7 +13,7 @@ namespace deform::test {
 using cd = std::complex<double>;
 using deform::kPi;
 
-/// The L-shape of Trefethen's lightning-solver test (DESIGN.md section 8).
+/// The L-shape of Trefethen's lightning-solver test (docs/DESIGN.md section 8).
 inline Cage l_shape() {
   Eigen::VectorXcd z(6);
   z << cd(2, 0), cd(2, 1), cd(1, 1), cd(1, 2), cd(0, 2), cd(0, 0);

@@ -8,7 +8,7 @@ using namespace deform;
 using namespace deform::test;
 
 TEST_CASE("Dirichlet problem on the L-shape matches the lightning-solver value at 0.99+0.99i with graded refinement") {
-  // DESIGN.md section 8 (Trefethen): the harmonic extension of x^2 at 0.99+0.99i is 1.0267919261073
+  // docs/DESIGN.md section 8 (Trefethen): the harmonic extension of x^2 at 0.99+0.99i is 1.0267919261073
   const Cage cage = l_shape();
   Eigen::VectorXcd p(1);
   p << cd(0.99, 0.99);
@@ -30,5 +30,5 @@ TEST_CASE("Dirichlet problem on the L-shape matches the lightning-solver value a
     }
   }
   CHECK(graded_best < 1e-7);     // measured 1.2e-8 at s = 336 (24 pieces, 12 levels)
-  CHECK(uniform_best > 1e-4);    // uniform refinement converges slowly at the corners (DESIGN.md 2)
+  CHECK(uniform_best > 1e-4);    // uniform refinement converges slowly at the corners (docs/DESIGN.md section 2)
 }

@@ -89,7 +89,7 @@ TEST_CASE("automatic refinement meets the requested tolerance and reports what i
 }
 
 TEST_CASE("automatic refinement of the square's Riemann data chooses uniform pieces") {
-  // DESIGN.md section 2: grading stalls on the smooth Riemann map of the square; log|w| is its
+  // docs/DESIGN.md section 2: grading stalls on the smooth Riemann map of the square; log|w| is its
   // Dirichlet data (4.10, centre 0)
   const Cage cage = square();
   RefineOptions opt;

@@ -11,7 +11,7 @@ using namespace deform::test;
 
 namespace {
 
-/// Exact inverse of the Riemann map of [-1,1]^2 (DESIGN.md section 8):
+/// Exact inverse of the Riemann map of [-1,1]^2 (docs/DESIGN.md section 8):
 /// G^{-1}(w) = e^{i pi/4} F(e^{-i pi/4} w) 2 sqrt(2) / varpi, F(w) = w 2F1(1/4, 1/2; 5/4; w^4), by its
 /// power series (|w| <= 0.95 here, so w^4 <= 0.82 and 400 terms reach rounding).
 cd square_inverse(cd w) {
@@ -55,7 +55,7 @@ TEST_CASE("Riemann map of the square matches the exact map to 1e-10 inside (conv
     if (pieces == 200) CHECK(riemann_blend_weight(sol, pts).minCoeff() == 1.0);
   }
   CHECK(last < 1e-10);
-  // G'(0) = 0.92703733865068595922 (DESIGN.md section 8), from |exp(h(0))|: h = log f' is what the map is
+  // G'(0) = 0.92703733865068595922 (docs/DESIGN.md section 8), from |exp(h(0))|: h = log f' is what the map is
   // computed from
   RefineOptions opt;
   opt.mode = RefineOptions::Mode::uniform;

@@ -135,7 +135,7 @@ TEST_CASE("different counts, different faces and NaN vertices are reported") {
 }
 
 TEST_CASE("mesh diff figures do not depend on the thread count") {
-  // DESIGN.md section 5: runs are deterministic for any thread count
+  // docs/DESIGN.md section 5: runs are deterministic for any thread count
   const TriMesh a = read_mesh(std::string(DEFORM_DATA) + "/skinning/hand/rest.obj");
   TriMesh b = a;
   for (Eigen::Index i = 0; i < b.V.rows(); ++i) b.V(i, 2) += 0.001 * std::cos(11.0 * b.V(i, 0));

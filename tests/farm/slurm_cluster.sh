@@ -1,5 +1,5 @@
 # Sourced by the farm tests: a single-node Slurm cluster on localhost, as root, without systemd
-# (DESIGN.md section 4's recipe), everything under $FARM_TMP: munged on its own socket and key,
+# (docs/DESIGN.md section 4's recipe), everything under $FARM_TMP: munged on its own socket and key,
 # slurmctld and slurmd on free ports. start_cluster returns 77 (ctest's skip code) with a message
 # when the daemons cannot start here; stop_cluster stops them by their pid files.
 

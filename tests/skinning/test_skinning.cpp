@@ -130,7 +130,7 @@ TEST_CASE("an affine field of gradients is integrated exactly, pins placed by th
 }
 
 TEST_CASE("exact example gradients reproduce the example with the centroid pin, not with a rigid handle") {
-  // The defining property of DESIGN.md section 1: deformation_gradients of a posed shape, stitched,
+  // The defining property of docs/DESIGN.md section 1: deformation_gradients of a posed shape, stitched,
   // give that shape back. A nonlinear bend + bulge: no single rigid motion of the root handle fits.
   Rig r = tube_rig();
   Eigen::MatrixXd D = r.mesh.V;
