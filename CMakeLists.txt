@@ -150,7 +150,9 @@ if(DEFORM_BUILD_TESTS)
   # tests/<folder>/*.cpp -> one executable test_<folder>, registered with ctest, for every folder of
   # tests/. A folder named after a module tests that module alone (links deform_<module>); any other
   # folder (cli, robustness) tests the whole tool: it links the pipeline and runs the deform executable.
-  # A folder with a CMakeLists.txt of its own (tests/fuzz: libFuzzer targets, no Catch2) builds itself.
+  # A folder with a CMakeLists.txt of its own (tests/fuzz: libFuzzer targets, no Catch2) builds itself;
+  # a folder without sources (tests/support: headers every test includes as "support/...") builds
+  # nothing. Every test sees tests/ on its include path.
   file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*)
   foreach(_dir ${_test_dirs})
     if(NOT IS_DIRECTORY ${_dir} OR EXISTS ${_dir}/CMakeLists.txt)
@@ -160,13 +162,13 @@ if(DEFORM_BUILD_TESTS)
     file(GLOB _tsrc CONFIGURE_DEPENDS ${_dir}/*.cpp)
     if(_tsrc)
       add_executable(test_${m} ${_tsrc})
+      target_include_directories(test_${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
       if(TARGET deform_${m})
         target_link_libraries(test_${m} PRIVATE deform_test_main deform_${m})
       else()
         target_link_libraries(test_${m} PRIVATE deform_test_main deform_pipeline deform_diff)
         add_dependencies(test_${m} deform)
         target_compile_definitions(test_${m} PRIVATE DEFORM_EXE="$<TARGET_FILE:deform>" DEFORM_VERSION_STRING="${PROJECT_VERSION}")
-        target_include_directories(test_${m} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
       endif()
       add_test(NAME ${m} COMMAND test_${m} --order lex WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     endif()

@@ -10,17 +10,13 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace deform;
+using deform_test::ScratchDir;
 
 namespace {
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("core-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 // A PID that was a process a moment ago and is dead now.
 long dead_pid() {
   const pid_t p = fork();
@@ -32,7 +28,7 @@ void touch(const fs::path& p) { std::ofstream(p) << "partial"; }
 }  // namespace
 
 TEST_CASE("a failed rename names its own error, not the clean-up's (\": Success\")") {
-  const fs::path dir = fresh_dir("rename-error");
+  const ScratchDir dir("core-rename-error");
   fs::create_directories(dir / "target.obj" / "child");  // a non-empty folder where the file goes
   try {
     write_text_atomic((dir / "target.obj").string(), "v 0 0 0\n");
@@ -60,7 +56,7 @@ TEST_CASE("temporary names are recognised with their PID") {
 }
 
 TEST_CASE("stale temporaries of dead processes are swept; live or locked ones are kept") {
-  const fs::path dir = fresh_dir("sweep");
+  const ScratchDir dir("core-sweep");
   const long dead = dead_pid();
   const fs::path stale = dir / (".f.obj.tmp-" + std::to_string(dead) + "-0");
   const fs::path mine = dir / (".f.obj.tmp-" + std::to_string(getpid()) + "-0");
@@ -89,7 +85,7 @@ TEST_CASE("stale temporaries of dead processes are swept; live or locked ones ar
 }
 
 TEST_CASE("write_file_atomic_if_absent keeps the first file; a failed write leaves nothing") {
-  const fs::path dir = fresh_dir("if-absent");
+  const ScratchDir dir("core-if-absent");
   const std::string f = (dir / "entry").string();
   CHECK(write_text_atomic_if_absent(f, "winner"));
   CHECK_FALSE(write_text_atomic_if_absent(f, "loser"));

@@ -7,11 +7,11 @@
 
 using namespace deform;
 using deform_test::grid_mesh;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 TEST_CASE("mesh files: a moved vertex fails by default, thresholds relax it") {
-  TempDir t("diff-mesh_files");
-  const TriMesh a = grid_mesh(6);
+  ScratchDir t("diff-mesh_files");
+  const TriMesh a = grid_mesh(6, 6, 6, 6);
   TriMesh b = a;
   b.V(10, 2) += 0.25;
   write_obj(t.file("a.obj"), a.V, a.F);
@@ -37,8 +37,8 @@ TEST_CASE("mesh files: a moved vertex fails by default, thresholds relax it") {
 }
 
 TEST_CASE("mesh JSON keys and text summary") {
-  TempDir t("diff-mesh_json");
-  const TriMesh a = grid_mesh(6);
+  ScratchDir t("diff-mesh_json");
+  const TriMesh a = grid_mesh(6, 6, 6, 6);
   TriMesh b = a;
   b.V(10, 2) += 0.25;
   write_obj(t.file("a.obj"), a.V, a.F);
@@ -57,8 +57,8 @@ TEST_CASE("mesh JSON keys and text summary") {
 }
 
 TEST_CASE("mismatched counts and NaN vertices fail; unreadable meshes give 4") {
-  TempDir t("diff-mesh_bad");
-  const TriMesh a = grid_mesh(4), c = grid_mesh(3);
+  ScratchDir t("diff-mesh_bad");
+  const TriMesh a = grid_mesh(4, 4, 4, 4), c = grid_mesh(3, 3, 3, 3);
   write_obj(t.file("a.obj"), a.V, a.F);
   write_obj(t.file("c.obj"), c.V, c.F);
   const DiffReport r = diff_paths(t.file("a.obj"), t.file("c.obj"));
@@ -76,14 +76,14 @@ TEST_CASE("mismatched counts and NaN vertices fail; unreadable meshes give 4") {
   t.write("cut.obj", "v 0 0 0\nv 1 0 0\nf 1 2");
   CHECK(diff_paths(t.file("a.obj"), t.file("cut.obj")).exit_code() == 4);
   CHECK(diff_paths(t.file("a.obj"), t.file("absent.obj")).exit_code() == 4);
-  CHECK(diff_paths(t.file("a.obj"), t.path.string()).exit_code() == 4);  // file vs folder
+  CHECK(diff_paths(t.file("a.obj"), t.string()).exit_code() == 4);  // file vs folder
   t.write("x.exr", "");
   CHECK(diff_paths(t.file("a.obj"), t.file("x.exr")).exit_code() == 4);  // mesh vs image
 }
 
 TEST_CASE("folders: pairs by name, a missing frame fails, other files are skipped") {
-  TempDir t("diff-folders");
-  const TriMesh a = grid_mesh(3);
+  ScratchDir t("diff-folders");
+  const TriMesh a = grid_mesh(3, 3, 3, 3);
   for (const char* f :
        {"A/seq.0001.obj", "A/seq.0002.obj", "A/sub/seq.0003.obj", "B/seq.0001.obj", "B/sub/seq.0003.obj"}) {
     write_obj(t.file(f), a.V, a.F);

@@ -7,7 +7,7 @@
 #include "diff_test_helpers.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 namespace {
 // 40 x 30 RGB image with values in [0, 1); B adds 0.125 to channel 1 of a 5 x 4 block (k = 20
@@ -28,7 +28,7 @@ std::vector<float> changed() {
 }  // namespace
 
 TEST_CASE("a known change of k pixels gives the closed-form mean, RMS and PSNR") {
-  TempDir t("diff-image_known");
+  ScratchDir t("diff-image_known");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   const ImageDiff d = diff_images(t.file("a.exr"), t.file("b.exr"), 1e-6, 1e-6);
@@ -55,7 +55,7 @@ TEST_CASE("a known change of k pixels gives the closed-form mean, RMS and PSNR")
 }
 
 TEST_CASE("thresholds decide pass, warn and fail as idiff does") {
-  TempDir t("diff-image_thresholds");
+  ScratchDir t("diff-image_thresholds");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   DiffThresholds th;  // defaults 1e-6: any change fails
@@ -86,7 +86,7 @@ TEST_CASE("thresholds decide pass, warn and fail as idiff does") {
 }
 
 TEST_CASE("image sizes, NaN pixels and unreadable files") {
-  TempDir t("diff-image_errors");
+  ScratchDir t("diff-image_errors");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("small.exr"), W, H - 1, C, std::vector<float>(W * (H - 1) * C, 0.f));
   const DiffReport r = diff_paths(t.file("a.exr"), t.file("small.exr"));
@@ -109,7 +109,7 @@ TEST_CASE("image sizes, NaN pixels and unreadable files") {
 }
 
 TEST_CASE("image report JSON has idiff's figures") {
-  TempDir t("diff-image_json");
+  ScratchDir t("diff-image_json");
   deform_test::write_image(t.file("a.exr"), W, H, C, base());
   deform_test::write_image(t.file("b.exr"), W, H, C, changed());
   const nlohmann::json j = to_json(diff_paths(t.file("a.exr"), t.file("b.exr")));
@@ -130,7 +130,7 @@ TEST_CASE("EXR data windows: a cropped copy of the written pixels equals the ful
   // A: full 40 x 30 frame, zero except the block x 10..19, y 5..14. B: only that block stored, as a
   // 10 x 10 data window at (10, 5) of the same 40 x 30 display window. Outside a data window the
   // frame is 0, so the two are the same picture.
-  TempDir t("diff-image_window");
+  ScratchDir t("diff-image_window");
   std::vector<float> full(W * H * C, 0.f), crop(10 * 10 * C);
   for (int y = 5; y < 15; ++y)
     for (int x = 10; x < 20; ++x)

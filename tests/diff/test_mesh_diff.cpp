@@ -6,7 +6,7 @@
 #include "core/parallel.hpp"
 #include "diff/mesh_diff.hpp"
 #include "diff/triangle_tree.hpp"
-#include "diff_test_helpers.hpp"
+#include "support/grid.hpp"
 #include "mesh/mesh_io.hpp"
 
 using namespace deform;
@@ -75,7 +75,7 @@ TEST_CASE("the AABB tree finds the same distances as brute force on a real mesh"
 TEST_CASE("one vertex moved by 0.25 gives the closed-form figures") {
   // 8 x 8 grid, interior vertex (3, 4) lifted by 0.25 (exact in binary)
   const int n = 8;
-  const TriMesh a = grid_mesh(n);
+  const TriMesh a = grid_mesh(n, n, n, n);
   TriMesh b = a;
   const long k = 4 * (n + 1) + 3;
   b.V(k, 2) += 0.25;
@@ -112,8 +112,8 @@ TEST_CASE("Hausdorff of a real mesh against a displaced copy agrees with brute f
 }
 
 TEST_CASE("different counts, different faces and NaN vertices are reported") {
-  const TriMesh a = grid_mesh(4);
-  TriMesh fewer = grid_mesh(3);
+  const TriMesh a = grid_mesh(4, 4, 4, 4);
+  TriMesh fewer = grid_mesh(3, 3, 3, 3);
   const MeshDiff c = diff_meshes(a, fewer);
   CHECK(!c.counts_equal);
   CHECK(std::isnan(c.max));

@@ -7,10 +7,11 @@
 
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
-#include "test_helpers.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 static std::string message_of(const std::function<void()>& f) {
   try {
@@ -23,7 +24,7 @@ static std::string message_of(const std::function<void()>& f) {
 
 TEST_CASE("DMAT is read column-major as FORMAT.md specifies") {
   // hand-written file: 3 columns, 2 rows, column 0 = (1,2), column 1 = (3,4), column 2 = (5,6)
-  TempDir t("dmat_colmajor");
+  ScratchDir t("dmat_colmajor");
   const auto p = t.write("a.dmat", "3 2\n1\n2\n3 4\n5\t6\n");
   const Eigen::MatrixXd M = read_dmat(p);
   REQUIRE(M.rows() == 2);
@@ -37,7 +38,7 @@ TEST_CASE("DMAT is read column-major as FORMAT.md specifies") {
 }
 
 TEST_CASE("DMAT write then read is bit-exact, including awkward doubles") {
-  TempDir t("dmat_roundtrip");
+  ScratchDir t("dmat_roundtrip");
   Eigen::MatrixXd M(4, 3);
   M << 0.1, 1.0 / 3.0, -2.5e-310, std::nextafter(1.0, 2.0), 6.02214076e23, -0.0,
       std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), 123456789.123456789, -1e-300, 7,
@@ -71,7 +72,7 @@ TEST_CASE("the shared skinning DMAT files read with the documented shapes") {
 TEST_CASE("libigl's binary DMAT variant is read") {
   // written by hand the way libigl's writeDMAT.cpp does with ascii=false: "0 0\n", "cols rows\n",
   // then fwrite of the column-major doubles
-  TempDir t("dmat_binary");
+  ScratchDir t("dmat_binary");
   const double v[6] = {1.5, -2, 3, 4, 5, 6.25};
   {
     std::ofstream f(t.file("b.dmat"), std::ios::binary);
@@ -93,7 +94,7 @@ TEST_CASE("libigl's binary DMAT variant is read") {
 }
 
 TEST_CASE("bad DMAT files are refused with the file and the problem named") {
-  TempDir t("dmat_errors");
+  ScratchDir t("dmat_errors");
   CHECK_THAT(
       message_of([&] { read_dmat(t.write("few.dmat", "2 2\n1 2 3\n")); }),
       Catch::Contains("few.dmat") && Catch::Contains("has 3 numbers") && Catch::Contains("announces 4"));

@@ -8,10 +8,10 @@
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
-#include "test_helpers.hpp"
+#include "support/scratch.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 namespace {
 // The message of the deform::Error that reading `path` throws ("" if it reads; any other exception
@@ -28,7 +28,7 @@ std::string refusal(const Read& read) {
 }  // namespace
 
 TEST_CASE("fuzz finds: mesh headers announcing more elements than the file can hold are refused") {
-  TempDir t("fuzz_regressions");
+  ScratchDir t("fuzz_regressions");
   // fuzz_off_reader: a face count of 2.2e11 reserved 2.7 TB before reading (bad_alloc / length_error)
   const std::string off = t.write("huge.off", "OFF\n# tiny\n8 222222222222 0\n0 p 03 1 3 2\n");
   CHECK_THAT(refusal([&] { read_mesh(off); }), Catch::Contains("huge.off"));
@@ -42,7 +42,7 @@ TEST_CASE("fuzz finds: mesh headers announcing more elements than the file can h
 }
 
 TEST_CASE("fuzz finds: a DMAT header announcing more numbers than the file holds is refused") {
-  TempDir t("fuzz_regressions_dmat");
+  ScratchDir t("fuzz_regressions_dmat");
   // fuzz_dmat_reader: `3 240817152871` allocated 5.8 TB (bad_alloc) before reading a number
   const std::string dmat = t.write("huge.dmat", "3 240817152871\n0.5\n1\n");
   CHECK_THAT(refusal([&] { read_dmat(dmat); }), Catch::Contains("huge.dmat") && Catch::Contains("truncated"));
@@ -52,7 +52,7 @@ TEST_CASE("fuzz finds: a DMAT header announcing more numbers than the file holds
 }
 
 TEST_CASE("fuzz finds: a PLY list length that is no whole number the file can hold is refused") {
-  TempDir t("fuzz_regressions_ply_list");
+  ScratchDir t("fuzz_regressions_ply_list");
   // fuzz_ply_reader (CI run of d753873): a face list whose count property is a float, 1e30, overflowed
   // the cast to long (UBSan float-cast-overflow) before any entry was read
   const std::string header =
@@ -67,7 +67,7 @@ TEST_CASE("fuzz finds: a PLY list length that is no whole number the file can ho
 }
 
 TEST_CASE("fuzz finds: a PLY element of a huge count is refused or skipped at once, not looped over") {
-  TempDir t("fuzz_regressions_ply_count");
+  ScratchDir t("fuzz_regressions_ply_count");
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
   const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
   const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
@@ -80,7 +80,7 @@ TEST_CASE("fuzz finds: a PLY element of a huge count is refused or skipped at on
 }
 
 TEST_CASE("fuzz finds: a binary DMAT header whose product overflows is refused") {
-  TempDir t("fuzz_regressions_dmat_binary");
+  ScratchDir t("fuzz_regressions_dmat_binary");
   // fuzz_dmat_reader (UBSan mul-overflow): binary marker `0 0`, then `100 555555555555555555`: the
   // size check multiplied the counts, and the wrapped product could pass it
   const std::string big = t.write("overflow.dmat", "0 0\n100 555555555555555555\n" + std::string(64, '\0'));

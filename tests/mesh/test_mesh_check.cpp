@@ -8,7 +8,7 @@
 
 #include "mesh/mesh_check.hpp"
 #include "mesh/mesh_io.hpp"
-#include "test_helpers.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
 

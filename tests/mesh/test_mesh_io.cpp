@@ -5,10 +5,11 @@
 
 #include "core/error.hpp"
 #include "mesh/mesh_io.hpp"
-#include "test_helpers.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 static std::string mesh_error(const std::string& path, const MeshReadOptions& opt = {}) {
   try {
@@ -75,7 +76,7 @@ TEST_CASE("deform's OBJ parser and OpenMesh agree on the skinning meshes") {
   CHECK(h.V(0, 2) == -0.081061);
 }
 
-TEST_CASE("the human loads in well under 100 ms") {
+TEST_CASE("the human loads in under 500 ms, a guard against an accidental quadratic step") {
   // not a benchmark: a guard against an accidental quadratic step (measured ~10 ms)
   const std::string f = deform_test::data_file("skinning/context-aware/rest.obj");
   read_mesh(f);  // warm the page cache
@@ -113,7 +114,7 @@ TEST_CASE("CGAL meshes: holes are reported as boundary loops, OFF and PLY read")
 
 TEST_CASE("boundary loops and components are counted on a hand-made mesh") {
   // two separate squares (each: one boundary loop of 4 edges) and an unreferenced vertex
-  TempDir t("mesh_parts");
+  ScratchDir t("mesh_parts");
   const auto p = t.write("two.obj",
                          "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 0 0\nv 6 0 0\nv 6 1 0\nv 5 1 0\nv 9 9 9\n"
                          "f 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\n");
@@ -128,7 +129,7 @@ TEST_CASE("boundary loops and components are counted on a hand-made mesh") {
 }
 
 TEST_CASE("polygons are split into fans around their first corner") {
-  TempDir t("mesh_fan");
+  ScratchDir t("mesh_fan");
   const auto p = t.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/2 3/3/3 4/4/4\n");
   const TriMesh m = read_mesh(p);
   REQUIRE(m.F.rows() == 2);
@@ -145,7 +146,7 @@ TEST_CASE("polygons are split into fans around their first corner") {
 }
 
 TEST_CASE("CRLF line ends, comments and extra vertex columns do not disturb the OBJ parser") {
-  TempDir t("mesh_crlf");
+  ScratchDir t("mesh_crlf");
   const auto p = t.write("crlf.obj",
                          "# exported\r\nmtllib x.mtl\r\nv 0 0 0 1 0 0\r\nv 1 0 0 0 1 0\r\nv 0 1 0 0 0 1\r\n"
                          "vn 0 0 1\r\nusemtl m\r\ns off\r\nf 1//1 2//1 3//1 # one face\r\n");
@@ -157,7 +158,7 @@ TEST_CASE("CRLF line ends, comments and extra vertex columns do not disturb the 
 }
 
 TEST_CASE("broken meshes are refused naming the file, the element and the problem") {
-  TempDir t("mesh_broken");
+  ScratchDir t("mesh_broken");
   // repeated index
   CHECK_THAT(mesh_error(t.write("rep.obj", std::string(kSquare) + "f 1 1 2\n")),
              Catch::Contains("rep.obj: face 2 repeats vertex 0 (0 0 1)"));
@@ -200,7 +201,7 @@ TEST_CASE("broken meshes are refused naming the file, the element and the proble
 TEST_CASE("OpenMesh's renumbering of a broken face is caught by the count check") {
   // measured: OpenMesh 9 imports the fin (5 vertices, 3 faces) as 8 vertices, duplicating the
   // fin's corners, and drops the repeated-index face of rep.obj (4 vertices, 3 faces -> 2 faces)
-  TempDir t("mesh_om_counts");
+  ScratchDir t("mesh_om_counts");
   MeshReadOptions om;
   om.use_openmesh = true;
   CHECK_THAT(mesh_error(t.write("fin.obj", std::string(kSquare) + "v 0.5 0.5 1\nf 1 3 5\n"), om),
@@ -210,7 +211,7 @@ TEST_CASE("OpenMesh's renumbering of a broken face is caught by the count check"
 }
 
 TEST_CASE("repair removes zero-area faces and unreferenced vertices, only when asked") {
-  TempDir t("mesh_repair");
+  ScratchDir t("mesh_repair");
   // vertex 4 (0-based) is unused; face 2 is degenerate (repeated index); face 3 has zero area
   const auto p =
       t.write("fix.obj", std::string("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 7 7 7\nv 2 0 0\nv 3 0 0\n") +

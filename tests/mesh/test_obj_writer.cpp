@@ -7,10 +7,11 @@
 #include "core/error.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/obj_writer.hpp"
-#include "test_helpers.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 static std::string read_file_bytes_for_test(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
@@ -44,7 +45,7 @@ TEST_CASE("format_obj writes the exact text of a small mesh") {
 }
 
 TEST_CASE("OBJ write then read is bit-exact and keeps the vertex order") {
-  TempDir t("obj_roundtrip");
+  ScratchDir t("obj_roundtrip");
   const TriMesh m = perturbed_human();
   write_obj(t.file("h.obj"), m.V, m.F);
   const TriMesh r = read_mesh(t.file("h.obj"));
@@ -59,7 +60,7 @@ TEST_CASE("OBJ write then read is bit-exact and keeps the vertex order") {
 }
 
 TEST_CASE("binary PLY write then read is bit-exact") {
-  TempDir t("ply_roundtrip");
+  ScratchDir t("ply_roundtrip");
   const TriMesh m = perturbed_human();
   write_ply(t.file("h.ply"), m.V, m.F);
   const TriMesh r = read_mesh(t.file("h.ply"));
@@ -68,7 +69,7 @@ TEST_CASE("binary PLY write then read is bit-exact") {
 }
 
 TEST_CASE("writers refuse NaN, bad shapes and bad indices, and leave no file") {
-  TempDir t("obj_errors");
+  ScratchDir t("obj_errors");
   Eigen::MatrixXd V = Eigen::MatrixXd::Zero(3, 3);
   Eigen::MatrixXi F(1, 3);
   F << 0, 1, 3;
@@ -83,7 +84,7 @@ TEST_CASE("writers refuse NaN, bad shapes and bad indices, and leave no file") {
   CHECK(!std::filesystem::exists(t.file("a.obj")));
 }
 
-TEST_CASE("OBJ formatting throughput of the human (information for the benchmark)") {
+TEST_CASE("format_obj writes every vertex line of the human (its time printed for the benchmark)") {
   const TriMesh m = perturbed_human();
   const auto t0 = std::chrono::steady_clock::now();
   const std::string s = format_obj(m.V, m.F);
@@ -93,7 +94,7 @@ TEST_CASE("OBJ formatting throughput of the human (information for the benchmark
 }
 
 TEST_CASE("PLY files: ASCII and truncated binary, and OpenMesh agrees on write_ply's output") {
-  TempDir t("ply_more");
+  ScratchDir t("ply_more");
   // ASCII PLY with an extra per-vertex property and an extra element, written by hand
   const auto a = t.write("a.ply",
                          "ply\nformat ascii 1.0\ncomment hand-made\nelement vertex 4\nproperty float x\n"

@@ -2,10 +2,11 @@
 
 #include "core/error.hpp"
 #include "mesh/tgf_io.hpp"
-#include "test_helpers.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
-using deform_test::TempDir;
+using deform_test::ScratchDir;
 
 static std::string tgf_error(const std::string& path) {
   try {
@@ -40,7 +41,7 @@ TEST_CASE("the human and cylinder TGFs have the documented bone counts") {
 }
 
 TEST_CASE("TGF write then read is exact") {
-  TempDir t("tgf_roundtrip");
+  ScratchDir t("tgf_roundtrip");
   TgfSkeleton s;
   s.joints.resize(3, 3);
   s.joints << 0.1, 0.2, 0.3, 1.0 / 3.0, -7e-12, 5, 1e10, 2, -0.0;
@@ -53,7 +54,7 @@ TEST_CASE("TGF write then read is exact") {
 }
 
 TEST_CASE("bad TGF files are refused with file, line and problem") {
-  TempDir t("tgf_errors");
+  ScratchDir t("tgf_errors");
   CHECK_THAT(tgf_error(t.write("range.tgf", "1 0 0 0\n2 1 0 0\n#\n1 3\n")),
              Catch::Contains("range.tgf: line 4: bone 0 names joint 3; the skeleton has 2 joints"));
   CHECK_THAT(tgf_error(t.write("order.tgf", "1 0 0 0\n3 1 0 0\n#\n")),
