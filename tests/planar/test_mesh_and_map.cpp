@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -140,12 +141,23 @@ TEST_CASE("quality figures: a similarity target has zero fit error and constant 
   CHECK(r.max == Approx(2.5).epsilon(1e-9));
   const FitError e = fit_error(make_boundary_fit(cage), f, f);
   CHECK(e.max < 1e-9);
-  // a holomorphic map has f_zbar = 0: distortion exactly 1
-  CHECK(conformal_distortion(D1 * f, Eigen::VectorXcd::Zero(pts.size())) == 1.0);
-  Eigen::VectorXcd fz(1), fzb(1);
-  fz << cd(2, 0);
-  fzb << cd(1, 0);  // the affine map 2z + zbar: stretch 3 along x, 1 along y
+}
+
+TEST_CASE("conformal_distortion is the largest dilatation over the points, infinite where orientation reverses") {
+  // K = (|f_z| + |f_zbar|) / (|f_z| - |f_zbar|) at each point: 4z + i zbar stretches by 5 and 3
+  // (K = 5/3; the phase of f_zbar turns the stretch axis only), 2z + zbar by 3 and 1 (K = 3), and
+  // a rotation-scaling 3 e^{0.7i} z not at all (K = 1); the figure is their maximum.
+  Eigen::VectorXcd fz(3), fzb(3);
+  fz << cd(4, 0), cd(2, 0), 3.0 * std::exp(cd(0, 0.7));
+  fzb << cd(0, 1), cd(1, 0), cd(0, 0);
   CHECK(conformal_distortion(fz, fzb) == Approx(3.0));
+  CHECK(conformal_distortion(fz.head(1), fzb.head(1)) == Approx(5.0 / 3.0));
+  CHECK(conformal_distortion(fz.segment(1, 1), fzb.segment(1, 1)) == Approx(3.0));
+  CHECK(conformal_distortion(fz.tail(1), fzb.tail(1)) == Approx(1.0));
+  // f_zbar = 2 f_z at the third point reverses orientation there (det J = |f_z|^2 - |f_zbar|^2 < 0):
+  // a fold, whatever the other points
+  fzb[2] = 2.0 * fz[2];
+  CHECK(std::isinf(conformal_distortion(fz, fzb)));
 }
 
 TEST_CASE("coordinate_field samples one coordinate on a grid with an inside mask") {

@@ -36,7 +36,8 @@ TEST_CASE("complex_colour is HSV with hue = phase and value = |z| / scale") {
 }
 
 TEST_CASE("write_complex_field_exr stores re, im, abs, the colour map and the mask") {
-  const std::string dir = scratch_dir("complex_field");
+  const ScratchDir scratch("raster-complex_field");
+  const std::string dir = scratch.string();
   const int w = 5, h = 3;
   std::vector<std::complex<double>> v(w * h);
   std::vector<unsigned char> mask(w * h, 1);
@@ -96,7 +97,8 @@ TEST_CASE("field colours: diverging map of Re / Im, sequential map of |z|, in th
   field_colour({0, -2}, 2, FieldColours::kAbs, c);  // ... and ends yellow
   CHECK(c[1] == Approx(0.906f));
 
-  const std::string dir = scratch_dir("complex_field_colours");
+  const ScratchDir scratch("raster-complex_field_colours");
+  const std::string dir = scratch.string();
   const int w = 101, h = 1;
   std::vector<std::complex<double>> v(w);
   for (int i = 0; i < w; ++i) v[i] = {i - 50.0, 0.0};  // Re from -50 to 50; the 99th percentile of |Re| is 49

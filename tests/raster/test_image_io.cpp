@@ -42,7 +42,8 @@ void expect_input_error(const std::string& path) {
 }  // namespace
 
 TEST_CASE("read_image premultiplies the unassociated alpha of an 8-bit PNG") {
-  const std::string dir = scratch_dir("read_png");
+  const ScratchDir scratch("raster-read_png");
+  const std::string dir = scratch.string();
   // values k/255 are exact in 8 bits; premultiplied expectation computed by hand: c * a
   const float px[8] = {255 / 255.f, 102 / 255.f, 0, 51 / 255.f, 10 / 255.f, 20 / 255.f, 30 / 255.f, 1};
   oiio_write(dir + "/a.png", 2, 1, 4, OIIO::TypeDesc::UINT8, px);
@@ -59,7 +60,8 @@ TEST_CASE("read_image premultiplies the unassociated alpha of an 8-bit PNG") {
 }
 
 TEST_CASE("read_image expands grey to RGB and gives opaque alpha without an alpha channel") {
-  const std::string dir = scratch_dir("read_grey");
+  const ScratchDir scratch("raster-read_grey");
+  const std::string dir = scratch.string();
   const float g[3] = {0, 128 / 255.f, 1};
   oiio_write(dir + "/g.png", 3, 1, 1, OIIO::TypeDesc::UINT8, g, false);
   const Image img = read_image(dir + "/g.png");
@@ -69,19 +71,19 @@ TEST_CASE("read_image expands grey to RGB and gives opaque alpha without an alph
     CHECK(img.pixel(x, 0)[3] == 1.0f);
   }
   // skimage's camera.png is 8-bit grey, 512 x 512; chelsea is RGB; horse is a silhouette with alpha
-  const Image cam = read_image(kSkimage + "camera.png");
+  const Image cam = read_image(skimage_image("camera.png"));
   CHECK(cam.width == 512);
   CHECK(cam.height == 512);
   CHECK(cam.pixel(100, 100)[0] == cam.pixel(100, 100)[2]);
   CHECK(cam.pixel(100, 100)[3] == 1.0f);
-  const Image cat = read_image(kSkimage + "chelsea.png");
+  const Image cat = read_image(skimage_image("chelsea.png"));
   CHECK(cat.width == 451);
   CHECK(cat.height == 300);
 }
 
 TEST_CASE("read_image of skimage's horse premultiplies its partly transparent pixels") {
   // horse.png is RGBA with alpha down to 110/255; the oracle is OpenImageIO's raw unassociated read
-  const std::string path = kSkimage + "horse.png";
+  const std::string path = skimage_image("horse.png");
   const Image horse = read_image(path);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
@@ -101,7 +103,8 @@ TEST_CASE("read_image of skimage's horse premultiplies its partly transparent pi
 }
 
 TEST_CASE("read_image refuses missing, empty, garbage and NaN images with InputError naming the file") {
-  const std::string dir = scratch_dir("read_bad");
+  const ScratchDir scratch("raster-read_bad");
+  const std::string dir = scratch.string();
   expect_input_error(dir + "/missing.png");
   { std::ofstream(dir + "/empty.png"); }
   expect_input_error(dir + "/empty.png");
@@ -118,8 +121,9 @@ TEST_CASE("read_image refuses missing, empty, garbage and NaN images with InputE
 }
 
 TEST_CASE("write_exr is byte-identical across runs and round-trips float and half values") {
-  const std::string dir = scratch_dir("exr_roundtrip");
-  Image img = read_image(kSkimage + "astronaut.png");
+  const ScratchDir scratch("raster-exr_roundtrip");
+  const std::string dir = scratch.string();
+  Image img = read_image(skimage_image("astronaut.png"));
   img.pixel(3, 4)[0] = 0.123456789f;  // not representable in 8 bits
   set_thread_count(1);
   write_exr(dir + "/a.exr", img);
@@ -156,7 +160,8 @@ TEST_CASE("write_exr is byte-identical across runs and round-trips float and hal
 }
 
 TEST_CASE("write_exr sets the data window inside the display window, and read_image places it back") {
-  const std::string dir = scratch_dir("exr_windows");
+  const ScratchDir scratch("raster-exr_windows");
+  const std::string dir = scratch.string();
   Image img(10, 8);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 10; ++x) {
@@ -221,7 +226,7 @@ TEST_CASE("read_image reads 16-bit grey TIFF and RGB JPEG as stored, normalised 
     return v;
   };
   int w, h, nc;
-  const std::string tif = kSkimage + "chessboard_GRAY_U16.tif";
+  const std::string tif = skimage_image("chessboard_GRAY_U16.tif");
   const std::vector<float> t = raw(tif, w, h, nc);
   REQUIRE(nc == 1);
   const Image ti = read_image(tif);
@@ -234,7 +239,7 @@ TEST_CASE("read_image reads 16-bit grey TIFF and RGB JPEG as stored, normalised 
     mid_grey |= t[i] > 0 && t[i] < 1;
   }
   CHECK(mid_grey);
-  const std::string jpg = kSkimage + "hubble_deep_field.jpg";
+  const std::string jpg = skimage_image("hubble_deep_field.jpg");
   const std::vector<float> j = raw(jpg, w, h, nc);
   REQUIRE(nc == 3);
   const Image ji = read_image(jpg);

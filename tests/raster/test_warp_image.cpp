@@ -45,12 +45,16 @@ double area_under_line(int x, int y, double c, double s) {
 }  // namespace
 
 TEST_CASE("an identity warp of a triangulated full-image rectangle reproduces the source exactly") {
-  const Image src = read_image(kSkimage + "astronaut.png");
+  const Image src = read_image(skimage_image("astronaut.png"));
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  SECTION("two triangles") { grid_mesh(src.width, src.height, 1, 1, V, F); }
+  SECTION("two triangles") {
+    V = grid_vertices(1, 1, src.width, src.height);
+    F = grid_faces(1, 1, GridDiagonals::kCheckerboard);
+  }
   SECTION("a 7 x 5 grid with alternating diagonals and jittered interior vertices") {
-    grid_mesh(src.width, src.height, 7, 5, V, F);
+    V = grid_vertices(7, 5, src.width, src.height);
+    F = grid_faces(7, 5, GridDiagonals::kCheckerboard);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> jitter(-20, 20);
     for (int j = 1; j < 5; ++j)
@@ -63,10 +67,11 @@ TEST_CASE("an identity warp of a triangulated full-image rectangle reproduces th
 }
 
 TEST_CASE("a translation by whole pixels shifts the image exactly and leaves the rest transparent") {
-  const Image src = read_image(kSkimage + "chelsea.png");
+  const Image src = read_image(skimage_image("chelsea.png"));
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  grid_mesh(src.width, src.height, 6, 4, V, F);
+  V = grid_vertices(6, 4, src.width, src.height);
+  F = grid_faces(6, 4, GridDiagonals::kCheckerboard);
   Eigen::MatrixXd D = V;
   D.col(0).array() += 17;
   D.col(1).array() -= 9;
@@ -86,10 +91,11 @@ TEST_CASE("a translation by whole pixels shifts the image exactly and leaves the
 }
 
 TEST_CASE("a uniform 2x scale-down averages 2x2 blocks; 3x follows a 3x3 box better than bilinear") {
-  const Image src = read_image(kSkimage + "camera.png");  // 512 x 512
+  const Image src = read_image(skimage_image("camera.png"));  // 512 x 512
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  grid_mesh(src.width, src.height, 3, 3, V, F);
+  V = grid_vertices(3, 3, src.width, src.height);
+  F = grid_faces(3, 3, GridDiagonals::kCheckerboard);
   {
     const Image out = warp_image(src, V, V / 2, F, frame(256, 256));
     // oracle: the 2x2 box filter of the source, computed here
@@ -195,7 +201,8 @@ TEST_CASE("no cracks and no double coverage inside an irregular mapped triangula
   const Image white = constant_image(8, 8, 1, 1, 1, 1);
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  grid_mesh(80, 60, 13, 11, V, F);
+  V = grid_vertices(13, 11, 80, 60);
+  F = grid_faces(13, 11, GridDiagonals::kCheckerboard);
   Eigen::MatrixXd D = V;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> jitter(-2.4, 2.4);
@@ -244,10 +251,11 @@ TEST_CASE("where triangles overlap (a fold) the higher face index wins") {
 }
 
 TEST_CASE("warp_image gives byte-identical frames for 1, 2 and 3 threads") {
-  const Image src = read_image(kSkimage + "horse.png");
+  const Image src = read_image(skimage_image("horse.png"));
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  grid_mesh(src.width, src.height, 40, 30, V, F);
+  V = grid_vertices(40, 30, src.width, src.height);
+  F = grid_faces(40, 30, GridDiagonals::kCheckerboard);
   // a swirl about the centre: every triangle has its own Jacobian, some fold over their neighbours
   Eigen::MatrixXd D(V.rows(), 2);
   const double cx = src.width / 2.0, cy = src.height / 2.0;
@@ -395,7 +403,8 @@ TEST_CASE("rotated and scaled warps of a linear ramp land on the exact mapped va
     }
   Eigen::MatrixXd V;
   Eigen::MatrixXi F;
-  grid_mesh(S, S, 9, 7, V, F);
+  V = grid_vertices(9, 7, S, S);
+  F = grid_faces(9, 7, GridDiagonals::kCheckerboard);
   for (double scale : {1.7, 0.37}) {
     for (double angle : {0.52, -1.1}) {
       const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
