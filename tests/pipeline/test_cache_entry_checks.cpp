@@ -17,7 +17,7 @@
 using namespace deform;
 using nlohmann::json;
 namespace fs = std::filesystem;
-using deform_test::fresh_dir;
+using deform_test::ScratchDir;
 using deform_test::kCyl;
 using deform_test::write_and_load;
 
@@ -65,7 +65,7 @@ std::vector<std::string> frames(const fs::path& dir, const std::string& stem) {
 // recompute that stage (the other stages' entries stay hits).
 void check_recomputed(const json& j, const std::string& stem, const std::string& stage,
                       const std::function<void(Blob&)>& edit) {
-  const fs::path dir = fresh_dir("cache-entry-checks");
+  const ScratchDir dir("cache-entry-checks");
   const Job job = write_and_load(dir, j);
   const RunSummary cold = run_job(job, {});
   REQUIRE(cold.frames_written == 2);

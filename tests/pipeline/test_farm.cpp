@@ -20,7 +20,7 @@
 using namespace deform;
 using nlohmann::json;
 namespace fs = std::filesystem;
-using deform_test::fresh_dir;
+using deform_test::ScratchDir;
 using deform_test::kCyl;
 using deform_test::write_and_load;
 
@@ -39,7 +39,7 @@ json cylinder_job(int frames) {
 }  // namespace
 
 TEST_CASE("the plan: precompute, one solve task per chunk after it, a merge after them all") {
-  const fs::path dir = fresh_dir("farm-plan");
+  const ScratchDir dir("farm-plan");
   const Job job = write_and_load(dir, cylinder_job(12));
   PlanOptions o;
   o.chunk = 5;
@@ -79,7 +79,7 @@ TEST_CASE("the plan: precompute, one solve task per chunk after it, a merge afte
 }
 
 TEST_CASE("each chunk writes its own report; merged they list every frame once") {
-  const fs::path dir = fresh_dir("farm-reports");
+  const ScratchDir dir("farm-reports");
   const Job job = write_and_load(dir, cylinder_job(7));
   std::vector<std::string> reports;
   for (const char* chunk : {"1-3", "4-6", "7"}) {
@@ -149,7 +149,7 @@ TEST_CASE("a frame that throws anything is a failed frame; the others go on") {
 }
 
 TEST_CASE("--skip-existing: a frame counts as done only if it matches its manifest entry") {
-  const fs::path dir = fresh_dir("farm-manifest");
+  const ScratchDir dir("farm-manifest");
   const std::string cache = (dir / "cache").string(), out = (dir / "f.obj").string();
   CHECK_FALSE(frame_output_complete(cache, out));  // missing
   write_text_atomic(out, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
@@ -168,7 +168,7 @@ TEST_CASE("--skip-existing: a frame counts as done only if it matches its manife
 }
 
 TEST_CASE("validate goes through run's checks: root, handles, components, frame token, outputs onto inputs") {
-  const fs::path dir = fresh_dir("farm-checks");
+  const ScratchDir dir("farm-checks");
   auto refused_by_both = [&](const json& j, const std::string& part) {
     const Job job = write_and_load(dir, j);
     for (int which = 0; which < 2; ++which) {

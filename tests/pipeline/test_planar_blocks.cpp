@@ -90,7 +90,7 @@ TEST_CASE("every planar method's coordinates of a block of points are the rows o
 TEST_CASE("a planar run above --max-memory evaluates K in blocks and writes the frames of a whole-K run") {
   for (const std::string method : {"szego", "conformal"}) {
     INFO(method);
-    const fs::path dir = deform_test::fresh_dir("planar_blocks_" + method);
+    const deform_test::ScratchDir dir("planar_blocks_" + method);
     json j = job_of(method);
     j["density"] = 0.7;  // about 33,000 points
     std::string reports[2], frames[2];

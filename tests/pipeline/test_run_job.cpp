@@ -12,11 +12,12 @@
 #include "mesh/mesh_io.hpp"
 #include "pipeline/run_job.hpp"
 #include "pipeline_fixtures.hpp"
+#include "support/test_data.hpp"
 
 using namespace deform;
 using nlohmann::json;
 namespace fs = std::filesystem;
-using deform_test::fresh_dir;
+using deform_test::ScratchDir;
 using deform_test::kCyl;
 using deform_test::write_and_load;
 
@@ -67,7 +68,7 @@ TEST_CASE("the identity pose returns the rest mesh for poisson, lbs and dqs") {
   const double diag = (rest.V.colwise().maxCoeff() - rest.V.colwise().minCoeff()).norm();
   for (const char* method : {"poisson", "lbs", "dqs"}) {
     INFO(method);
-    const fs::path dir = fresh_dir(std::string("identity-") + method);
+    const ScratchDir dir(std::string("identity-") + method);
     const Job job = write_and_load(dir, cylinder_job(method, {{{"frame", 1}, {"bones", {{"0", {0, 0, 0}}}}}}));
     const RunSummary s = run_job(job, {});
     REQUIRE(s.frames_written == 1);
@@ -81,7 +82,7 @@ TEST_CASE("the identity pose returns the rest mesh for poisson, lbs and dqs") {
 TEST_CASE("a planar target cage that is a similarity of the source maps every point by it") {
   for (const char* method : {"cauchy-green", "szego", "p2p", "mls"}) {
     INFO(method);
-    const fs::path dir = fresh_dir(std::string("similarity-") + method);
+    const ScratchDir dir(std::string("similarity-") + method);
     const Job job = write_and_load(dir, planar_job(method));
     REQUIRE(run_job(job, {}).frames_written == 3);
     const TriMesh src = read_mesh((dir / "out/p.0001.obj").string());
@@ -97,7 +98,7 @@ TEST_CASE("a planar target cage that is a similarity of the source maps every po
 }
 
 TEST_CASE("outputs are byte-identical for any thread count; the cache and --skip-existing are used") {
-  const fs::path dir = fresh_dir("determinism");
+  const ScratchDir dir("determinism");
   json j = cylinder_job("poisson", {{{"frame", 1}, {"bones", {{"0", {0, 0, 0}}}}},
                                     {{"frame", 4}, {"bones", {{"0", {0, 0, 270}}}}}});
   const Job job = write_and_load(dir, j);
@@ -122,7 +123,7 @@ TEST_CASE("outputs are byte-identical for any thread count; the cache and --skip
 }
 
 TEST_CASE("frames that fail are counted and reported while the others are written (exit 3)") {
-  const fs::path dir = fresh_dir("frame-failure");
+  const ScratchDir dir("frame-failure");
   json j = cylinder_job("lbs", nullptr);
   j["poses"] = {{"dmat", kCyl + "/pose_target.dmat"}, {"ramp", 3}};  // frames 1-3
   const Job job = write_and_load(dir, j);
@@ -145,7 +146,7 @@ TEST_CASE("frames that fail are counted and reported while the others are writte
 }
 
 TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly") {
-  const fs::path dir = fresh_dir("ply-output");
+  const ScratchDir dir("ply-output");
   json j = cylinder_job("lbs", {{{"frame", 1}, {"bones", {{"0", {0, 0, 30}}}}}});
   j["output"]["mesh"] = "out/cyl.####.ply";
   REQUIRE(run_job(write_and_load(dir, j), {}).frames_written == 1);
@@ -160,7 +161,7 @@ TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly
 TEST_CASE("single-precision coordinate storage stays within a thousandth of a pixel of double") {
   std::map<std::string, TriMesh> out;
   for (const char* precision : {"double", "float"}) {
-    const fs::path dir = fresh_dir(std::string("precision-") + precision);
+    const ScratchDir dir(std::string("precision-") + precision);
     json j = planar_job("szego");
     j["precision"] = precision;
     // a non-similar target: move one vertex of the L
@@ -176,9 +177,9 @@ TEST_CASE("single-precision coordinate storage stays within a thousandth of a pi
 }
 
 TEST_CASE("warped EXR frames are byte-identical for any thread count and across runs") {
-  const fs::path dir = fresh_dir("exr-determinism");
+  const ScratchDir dir("exr-determinism");
   json j = planar_job("szego");
-  j["image"] = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  j["image"] = deform_test::skimage_image("astronaut.png");
   j["keys"][1]["cage"][3] = {47.0, 33.0};
   j["output"]["image"] = "out/p.####.exr";
   j["output"]["size"] = {160, 120};
@@ -198,7 +199,7 @@ TEST_CASE("warped EXR frames are byte-identical for any thread count and across 
 }
 
 TEST_CASE("a user's 2D mesh is mapped vertex by vertex, keeping its vertices and faces") {
-  const fs::path dir = fresh_dir("user-mesh");
+  const ScratchDir dir("user-mesh");
   // A fan of triangles inside the L-shaped cage, some vertices on its boundary.
   write_text_atomic((dir / "shape.obj").string(),
                     "v 10 10 0\nv 40 10 0\nv 40 40 0\nv 10 40 0\nv 25 25 0\nv 20 80 0\nv 80 20 0\n"

@@ -8,18 +8,14 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "pipeline/stage_cache.hpp"
+#include "support/scratch.hpp"
 
 using namespace deform;
+using deform_test::ScratchDir;
 namespace fs = std::filesystem;
 
 namespace {
 constexpr StageId kStage{"stage", 1};
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 Blob make_blob(double v) {
   Blob b;
   b.put("W", Eigen::MatrixXd(Eigen::MatrixXd::Constant(3, 2, v)));
@@ -54,7 +50,7 @@ TEST_CASE("a blob takes a moved matrix over without copying it, and streams the 
   CHECK(b.view<Eigen::MatrixXcd>("K").data() == storage);  // the moved buffer is the entry
   CHECK(b.view<Eigen::MatrixXcd>("K")(4, 2) == std::complex<double>(2.0, 3.0));
 
-  const fs::path dir = fresh_dir("blob-stream");
+  const ScratchDir dir("blob-stream");
   const std::string file = (dir / "entry.bin").string();
   b.write_file(file);
   CHECK(read_file_bytes(file) == b.serialize());  // byte for byte, checksum included
@@ -74,7 +70,7 @@ TEST_CASE("a blob takes a moved matrix over without copying it, and streams the 
 }
 
 TEST_CASE("the stage cache computes on a miss, reuses on a hit, and keys on content") {
-  const fs::path dir = fresh_dir("cache-hit");
+  const ScratchDir dir("cache-hit");
   StageCache cache(dir.string());
   int computed = 0;
   ContentHash key;
@@ -101,7 +97,7 @@ TEST_CASE("the stage cache computes on a miss, reuses on a hit, and keys on cont
 }
 
 TEST_CASE("a corrupt or truncated cache file is detected and recomputed, never trusted") {
-  const fs::path dir = fresh_dir("cache-corrupt");
+  const ScratchDir dir("cache-corrupt");
   StageCache cache(dir.string());
   ContentHash key;
   key.add(int64_t{42});
@@ -134,7 +130,7 @@ TEST_CASE("a corrupt or truncated cache file is detected and recomputed, never t
 }
 
 TEST_CASE("a blob read from a file maps it: views see the stored values, aligned, and outlive the loader") {
-  const fs::path dir = fresh_dir("blob-map");
+  const ScratchDir dir("blob-map");
   Blob b = make_blob(0.75);
   Eigen::MatrixXcd c(5, 3);
   for (Eigen::Index i = 0; i < c.size(); ++i) c(i) = {0.5 * static_cast<double>(i), -1.0 / (1.0 + static_cast<double>(i))};
@@ -175,7 +171,7 @@ TEST_CASE("blob entries are checked for type, shape and finiteness") {
 }
 
 TEST_CASE("a cache entry that fails the caller's check is recomputed and replaced") {
-  const fs::path dir = fresh_dir("cache-check");
+  const ScratchDir dir("cache-check");
   ContentHash key;
   key.add(int64_t{7});
   int computed = 0;
@@ -206,7 +202,7 @@ TEST_CASE("an unreadable cache file is reported as unreadable, not corrupt, and 
     return make_blob(1.0);
   };
   SECTION("a directory at the entry's path (it cannot be replaced either: the run goes on uncached)") {
-    const fs::path dir = fresh_dir("cache-unreadable-dir");
+    const ScratchDir dir("cache-unreadable-dir");
     StageCache cache(dir.string());
     fs::create_directories(fs::path(cache.file_for(kStage, key)) / "x");
     const Blob b = cache.get_or_compute(kStage, key, compute);
@@ -215,7 +211,7 @@ TEST_CASE("an unreadable cache file is reported as unreadable, not corrupt, and 
     CHECK(b.get_d("W")(0, 0) == 1.0);
   }
   SECTION("a file without read permission") {
-    const fs::path dir = fresh_dir("cache-unreadable-mode");
+    const ScratchDir dir("cache-unreadable-mode");
     StageCache cache(dir.string());
     write_text_atomic(cache.file_for(kStage, key), make_blob(1.0).serialize());
     fs::permissions(cache.file_for(kStage, key), fs::perms::none);
@@ -241,7 +237,7 @@ TEST_CASE("a stage's algorithm revision is part of its cache key") {
 }
 
 TEST_CASE("atomic writes leave no temporary behind, and a failed write leaves no file") {
-  const fs::path dir = fresh_dir("atomic");
+  const ScratchDir dir("atomic");
   const std::string target = (dir / "sub" / "frame.0001.obj").string();
   write_text_atomic(target, "v 0 0 0\n");
   CHECK(read_file_bytes(target) == "v 0 0 0\n");

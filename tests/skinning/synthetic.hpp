@@ -6,28 +6,15 @@
 #include "mesh/tri_mesh.hpp"
 #include "skinning/deformation_gradient.hpp"
 #include "skinning/skeleton.hpp"
+#include "support/grid.hpp"
 #include <vector>
 
 namespace deform {
 namespace test {
 
-/// Regular grid on [0,w] x [0,h] in the z=0 plane, (nx+1)(ny+1) vertices, right triangles (every
-/// cotangent weight >= 0, so the discrete maximum principle holds).
-inline TriMesh grid(int nx, int ny, double w = 1, double h = 1) {
-  TriMesh m;
-  m.V.resize((nx + 1) * (ny + 1), 3);
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) m.V.row(j * (nx + 1) + i) << w * i / nx, h * j / ny, 0;
-  m.F.resize(2 * nx * ny, 3);
-  int f = 0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
-      m.F.row(f++) << a, b, d;
-      m.F.row(f++) << a, d, c;
-    }
-  return m;
-}
+/// Regular grid on [0,w] x [0,h] in the z=0 plane, right triangles (every cotangent weight >= 0, so
+/// the discrete maximum principle holds): tests/support/grid.hpp.
+using deform_test::grid_mesh;
 
 /// Closed capped tube along z from 0 to `length`, radius r, nr vertices per ring, nz+1 rings, plus
 /// two cap centres (last two vertices). Outward counter-clockwise faces.
@@ -84,7 +71,7 @@ inline TubeSkeleton tube_skeleton(int nr, int nz, bool middle_handle = true) {
 /// A grid with every interior vertex moved pseudo-randomly (fixed seed) so faces are skewed and some
 /// are obtuse: cotangent weights of both signs.
 inline TriMesh jittered_grid(int nx, int ny, double amount) {
-  TriMesh m = grid(nx, ny);
+  TriMesh m = grid_mesh(nx, ny);
   unsigned s = 12345;
   auto rnd = [&]() {
     s = s * 1103515245u + 12345u;

@@ -55,7 +55,7 @@ TEST_CASE("encoding: a rigidly rotated example under the same face rotations is 
 }
 
 TEST_CASE("encoding refuses degenerate example faces, naming the face") {
-  const TriMesh m = test::grid(3, 3);
+  const TriMesh m = test::grid_mesh(3, 3);
   const std::vector<Eigen::Matrix3d> none(m.F.rows(), Eigen::Matrix3d::Identity());
   Eigen::MatrixXd flat = m.V;
   flat.row(m.F(4, 1)) = flat.row(m.F(4, 0));  // collapse an edge of face 4 (and its neighbours)
@@ -134,7 +134,7 @@ TEST_CASE("WPSD: collinear example poses (one joint at several angles) still int
 }
 
 TEST_CASE("dual uniform Laplacian: neighbours across edges, rows sum to zero") {
-  const TriMesh m = test::grid(4, 3);
+  const TriMesh m = test::grid_mesh(4, 3);
   const Eigen::SparseMatrix<double> L = dual_uniform_laplacian(m.F);
   CHECK(L.rows() == m.F.rows());
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(m.F.rows());

@@ -39,7 +39,7 @@ TEST_CASE("two opposite handles on a grid give the linear ramp (harmonic, zero-f
   // Oracle: w_1 = x solves L w = 0 exactly with w = 0 at x=0, 1 at x=1 and natural conditions on
   // the top and bottom edges (cotangent Laplacian linear precision).
   const int nx = 10;
-  const TriMesh m = test::grid(nx, 7);
+  const TriMesh m = test::grid_mesh(nx, 7);
   const InfluenceFields f = influence_fields(m, cotangent_laplacian(m), grid_handles(m, nx), 2);
   REQUIRE((f.W.col(1) - m.V.col(0)).cwiseAbs().maxCoeff() < 1e-12);
   REQUIRE((f.W.col(0) - (1.0 - m.V.col(0).array()).matrix()).cwiseAbs().maxCoeff() < 1e-12);
@@ -48,7 +48,7 @@ TEST_CASE("two opposite handles on a grid give the linear ramp (harmonic, zero-f
 
 TEST_CASE("influence fields match a dense LU solve, obey the maximum principle and sum to one") {
   const int nx = 9, ny = 8;
-  const TriMesh m = test::grid(nx, ny);
+  const TriMesh m = test::grid_mesh(nx, ny);
   Eigen::VectorXi h = grid_handles(m, nx);
   h(4 * (nx + 1) + 4) = 2;  // an interior point handle
   h(4 * (nx + 1) + 5) = 2;
@@ -73,7 +73,7 @@ TEST_CASE("influence fields factored by either backend match a dense LU solve") 
   // The size switch picks CHOLMOD only from 1M free vertices: force each backend on a small grid
   // (with an interior handle, so the free block is not a band) against the dense oracle.
   const int nx = 14, ny = 11;
-  const TriMesh m = test::grid(nx, ny);
+  const TriMesh m = test::grid_mesh(nx, ny);
   Eigen::VectorXi h = grid_handles(m, nx);
   h(5 * (nx + 1) + 6) = 2;
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(m);
@@ -106,7 +106,7 @@ TEST_CASE("truncation keeps the largest weights up to the cut-off; 1.0 disables 
 }
 
 TEST_CASE("a mesh part without a handle vertex is refused, naming the component") {
-  TriMesh a = test::grid(4, 4), b = test::grid(3, 3);
+  TriMesh a = test::grid_mesh(4, 4), b = test::grid_mesh(3, 3);
   TriMesh m;
   m.V.resize(a.V.rows() + b.V.rows(), 3);
   m.V << a.V, (b.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
@@ -129,7 +129,7 @@ TEST_CASE("a mesh part without a handle vertex is refused, naming the component"
 }
 
 TEST_CASE("handle files and selectors are validated with clear messages") {
-  const TriMesh m = test::grid(4, 4);
+  const TriMesh m = test::grid_mesh(4, 4);
   Eigen::MatrixXd vals = Eigen::MatrixXd::Constant(25, 1, -1);
   vals(3) = 1;
   REQUIRE(handles_from_values(vals, 25, 2)(3) == 1);

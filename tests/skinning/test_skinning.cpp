@@ -93,7 +93,7 @@ TEST_CASE("the identity pose returns the rest mesh: Poisson (both pin modes), LB
   REQUIRE(rel_err(dual_quaternion_skinning(r.mesh.V, vw, T), r.mesh.V) < 1e-12);
 }
 
-TEST_CASE("a rigid pose of the whole skeleton moves the mesh rigidly (all methods, both pin modes)") {
+TEST_CASE("a rigid pose of the whole skeleton moves the mesh rigidly: Poisson (both pin modes), LBS, DQS") {
   Rig r = tube_rig();
   // Rotating the root bone and leaving children at identity RELATIVE rotation rotates every bone
   // alike; with the root translation the whole skeleton moves by x -> R x + t (joint 0 at origin).
