@@ -12,15 +12,22 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <atomic>
 #include <sys/wait.h>
 #include <thread>
 #include <vector>
 
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
+
 namespace robust {
 
 namespace fs = std::filesystem;
+using deform_test::ScratchDir;
+using deform_test::skimage_image;
 
 /// splitmix64: the same stream on every platform (std distributions are not portable).
 struct Rng {
@@ -45,28 +52,15 @@ struct Run {
 
 /// Run `deform ARGS` under `timeout 20` (a hang is exit 124; a signal inside timeout is 128 + n).
 inline Run run(const std::string& args) {
-  Run r;
-  r.args = args;
-  const std::string cmd = "timeout -k 5 20 " + std::string(DEFORM_EXE) + " -q " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(p);
-  r.code = WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1;
-  return r;
+  const deform_test::CliResult c = deform_test::run_shell("timeout -k 5 20 " + std::string(DEFORM_EXE) + " -q " + args);
+  return {c.status, c.code, c.out, args};
 }
 
-inline fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("robust-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
+/// The bytes of a file the test made or reads; throws (failing the test) if it cannot be read, so
+/// that a missing input is never corrupted as if it were an empty file.
 inline std::string read_bytes(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + p.string());
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();

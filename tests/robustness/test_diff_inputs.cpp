@@ -10,7 +10,6 @@ bool has_nan_input(const std::string& args) { return args.find("nan") != std::st
 
 namespace {
 
-const std::string kHorse = "/usr/lib/python3/dist-packages/skimage/data/horse.png";
 const std::string kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 
 Case diff_case(const fs::path& a, const fs::path& b, const std::string& opts = "", std::vector<int> codes = {}) {
@@ -21,10 +20,10 @@ Case diff_case(const fs::path& a, const fs::path& b, const std::string& opts = "
 }  // namespace
 
 TEST_CASE("diff of garbage and truncated files exits 4 naming the file") {
-  const fs::path dir = fresh_dir("diff");
+  const ScratchDir dir("robust-diff");
   Rng rng(401);
   write_bytes(dir / "a.obj", kTri);
-  write_bytes(dir / "a.png", read_bytes(kHorse));
+  write_bytes(dir / "a.png", read_bytes(skimage_image("horse.png")));
   std::vector<Case> cases;
   int n = 0;
   for (const char* ext : {".obj", ".ply", ".off", ".exr", ".png"}) {
@@ -44,14 +43,14 @@ TEST_CASE("diff of garbage and truncated files exits 4 naming the file") {
 }
 
 TEST_CASE("diff of mismatched types, counts and folders") {
-  const fs::path dir = fresh_dir("diff-mismatch");
+  const ScratchDir dir("robust-diff-mismatch");
   write_bytes(dir / "a.obj", kTri);
   write_bytes(dir / "quad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
   write_bytes(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
   write_bytes(dir / "inf.obj", "v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n");
   write_bytes(dir / "flat.obj", "v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n");
   write_bytes(dir / "nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
-  write_bytes(dir / "a.png", read_bytes(kHorse));
+  write_bytes(dir / "a.png", read_bytes(skimage_image("horse.png")));
   write_bytes(dir / "a.txt", "hello\n");
   write_bytes(dir / "d1/f.0001.obj", kTri);
   write_bytes(dir / "d2/f.0001.obj", "v 0 0 0\nv 1 0 0\n");

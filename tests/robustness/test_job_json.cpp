@@ -5,37 +5,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/configs.hpp"
+
 using namespace robust;
 using nlohmann::json;
 
 namespace {
 
-const fs::path kConfigs = fs::path(DEFORM_SOURCE_DIR) / "configs";
+const fs::path kConfigs = deform_test::kConfigsDir;
+using deform_test::read_json;
 
-bool is_path_field(const std::string& key) {
-  return key == "rest" || key == "skeleton" || key == "handles" || key == "dmat" || key == "image" ||
-         key == "mesh" || key == "obj" || key == "pose";
-}
-
-/// Input paths made absolute (the mutated job lives in a scratch folder), outputs into that folder.
-void relocate(json& j, const fs::path& from) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (it.value().is_string() && is_path_field(it.key()) && !fs::path(it.value().get<std::string>()).is_absolute())
-        it.value() = (from / it.value().get<std::string>()).lexically_normal().string();
-      else relocate(it.value(), from);
-    }
-  } else if (j.is_array()) {
-    for (auto& e : j) relocate(e, from);
-  }
-}
-
+/// A config in a scratch folder: its inputs absolute (relocated_config: a missing input fails the
+/// test, naming its maker, instead of being refused as a mutation would be), outputs into out/ there.
 json scratch_job(const fs::path& config) {
-  json j = json::parse(read_bytes(config));
-  const json output = j["output"];
-  j.erase("output");
-  j.erase("cache");
-  relocate(j, config.parent_path());
+  const json output = read_json(config)["output"];
+  json j = deform_test::relocated_config(config);
   json o = json::object();
   if (output.contains("mesh")) o["mesh"] = "out/m.####" + fs::path(output["mesh"].get<std::string>()).extension().string();
   if (output.contains("image")) o["image"] = "out/i.####.exr";
@@ -132,13 +116,10 @@ bool heavy(const std::string& name) {
 }  // namespace
 
 TEST_CASE("mutations of every job in configs/ are refused with the field named, or run") {
-  std::vector<fs::path> configs;
-  for (const auto& e : fs::directory_iterator(kConfigs))
-    if (e.path().extension() == ".json" && e.path().filename() != "schema.json") configs.push_back(e.path());
-  std::sort(configs.begin(), configs.end());
+  const std::vector<fs::path> configs = deform_test::config_jobs();
   REQUIRE(configs.size() >= 10);
   Rng rng(301);
-  const fs::path base = fresh_dir("configs");
+  const ScratchDir base("robust-configs");
   std::vector<Case> cases;
   for (const auto& config : configs) {
     const std::string name = config.stem().string();
@@ -163,7 +144,7 @@ TEST_CASE("mutations of every job in configs/ are refused with the field named, 
 
 TEST_CASE("job files truncated at many offsets, flipped bytes, CRLF") {
   Rng rng(302);
-  const fs::path base = fresh_dir("job-bytes");
+  const ScratchDir base("robust-job-bytes");
   std::vector<Case> cases;
   auto add = [&](const std::string& what, const std::string& bytes, std::vector<int> codes) {
     const fs::path dir = base / std::to_string(cases.size());

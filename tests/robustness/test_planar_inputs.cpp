@@ -4,29 +4,38 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/planar_method.hpp"
+
 using namespace robust;
 using nlohmann::json;
 
 namespace {
 
-const std::string kHorse = "/usr/lib/python3/dist-packages/skimage/data/horse.png";
 const std::vector<std::string> kInputs = {"job.json", "img.png", "img.exr", "cage.obj", "mesh.obj", "horse.png"};
 
 json square() { return json::array({{60, 60}, {200, 60}, {200, 200}, {60, 200}}); }
 
 /// The horse at a coarse density and a small frame: one run takes a few tens of milliseconds.
 json horse_job(const std::string& method = "cauchy-green") {
-  json j = {{"kind", "planar"},        {"image", kHorse},   {"method", method},
+  json j = {{"kind", "planar"},
+            {"image", skimage_image("horse.png")},
+            {"method", method},
             {"cage", {{"points", square()}}},
-            {"density", 24},           {"supersamples", 1},
+            {"density", 24},
+            {"supersamples", 1},
             {"output", {{"image", "out/h.####.exr"}, {"mesh", "out/h.####.obj"}, {"size", {80, 64}}}}};
   if (method == "p2p" || method == "mls") {
     j["controls"] = {{100, 100}, {150, 150}};
     j["keys"] = {{{"frame", 1}, {"controls", {{100, 100}, {150, 150}}}},
                  {{"frame", 2}, {"controls", {{110, 100}, {150, 170}}}}};
+  } else if (method == "riemann") {  // a map onto a disk: no keys to move
+    j["centre"] = {130, 130};
+    j["refine"] = {{"mode", "uniform"}, {"pieces", 32}};
+    j["keys"] = {{{"frame", 1}}};
   } else {
     j["keys"] = {{{"frame", 1}, {"cage", square()}},
                  {{"frame", 2}, {"cage", {{60, 60}, {220, 50}, {200, 200}, {60, 210}}}}};
+    if (method == "conformal" || method == "harmonic") j["refine"] = {{"mode", "uniform"}, {"pieces", 32}};
   }
   return j;
 }
@@ -76,21 +85,25 @@ void corrupt_image(const fs::path& base, std::vector<Case>& cases, const std::st
 }  // namespace
 
 TEST_CASE("the small horse job runs clean for every planar method") {
-  const fs::path base = fresh_dir("horse");
+  const ScratchDir base("robust-horse");
   std::vector<Case> cases;
-  for (const char* m : {"cauchy-green", "szego", "p2p", "mls"}) add(base, cases, m, horse_job(m), {}, {0});
+  for (const std::string& m : deform::planar_method_names()) add(base, cases, m, horse_job(m), {}, {0});
+  REQUIRE(cases.size() >= 4);
   run_cases(cases);
-  for (std::size_t i = 0; i < cases.size(); ++i) CHECK(fs::exists(cases[i].outdir / "h.0002.obj"));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    INFO(cases[i].what);
+    CHECK(fs::exists(cases[i].outdir / "h.0001.obj"));
+  }
 }
 
 TEST_CASE("truncated and flipped PNG and EXR images, images that are not images") {
-  const fs::path base = fresh_dir("images");
+  const ScratchDir base("robust-images");
   // An EXR source: the warped frame of the small job itself.
   expect(run_job(base, horse_job()), {0});
   const std::string exr = read_bytes(base / "out/h.0001.exr");
   REQUIRE(exr.size() > 100);
   std::vector<Case> cases;
-  corrupt_image(base, cases, "img.png", read_bytes(kHorse), 101, 3, 2);
+  corrupt_image(base, cases, "img.png", read_bytes(skimage_image("horse.png")), 101, 3, 2);
   corrupt_image(base, cases, "img.exr", exr, 102, 3, 2);
   json j = horse_job();
   j["image"] = "folder.png";
@@ -102,7 +115,7 @@ TEST_CASE("truncated and flipped PNG and EXR images, images that are not images"
 }
 
 TEST_CASE("cage OBJ and 2D mesh files with bad numbers, truncated, CRLF") {
-  const fs::path base = fresh_dir("cage-files");
+  const ScratchDir base("robust-cage-files");
   const std::string cage = "v 60 60 0\nv 200 60 0\nv 200 200 0\nv 60 200 0\nl 1 2 3 4 1\n";
   const std::string mesh = "v 100 100 0\nv 150 100 0\nv 100 150 0\nv 150 150 0\nf 1 2 3\nf 2 4 3\n";
   Rng rng(201);
@@ -137,7 +150,7 @@ TEST_CASE("cage OBJ and 2D mesh files with bad numbers, truncated, CRLF") {
 }
 
 TEST_CASE("degenerate cages, targets and controls") {
-  const fs::path base = fresh_dir("degenerate-cage");
+  const ScratchDir base("robust-degenerate-cage");
   std::vector<Case> cases;
   auto with_cage = [](json pts, const std::string& method = "cauchy-green") {
     json j = horse_job(method);
@@ -230,7 +243,7 @@ TEST_CASE("degenerate cages, targets and controls") {
 }
 
 TEST_CASE("export coords with out-of-range function indices, export of a planar job's weights") {
-  const fs::path dir = fresh_dir("export");
+  const ScratchDir dir("robust-export");
   write_bytes(dir / "job.json", horse_job().dump());
   const std::string job = (dir / "job.json").string();
   std::vector<Case> cases;

@@ -73,7 +73,7 @@ void corrupt_each_way(const fs::path& base, std::vector<Case>& cases, const std:
 }  // namespace
 
 TEST_CASE("the tube rig runs clean (the baseline every corruption starts from)") {
-  const fs::path dir = fresh_dir("tube");
+  const ScratchDir dir("robust-tube");
   write_rig(dir, "rest.obj");
   const Run r = run_rig(dir);
   CHECK(r.code == 0);
@@ -81,7 +81,7 @@ TEST_CASE("the tube rig runs clean (the baseline every corruption starts from)")
 }
 
 TEST_CASE("corrupted meshes: OBJ, OFF, ASCII and binary PLY") {
-  const fs::path base = fresh_dir("meshes");
+  const ScratchDir base("robust-meshes");
   std::vector<Case> cases;
   corrupt_each_way(base, cases, "rest.obj", "rest.obj", 11, "f ", 2);
   corrupt_each_way(base, cases, "rest.obj", "rest.obj", 12, "v ", 2);
@@ -102,7 +102,7 @@ TEST_CASE("corrupted meshes: OBJ, OFF, ASCII and binary PLY") {
 }
 
 TEST_CASE("corrupted TGF skeletons and DMAT handles and poses") {
-  const fs::path base = fresh_dir("rig-files");
+  const ScratchDir base("robust-rig-files");
   std::vector<Case> cases;
   corrupt_each_way(base, cases, "rest.obj", "skeleton.tgf", 51, "");
   corrupt_each_way(base, cases, "rest.obj", "handles.dmat", 52, "");
@@ -113,7 +113,7 @@ TEST_CASE("corrupted TGF skeletons and DMAT handles and poses") {
 }
 
 TEST_CASE("degenerate rigs and meshes are refused or run, never crash or write NaN") {
-  const fs::path base = fresh_dir("degenerate-rig");
+  const ScratchDir base("robust-degenerate-rig");
   const Tube t;
   std::vector<Case> cases;
   // One case: the rig with some files replaced ({name, bytes}), and the exit codes it may give.
