@@ -3,11 +3,17 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_run.hpp"
 #include "core/atomic_file.hpp"
 #include "mesh/dmat_io.hpp"
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
+#include "support/test_data.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::has;
+using deform_test::run_deform;
+using deform_test::ScratchDir;
 using nlohmann::json;
 using deform::read_file_bytes;
 using deform::write_text_atomic;
@@ -15,12 +21,6 @@ using deform::write_text_atomic;
 namespace {
 const std::string kData = DEFORM_DATA "/skinning";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("cli-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 std::string write_job(const fs::path& dir, const json& j, const std::string& name = "job.json") {
   const std::string path = (dir / name).string();
   write_text_atomic(path, j.dump(2));
@@ -50,7 +50,7 @@ TEST_CASE("deform --version, --help and bad usage") {
 }
 
 TEST_CASE("a bad job is refused with the file, the JSON path and exit 2, writing nothing") {
-  const fs::path dir = fresh_dir("bad-job");
+  const ScratchDir dir("cli-bad-job");
   SECTION("missing job file") {
     const CliResult r = run_deform("validate " + (dir / "none.json").string());
     CHECK(r.code == 2);
@@ -121,8 +121,8 @@ TEST_CASE("a bad job is refused with the file, the JSON path and exit 2, writing
 }
 
 TEST_CASE("bad planar input: self-intersecting cage, control outside, cage outside the image, empty image") {
-  const fs::path dir = fresh_dir("bad-planar");
-  const std::string img = "/usr/lib/python3/dist-packages/skimage/data/horse.png";
+  const ScratchDir dir("cli-bad-planar");
+  const std::string img = deform_test::skimage_image("horse.png");
   json j = {{"kind", "planar"}, {"image", img}, {"cage", {{"points", {{10, 10}, {300, 10}, {300, 300}, {10, 300}}}}},
             {"keys", {{{"frame", 1}, {"cage", {{10, 10}, {300, 10}, {300, 300}, {10, 300}}}}}},
             {"output", {{"image", "out/h.####.exr"}}}};
@@ -186,7 +186,7 @@ TEST_CASE("bad planar input: self-intersecting cage, control outside, cage outsi
 }
 
 TEST_CASE("run --dry-run lists frames and outputs and writes nothing; progress lines for farms") {
-  const fs::path dir = fresh_dir("dry-run");
+  const ScratchDir dir("cli-dry-run");
   const std::string job = write_job(dir, hand_job());
   const CliResult d = run_deform("run " + job + " --frames 21-25x2,3 --dry-run");
   CHECK(d.code == 0);
@@ -212,7 +212,7 @@ TEST_CASE("run --dry-run lists frames and outputs and writes nothing; progress l
 }
 
 TEST_CASE("stage commands share the cache; export writes weights as DMAT") {
-  const fs::path dir = fresh_dir("stages");
+  const ScratchDir dir("cli-stages");
   const std::string job = write_job(dir, hand_job());
   CHECK(run_deform("precompute " + job).code == 0);
   const CliResult s = run_deform("-v solve " + job + " --frames 2");
@@ -227,7 +227,7 @@ TEST_CASE("stage commands share the cache; export writes weights as DMAT") {
 }
 
 TEST_CASE("non-unit quaternions are normalised with a warning; export coords writes an EXR per function") {
-  const fs::path dir = fresh_dir("normalise");
+  const ScratchDir dir("cli-normalise");
   Eigen::MatrixXd q = deform::read_dmat(kData + "/hand/pose_target.dmat");
   q.row(3) *= 2.5;
   deform::write_dmat((dir / "scaled.dmat").string(), q);
@@ -244,7 +244,7 @@ TEST_CASE("non-unit quaternions are normalised with a warning; export coords wri
 }
 
 TEST_CASE("deform diff: exit 0 for equal outputs, 2 over the threshold, 4 for unreadable input") {
-  const fs::path dir = fresh_dir("diff");
+  const ScratchDir dir("cli-diff");
   write_text_atomic((dir / "a.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   write_text_atomic((dir / "b.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0.25\nf 1 2 3\n");
   CHECK(run_deform("diff " + (dir / "a.obj").string() + " " + (dir / "a.obj").string()).code == 0);

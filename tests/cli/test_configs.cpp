@@ -1,63 +1,131 @@
+// The jobs of configs/: each validates (C++ validator and configs/schema.json) and runs, and the figures
+// of the thesis they reproduce hold. Every run is a copy of the config in a scratch folder (inputs
+// resolved from configs/, outputs and cache in the scratch), never into the source tree's out/.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
-
-#include "cli/cli_run.hpp"
+#include "support/configs.hpp"
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::config_jobs;
+using deform_test::kConfigsDir;
+using deform_test::read_json;
+using deform_test::relocated_config;
+using deform_test::run_deform;
+using deform_test::ScratchDir;
+using deform_test::write_config_copy;
 
 namespace {
-// A copy of a config job with its image path made absolute and its outputs (meshes, report) moved
-// into `dir` under `stem`, run through deform; returns the report.
-nlohmann::json run_config_copy(const fs::path& configs, nlohmann::json j, const fs::path& dir, const std::string& stem) {
-  if (j.contains("image")) j["image"] = (configs / j["image"].get<std::string>()).lexically_normal().string();
-  j["output"] = {{"mesh", (dir / (stem + ".####.obj")).string()}, {"report", (dir / (stem + ".json")).string()}};
-  const std::string path = (dir / (stem + "-job.json")).string();
-  deform::write_text_atomic(path, j.dump());
-  REQUIRE(run_deform("-q run " + path).code == 0);
-  return nlohmann::json::parse(deform::read_file_bytes((dir / (stem + ".json")).string()));
+// A copy of a config job (`job`, from relocated_config, perhaps changed) run through deform from
+// `dir`, its outputs (meshes and report only: no images) under `stem`; returns the report.
+nlohmann::json run_config_copy(const nlohmann::json& job, const nlohmann::json& output, const fs::path& dir,
+                               const std::string& stem) {
+  const std::string path = write_config_copy(job, output, dir, stem, false);
+  const CliResult r = run_deform("-q --cache " + (dir / "cache").string() + " run " + path);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  return read_json(dir / (stem + ".json"));
+}
+
+// The frames of a job file and the outputs of each, as `deform run --dry-run` resolves them.
+std::map<int, std::vector<std::string>> dry_run_frames(const std::string& job) {
+  const CliResult r = run_deform("-q run --dry-run " + job);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  std::map<int, std::vector<std::string>> frames;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("frame ", 0) != 0) continue;
+    std::istringstream ls(line.substr(6));
+    int f;
+    char colon;
+    ls >> f >> colon;
+    std::vector<std::string>& outputs = frames[f];
+    for (std::string o; ls >> o;) outputs.push_back(o);
+  }
+  return frames;
+}
+
+constexpr std::size_t kMaxFrames = 10;
+
+// The frames of a config the suite runs: every frame of a job of at most kMaxFrames; of a longer one
+// (the human jobs have 394) its first and last frames, its key frames, and frames evenly spaced
+// between, kMaxFrames in all (more only if it has more keys).
+std::vector<int> frames_to_run(const std::vector<int>& frames, const nlohmann::json& job) {
+  if (frames.size() <= kMaxFrames) return frames;
+  std::set<int> pick = {frames.front(), frames.back()};
+  if (job.contains("keys"))
+    for (const auto& k : job["keys"]) pick.insert(k["frame"].get<int>());
+  const std::size_t n = frames.size();
+  for (std::size_t i = 0; i < kMaxFrames && pick.size() < kMaxFrames; ++i) pick.insert(frames[i * (n - 1) / (kMaxFrames - 1)]);
+  return {pick.begin(), pick.end()};
+}
+
+std::string frame_list(const std::vector<int>& frames) {
+  std::string s;
+  for (int f : frames) s += (s.empty() ? "" : ",") + std::to_string(f);
+  return s;
 }
 }  // namespace
 
-// Every job in configs/ must validate (C++ validator and configs/schema.json) and run.
-TEST_CASE("every job in configs/ validates against the schema and the C++ validator, and runs") {
-  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
-  std::vector<fs::path> jobs;
-  for (const auto& e : fs::directory_iterator(configs))
-    if (e.path().extension() == ".json" && e.path().filename() != "schema.json") jobs.push_back(e.path());
-  std::sort(jobs.begin(), jobs.end());
+// Every job in configs/ validates as it is (C++ validator and configs/schema.json), and a copy of it
+// runs: all its frames, or a bounded subset of a long job (frames_to_run), each output of each frame
+// written and the report listing exactly those frames.
+TEST_CASE("every job in configs/ validates against the schema and the C++ validator, and runs its first, key and last frames") {
+  const std::vector<fs::path> jobs = config_jobs();
   REQUIRE(jobs.size() >= 8);
   // Jobs on Debian's data packages read the meshes data-gen/ extracts into out/data/.
   REQUIRE(std::system(("bash " + (fs::path(DEFORM_SOURCE_DIR) / "data-gen/debian_data.sh").string()).c_str()) == 0);
   // The schema check uses Debian's python3-jsonschema (installed by scripts/install_deps.sh).
   const std::string py = "/usr/bin/python3 -c \"import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
                          "[jsonschema.validate(json.load(open(f)), s) for f in sys.argv[2:]]\" " +
-                         (configs / "schema.json").string();
+                         (kConfigsDir / "schema.json").string();
   std::string all;
   for (const auto& j : jobs) all += " " + j.string();
   CHECK(std::system((py + all).c_str()) == 0);
-  const fs::path cache = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "configs-cache";
-  for (const auto& j : jobs) {
-    INFO(j.string());
-    const CliResult v = run_deform("validate " + j.string());
+  const ScratchDir dir("configs");
+  for (const auto& config : jobs) {
+    INFO(config.string());
+    const CliResult v = run_deform("validate " + config.string());
+    INFO(v.out);
     CHECK(v.code == 0);
-    const CliResult r = run_deform("-q --cache " + cache.string() + " run " + j.string());
+    const std::string stem = config.stem().string();
+    const nlohmann::json original = read_json(config);
+    const std::string job = write_config_copy(relocated_config(config), original["output"], dir / stem, stem);
+    const auto outputs = dry_run_frames(job);
+    std::vector<int> frames;
+    for (const auto& [f, files] : outputs) frames.push_back(f);
+    REQUIRE(!frames.empty());
+    const std::vector<int> run = frames_to_run(frames, original);
+    INFO("frames " << frame_list(run) << " of " << frames.size());
+    const CliResult r = run_deform("-q --cache " + (dir / "cache").string() + " run --frames " + frame_list(run) + " " + job);
     INFO(r.out);
     CHECK(r.code == 0);
+    for (int f : run)
+      for (const auto& file : outputs.at(f)) CHECK(fs::is_regular_file(file));
+    if (!original["output"].contains("report")) continue;
+    std::vector<int> reported;
+    const nlohmann::json report = read_json(dir / stem / (stem + ".json"));
+    for (const auto& f : report["frames"]) reported.push_back(f["frame"].get<int>());
+    std::sort(reported.begin(), reported.end());
+    CHECK(reported == run);
   }
 }
 
 TEST_CASE("the schema refuses what the C++ validator refuses: an unknown field, a bad method") {
-  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
-  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "schema";
-  fs::create_directories(dir);
+  const fs::path configs = kConfigsDir;
   const std::string py = "/usr/bin/python3 -c \"import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
                          "j=json.load(open(sys.argv[2])); j.update(json.loads(sys.argv[3])); "
                          "jsonschema.validate(j, s)\" " + (configs / "schema.json").string() + " " +
@@ -74,20 +142,17 @@ TEST_CASE("the schema refuses what the C++ validator refuses: an unknown field, 
 // distance is not what Szegő minimizes and may be worse: on bar-triangle-cauchy-green (Figure 4.9)
 // Szegő's mean is 2% above Cauchy-Green's in every frame while its RMS is 4% below; both are printed.
 TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Cauchy-Green's") {
-  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
-  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "fit";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const ScratchDir dir("configs-fit");
   int compared = 0;
-  for (const auto& e : fs::directory_iterator(configs)) {
-    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
-    nlohmann::json job = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
-    if (job["kind"] != "planar" || (job["method"] != "cauchy-green" && job["method"] != "szego")) continue;
+  for (const fs::path& config : config_jobs()) {
+    const nlohmann::json original = read_json(config);
+    if (original["kind"] != "planar" || (original["method"] != "cauchy-green" && original["method"] != "szego")) continue;
+    const nlohmann::json job = relocated_config(config);
     std::map<std::string, std::vector<double>> fit, mean;
     for (const char* method : {"cauchy-green", "szego"}) {
       nlohmann::json j = job;
       j["method"] = method;
-      const auto report = run_config_copy(configs, j, dir, e.path().stem().string() + "-" + method);
+      const auto report = run_config_copy(j, original["output"], dir, config.stem().string() + "-" + method);
       for (const auto& f : report["frames"]) {
         fit[method].push_back(f["quality"]["fit_rms"].get<double>());
         mean[method].push_back(f["quality"]["fit_mean"].get<double>());
@@ -95,11 +160,11 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
     }
     REQUIRE(fit["szego"].size() == fit["cauchy-green"].size());
     for (size_t i = 0; i < fit["szego"].size(); ++i) {
-      INFO(e.path().filename().string() << " frame " << i + 1 << ": RMS fit cauchy-green " << fit["cauchy-green"][i]
+      INFO(config.filename().string() << " frame " << i + 1 << ": RMS fit cauchy-green " << fit["cauchy-green"][i]
                                         << " px, szego " << fit["szego"][i] << " px");
       CHECK(fit["szego"][i] <= fit["cauchy-green"][i] + 1e-9);
     }
-    WARN(e.path().filename().string() << ": last frame fit RMS cauchy-green " << fit["cauchy-green"].back()
+    WARN(config.filename().string() << ": last frame fit RMS cauchy-green " << fit["cauchy-green"].back()
                                       << " px, szego " << fit["szego"].back() << " px; mean cauchy-green "
                                       << mean["cauchy-green"].back() << " px, szego " << mean["szego"].back() << " px");
     ++compared;
@@ -112,17 +177,13 @@ TEST_CASE("on every cage config, Szegő's boundary fit is at least as good as Ca
 // there, the map from its log derivative none (conformal/riemann_map.hpp). Every riemann config,
 // every frame.
 TEST_CASE("every riemann config maps its triangulation without a fold") {
-  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
-  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "riemann-folds";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const ScratchDir dir("configs-riemann-folds");
   int checked = 0;
-  for (const auto& e : fs::directory_iterator(configs)) {
-    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
-    nlohmann::json j = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
-    if (j["kind"] != "planar" || j["method"] != "riemann") continue;
-    const std::string stem = e.path().stem().string();
-    const auto report = run_config_copy(configs, j, dir, stem);
+  for (const fs::path& config : config_jobs()) {
+    const nlohmann::json original = read_json(config);
+    if (original["kind"] != "planar" || original["method"] != "riemann") continue;
+    const std::string stem = config.stem().string();
+    const auto report = run_config_copy(relocated_config(config), original["output"], dir, stem);
     for (const auto& f : report["frames"]) {
       INFO(stem << " frame " << f["frame"] << ": " << f["quality"].dump());
       CHECK(f["quality"]["folds"].get<int>() == 0);
@@ -152,18 +213,11 @@ std::vector<std::array<double, 2>> obj_xy(const std::string& path) {
 // Thesis Figure 3.12: two hooves 35 px apart in the plane but far apart inside the shape. When one
 // steps forward, MLS (Euclidean weights) drags the other leg along; P2P (Cauchy-type) does not.
 TEST_CASE("giraffe: P2P keeps the inner leg in place where MLS drags it along (Figure 3.12)") {
-  const fs::path configs = fs::path(DEFORM_SOURCE_DIR) / "configs";
-  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "giraffe";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const ScratchDir dir("configs-giraffe");
   std::map<std::string, double> inner_motion;
   for (const char* method : {"p2p", "mls"}) {
-    nlohmann::json j = nlohmann::json::parse(
-        deform::read_file_bytes((configs / (std::string("giraffe-") + method + ".json")).string()));
-    j["output"] = {{"mesh", (dir / (std::string(method) + ".####.obj")).string()}};
-    const std::string path = (dir / (std::string(method) + ".json")).string();
-    deform::write_text_atomic(path, j.dump());
-    REQUIRE(run_deform("-q run " + path).code == 0);
+    const fs::path config = kConfigsDir / (std::string("giraffe-") + method + ".json");
+    run_config_copy(relocated_config(config), read_json(config)["output"], dir, method);
     const auto a = obj_xy((dir / (std::string(method) + ".0001.obj")).string());
     const auto b = obj_xy((dir / (std::string(method) + ".0010.obj")).string());
     REQUIRE(a.size() == b.size());
@@ -184,24 +238,15 @@ TEST_CASE("giraffe: P2P keeps the inner leg in place where MLS drags it along (F
 
 // A user's clone holds only the repository: every input a config reads is a committed file under data/,
 // a file of an installed Debian package (/usr/...), or a generated file under out/ whose config names the
-// command that makes it (inputs_from); nothing points outside the checkout.
+// command that makes it (inputs_from); nothing points outside the checkout, and every input exists.
 TEST_CASE("every config reads only the repository, Debian packages, or generated inputs it names the maker of") {
   const fs::path src = fs::weakly_canonical(fs::path(DEFORM_SOURCE_DIR));
   const fs::path configs = src / "configs";
   int inputs = 0;
-  for (const auto& e : fs::directory_iterator(configs)) {
-    if (e.path().extension() != ".json" || e.path().filename() == "schema.json") continue;
-    INFO(e.path().string());
-    const nlohmann::json j = nlohmann::json::parse(deform::read_file_bytes(e.path().string()));
-    std::vector<std::string> files;
-    for (const char* k : {"rest", "skeleton", "handles", "image", "mesh"})
-      if (j.contains(k) && j[k].is_string()) files.push_back(j[k]);
-    if (j.contains("poses") && j["poses"].contains("dmat")) files.push_back(j["poses"]["dmat"]);
-    if (j.contains("examples"))
-      for (const auto& x : j["examples"])
-        for (const char* k : {"mesh", "pose"})
-          if (x.contains(k) && x[k].is_string()) files.push_back(x[k]);
-    for (const auto& f : files) {
+  for (const fs::path& config : config_jobs()) {
+    INFO(config.string());
+    const nlohmann::json j = read_json(config);
+    for (const auto& f : deform_test::job_inputs(j)) {
       const fs::path p = fs::weakly_canonical(fs::path(f).is_absolute() ? fs::path(f) : configs / f);
       INFO(p.string());
       const std::string s = p.string();
@@ -212,6 +257,7 @@ TEST_CASE("every config reads only the repository, Debian packages, or generated
       if (generated) CHECK(j.contains("inputs_from"));
       ++inputs;
     }
+    CHECK_NOTHROW(relocated_config(config));  // every input is there, or the message names its maker
   }
   CHECK(inputs > 20);
 }

@@ -9,20 +9,19 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/cli_run.hpp"
 #include "core/atomic_file.hpp"
+#include "support/configs.hpp"
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::has;
+using deform_test::run_deform;
+using deform_test::ScratchDir;
 using nlohmann::json;
 
 namespace {
-
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "conformal-jobs" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string write(const fs::path& dir, const json& j) {
   const std::string path = (dir / "job.json").string();
@@ -30,24 +29,23 @@ std::string write(const fs::path& dir, const json& j) {
   return path;
 }
 
-json config(const std::string& name) {
-  return json::parse(deform::read_file_bytes((fs::path(DEFORM_SOURCE_DIR) / "configs" / (name + ".json")).string()));
-}
+fs::path config_file(const std::string& name) { return deform_test::kConfigsDir / (name + ".json"); }
 
-// The config `name` run into `dir` (mesh and report only); its report.
+// The config `name`, movable into a test's folder (its inputs absolute, no outputs).
+json config(const std::string& name) { return deform_test::relocated_config(config_file(name)); }
+
+// The config `name` run into `dir` (meshes f.####.obj and report f.json); its report.
 json run_config(const std::string& name, const fs::path& dir, const std::string& method = "") {
   json j = config(name);
   if (!method.empty()) {  // the same job by another method (its own fields dropped)
     j["method"] = method;
     j.erase("refine");
   }
-  if (j.contains("image"))
-    j["image"] = (fs::path(DEFORM_SOURCE_DIR) / "configs" / j["image"].get<std::string>()).lexically_normal().string();
-  j["output"] = {{"mesh", (dir / "f.####.obj").string()}, {"report", (dir / "report.json").string()}};
-  const CliResult r = run_deform("-q run " + write(dir, j));
+  const std::string job = deform_test::write_config_copy(j, deform_test::read_json(config_file(name))["output"], dir, "f", false);
+  const CliResult r = run_deform("-q run " + job);
   INFO(r.out);
   REQUIRE(r.code == 0);
-  return json::parse(deform::read_file_bytes((dir / "report.json").string()));
+  return deform_test::read_json(dir / "f.json");
 }
 
 std::vector<std::complex<double>> obj_points(const std::string& path) {
@@ -83,7 +81,7 @@ json square_handles_job(const fs::path& dir) {
 // whole boundary), 90 degrees further each frame; were theta reduced modulo 2 pi, every frame would
 // be the identity. The rotation itself is the oracle.
 TEST_CASE("conformal: a key turning the handles by 3 full turns produces every intermediate rotation") {
-  const fs::path dir = fresh("three-turns");
+  const ScratchDir dir("conformal-jobs-three-turns");
   const CliResult r = run_deform("-q run " + write(dir, square_handles_job(dir)));
   INFO(r.out);
   REQUIRE(r.code == 0);
@@ -112,7 +110,7 @@ TEST_CASE("conformal: a key turning the handles by 3 full turns produces every i
 // Thesis 4.7.1: a corner turned and another opened; the mapped boundary follows the prescribed
 // directions on every edge (the report's per-edge deviation), and f' never vanishes.
 TEST_CASE("conformal: rotational handles on the square config meet the prescribed edge directions") {
-  const json report = run_config("square-handles-conformal", fresh("square-handles"));
+  const json report = run_config("square-handles-conformal", ScratchDir("conformal-jobs-square-handles"));
   for (const json& fr : report["frames"]) {
     INFO("frame " << fr["frame"]);
     CHECK(fr["quality"]["edge_direction_error_deg_max"].get<double>() < 0.5);
@@ -124,9 +122,9 @@ TEST_CASE("conformal: rotational handles on the square config meet the prescribe
 // Figure 4.9: the sinusoidal bar onto a triangle, with harmonic and Cauchy-Green beside it. The
 // conformal map's figures are printed beside the others'; min |f'| > 0 in every frame is required.
 TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by side") {
-  const json conformal = run_config("bar-triangle-conformal", fresh("bar-conformal"));
-  const json harmonic = run_config("bar-triangle-harmonic", fresh("bar-harmonic"));
-  const json cauchy = run_config("bar-triangle-cauchy-green", fresh("bar-cauchy-green"));
+  const json conformal = run_config("bar-triangle-conformal", ScratchDir("conformal-jobs-bar-conformal"));
+  const json harmonic = run_config("bar-triangle-harmonic", ScratchDir("conformal-jobs-bar-harmonic"));
+  const json cauchy = run_config("bar-triangle-cauchy-green", ScratchDir("conformal-jobs-bar-cauchy-green"));
   for (const json& fr : conformal["frames"]) {
     INFO("frame " << fr["frame"]);
     CHECK(fr["quality"]["min_abs_derivative"].get<double>() > 0);
@@ -152,7 +150,7 @@ TEST_CASE("bar to triangle: conformal, harmonic and Cauchy-Green figures side by
 }
 
 TEST_CASE("automatic refinement: an unmet tolerance is warned with /tolerance and /refine, from a cached entry too") {
-  const fs::path dir = fresh("auto-tolerance");
+  const ScratchDir dir("conformal-jobs-auto-tolerance");
   json j = square_handles_job(dir);
   j["refine"] = {{"mode", "automatic"}, {"max_functions", 64}};
   j["tolerance"] = 0.5;  // met by the first candidate
@@ -176,7 +174,7 @@ TEST_CASE("automatic refinement: an unmet tolerance is warned with /tolerance an
 }
 
 TEST_CASE("riemann: the horse silhouette lands on the disk of its area around the centre") {
-  const fs::path dir = fresh("riemann");
+  const ScratchDir dir("conformal-jobs-riemann");
   const json report = run_config("horse-riemann", dir);
   const double radius = report["precompute"]["disk"]["radius"];
   const std::complex<double> centre(report["precompute"]["disk"]["centre"][0].get<double>(),
@@ -190,7 +188,7 @@ TEST_CASE("riemann: the horse silhouette lands on the disk of its area around th
 }
 
 TEST_CASE("bad conformal and riemann input is refused with the JSON path and exit 2") {
-  const fs::path dir = fresh("bad");
+  const ScratchDir dir("conformal-jobs-bad");
   const auto refused = [&](const json& j, const std::string& message) {
     const CliResult r = run_deform("validate " + write(dir, j));
     INFO(r.out);
@@ -233,7 +231,6 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
   }
   SECTION("a Riemann centre outside the cage") {
     json j = config("horse-riemann");
-    j["image"] = (fs::path(DEFORM_SOURCE_DIR) / "configs" / j["image"].get<std::string>()).lexically_normal().string();
     j["centre"] = {5, 5};
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
     refused(j, "/centre: (5, 5) is not inside the cage");

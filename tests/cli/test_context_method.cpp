@@ -9,22 +9,21 @@
 #include <algorithm>
 #include <set>
 
-#include "cli/cli_run.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/write_mesh.hpp"
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::has;
+using deform_test::run_deform;
+using deform_test::ScratchDir;
 
 namespace {
 const std::string kHuman = DEFORM_DATA "/skinning/context-aware";
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("context-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 nlohmann::json human_context_job(const fs::path& dir, const std::string& poses, int examples = 4) {
   nlohmann::json j;
@@ -72,7 +71,7 @@ double rms_over_diagonal(const Eigen::MatrixXd& X, const Eigen::MatrixXd& E) {
 }  // namespace
 
 TEST_CASE("context with all examples and 100% anchors reproduces each example at its pose (deform run)") {
-  const fs::path dir = fresh("repro");
+  const ScratchDir dir("context-repro");
   const std::string poses = stacked_example_poses(dir);
   nlohmann::json j = human_context_job(dir, poses);
   j["anchors"]["fraction"] = 1.0;
@@ -105,7 +104,7 @@ TEST_CASE("2% anchors stay close to the 100% result at animation poses far from 
   // area-weighted least squares 1.16e-3 and 1.18e-3, refining them in vertex space through the
   // stitch 0.93e-3 and 0.86e-3: within the 1e-3 of the issue (docs/PERFORMANCE.md). Poisson without
   // examples is the second oracle: the examples must matter far more than the compression.
-  const fs::path dir = fresh("compact");
+  const ScratchDir dir("context-compact");
   nlohmann::json j = human_context_job(dir, kHuman + "/pose.dmat");
   j["anchors"]["fraction"] = 1.0;
   REQUIRE(run_deform("-q run --frames 41,361 " + write_job(dir, j, "full.json")).code == 0);
@@ -129,7 +128,7 @@ TEST_CASE("2% anchors stay close to the 100% result at animation poses far from 
 }
 
 TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the chosen faces with errors") {
-  const fs::path dir = fresh("anchors");
+  const ScratchDir dir("context-anchors");
   nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
   j["anchors"]["fraction"] = 0.02;
   const std::string job = write_job(dir, j);
@@ -161,7 +160,7 @@ TEST_CASE("deform anchors runs the stage once (cached); export anchors lists the
 }
 
 TEST_CASE("anchors.tolerance: stops before the budget within the tolerance; an unreachable one stops at the budget, warned") {
-  const fs::path dir = fresh("tolerance");
+  const ScratchDir dir("context-tolerance");
   nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat");
   // The human's example fields are rough (single faces of the folds turn by over a radian), so the
   // relative field error at 2% is about 0.7 (docs/PERFORMANCE.md); 0.9 is met with fewer anchors.
@@ -197,7 +196,7 @@ TEST_CASE("anchors.tolerance: stops before the budget within the tolerance; an u
 }
 
 TEST_CASE("bad examples are refused alike by validate and anchors: exit 2, naming the file and the JSON path") {
-  const fs::path dir = fresh("bad");
+  const ScratchDir dir("context-bad");
   const deform::TriMesh rest = deform::read_mesh(kHuman + "/rest.obj");
   auto run_with = [&](const nlohmann::json& example, const std::string& name, const std::string& command) {
     nlohmann::json j = human_context_job(dir, kHuman + "/eg1.dmat", 0);
@@ -274,7 +273,7 @@ TEST_CASE("bad examples are refused alike by validate and anchors: exit 2, namin
 }
 
 TEST_CASE("bending arm (data-gen): beyond the examples context follows the ground truth, poisson does not") {
-  const fs::path dir = fresh("arm");
+  const ScratchDir dir("context-arm");
   REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string()).c_str()) == 0);
   const std::string W = (dir / "data").string() + "/";
   auto job = [&](const std::string& method) {

@@ -5,23 +5,22 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_run.hpp"
 #include "core/atomic_file.hpp"
+#include "support/run_deform.hpp"
+#include "support/scratch.hpp"
 
 #include <sys/prctl.h>
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::has;
+using deform_test::run_deform;
+using deform_test::ScratchDir;
 using nlohmann::json;
 
 namespace {
 const std::string kData = DEFORM_DATA "/skinning";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("cli-farm-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 std::string hand_job(const fs::path& dir) {
   const json j{{"kind", "skeletal"},
                {"rest", kData + "/hand/rest.obj"},
@@ -36,7 +35,7 @@ std::string hand_job(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("huge and empty frame specs are refused at once, before any output") {
-  const fs::path dir = fresh_dir("specs");
+  const ScratchDir dir("cli-farm-specs");
   const std::string job = hand_job(dir);
   for (const char* spec : {"1-10000000", "1-100000000"}) {
     for (const char* extra : {"", " --dry-run"}) {
@@ -55,7 +54,7 @@ TEST_CASE("huge and empty frame specs are refused at once, before any output") {
 }
 
 TEST_CASE("deform plan prints the task list; report merge combines the chunk reports") {
-  const fs::path dir = fresh_dir("plan");
+  const ScratchDir dir("cli-farm-plan");
   const std::string job = hand_job(dir);
   const CliResult p = run_deform("plan " + job + " --chunk 10 --json");
   REQUIRE(p.code == 0);
@@ -92,7 +91,7 @@ TEST_CASE("usage errors carry the deform: prefix; diff's have their own code; st
   CHECK(run_deform("diff --fail x a.obj b.obj").code == 5);
   CHECK(has(run_deform("--help").out, "5 bad usage"));
   // > /dev/full: the output cannot be written, the exit code says so.
-  const fs::path dir = fresh_dir("full");
+  const ScratchDir dir("cli-farm-full");
   const std::string job = hand_job(dir);
   CHECK(run_deform("--help > /dev/full").code == 1);
   CHECK(run_deform("validate " + job + " > /dev/full").code == 1);
@@ -103,7 +102,7 @@ TEST_CASE("frames are the same bytes with transparent huge pages off for the pro
   // main() advises its heap MADV_HUGEPAGE (cli/huge_page_heap.cpp); where THP is "never" that must
   // change nothing. PR_SET_THP_DISABLE makes the kernel treat this process and its children (the
   // shell and deform of popen) as THP "never".
-  const fs::path dir = fresh_dir("thp");
+  const ScratchDir dir("cli-farm-thp");
   const std::string job = hand_job(dir);
   REQUIRE(run_deform("-q --cache " + (dir / "cache-thp").string() + " run " + job + " --frames 1-5").code == 0);
   fs::rename(dir / "out", dir / "out-thp");
