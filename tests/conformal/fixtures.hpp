@@ -2,10 +2,10 @@
 // Shared cages, points and oracles for the conformal tests.
 #include <Eigen/Core>
 #include <complex>
-#include <random>
 
 #include "conformal/refined_cage.hpp"
 #include "planar/cage.hpp"
+#include "support/cage_points.hpp"
 
 namespace deform::test {
 
@@ -32,30 +32,8 @@ inline Cage concave() {
   return make_cage(z, "concave");
 }
 
-/// Random points strictly inside the cage, at least `margin` from its boundary.
-inline Eigen::VectorXcd inside_points(const Cage& cage, int count, double margin, unsigned seed = 3) {
-  std::mt19937 rng(seed);
-  const double x0 = cage.z.real().minCoeff(), x1 = cage.z.real().maxCoeff();
-  const double y0 = cage.z.imag().minCoeff(), y1 = cage.z.imag().maxCoeff();
-  std::uniform_real_distribution<double> X(x0, x1), Y(y0, y1);
-  Eigen::VectorXcd out(count);
-  const long n = cage.z.size();
-  int got = 0;
-  while (got < count) {
-    const cd z(X(rng), Y(rng));
-    Eigen::VectorXcd one(1);
-    one[0] = z;
-    if (!inside_cage(cage, one)[0]) continue;
-    double d = 1e300;
-    for (long j = 0; j < n; ++j) {
-      const cd a = cage.z[j], b = cage.z[(j + 1) % n];
-      const double t = std::clamp(std::real((z - a) / (b - a)), 0.0, 1.0);
-      d = std::min(d, std::abs(z - (a + t * (b - a))));
-    }
-    if (d >= margin) out[got++] = z;
-  }
-  return out;
-}
+/// Points strictly inside a cage: tests/support/cage_points.hpp (the conformal tests use seed 3).
+using deform_test::points_inside;
 
 /// Coefficients sampling a function F at the basis nodes: CV at its vertex, CE at the mid-piece.
 template <class F>

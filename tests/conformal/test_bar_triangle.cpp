@@ -93,7 +93,7 @@ TEST_CASE("bar to triangle (Figure 4.9): straight image edges with the prescribe
   for (long e = 0; e < n; ++e)
     for (int q = 0; q < kPerEdge; ++q)
       edge[e * kPerEdge + q] = cage.z[e] + (0.05 + 0.9 * q / (kPerEdge - 1.0)) * (cage.z[(e + 1) % n] - cage.z[e]);
-  const Eigen::VectorXcd inner = inside_points(cage, 400, 0.5);
+  const Eigen::VectorXcd inner = points_inside(cage, 400, 0.5, 3);
   // Mapped positions along every whole edge, ends included (the cage vertices themselves).
   constexpr int kWhole = 41;
   Eigen::VectorXcd whole(n * kWhole);

@@ -45,7 +45,7 @@ RefineOptions graded(int pieces, int levels) {
 
 TEST_CASE("a target cage with the source's own angles gives a similarity") {
   const Cage cage = concave();
-  const Eigen::VectorXcd pts = inside_points(cage, 60, 0.02);
+  const Eigen::VectorXcd pts = points_inside(cage, 60, 0.02, 3);
   const ConformalPrecompute pre = build_conformal(cage, all_vertices(cage), graded(40, 6), pts);
   SECTION("a similar target cage is reproduced exactly") {
     const cd a = std::polar(1.7, 2.4), b(3, -5);
@@ -77,7 +77,7 @@ TEST_CASE("a polygon target gives straight image edges with the prescribed direc
   const Cage cage = square();
   Eigen::VectorXcd target(4);
   target << cd(-1, -0.5), cd(1.5, -1), cd(1.2, 1.4), cd(-1.3, 0.8);
-  const Eigen::VectorXcd pts = inside_points(cage, 200, 1e-3);
+  const Eigen::VectorXcd pts = points_inside(cage, 200, 1e-3, 3);
   const Eigen::VectorXcd bnd = edge_points(cage, 41, 0.01);
   Eigen::VectorXcd all(pts.size() + bnd.size());
   all << pts, bnd;
@@ -115,7 +115,7 @@ TEST_CASE("a polygon target gives straight image edges with the prescribed direc
 
 TEST_CASE("rotational handles: every frame between keys is conformal and several full turns interpolate") {
   const Cage cage = square();
-  const Eigen::VectorXcd pts = inside_points(cage, 150, 1e-3);
+  const Eigen::VectorXcd pts = points_inside(cage, 150, 1e-3, 3);
   SECTION("rotating every handle by three turns passes through every intermediate rotation") {
     const Eigen::VectorXi singular = all_vertices(cage);
     const ConformalPrecompute pre = build_conformal(cage, singular, graded(16, 4), pts, cd(0, 0));
@@ -167,7 +167,7 @@ TEST_CASE("a finite tension bends a target edge outward into an arc and relaxes 
   CHECK(bent[1] == Approx(straight[1] - kPi / 4));  // theta^+ of vertex 0
   CHECK(bent[2] == Approx(straight[2] + kPi / 4));  // theta^- of vertex 1
   CHECK(bent[0] == Approx(straight[0]));
-  const Eigen::VectorXcd pts = inside_points(cage, 100, 1e-3);
+  const Eigen::VectorXcd pts = points_inside(cage, 100, 1e-3, 3);
   Eigen::VectorXcd mid(pts.size() + 1);
   mid << pts, cd(0, -1);
   const ConformalPrecompute pre = build_conformal(cage, all, graded(32, 6), mid, cd(0, 0));
@@ -182,7 +182,7 @@ TEST_CASE("a finite tension bends a target edge outward into an arc and relaxes 
 
 TEST_CASE("bad conformal inputs are refused with clear errors") {
   const Cage cage = square();
-  const Eigen::VectorXcd pts = inside_points(cage, 10, 0.1);
+  const Eigen::VectorXcd pts = points_inside(cage, 10, 0.1, 3);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 0, 4).finished(), graded(8, 2), pts), InputError);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(2) << 1, 1).finished(), graded(8, 2), pts), InputError);
   CHECK_THROWS_AS(build_conformal(cage, (Eigen::VectorXi(1) << 1).finished(), graded(8, 2), pts, cd(3, 0)), InputError);

@@ -50,7 +50,7 @@ TEST_CASE("generalized Cauchy coordinates equal the Cauchy integral of a discont
   const RefinedCage rc = refine_cage(cage, singular, RefineOptions::Mode::graded, 14, 2, 0.35);
   REQUIRE(rc.functions == 2 * rc.z.size() + 3);
   const Eigen::VectorXcd c = random_coefficients(rc.functions, 11);
-  const Eigen::VectorXcd pts = inside_points(cage, 25, 0.05);
+  const Eigen::VectorXcd pts = points_inside(cage, 25, 0.05, 3);
   const Eigen::VectorXcd g = generalized_cauchy(rc, pts) * c;
   const Eigen::VectorXcd dg = generalized_cauchy_d1(rc, pts) * c;
   double e0 = 0, e1 = 0;
@@ -66,7 +66,7 @@ TEST_CASE("generalized Cauchy derivatives match finite differences of the coordi
   const Cage cage = l_shape();
   const RefinedCage rc = refine_cage(cage, (Eigen::VectorXi(2) << 2, 4).finished(), RefineOptions::Mode::graded, 24,
                                      4, 0.35);
-  const Eigen::VectorXcd pts = inside_points(cage, 20, 0.05);
+  const Eigen::VectorXcd pts = points_inside(cage, 20, 0.05, 3);
   // fourth-order central differences, h = 3e-5: truncation ~h^4 f^(5), rounding ~1e-11
   auto fd = [&](cd h) -> Eigen::MatrixXcd {
     auto K = [&](cd d) -> Eigen::MatrixXcd { return generalized_cauchy(rc, (pts.array() + d).matrix()); };
@@ -84,7 +84,7 @@ TEST_CASE("generalized Cauchy coordinates reproduce constants, linear and quadra
                                      3, 0.35);
   // interior points, points on pieces, at virtual and regular vertices, and at the singular vertices
   Eigen::VectorXcd pts(30 + 3 * rc.z.size());
-  pts.head(30) = inside_points(cage, 30, 1e-3);
+  pts.head(30) = points_inside(cage, 30, 1e-3, 3);
   const long r = rc.z.size();
   for (long j = 0; j < r; ++j) {
     const cd a = rc.z[j], b = rc.z[(j + 1) % r];

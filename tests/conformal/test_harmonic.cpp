@@ -13,7 +13,7 @@ TEST_CASE("harmonic coordinates of a rectangle are the bilinear functions") {
   Eigen::VectorXcd z(4);
   z << cd(0, 0), cd(2, 0), cd(2, 1), cd(0, 1);
   const Cage cage = make_cage(z, "rect");
-  const Eigen::VectorXcd pts = inside_points(cage, 50, 0.0);
+  const Eigen::VectorXcd pts = points_inside(cage, 50, 0.0, 3);
   RefineOptions opt;
   opt.mode = RefineOptions::Mode::graded;
   opt.pieces = 24;
@@ -33,7 +33,7 @@ TEST_CASE("harmonic coordinates of the L-shape: partition of unity, linear preci
   const Cage cage = l_shape();
   const long n = cage.z.size();
   Eigen::VectorXcd pts(60 + n);
-  pts << inside_points(cage, 60, 1e-3), cage.z;
+  pts << points_inside(cage, 60, 1e-3, 3), cage.z;
   RefineOptions opt;
   opt.mode = RefineOptions::Mode::graded;
   opt.pieces = 48;

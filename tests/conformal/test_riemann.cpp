@@ -30,7 +30,7 @@ cd square_inverse(cd w) {
 
 TEST_CASE("Riemann map of the square matches the exact map to 1e-10 inside (convergence printed)") {
   const Cage cage = square();
-  const Eigen::VectorXcd pts = inside_points(cage, 40, 0.05);
+  const Eigen::VectorXcd pts = points_inside(cage, 40, 0.05, 3);
   Eigen::VectorXcd special(2);
   special << cd(0, 0), cd(0.5, 0);
   double last = 1;
@@ -88,7 +88,7 @@ TEST_CASE("the Riemann map sends the boundary to the unit circle and refuses a c
     for (int q = 0; q < 3; ++q) b[3 * j + q] = cage.z[j] + (0.2 + 0.3 * q) * (cage.z[(j + 1) % n] - cage.z[j]);
   const Eigen::VectorXcd f = riemann_points(sol, b);
   CHECK((f.cwiseAbs().array() - 1.0).abs().maxCoeff() < 1e-4);
-  const Eigen::VectorXcd in = riemann_points(sol, inside_points(cage, 50, 0.01));
+  const Eigen::VectorXcd in = riemann_points(sol, points_inside(cage, 50, 0.01, 3));
   CHECK(in.cwiseAbs().maxCoeff() < 1);
   CHECK_THROWS_AS(solve_riemann(cage, cd(5, 5), opt), InputError);
   CHECK_THROWS_AS(solve_riemann(cage, cage.z[2], opt), InputError);

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <algorithm>
 #include <complex>
-#include <random>
 #include <vector>
 
 #include "planar/cage.hpp"
+#include "support/cage_points.hpp"
 
 namespace deform::test {
 
@@ -33,30 +33,8 @@ inline Eigen::VectorXcd giraffe_points() {
   return z;
 }
 
-/// Points strictly inside `cage`, rejection-sampled from its bounding box (deterministic seed),
-/// kept at least `margin` away from the boundary.
-inline Eigen::VectorXcd interior_points(const Cage& cage, int count, double margin = 0, unsigned seed = 7) {
-  std::mt19937 rng(seed);
-  const double x0 = cage.z.real().minCoeff(), x1 = cage.z.real().maxCoeff();
-  const double y0 = cage.z.imag().minCoeff(), y1 = cage.z.imag().maxCoeff();
-  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
-  std::vector<cd> out;
-  const long n = cage.z.size();
-  while (static_cast<int>(out.size()) < count) {
-    const cd p(ux(rng), uy(rng));
-    Eigen::VectorXcd one(1);
-    one[0] = p;
-    if (!inside_cage(cage, one)[0]) continue;
-    double dmin = 1e300;
-    for (long j = 0; j < n; ++j) {
-      const cd a = cage.z[j], b = cage.z[(j + 1) % n], d = b - a;
-      double t = std::clamp(((p - a) * std::conj(d)).real() / std::norm(d), 0.0, 1.0);
-      dmin = std::min(dmin, std::abs(p - (a + t * d)));
-    }
-    if (dmin > margin) out.push_back(p);
-  }
-  return Eigen::Map<Eigen::VectorXcd>(out.data(), count);
-}
+/// Points strictly inside a cage: tests/support/cage_points.hpp (seed 7 by default).
+using deform_test::points_inside;
 
 /// Points on the cage: every vertex plus points on each open edge at t = 1e-7, 1e-3, 0.25, 0.5,
 /// 0.8, 0.999, 1 - 1e-7 (close to the vertices too, where the limits are hardest).

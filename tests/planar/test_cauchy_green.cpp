@@ -39,7 +39,7 @@ double max_abs(const Eigen::VectorXcd& v) { return v.cwiseAbs().maxCoeff(); }
 TEST_CASE("Cauchy-Green coordinates equal the Cauchy integral of a piecewise-linear function") {
   // quadrature of eq. 3.7 with 20,000 Gauss points per edge is the independent oracle
   const Cage cage = make_cage(test::concave_points(), "");
-  const Eigen::VectorXcd z = test::interior_points(cage, 25, 5.0);
+  const Eigen::VectorXcd z = test::points_inside(cage, 25, 5.0);
   Eigen::VectorXcd f(cage.z.size());
   for (long j = 0; j < f.size(); ++j) f[j] = cd(std::cos(1.3 * j) * 40, std::sin(0.7 * j * j) * 25);
   const Eigen::VectorXcd g = cauchy_green(cage, z) * f;
@@ -54,7 +54,7 @@ TEST_CASE("Cauchy-Green coordinates have constant and linear precision inside an
     const Cage cage = make_cage(pts, "");
     const double s = cage_scale(cage);
     Eigen::VectorXcd z(0);
-    const Eigen::VectorXcd in = test::interior_points(cage, 300), on = test::boundary_points(cage);
+    const Eigen::VectorXcd in = test::points_inside(cage, 300), on = test::boundary_points(cage);
     z.resize(in.size() + on.size());
     z << in, on;
     const Eigen::MatrixXcd C = cauchy_green(cage, z);
@@ -100,7 +100,7 @@ TEST_CASE("Cauchy-Green coordinates reproduce similarities exactly") {
   const cd a = 1.7 * std::exp(cd(0, 0.9)), b(-30, 412);
   const Eigen::VectorXcd target = (a * cage.z.array() + b).matrix();
   Eigen::VectorXcd z(0);
-  const Eigen::VectorXcd in = test::interior_points(cage, 200), on = test::boundary_points(cage);
+  const Eigen::VectorXcd in = test::points_inside(cage, 200), on = test::boundary_points(cage);
   z.resize(in.size() + on.size());
   z << in, on;
   const Eigen::VectorXcd g = cauchy_green(cage, z) * target;
@@ -112,7 +112,7 @@ TEST_CASE("Cauchy-Green derivatives match finite differences of the coordinates"
   // holomorphic, so d/dz = d/dx: central differences with h = 1e-4 of the cage scale
   const Cage cage = make_cage(test::concave_points(), "");
   const double h = 1e-4 * cage_scale(cage);
-  const Eigen::VectorXcd z = test::interior_points(cage, 40, 10.0);
+  const Eigen::VectorXcd z = test::points_inside(cage, 40, 10.0);
   const Eigen::VectorXcd zp = (z.array() + h).matrix(), zm = (z.array() - h).matrix();
   const Eigen::MatrixXcd C0 = cauchy_green(cage, z), Cp = cauchy_green(cage, zp), Cm = cauchy_green(cage, zm);
   const Eigen::MatrixXcd D1 = cauchy_green_d1(cage, z), D1p = cauchy_green_d1(cage, zp), D1m = cauchy_green_d1(cage, zm);
@@ -135,7 +135,7 @@ TEST_CASE("Cauchy-Green derivative coordinates satisfy their precision identitie
   for (long j = 0; j < n; ++j)
     for (double t : {0.01, 0.5, 0.97}) pts.push_back((1 - t) * cage.z[j] + t * cage.z[(j + 1) % n]);
   Eigen::VectorXcd z(0);
-  const Eigen::VectorXcd in = test::interior_points(cage, 100);
+  const Eigen::VectorXcd in = test::points_inside(cage, 100);
   const Eigen::VectorXcd on = Eigen::Map<Eigen::VectorXcd>(pts.data(), pts.size());
   z.resize(in.size() + on.size());
   z << in, on;

@@ -206,7 +206,7 @@ TEST_CASE("frame_quality reports fit, |g'| range and scale ratio of a Szegő fra
 
 TEST_CASE("Cauchy-Green coordinates do not depend on the thread count") {
   const Cage cage = make_cage(test::giraffe_points(), "");
-  const Eigen::VectorXcd z = test::interior_points(cage, 3000);
+  const Eigen::VectorXcd z = test::points_inside(cage, 3000);
   const Eigen::MatrixXcd a = cauchy_green(cage, z);
   set_thread_count(1);
   const Eigen::MatrixXcd b = cauchy_green(cage, z);

@@ -13,7 +13,7 @@ namespace {
 double max_abs(const Eigen::VectorXcd& v) { return v.cwiseAbs().maxCoeff(); }
 
 Eigen::VectorXcd inside_and_on(const Cage& cage, int count) {
-  const Eigen::VectorXcd in = test::interior_points(cage, count), on = test::boundary_points(cage);
+  const Eigen::VectorXcd in = test::points_inside(cage, count), on = test::boundary_points(cage);
   Eigen::VectorXcd z(in.size() + on.size());
   z << in, on;
   return z;
@@ -77,7 +77,7 @@ TEST_CASE("Szegő fits a target cage at least as well as Cauchy-Green") {
 
 TEST_CASE("P2P coordinates have constant and linear precision and reproduce similarities") {
   const Cage cage = make_cage(test::giraffe_points(), "");
-  const Eigen::VectorXcd r = test::interior_points(cage, 9, 3.0, 99);
+  const Eigen::VectorXcd r = test::points_inside(cage, 9, 3.0, 99);
   for (double lambda : {1e-4, 0.1, 3.0}) {
     const Eigen::MatrixXcd N = p2p_matrix(cage, r, lambda);
     REQUIRE(N.rows() == cage.z.size());
@@ -97,7 +97,7 @@ TEST_CASE("P2P coordinates have constant and linear precision and reproduce simi
 
 TEST_CASE("P2P with a small smoothness weight meets its control points closely") {
   const Cage cage = make_cage(test::giraffe_points(), "");
-  const Eigen::VectorXcd r = test::interior_points(cage, 8, 5.0, 3);
+  const Eigen::VectorXcd r = test::points_inside(cage, 8, 5.0, 3);
   Eigen::VectorXcd q = r;
   for (long i = 0; i < q.size(); ++i) q[i] += cd(12 * std::cos(i * 1.7), 9 * std::sin(i * 2.3));  // pixels
   auto miss = [&](double lambda) {
