@@ -145,8 +145,7 @@ if(DEFORM_BUILD_TESTS)
   target_link_libraries(deform_test_main PUBLIC Catch2::Catch2)
   target_compile_definitions(deform_test_main PUBLIC
     DEFORM_DATA="${DEFORM_DATA_DIR}"
-    DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    DEFORM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    DEFORM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")  # tests write only into scratch folders (tests/support/scratch.hpp)
   # tests/<folder>/*.cpp -> one executable test_<folder>, registered with ctest, for every folder of
   # tests/. A folder named after a module tests that module alone (links deform_<module>); any other
   # folder (cli, robustness) tests the whole tool: it links the pipeline and runs the deform executable.

@@ -243,7 +243,7 @@ TEST_CASE("non-unit quaternions are normalised with a warning; export coords wri
   CHECK(run_deform("export coords " + horse + " --function 999 -o " + exr).code == 2);
 }
 
-TEST_CASE("deform diff: exit 0 for equal outputs, 2 over the threshold, 4 for unreadable input") {
+TEST_CASE("deform diff: exit 0 for equal outputs, 1 between the thresholds, 2 over them, 4 for unreadable input") {
   const ScratchDir dir("cli-diff");
   write_text_atomic((dir / "a.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   write_text_atomic((dir / "b.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0.25\nf 1 2 3\n");
