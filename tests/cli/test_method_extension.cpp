@@ -12,6 +12,7 @@
 #include "pipeline/run_job.hpp"
 #include "pipeline/validate_job.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
+#include "support/scratch.hpp"
 #include "support/skeletal_contract.hpp"
 
 namespace deform_test {
@@ -38,18 +39,12 @@ json rest_job() {
               {"output", {{"mesh", "out/hand.####.obj"}, {"report", "out/report.json"}}}};
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("method-extension-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 }  // namespace
 
 TEST_CASE("a skeletal method added by one unit and one registry line runs through run, validate and plan") {
   register_skeletal_method("rest", deform_test::make_rest_method);  // the registry line
-  const fs::path dir = fresh_dir("run");
+  const deform_test::ScratchDir dir("method-extension");
   const std::string file = (dir / "job.json").string();
   write_text_atomic(file, rest_job().dump(2));
   const Job job = load_job(file);

@@ -58,7 +58,7 @@ TEST_CASE("row_blocked_product: the product, and a row's bytes whatever rows com
 TEST_CASE("a planar run above --max-memory evaluates K in blocks and writes the frames of a whole-K run") {
   for (const std::string method : {"szego", "conformal"}) {
     INFO(method);
-    const fs::path dir = deform_test::fresh_dir("planar_blocks_" + method);
+    const deform_test::ScratchDir dir("planar_blocks_" + method);
     json j = job_of(method);
     j["density"] = 0.7;  // about 33,000 points
     std::string reports[2], frames[2];

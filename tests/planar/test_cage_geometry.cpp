@@ -40,7 +40,7 @@ TEST_CASE("strictly_inside refuses the boundary, its 1e-9 band, the outside and 
   CHECK_FALSE(strictly_inside(sq, cd(0.5, INFINITY)));
   // agrees with inside_cage away from the band, on a concave cage
   const Cage c = make_cage(test::concave_points(), "concave");
-  const Eigen::VectorXcd pts = test::interior_points(c, 50, 1.0);
+  const Eigen::VectorXcd pts = test::points_inside(c, 50, 1.0);
   for (Eigen::Index i = 0; i < pts.size(); ++i) CHECK(strictly_inside(c, pts[i]));
 }
 

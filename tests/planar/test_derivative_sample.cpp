@@ -27,7 +27,7 @@ TEST_CASE("derivative_sample_stride is the smallest stride that keeps at most ma
 
 TEST_CASE("derivative_sample_points: every stride-th point off the cage vertices, in order") {
   const Cage cage = make_cage(test::concave_points(), "concave");
-  const Eigen::VectorXcd inner = test::interior_points(cage, 300, 0.5);
+  const Eigen::VectorXcd inner = test::points_inside(cage, 300, 0.5);
   // the cage vertices mixed in, as a triangulation of the cage has them
   Eigen::VectorXcd pts(inner.size() + cage.z.size());
   pts << cage.z, inner;

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "planar_job/planar_methods.hpp"
+#include "support/configs.hpp"
 #include "support/method_configs.hpp"
 #include "support/planar_contract.hpp"
 
@@ -24,14 +25,14 @@ TEST_CASE("every registered planar method ships an example job and keeps the uni
       INFO("configs/ has no planar job with \"method\": \"" << name << "\"; every method ships one");
       REQUIRE(!config.empty());
       INFO(config);
-      deform_test::check_planar_contract(deform_test::read_json_file(config), config);
+      deform_test::check_planar_contract(deform_test::read_json(config), config);
     }
   }
 }
 
 TEST_CASE("an unknown planar method is refused at /method, naming every registered one") {
   const std::string config = deform_test::smallest_method_config("planar", planar_method_names().front());
-  nlohmann::json j = deform_test::read_json_file(config);
+  nlohmann::json j = deform_test::read_json(config);
   j["method"] = "no-such-method";
   const Job job = parse_job(j.dump(), "job.json", fs::path(config).parent_path().string());
   std::string list;

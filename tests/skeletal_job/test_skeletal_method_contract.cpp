@@ -10,7 +10,9 @@
 #include "core/error.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_pipeline.hpp"
+#include "support/configs.hpp"
 #include "support/method_configs.hpp"
+#include "support/scratch.hpp"
 #include "support/skeletal_contract.hpp"
 
 using namespace deform;
@@ -36,14 +38,15 @@ TEST_CASE("every registered skeletal method ships an example job and keeps the u
       INFO("configs/ has no skeletal job with \"method\": \"" << name << "\"; every method ships one");
       REQUIRE(!config.empty());
       INFO(config);
-      deform_test::check_skeletal_contract(deform_test::read_json_file(config), config, scratch_cache(name).string());
+      const deform_test::ScratchDir cache("skeletal-contract-" + name);
+      deform_test::check_skeletal_contract(deform_test::read_json(config), config, (cache / "cache").string());
     }
   }
 }
 
 TEST_CASE("an unknown skeletal method is refused at /method, naming every registered one") {
   const std::string config = deform_test::smallest_method_config("skeletal", skeletal_method_names().front());
-  nlohmann::json j = deform_test::read_json_file(config);
+  nlohmann::json j = deform_test::read_json(config);
   j["method"] = "no-such-method";
   const Job job = parse_job(j.dump(), "job.json", fs::path(config).parent_path().string());
   std::string list;

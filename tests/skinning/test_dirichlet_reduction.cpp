@@ -95,7 +95,7 @@ TEST_CASE("Dirichlet blocks keep L's explicit zeros and every entry bitwise") {
 }
 
 TEST_CASE("component table and the handle-per-component check name the first part without a handle") {
-  const TriMesh a = test::grid(3, 3), c = test::grid(2, 2);
+  const TriMesh a = test::grid_mesh(3, 3), c = test::grid_mesh(2, 2);
   TriMesh m;
   m.V.resize(a.V.rows() + c.V.rows(), 3);
   m.V << a.V, (c.V.rowwise() + Eigen::RowVector3d(5, 0, 0));

@@ -16,27 +16,9 @@
 #include "job/job.hpp"
 #include "planar_job/planar_inputs.hpp"
 #include "planar_job/planar_methods.hpp"
+#include "support/cage_points.hpp"
 
 namespace deform_test {
-
-/// About `count` points of a grid over the cage's bounding box that lie inside the cage.
-inline Eigen::VectorXcd points_inside(const deform::Cage& cage, int count) {
-  const auto& z = cage.z;
-  const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
-  std::vector<std::complex<double>> inside;
-  for (int side = 16; inside.size() < static_cast<size_t>(count) && side < 4096; side *= 2) {
-    inside.clear();
-    Eigen::VectorXcd grid(side * side);
-    for (int i = 0; i < side; ++i)
-      for (int k = 0; k < side; ++k)
-        grid[i * side + k] = {x0 + (x1 - x0) * (k + 0.5) / side, y0 + (y1 - y0) * (i + 0.5) / side};
-    const auto in = deform::inside_cage(cage, grid);
-    for (Eigen::Index i = 0; i < grid.size(); ++i)
-      if (in[i]) inside.push_back(grid[i]);
-  }
-  if (inside.size() > static_cast<size_t>(count)) inside.resize(static_cast<size_t>(count));
-  return Eigen::Map<Eigen::VectorXcd>(inside.data(), static_cast<Eigen::Index>(inside.size()));
-}
 
 inline bool same_bytes(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
