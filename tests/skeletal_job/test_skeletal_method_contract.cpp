@@ -18,16 +18,6 @@
 using namespace deform;
 namespace fs = std::filesystem;
 
-namespace {
-
-
-fs::path scratch_cache(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / ("skeletal-contract-" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-}  // namespace
 
 TEST_CASE("every registered skeletal method ships an example job and keeps the unit's contract on it") {
   const std::vector<std::string> names = skeletal_method_names();
