@@ -85,6 +85,18 @@ void check_repeated_vertices(const Eigen::VectorXcd& points, double tol, const s
                                  " are repeated at " + fmt_point(points[repeated.first]));
 }
 
+/// Whether every vertex lies within tol of one line (the line through vertex 0 and the vertex farthest
+/// from it). Zero signed area alone does not say so: a symmetric bow-tie's two loops cancel.
+bool vertices_collinear(const Eigen::VectorXcd& points, double tol) {
+  Eigen::Index far = 0;
+  (points.array() - points[0]).abs().maxCoeff(&far);
+  const std::complex<double> d = points[far] - points[0];
+  if (std::abs(d) <= tol) return true;
+  for (Eigen::Index j = 0; j < points.size(); ++j)
+    if (std::abs(cross(points[j] - points[0], d)) > tol * std::abs(d)) return false;
+  return true;
+}
+
 /// Adjacent edges meet at their shared vertex; they are bad only if the second folds back onto the
 /// first (collinear, opposite directions), which makes the polygon overlap itself.
 void check_fold_backs(const Eigen::VectorXcd& points, const std::string& source_name) {
@@ -148,9 +160,12 @@ Cage make_cage(const Eigen::VectorXcd& points, const std::string& source_name) {
   check_repeated_vertices(points, tol, source_name);
   const double area = signed_area(points);
   const double diag = tol / 1e-12;
-  if (std::abs(area) <= 1e-12 * diag * diag) refuse_cage(source_name, "has zero area (its vertices are collinear)");
+  const bool no_area = std::abs(area) <= 1e-12 * diag * diag;
+  if (no_area && vertices_collinear(points, tol)) refuse_cage(source_name, "has zero area (its vertices are collinear)");
   check_fold_backs(points, source_name);
   check_crossings(points, tol, source_name);
+  // not reached by a polygon whose loops cancel (a symmetric bow-tie): its edges cross
+  if (no_area) refuse_cage(source_name, "has zero signed area");
   Cage cage;
   cage.was_clockwise = area < 0;
   cage.z = cage.was_clockwise ? Eigen::VectorXcd(points.reverse()) : points;

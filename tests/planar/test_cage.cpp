@@ -79,6 +79,12 @@ TEST_CASE("bad cages are refused naming the vertices or edges at fault") {
   bowtie << cd(0, 0), cd(3, 3), cd(3, 0), cd(0, 1);
   CHECK(has(refusal(bowtie), "self-intersecting: edge 0-1 meets edge 2-3"));
 
+  // A symmetric bow-tie's two loops cancel: zero signed area, but its vertices are not collinear.
+  Eigen::VectorXcd symmetric_bowtie(4);
+  symmetric_bowtie << cd(0, 0), cd(2, 2), cd(2, 0), cd(0, 2);
+  CHECK(has(refusal(symmetric_bowtie), "self-intersecting: edge 0-1 meets edge 2-3"));
+  CHECK_FALSE(has(refusal(symmetric_bowtie), "collinear"));
+
   Eigen::VectorXcd touching(6);  // vertex 4 lies on edge 0-1 without being a vertex of it
   touching << cd(0, 0), cd(4, 0), cd(4, 3), cd(2, 3), cd(2, 0), cd(0, 3);
   CHECK(has(refusal(touching), "self-intersecting"));
