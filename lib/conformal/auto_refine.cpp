@@ -149,4 +149,25 @@ BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& si
   return best;
 }
 
+RefinementSize largest_refinement(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt) {
+  const int n = static_cast<int>(cage.z.size());
+  RefinementSize size;
+  RefinedCage rc;
+  if (opt.mode != RefineOptions::Mode::automatic) {
+    rc = refine_cage(cage, singular, opt.mode, opt.pieces > 0 ? opt.pieces : 4 * n, opt.levels, opt.ratio, opt.corners);
+  } else {
+    const std::vector<Candidate> cand = refinement_candidates(cage, singular, opt);
+    const Candidate& c = cand.back();  // by increasing s; the fallback alone has s = 0
+    size.within_max = c.s > 0;
+    rc = refine_cage(cage, singular, c.mode, c.pieces, c.levels, opt.ratio, opt.corners);
+    size.smallest = size.within_max ? cand.front().s : rc.functions;
+  }
+  size.s = rc.functions;
+  size.k = double(rc.z.size()) * double(opt.samples);
+  if (size.smallest == 0) size.smallest = size.s;
+  return size;
+}
+
+double boundary_system_bytes(const RefinementSize& size) { return 6.0 * 16.0 * size.k * double(size.s); }
+
 }  // namespace deform

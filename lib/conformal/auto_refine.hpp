@@ -64,4 +64,27 @@ using BoundaryData = std::function<Eigen::MatrixXd(const RefinedCage&, const Bou
 BoundarySystem build_boundary_system(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt,
                                      const BoundaryData& data);
 
+/// The size of the largest refinement build_boundary_system may solve: what its memory grows with.
+struct RefinementSize {
+  int s = 0;               ///< functions of the largest refinement
+  double k = 0;            ///< its boundary samples (refined vertices times opt.samples)
+  int smallest = 0;        ///< automatic: s of the smallest candidate (the uniform one of n pieces)
+  bool within_max = true;  ///< automatic: some candidate has s <= opt.max_functions (else the
+                           ///< smallest is solved anyway, past the limit)
+};
+
+/// The largest refinement build_boundary_system solves for `opt`: in automatic mode its largest
+/// candidate (the smallest one when none is within opt.max_functions), else the one asked for. Costs
+/// the refined cages only (no coordinates), so a job can be checked before it is precomputed.
+///
+/// @param cage      n vertices, counter-clockwise
+/// @param singular  p singular vertex indices (checked by check_singular)
+RefinementSize largest_refinement(const Cage& cage, const Eigen::VectorXi& singular, const RefineOptions& opt);
+
+/// Peak bytes of build_boundary_system on a refinement of k samples and s functions: six k by s
+/// complex matrices at once (the coordinates at the samples, the least-squares matrix of 4.6, the QR's
+/// working copy and the factors kept, and in automatic mode the best candidate's coordinates and
+/// factors, held while the next one is solved).
+double boundary_system_bytes(const RefinementSize& size);
+
 }  // namespace deform

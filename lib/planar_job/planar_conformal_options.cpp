@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "core/log.hpp"
 
 namespace deform {
@@ -58,6 +59,20 @@ double max_functions(const RefineOptions& opt, int n, int p) {
   // a graded corner adds `levels` vertices on each side
   const double corners = opt.mode == RefineOptions::Mode::graded ? 2.0 * opt.levels * n : 0.0;
   return 2 * (pieces + corners) + p;
+}
+
+RefinementSize checked_refinement(const std::string& file, const Cage& cage, const Eigen::VectorXi& singular,
+                                  const RefineOptions& opt) {
+  const RefinementSize size = largest_refinement(cage, singular, opt);
+  if (!size.within_max)
+    throw JobError(file, "/refine/max_functions",
+                   "the automatic refinement's smallest candidate (one uniform piece per edge of the " +
+                       std::to_string(cage.z.size()) + "-vertex cage, " + std::to_string(singular.size()) +
+                       " singular vertices) has s = " + std::to_string(size.smallest) +
+                       " functions, above max_functions " + std::to_string(opt.max_functions) +
+                       ": raise /refine/max_functions to at least " + std::to_string(size.smallest) +
+                       " (memory and time grow with s squared), or use a cage of fewer vertices");
+  return size;
 }
 
 nlohmann::json refinement_json(const RefinementReport& r) {

@@ -24,6 +24,14 @@ void hash_refine_options(const RefineOptions& opt, ContentHash& key);
 /// vertices (the columns of the coordinate matrix), for the memory estimate.
 double max_functions(const RefineOptions& opt, int n, int p);
 
+/// The largest refinement the options solve on `cage` with these singular vertices (largest_refinement),
+/// checked before any precompute, in validate as in run: an automatic refinement whose smallest
+/// candidate (one uniform piece per cage edge, s = 2 n + p) is already past max_functions is refused,
+/// not solved past the limit (a 1,000-vertex cage, every vertex singular, ran at s = 3,000 for 240 s).
+/// @throws JobError naming `file`'s /refine/max_functions
+RefinementSize checked_refinement(const std::string& file, const Cage& cage, const Eigen::VectorXi& singular,
+                                  const RefineOptions& opt);
+
 /// The report's "refinement" object: mode, pieces, levels, r, p, s, k, residual, tolerance, met,
 /// and every candidate the automatic mode tried.
 nlohmann::json refinement_json(const RefinementReport& r);

@@ -98,12 +98,14 @@ PlanarInputs load_planar_inputs(const Job& job) {
   // needs 13 GB of them; it once passed an estimate without them and was killed for memory.
   const double columns = in.method->coordinate_columns();
   const double samples = p.mesh.empty() ? std::min(in.point_estimate, double(kDerivativeSamples)) : double(kDerivativeSamples);
-  const double held = (samples + columns) * columns * 16.0;
+  // The chapter-4 methods add their boundary least-squares systems (k samples by s functions) and the
+  // boundary-fit matrices their frames keep, larger than the rest for a cage of many vertices.
+  const double held = (samples + columns) * columns * 16.0 + in.method->precompute_bytes();
   if (held > 0.5 * memory_budget())
     throw JobError(job.file, "/cage", "a cage of " + std::to_string(in.cage.z.size()) + " vertices (" +
                                           std::to_string(static_cast<long long>(columns)) +
                                           " coordinate functions) needs about " + gigabytes(held) +
-                                          " of derivative samples and method matrices, more than half of --max-memory (" +
+                                          " of boundary systems, derivative samples and method matrices, more than half of --max-memory (" +
                                           gigabytes(memory_budget()) + ")");
   if (!p.image.empty()) {
     in.image = read_image(p.image);

@@ -46,6 +46,12 @@ class PlanarMethod {
   /// Columns s of the coordinate matrix K, for its memory estimate before the precompute.
   virtual double coordinate_columns() const = 0;
 
+  /// Peak bytes of the method's own precompute beyond K, the derivative samples and the n-by-s
+  /// matrices of coordinate_columns (the chapter-4 boundary least-squares systems, k samples by s
+  /// functions, and the boundary-fit matrices a frame keeps), for the memory check before the
+  /// precompute (load_planar_inputs). 0 for a method without such systems.
+  virtual double precompute_bytes() const { return 0; }
+
   /// Adds to `key` every parameter the precompute depends on beyond what the pipeline hashes (the
   /// cage, the shape, the precision): the method's name, its parameters, its control points.
   virtual void hash(ContentHash& key) const = 0;

@@ -76,10 +76,16 @@ class ConformalMethod : public PlanarMethod {
     }
     // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
     opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
+    size_ = checked_refinement(file_, cage_, singular_, opt_);
   }
 
   double coordinate_columns() const override {
     return max_functions(opt_, static_cast<int>(cage_.z.size()), static_cast<int>(singular_.size()));
+  }
+  double precompute_bytes() const override {
+    // the Dirichlet system, then the Hilbert coordinates of theta (k by 2p) and the boundary fit's
+    // explicit Q (k by s) that every frame solves with, each held in the precompute and its cached copy
+    return boundary_system_bytes(size_) + 2.0 * 16.0 * size_.k * (2.0 * double(singular_.size()) + double(size_.s));
   }
   void hash(ContentHash& key) const override {
     key.add(std::string_view("conformal"));
@@ -367,6 +373,7 @@ class ConformalMethod : public PlanarMethod {
   // bound
   Cage cage_;
   Eigen::VectorXi singular_;
+  RefinementSize size_;  ///< the largest refinement the precompute may solve
   std::vector<Eigen::VectorXd> theta_;  ///< per key, 2p unwrapped radians
   // loaded
   ConformalPrecompute pre_;

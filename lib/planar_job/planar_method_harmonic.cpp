@@ -21,7 +21,9 @@ class HarmonicMethod : public PlanarMethod {
     cage_ = cage;
     bind_cage_keys(keys_, cage, file_);
     check_ = sample_boundary(cage, 24);  // other samples than the fit's own
+    size_ = checked_refinement(file_, cage, Eigen::VectorXi(), opt_);
   }
+  double precompute_bytes() const override { return boundary_system_bytes(size_); }
   double coordinate_columns() const override {
     // K holds n columns; the precompute's generalized coordinates at the points hold s
     return max_functions(opt_, static_cast<int>(cage_.z.size()), 0);
@@ -80,6 +82,7 @@ class HarmonicMethod : public PlanarMethod {
   CageKeys keys_;
   RefineOptions opt_;
   Cage cage_;
+  RefinementSize size_;  ///< the largest refinement the precompute may solve
   BoundarySamples check_;
   Eigen::MatrixXd Hb_;
   HarmonicPrecompute pre_;  // refined cage and Hilbert coefficients, from load() (no weights)

@@ -31,6 +31,15 @@ class RiemannMethod : public PlanarMethod {
       throw JobError(file_, "/centre", m.str());
     }
     radius_ = std::sqrt(std::abs(signed_area(cage.z)) / kPi);
+    // two fits (riemann_map.hpp): u = -log|w - z0| without singular vertices, then arg f' with every
+    // cage vertex singular, solved while the first is held
+    Eigen::VectorXi every(cage.z.size());
+    for (Eigen::Index v = 0; v < every.size(); ++v) every[v] = static_cast<int>(v);
+    modulus_size_ = checked_refinement(file_, cage, Eigen::VectorXi(), opt_);
+    argument_size_ = checked_refinement(file_, cage, every, opt_);
+  }
+  double precompute_bytes() const override {
+    return boundary_system_bytes(argument_size_) + 2.0 * 16.0 * modulus_size_.k * double(modulus_size_.s);
   }
   double coordinate_columns() const override { return max_functions(opt_, static_cast<int>(cage_.z.size()), 0); }
   void hash(ContentHash& key) const override {
@@ -135,6 +144,7 @@ class RiemannMethod : public PlanarMethod {
   RefineOptions opt_;
   std::complex<double> centre_;
   Cage cage_;
+  RefinementSize modulus_size_, argument_size_;  ///< the largest refinements of the two fits
   double radius_ = 1;
   RiemannSolution sol_;  // from load()
 };
