@@ -87,7 +87,8 @@ struct PlanarJob {
   double density = 8.0;              ///< triangulation: longest edge in pixels
   std::string precision = "double";  ///< coordinate matrix storage: double | float
   int supersamples = 4;              ///< antialiasing: samples per pixel side
-  std::vector<PlanarKey> keys;       ///< at least one, frames increasing
+  std::vector<PlanarKey> keys;       ///< at least one, frames increasing; a job without "keys" has
+                                     ///< one, frame 1 (json_path "/keys"), and no key objects
   std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's fields
   std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };

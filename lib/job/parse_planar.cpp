@@ -38,9 +38,16 @@ void parse_planar(const JsonObject& top, Job& job) {
   p.precision = top.get_choice("precision", {"double", "float"}, "double");
   p.supersamples = top.get_int("supersamples", 4);
   if (p.supersamples < 1 || p.supersamples > 16) top.get("supersamples").fail("expected 1..16 samples per pixel side");
-  const JsonValue keys = top.get("keys");
+  // Keys are optional: a job without them is one frame, frame 1, for a method whose map does not
+  // depend on keys (riemann). A method that needs keys refuses their absence in its own unit, naming
+  // /keys (require_keys, planar_job/planar_method.hpp): the parser knows no method's name.
+  const auto keys = top.find("keys");
+  if (!keys) {
+    p.keys.push_back({1, "/keys"});
+    return;
+  }
   int last = 0;
-  for (const JsonValue& e : keys.elements()) {
+  for (const JsonValue& e : keys->elements()) {
     JsonObject ko(e);  // the rest of the key is the method's
     PlanarKey k;
     k.json_path = e.path();
@@ -49,7 +56,7 @@ void parse_planar(const JsonObject& top, Job& job) {
     last = k.frame;
     p.keys.push_back(std::move(k));
   }
-  if (p.keys.empty()) keys.fail("expected at least one key");
+  if (p.keys.empty()) keys->fail("expected at least one key");
 }
 
 }  // namespace deform

@@ -6,6 +6,7 @@ namespace deform {
 
 CageKeys read_cage_keys(PlanarMethodFields& fields) {
   const PlanarJob& p = fields.job->planar;
+  require_keys(fields, "a list of {\"frame\": F, \"cage\": [[x, y], ...]}");
   CageKeys k;
   k.frames = fields.frames;
   for (size_t i = 0; i < fields.keys.size(); ++i) {
@@ -29,6 +30,7 @@ void bind_cage_keys(CageKeys& keys, const Cage& cage, const std::string& job_fil
 }
 
 ControlKeys read_control_keys(PlanarMethodFields& fields) {
+  require_keys(fields, "a list of {\"frame\": F, \"controls\": [[x, y], ...]}");
   ControlKeys k;
   k.controls = read_points(fields.top.get("controls"), 1);
   k.frames = fields.frames;

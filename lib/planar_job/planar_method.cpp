@@ -26,6 +26,12 @@ CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, dou
   return field;
 }
 
+void require_keys(const PlanarMethodFields& fields, const std::string& what) {
+  if (fields.top.has("keys")) return;
+  throw JobError(fields.job->file, fields.top.value().path() + "/keys",
+                 "required field is missing: the " + fields.job->planar.method + " method's frames are its keys, " + what);
+}
+
 Eigen::VectorXcd read_points(const JsonValue& v, size_t min_count) {
   const auto e = v.elements();
   if (e.size() < min_count)

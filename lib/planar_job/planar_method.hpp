@@ -28,7 +28,8 @@ namespace deform {
 struct PlanarMethodFields {
   const Job* job = nullptr;
   JsonObject top;
-  std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order
+  std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order; empty for a job
+                                 ///< without "keys" (one frame, frame 1: require_keys)
   std::vector<int> frames;       ///< the keys' frames, increasing
 };
 
@@ -124,6 +125,12 @@ Vector interpolate_keys(const std::vector<int>& frames, const std::vector<Vector
 /// @param values  m inside points -> m values of the function
 CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, double step, int width, int height,
                               const std::function<Eigen::VectorXcd(const Eigen::VectorXcd&)>& values);
+
+/// Refuse a job without "keys" for a method whose map needs them (a job without keys is one frame
+/// of a map that depends on no key, such as riemann's).
+/// @param what  the key the method expects, e.g. `{"frame": F, "cage": [[x, y], ...]}`
+/// @throws JobError at /keys
+void require_keys(const PlanarMethodFields& fields, const std::string& what);
 
 /// A list of points [[x, y], ...] of a job field.
 /// @throws JobError at the field for fewer than `min_count` points or a malformed point

@@ -40,6 +40,7 @@ class ConformalMethod : public PlanarMethod {
     frames_ = f.frames;
     read_singular(f.top);
     if (auto a = f.top.find("anchor")) read_anchor(*a);
+    require_keys(f, "a list of {\"frame\": F, \"cage\": [[x, y], ...]} or {\"frame\": F, \"handles\": [...]}");
     // All keys of one kind: target cages, or rotational handles.
     by_cage_ = !f.keys.empty() && f.keys.front().has("cage");
     for (size_t k = 0; k < f.keys.size(); ++k) {

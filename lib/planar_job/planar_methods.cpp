@@ -42,11 +42,11 @@ void register_planar_method(const char* name, PlanarMethodMaker make) { registry
 std::unique_ptr<PlanarMethod> make_planar_method(const Job& job) {
   const PlanarJob& p = job.planar;
   PlanarMethodFields f{&job, method_fields(p.json, job.file, p.common_fields, "make_planar_method"), {}, {}};
-  const JsonValue keys = f.top.get("keys");
-  for (const JsonValue& e : keys.elements()) {
-    f.keys.emplace_back(e);
-    f.keys.back().find("frame");
-  }
+  if (const auto keys = f.top.find("keys"))  // none: one frame and no key objects (require_keys)
+    for (const JsonValue& e : keys->elements()) {
+      f.keys.emplace_back(e);
+      f.keys.back().find("frame");
+    }
   for (const PlanarKey& k : p.keys) f.frames.push_back(k.frame);
   const auto* entry = registry().find(p.method);
   if (!entry) f.top.get("method").fail("'" + p.method + "' is not one of: " + registry().name_list());

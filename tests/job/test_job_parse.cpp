@@ -76,6 +76,18 @@ TEST_CASE("a valid planar job parses the common fields and keeps the job object 
     CHECK(std::find(common.begin(), common.end(), f) != common.end());
 }
 
+// Whether a method needs keys is its unit's to say (require_keys, tests/robustness/test_chapter4_limits.cpp).
+TEST_CASE("a planar job without keys is one frame, frame 1; an empty list of keys is refused") {
+  json j = planar_job();
+  j.erase("keys");
+  const Job job = parse_job(j.dump(), "job.json", kData);
+  REQUIRE(job.planar.keys.size() == 1);
+  CHECK(job.planar.keys[0].frame == 1);
+  CHECK(job.planar.keys[0].json_path == "/keys");
+  j["keys"] = json::array();
+  CHECK(error_of(j).find("/keys: expected at least one key") != std::string::npos);
+}
+
 TEST_CASE("each kind of job mistake names the file, the JSON path and what was expected") {
   SECTION("malformed JSON") {
     std::string msg;

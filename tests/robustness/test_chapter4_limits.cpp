@@ -87,3 +87,38 @@ TEST_CASE("a chapter-4 precompute past --max-memory is refused at /cage before i
   CHECK(r.code == 2);
   CHECK(has(error_line(r.out), "/cage"));
 }
+
+TEST_CASE("a riemann job without keys is one frame; a method whose map needs keys refuses their absence at /keys") {
+  const fs::path dir = fresh_dir("chapter4-no-keys");
+  json cage = json::array();
+  for (int i = 0; i < 12; ++i) {
+    const double a = 2 * 3.14159265358979 * i / 12;
+    cage.push_back({100 + 60 * std::cos(a), 100 + 60 * std::sin(a)});
+  }
+  json riemann = {{"kind", "planar"}, {"method", "riemann"}, {"cage", {{"points", cage}}}, {"centre", {100, 100}},
+                  {"refine", {{"mode", "uniform"}, {"pieces", 48}}}, {"density", 10},
+                  {"output", {{"mesh", "out/m.####.obj"}}}};
+  const Run bare = run_job(dir, riemann, "run");
+  INFO(bare.out);
+  REQUIRE(bare.code == 0);
+  const std::string frame = read_bytes(dir / "out" / "m.0001.obj");
+  CHECK_FALSE(frame.empty());
+  CHECK_FALSE(fs::exists(dir / "out" / "m.0002.obj"));
+  // the same bytes as with the dummy key it once needed
+  riemann["keys"] = {{{"frame", 1}}};
+  fs::remove_all(dir / "cache");
+  REQUIRE(run_job(dir, riemann, "run").code == 0);
+  CHECK(read_bytes(dir / "out" / "m.0001.obj") == frame);
+  for (const char* method : {"cauchy-green", "szego", "p2p", "mls", "conformal", "harmonic"}) {
+    json j = {{"kind", "planar"}, {"method", method}, {"cage", {{"points", cage}}}, {"density", 10},
+              {"output", {{"mesh", "out/m.####.obj"}}}};
+    if (std::string(method) == "p2p" || std::string(method) == "mls") j["controls"] = {{100, 100}, {120, 100}};
+    if (std::string(method) == "conformal") j["singular"] = {0, 3};
+    for (const char* command : {"validate", "run"}) {
+      const Run r = run_job(dir, j, command);
+      INFO(method << " " << command << ": " << r.out);
+      CHECK(r.code == 2);
+      CHECK(has(error_line(r.out), "job.json: /keys: required field is missing"));
+    }
+  }
+}
