@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/output_pattern.hpp"
 #include "core/stopwatch.hpp"
 #include "mesh/write_mesh.hpp"
@@ -105,6 +106,13 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
   r["quality"] = std::move(q);
   if (!job.output.mesh.empty()) write_planar_mesh(fi, xy, frame);
   if (!job.output.image.empty()) write_planar_image(fi, xy, frame, r);
+  // A folded triangle is a place where the written map is not one-to-one (an impossible target, a
+  // refinement too coarse for the prescription): said on stderr, not only in the report.
+  const long folds = r["quality"]["folds"].get<long>();
+  if (folds > 0)
+    log_warning(job.file + ": frame " + std::to_string(frame) + ": " + std::to_string(folds) + " of " +
+                std::to_string(fi.coords->F.rows()) +
+                " triangles fold (the map is not one-to-one there; report: frames[].quality.folds)");
   r["frame_ms"] = ms_since(t0);
   return r;
 }

@@ -5,6 +5,7 @@
 // passes through three full turns. The three global degrees of freedom are fixed by an anchor point or
 // by a scale and translation fit to the (interpolated) target cage, or to the source cage for handles.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <set>
@@ -70,11 +71,13 @@ class ConformalMethod : public PlanarMethod {
     theta_.clear();
     if (by_cage_) {
       bind_cage_keys(cage_keys_, cage, file_);
+      check_target_orientation();
       for (size_t k = 0; k < cage_keys_.target.size(); ++k) theta_.push_back(cage_key_theta(k));
       grade_changed_corners();
     } else {
       for (const HandleKey& hk : handle_keys_) theta_.push_back(handle_key_theta(hk, singular_input));
     }
+    for (size_t k = 0; k < theta_.size(); ++k) check_corner_angles(k);
     // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
     opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
     size_ = checked_refinement(file_, cage_, singular_, opt_);
@@ -338,6 +341,42 @@ class ConformalMethod : public PlanarMethod {
     }
     return prescribe([&] { return theta_from_handles(cage_, singular_, handles, ""); },
                      hk.paths.empty() ? "/keys" : hk.paths.front());
+  }
+
+  // A conformal map keeps orientation: a target cage running the other way round than the cage (a
+  // mirror image, or the cage turned inside out) prescribes a boundary that winds backwards, which
+  // no map of the interior can have (its frames fold, with exit 0 before this check).
+  void check_target_orientation() const {
+    for (size_t k = 0; k < cage_keys_.target.size(); ++k)
+      if (!(signed_area(cage_keys_.target[k]) > 0))
+        throw JobError(file_, cage_keys_.paths[k] + "/cage",
+                       "runs the other way round than the cage (a mirror image of it, or turned inside out): a "
+                       "conformal map keeps orientation and cannot reach it");
+  }
+
+  // At singular vertex i of interior angle alpha, key k's image corner is beta = alpha - (theta^+ -
+  // theta^-) (thesis 4.3.1, corner_exponents): f ~ (z - z_j)^(beta / alpha) is a map only for beta in
+  // (0, 360] degrees. A corner opened past a full turn, or closed past zero, is refused at the handle
+  // (or the target vertex) that asks for it; keys blend theta linearly, so the frames in between lie
+  // between the keys' corners.
+  void check_corner_angles(size_t k) const {
+    const Eigen::VectorXd& th = theta_[k];
+    for (Eigen::Index i = 0; i < singular_.size(); ++i) {
+      const double alpha = interior_angle(cage_.z, singular_[i]);
+      const double beta = alpha - (th[2 * i + 1] - th[2 * i]);
+      if (beta > 1e-9 && beta <= 2 * kPi + 1e-9) continue;
+      const int input = cage_index(cage_, singular_[i]);  // the vertex as the job numbers it
+      std::string at = by_cage_ ? cage_keys_.paths[k] + "/cage/" + std::to_string(input) : "/keys/" + std::to_string(k);
+      if (!by_cage_)
+        for (size_t j = 0; j < handle_keys_[k].vertex.size(); ++j)
+          if (handle_keys_[k].vertex[j] == input) at = handle_keys_[k].paths[j] + "/open";
+      char m[240];
+      std::snprintf(m, sizeof m,
+                    "the corner at vertex %d (interior angle %.6g degrees) becomes %.6g degrees; a conformal map "
+                    "needs an angle above 0 and at most 360",
+                    input, alpha / kDegree, beta / kDegree);
+      throw JobError(file_, at, m);
+    }
   }
 
   // Graded refinement toward the corners whose angle some key changes (changed_corners): a target

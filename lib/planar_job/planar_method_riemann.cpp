@@ -37,6 +37,7 @@ class RiemannMethod : public PlanarMethod {
     for (Eigen::Index v = 0; v < every.size(); ++v) every[v] = static_cast<int>(v);
     modulus_size_ = checked_refinement(file_, cage, Eigen::VectorXi(), opt_);
     argument_size_ = checked_refinement(file_, cage, every, opt_);
+    check_centre_resolved(cage);
   }
   double precompute_bytes() const override {
     return boundary_system_bytes(argument_size_) + 2.0 * 16.0 * modulus_size_.k * double(modulus_size_.s);
@@ -140,6 +141,25 @@ class RiemannMethod : public PlanarMethod {
   }
 
  private:
+  // The first fit's data u = -log|w - centre| peaks within the centre's distance d of the boundary
+  // point nearest to it; pieces longer than d cannot follow it, and the map folds (a square of side
+  // 100 with its centre 1e-6 .. 1e-2 px from an edge: 37-40 folded triangles; 5 px: none). So a
+  // centre closer to the boundary than the mean piece of the finest refinement the job may solve is
+  // refused; between that and a safe distance, the frame's fold warning speaks.
+  void check_centre_resolved(const Cage& cage) const {
+    double perimeter = 0;
+    for (Eigen::Index j = 0; j < cage.z.size(); ++j) perimeter += std::abs(cage.z[(j + 1) % cage.z.size()] - cage.z[j]);
+    const double piece = perimeter * double(opt_.samples) / modulus_size_.k;
+    const double d = boundary_distance(cage, centre_);
+    if (d >= piece) return;
+    std::ostringstream m;
+    m.precision(6);
+    m << "(" << centre_.real() << ", " << centre_.imag() << ") lies " << d
+      << " px from the boundary, closer than the finest refinement's pieces (" << piece
+      << " px on average) can resolve: the map would fold there; move the centre inward or refine further (/refine)";
+    throw JobError(file_, "/centre", m.str());
+  }
+
   std::string file_;
   RefineOptions opt_;
   std::complex<double> centre_;

@@ -122,3 +122,76 @@ TEST_CASE("a riemann job without keys is one frame; a method whose map needs key
     }
   }
 }
+
+namespace {
+
+/// A square with rotational handles at its four corners, placed by an anchor (configs/square-handles-conformal.json).
+json square_handles(const json& handles) {
+  return {{"kind", "planar"},
+          {"method", "conformal"},
+          {"cage", {{"points", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}}},
+          {"singular", {0, 1, 2, 3}},
+          {"anchor", {{"point", {200, 200}}}},
+          {"refine", {{"mode", "uniform"}, {"pieces", 64}}},
+          {"density", 20},
+          {"keys", {{{"frame", 1}, {"handles", json::array()}}, {{"frame", 3}, {"handles", handles}}}},
+          {"output", {{"mesh", "out/m.####.obj"}}}};
+}
+
+}  // namespace
+
+TEST_CASE("impossible chapter-4 prescriptions are refused naming the key: corners past 0 or 360 degrees, a mirrored target, a Riemann centre on the boundary") {
+  const fs::path dir = fresh_dir("chapter4-impossible");
+  auto refused_at = [&](const json& j, const std::string& path) {
+    for (const char* command : {"validate", "run"}) {
+      const Run r = run_job(dir, j, command);
+      INFO(command << ": " << r.out);
+      CHECK(r.code == 2);
+      CHECK(has(error_line(r.out), "job.json: " + path + ":"));
+    }
+  };
+  // The square's corners are 90 degrees: opened by -100 they would be -10, by 280 they would be 370.
+  refused_at(square_handles({{{"vertex", 3}, {"open", -100}}}), "/keys/1/handles/0/open");
+  refused_at(square_handles({{{"vertex", 1}, {"rotate", 10}}, {{"vertex", 2}, {"open", 280}}}), "/keys/1/handles/1/open");
+  // within (0, 360]: a map
+  CHECK(run_job(dir, square_handles({{{"vertex", 3}, {"open", -80}}, {{"vertex", 2}, {"open", 260}}}), "validate").code == 0);
+
+  // A target cage that is the cage mirrored (x -> 400 - x, the same vertex order): clockwise.
+  json mirrored = square_handles(json::array());
+  mirrored.erase("singular");
+  mirrored.erase("anchor");
+  mirrored["keys"] = {{{"frame", 1}, {"cage", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}},
+                      {{"frame", 3}, {"cage", {{300, 100}, {100, 100}, {100, 300}, {300, 300}}}}};
+  refused_at(mirrored, "/keys/1/cage");
+
+  // A Riemann centre 1e-6 px from the bottom edge of a 100 px square.
+  json riemann = {{"kind", "planar"}, {"method", "riemann"}, {"cage", {{"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}}},
+                  {"centre", {50, 1e-6}}, {"density", 10}, {"keys", {{{"frame", 1}}}}, {"output", {{"mesh", "out/m.####.obj"}}}};
+  refused_at(riemann, "/centre");
+  riemann["centre"] = {50, 50};
+  CHECK(run_job(dir, riemann, "validate").code == 0);
+}
+
+TEST_CASE("a written frame that folds is warned on stderr with the frame and the count") {
+  const fs::path dir = fresh_dir("chapter4-folds");
+  // The Riemann centre 1.5 px from the edge of a 100 px square: beyond the finest pieces (1.1 px), but
+  // the map still folds a few dozen triangles there.
+  json riemann = {{"kind", "planar"}, {"method", "riemann"}, {"cage", {{"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}}},
+                  {"centre", {50, 1.5}}, {"density", 4}, {"keys", {{{"frame", 1}}}}, {"output", {{"mesh", "out/m.####.obj"}, {"report", "out/report.json"}}}};
+  const Run r = run_job(dir, riemann, "run");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const json report = json::parse(read_bytes(dir / "out" / "report.json"));
+  const long folds = report["frames"][0]["quality"]["folds"].get<long>();
+  REQUIRE(folds > 0);
+  CHECK(has(r.out, "warning: "));
+  CHECK(has(r.out, "job.json: frame 1: " + std::to_string(folds) + " of "));
+  CHECK(has(r.out, "triangles fold"));
+  // and a frame without folds says nothing of folds
+  riemann["centre"] = {50, 50};
+  riemann["refine"] = {{"mode", "uniform"}, {"pieces", 64}};
+  const Run clean = run_job(dir, riemann, "run");
+  REQUIRE(clean.code == 0);
+  CHECK(json::parse(read_bytes(dir / "out" / "report.json"))["frames"][0]["quality"]["folds"] == 0);
+  CHECK_FALSE(has(clean.out, "fold"));
+}
