@@ -87,10 +87,14 @@ PlanarInputs load_planar_inputs(const Job& job) {
     for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
     in.point_estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
                         double(in.cage.z.size());
-    if (in.point_estimate > kMaxShapePoints)
-      throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
-                                               std::to_string(static_cast<long long>(in.point_estimate)) +
-                                               " points; the limit is 2e7 points: use a larger density");
+    if (!(in.point_estimate <= kMaxShapePoints)) {
+      // %g: a cage at 1e150 px or a density of 1e-300 has 1e300 points, past any integer type (once
+      // printed as -9223372036854775808)
+      char m[200];
+      std::snprintf(m, sizeof m, "a %.6g px triangulation of this cage has about %.3g points; the limit is 2e7 points: "
+                    "use a larger density", p.density, in.point_estimate);
+      throw JobError(job.file, "/density", m);
+    }
   }
   // What is held whole whatever the blocking: the derivative coordinates of up to kDerivativeSamples
   // (20,000) points and

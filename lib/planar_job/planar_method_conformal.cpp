@@ -347,11 +347,16 @@ class ConformalMethod : public PlanarMethod {
   // mirror image, or the cage turned inside out) prescribes a boundary that winds backwards, which
   // no map of the interior can have (its frames fold, with exit 0 before this check).
   void check_target_orientation() const {
-    for (size_t k = 0; k < cage_keys_.target.size(); ++k)
-      if (!(signed_area(cage_keys_.target[k]) > 0))
+    for (size_t k = 0; k < cage_keys_.target.size(); ++k) {
+      // about its first vertex and scaled: the area of a target at 1e200 px overflows to inf - inf
+      const Eigen::VectorXcd& t = cage_keys_.target[k];
+      const Eigen::VectorXcd rel = t.array() - t[0];
+      const double scale = rel.cwiseAbs().maxCoeff();
+      if (!(scale > 0) || !(signed_area(rel / scale) > 0))
         throw JobError(file_, cage_keys_.paths[k] + "/cage",
                        "runs the other way round than the cage (a mirror image of it, or turned inside out): a "
                        "conformal map keeps orientation and cannot reach it");
+    }
   }
 
   // At singular vertex i of interior angle alpha, key k's image corner is beta = alpha - (theta^+ -

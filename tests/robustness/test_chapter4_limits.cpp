@@ -195,3 +195,32 @@ TEST_CASE("a written frame that folds is warned on stderr with the frame and the
   CHECK(json::parse(read_bytes(dir / "out" / "report.json"))["frames"][0]["quality"]["folds"] == 0);
   CHECK_FALSE(has(clean.out, "fold"));
 }
+
+TEST_CASE("absurd finite values: a cage at 1e150 px, a density of 1e-300, a conformal target at 1e200") {
+  const fs::path dir = fresh_dir("chapter4-absurd");
+  json j = square_handles({{{"vertex", 3}, {"open", 20}}});
+  // 1e300 points: refused at /density with a count that is a number (it printed -9223372036854775808)
+  j["density"] = 1e-300;
+  for (const double s : {1.0, 1e150}) {
+    json k = j;
+    if (s > 1) {
+      k["density"] = 10;
+      for (auto& p : k["cage"]["points"]) p = {p[0].get<double>() * s, p[1].get<double>() * s};
+      k["anchor"] = {{"point", {2e152, 2e152}}};
+    }
+    const Run r = run_job(dir, k, "validate");
+    INFO(r.out);
+    CHECK(r.code == 2);
+    CHECK(has(error_line(r.out), "job.json: /density:"));
+    CHECK_FALSE(has(r.out, "-9223372036854775808"));
+  }
+  // A target cage at 1e200 px, the cage's orientation: its area overflows, yet it is no mirror image.
+  json far = square_handles(json::array());
+  far.erase("singular");
+  far.erase("anchor");
+  far["keys"] = {{{"frame", 1}, {"cage", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}},
+                 {{"frame", 3}, {"cage", {{1e200, 1e200}, {3e200, 1e200}, {3e200, 3e200}, {1e200, 3e200}}}}};
+  const Run r = run_job(dir, far, "validate");
+  INFO(r.out);
+  CHECK(r.code == 0);
+}
