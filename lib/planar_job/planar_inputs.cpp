@@ -87,10 +87,14 @@ PlanarInputs load_planar_inputs(const Job& job) {
     for (Eigen::Index j = 0; j < in.cage.z.size(); ++j) perimeter += std::abs(in.cage.z[(j + 1) % in.cage.z.size()] - in.cage.z[j]);
     in.point_estimate = std::abs(signed_area(in.cage.z)) / (0.433 * p.density * p.density) + perimeter / p.density +
                         double(in.cage.z.size());
-    if (in.point_estimate > kMaxShapePoints)
-      throw JobError(job.file, "/density", "a " + std::to_string(p.density) + " px triangulation of this cage has about " +
-                                               std::to_string(static_cast<long long>(in.point_estimate)) +
-                                               " points; the limit is 2e7 points: use a larger density");
+    if (!(in.point_estimate <= kMaxShapePoints)) {
+      // %g: a cage at 1e150 px or a density of 1e-300 has 1e300 points, past any integer type (once
+      // printed as -9223372036854775808)
+      char m[200];
+      std::snprintf(m, sizeof m, "a %.6g px triangulation of this cage has about %.3g points; the limit is 2e7 points: "
+                    "use a larger density", p.density, in.point_estimate);
+      throw JobError(job.file, "/density", m);
+    }
   }
   // What is held whole whatever the blocking: the derivative coordinates of up to kDerivativeSamples
   // (20,000) points and
@@ -98,12 +102,14 @@ PlanarInputs load_planar_inputs(const Job& job) {
   // needs 13 GB of them; it once passed an estimate without them and was killed for memory.
   const double columns = in.method->coordinate_columns();
   const double samples = p.mesh.empty() ? std::min(in.point_estimate, double(kDerivativeSamples)) : double(kDerivativeSamples);
-  const double held = (samples + columns) * columns * 16.0;
+  // The chapter-4 methods add their boundary least-squares systems (k samples by s functions) and the
+  // boundary-fit matrices their frames keep, larger than the rest for a cage of many vertices.
+  const double held = (samples + columns) * columns * 16.0 + in.method->precompute_bytes();
   if (held > 0.5 * memory_budget())
     throw JobError(job.file, "/cage", "a cage of " + std::to_string(in.cage.z.size()) + " vertices (" +
                                           std::to_string(static_cast<long long>(columns)) +
                                           " coordinate functions) needs about " + gigabytes(held) +
-                                          " of derivative samples and method matrices, more than half of --max-memory (" +
+                                          " of boundary systems, derivative samples and method matrices, more than half of --max-memory (" +
                                           gigabytes(memory_budget()) + ")");
   if (!p.image.empty()) {
     in.image = read_image(p.image);

@@ -28,7 +28,8 @@ namespace deform {
 struct PlanarMethodFields {
   const Job* job = nullptr;
   JsonObject top;
-  std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order
+  std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order; empty for a job
+                                 ///< without "keys" (one frame, frame 1: require_keys)
   std::vector<int> frames;       ///< the keys' frames, increasing
 };
 
@@ -45,6 +46,12 @@ class PlanarMethod {
 
   /// Columns s of the coordinate matrix K, for its memory estimate before the precompute.
   virtual double coordinate_columns() const = 0;
+
+  /// Peak bytes of the method's own precompute beyond K, the derivative samples and the n-by-s
+  /// matrices of coordinate_columns (the chapter-4 boundary least-squares systems, k samples by s
+  /// functions, and the boundary-fit matrices a frame keeps), for the memory check before the
+  /// precompute (load_planar_inputs). 0 for a method without such systems.
+  virtual double precompute_bytes() const { return 0; }
 
   /// Adds to `key` every parameter the precompute depends on beyond what the pipeline hashes (the
   /// cage, the shape, the precision): the method's name, its parameters, its control points.
@@ -118,6 +125,12 @@ Vector interpolate_keys(const std::vector<int>& frames, const std::vector<Vector
 /// @param values  m inside points -> m values of the function
 CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, double step, int width, int height,
                               const std::function<Eigen::VectorXcd(const Eigen::VectorXcd&)>& values);
+
+/// Refuse a job without "keys" for a method whose map needs them (a job without keys is one frame
+/// of a map that depends on no key, such as riemann's).
+/// @param what  the key the method expects, e.g. `{"frame": F, "cage": [[x, y], ...]}`
+/// @throws JobError at /keys
+void require_keys(const PlanarMethodFields& fields, const std::string& what);
 
 /// A list of points [[x, y], ...] of a job field.
 /// @throws JobError at the field for fewer than `min_count` points or a malformed point
