@@ -1,10 +1,10 @@
 #include "core/blob.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,7 @@
 
 namespace deform {
 namespace {
-constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '2'};
+constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '3'};  // the last byte: format version
 constexpr size_t kAlign = 64;  // entry data starts at a multiple of this file offset (SIMD loads)
 
 size_t padded(size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
@@ -49,7 +49,7 @@ const char* type_name(char type) {
 std::shared_ptr<const void> aligned_buffer(const void* src, size_t bytes, char** out) {
   void* p = std::aligned_alloc(kAlign, padded(bytes == 0 ? 1 : bytes));
   if (!p) throw std::bad_alloc();
-  if (bytes) std::memcpy(p, src, bytes);
+  if (bytes && src) std::memcpy(p, src, bytes);
   *out = static_cast<char*>(p);
   return std::shared_ptr<const void>(p, [](const void* q) { std::free(const_cast<void*>(q)); });
 }
@@ -121,6 +121,9 @@ void Blob::emit(Sink& sink) const {
     offset += n;
   };
   put(kMagic, 8);
+  const int64_t key_len = static_cast<int64_t>(key_.size());
+  put(&key_len, 8);
+  put(key_.data(), key_.size());
   const int64_t count = static_cast<int64_t>(entries_.size());
   put(&count, 8);
   for (const auto& [name, e] : entries_) {
@@ -165,13 +168,14 @@ void Blob::write_file(const std::string& path) const {
   if (err) throw RuntimeFailure("cannot write " + path + ": " + std::strerror(err));
 }
 
-bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage) {
+bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage, bool verified) {
   entries_.clear();
-  if (size < 24 || std::memcmp(s, kMagic, 8) != 0) return false;
+  key_.clear();
+  if (size < 32 || std::memcmp(s, kMagic, 8) != 0) return false;
   uint64_t sum;
   std::memcpy(&sum, s + size - 8, 8);
   const size_t body = size - 8;
-  if (hash_bytes(s, body) != sum) return false;
+  if (!verified && hash_bytes(s, body) != sum) return false;
   size_t pos = 8;
   auto read = [&](void* out, size_t n) {
     if (n > body - pos) return false;
@@ -179,6 +183,10 @@ bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& 
     pos += n;
     return true;
   };
+  int64_t key_len;
+  if (!read(&key_len, 8) || key_len < 0 || static_cast<uint64_t>(key_len) > body - pos) return false;
+  std::string key(s + pos, static_cast<size_t>(key_len));
+  pos += static_cast<size_t>(key_len);
   int64_t count;
   if (!read(&count, 8) || count < 0) return false;
   for (int64_t i = 0; i < count; ++i) {
@@ -209,6 +217,7 @@ bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& 
     entries_.clear();
     return false;
   }
+  key_ = std::move(key);
   return true;
 }
 
@@ -220,6 +229,7 @@ bool Blob::deserialize(const std::string& bytes) {
 
 BlobLoad Blob::load_file(const std::string& path, std::string* why) {
   entries_.clear();
+  key_.clear();
   auto fail = [&](BlobLoad status, int err) {
     if (why) *why = std::strerror(err);
     return status;
@@ -237,19 +247,50 @@ BlobLoad Blob::load_file(const std::string& path, std::string* why) {
     return fail(BlobLoad::kUnreadable, S_ISDIR(st.st_mode) ? EISDIR : EINVAL);
   }
   const size_t size = static_cast<size_t>(st.st_size);
-  if (size < 24) {
+  if (size < 32) {
     ::close(fd);
     if (why) *why = "too short";
     return BlobLoad::kCorrupt;
   }
-  // MAP_POPULATE: the checksum reads every page next; populating up front costs one kernel call
-  // instead of one minor fault per 4 KB page.
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-  const int map_err = errno;
-  ::close(fd);  // the mapping keeps the file
-  if (map == MAP_FAILED) return fail(BlobLoad::kUnreadable, map_err);
-  std::shared_ptr<const void> storage(map, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
-  if (!parse(static_cast<const char*>(map), size, storage)) {
+  // Read into memory, not mapped. The entries are used as views for the whole run (every frame's
+  // products read them), and a mapped file truncated in place (a user's `truncate`, a full disk on
+  // a network share) raises SIGBUS at the next read of a page past its new end, at any moment of any
+  // frame. None of the alternatives is sound: checking the size after mapping misses a file that
+  // shrinks later; MAP_POPULATE + mlock does not stop truncation from dropping the pages from every
+  // mapping; a SIGBUS handler would have to guard every product of every frame. A private copy
+  // cannot fault. It costs one copy at page-cache bandwidth, taken in 1 MB chunks each hashed while
+  // it is in cache, so the checksum pass the mapping needed is paid on cached data; a file that
+  // shrinks during the read gives a short read, reported as corrupt (recomputed), never a fault.
+  char* buf = nullptr;
+  std::shared_ptr<const void> storage = aligned_buffer(nullptr, size, &buf);
+  constexpr size_t kChunk = size_t(1) << 20;
+  const size_t body = size - 8;
+  ContentHash sum;
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::pread(fd, buf + done, std::min(kChunk, size - done), static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      return fail(BlobLoad::kUnreadable, err);
+    }
+    if (n == 0) break;  // the file shrank since fstat
+    if (done < body) sum.add(buf + done, std::min(static_cast<size_t>(n), body - done));
+    done += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  if (done < size) {
+    if (why) *why = "the file shrank while it was read";
+    return BlobLoad::kCorrupt;
+  }
+  if (std::memcmp(buf, kMagic, 7) == 0 && buf[7] != kMagic[7]) {
+    if (why) *why = std::string("blob format ") + buf[7] + "; this deform reads format " + kMagic[7];
+    return BlobLoad::kOtherFormat;
+  }
+  uint64_t stored;
+  std::memcpy(&stored, buf + body, 8);
+  if (sum.value() != stored || !parse(buf, size, storage, true)) {
     if (why) *why = "checksum or layout mismatch";
     return BlobLoad::kCorrupt;
   }

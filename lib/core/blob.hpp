@@ -1,13 +1,18 @@
 #pragma once
 // A checksummed binary container of named dense matrices: the stage-cache file format.
-// Layout ("DFMBLOB2"): magic, entry count, entries (name, scalar type, rows, cols, byte count, zero
-// padding to a 64-byte file offset, data), then a 64-bit checksum of everything before it. A
-// truncated or corrupt file fails the checksum and is rejected.
+// Layout ("DFMBLOB3"): magic, the key record (byte count, text), entry count, entries (name, scalar
+// type, rows, cols, byte count, zero padding to a 64-byte file offset, data), then a 64-bit checksum
+// of everything before it. A truncated or corrupt file fails the checksum and is rejected.
 //
-// A blob loaded from a file maps it (read-only, shared with the page cache) and its entries are views
-// into the mapping: a farm task reading a 150 MB coordinate matrix copies nothing. The checksum pass
-// over the mapping stays (it also faults the pages in, which the first frame would pay anyway).
-// Copies of a Blob share its storage; views stay valid while any copy lives.
+// Format versions: 2 had no key record (an entry was trusted by its file name alone); 3 adds it, so
+// that the stage cache can tell an entry of another key copied over this one's file (a sync tool, a
+// hand-copied cache folder, a 64-bit collision) from its own. A file of another version loads as
+// kOtherFormat, never misread.
+//
+// A blob loaded from a file is read into one 64-byte-aligned buffer (the checksum computed chunk by
+// chunk as it arrives, while the chunk is in cache) and its entries are views into that buffer.
+// It is not mapped: see load_file. Copies of a Blob share its storage; views stay valid while any
+// copy lives.
 #include <Eigen/Core>
 #include <complex>
 #include <cstdint>
@@ -26,7 +31,7 @@ template <> struct BlobType<Eigen::MatrixXcd> { static constexpr char code = 'c'
 template <> struct BlobType<Eigen::MatrixXcf> { static constexpr char code = 'z'; };
 
 /// How reading a blob file went.
-enum class BlobLoad { kOk, kMissing, kUnreadable, kCorrupt };
+enum class BlobLoad { kOk, kMissing, kUnreadable, kCorrupt, kOtherFormat };
 
 class Blob {
  public:
@@ -45,6 +50,11 @@ class Blob {
   void put(const std::string& name, Eigen::MatrixXcf&& m) { adopt_matrix(name, std::move(m)); }
 
   bool has(const std::string& name) const { return entries_.count(name) > 0; }
+
+  /// The key record: text that says what the blob was computed from (the stage cache stores its full
+  /// key here: core/blob.hpp layout), covered by the checksum. Empty by default.
+  void set_key(std::string record) { key_ = std::move(record); }
+  const std::string& key() const { return key_; }
 
   /// A read-only view of entry `name` (no copy); valid while this blob or a copy of it lives.
   /// @tparam M  Eigen::MatrixXd, MatrixXf, MatrixXi, MatrixXcd or MatrixXcf
@@ -77,9 +87,11 @@ class Blob {
   void write_file(const std::string& path) const;
   /// @return false (and leaves the blob empty) if the bytes are not a complete, intact blob
   bool deserialize(const std::string& bytes);
-  /// Map the file read-only and check it: kMissing if there is no such file, kUnreadable if it
-  /// cannot be opened or read (permissions, a directory; `why` says what), kCorrupt if it is not a
-  /// complete, intact blob. The blob is left empty unless kOk.
+  /// Read the file and check it: kMissing if there is no such file, kUnreadable if it cannot be
+  /// opened or read (permissions, a directory; `why` says what), kOtherFormat if it is a blob of
+  /// another format version (an older deform's), kCorrupt if it is not a complete, intact blob (or
+  /// shrank while being read). The blob is left empty unless kOk. Once loaded, nothing that happens
+  /// to the file (truncated, replaced, removed) can affect the blob.
   BlobLoad load_file(const std::string& path, std::string* why = nullptr);
 
  private:
@@ -91,6 +103,7 @@ class Blob {
     std::shared_ptr<const void> storage;  // the mapping or the buffer `data` points into
   };
   std::map<std::string, Entry> entries_;
+  std::string key_;
   const Entry& find(const std::string& name, char type) const;
   std::string mismatch_of(const std::string& name, char type, int64_t rows, int64_t cols) const;
   void put_bytes(const std::string& name, char type, int64_t rows, int64_t cols, const void* data, size_t bytes);
@@ -113,7 +126,8 @@ class Blob {
   /// The file layout, fed piece by piece to `sink(const void*, size_t)` (serialize, write_file).
   template <typename Sink>
   void emit(Sink& sink) const;
-  bool parse(const char* p, size_t size, const std::shared_ptr<const void>& storage);
+  /// @param verified  the checksum was computed while reading (load_file): not again
+  bool parse(const char* p, size_t size, const std::shared_ptr<const void>& storage, bool verified = false);
 };
 
 }  // namespace deform

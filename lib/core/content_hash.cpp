@@ -63,16 +63,35 @@ ContentHash& ContentHash::add_file(const std::string& path) {
   return *this;
 }
 
-uint64_t ContentHash::value() const {
-  uint64_t h = rotl(lanes_[0], 1) + rotl(lanes_[1], 7) + rotl(lanes_[2], 12) + rotl(lanes_[3], 18);
-  h ^= total_ * kP3;
-  for (size_t i = 0; i < tail_len_; ++i) h = rotl(h ^ (tail_[i] * kP1), 11) * kP2;
+namespace {
+uint64_t avalanche(uint64_t h) {
   h ^= h >> 33;
   h *= kP2;
   h ^= h >> 29;
   h *= kP3;
   h ^= h >> 32;
   return h;
+}
+}  // namespace
+
+uint64_t ContentHash::value() const {
+  uint64_t h = rotl(lanes_[0], 1) + rotl(lanes_[1], 7) + rotl(lanes_[2], 12) + rotl(lanes_[3], 18);
+  h ^= total_ * kP3;
+  for (size_t i = 0; i < tail_len_; ++i) h = rotl(h ^ (tail_[i] * kP1), 11) * kP2;
+  return avalanche(h);
+}
+
+std::string ContentHash::wide_hex() const {
+  uint64_t tail = total_ * kP3;
+  for (size_t i = 0; i < tail_len_; ++i) tail = rotl(tail ^ (tail_[i] * kP1), 11) * kP2;
+  std::string out;
+  char buf[17];
+  for (int i = 0; i < 4; ++i) {
+    const uint64_t h = avalanche(lanes_[i] ^ rotl(lanes_[(i + 1) % 4], 23) ^ rotl(tail + kP1 * uint64_t(i + 1), 17 * i + 5));
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    out += buf;
+  }
+  return out;
 }
 
 std::string ContentHash::hex() const {

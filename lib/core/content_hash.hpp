@@ -17,6 +17,10 @@ class ContentHash {
   ContentHash& add_file(const std::string& path);  ///< the file's contents; @throws InputError
   uint64_t value() const;
   std::string hex() const;  ///< 16 lowercase hex digits
+  /// The whole state as 256 bits (64 lowercase hex digits): each of the 4 lanes finalised with the
+  /// length, the tail and its neighbour. A stage-cache entry stores it in its key record, so that two
+  /// keys whose 64-bit value() (the file name) collides are still told apart.
+  std::string wide_hex() const;
 
  private:
   uint64_t lanes_[4] = {0x9E3779B185EBCA87ull, 0xC2B2AE3D27D4EB4Full, 0x165667B19E3779F9ull,

@@ -114,8 +114,11 @@ std::shared_ptr<PlanarCoordinates> planar_coordinates(const Job& job, const Plan
   st->k_bytes = points * in.method->coordinate_columns() * (st->single ? 8.0 : 16.0);
   st->blocked = st->k_bytes > 0.5 * memory_budget();
   if (st->blocked) key.add(std::string_view("K evaluated in blocks"));
+  const std::string inputs = "method " + p.method + ", cage of " + std::to_string(in.cage.z.size()) + " vertices, " +
+                             (p.mesh.empty() ? "density " + std::to_string(p.density) : std::string("the job's mesh")) +
+                             ", " + p.precision + (st->blocked ? ", K in blocks" : "");
   st->blob = cache.get_or_compute(
-      kPlanarCoordinatesStage, key, [&] { return compute_entry(job, in, user_mesh, st->single, st->blocked); },
+      kPlanarCoordinatesStage, key, inputs, [&] { return compute_entry(job, in, user_mesh, st->single, st->blocked); },
       [&](const Blob& b) { return planar_entry_mismatch(b, *in.method, st->single, st->blocked); });
   st->z = st->blob.get_cd("points");
   st->F = st->blob.get_i("F");

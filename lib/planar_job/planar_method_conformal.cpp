@@ -137,7 +137,9 @@ class ConformalMethod : public PlanarMethod {
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("D1", -1, k_columns); !m.empty()) return m;
     if (cached.rows("D1") > points) return "entry 'D1' has more rows than there are points";
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("edge.D1", -1, k_columns); !m.empty()) return m;
-    if (std::string m = cached.mismatch<Eigen::MatrixXd>("edge.S", -1, -1); !m.empty()) return m;
+    // edge.S samples theta (2p: theta^- and theta^+ of each singular vertex) at the edge samples, one
+    // row per row of edge.D1: a frame multiplies it by theta and walks both products together.
+    if (std::string m = cached.mismatch<Eigen::MatrixXd>("edge.S", cached.rows("edge.D1"), 2 * static_cast<int64_t>(singular_.size())); !m.empty()) return m;
     if (std::string m = cached.mismatch<Eigen::MatrixXi>("edge.index", cached.rows("edge.D1"), -1); !m.empty()) return m;
     const Eigen::MatrixXi e = cached.get_i("edge.index");
     if (e.size() > 0 && (e.minCoeff() < 0 || e.maxCoeff() >= static_cast<int64_t>(cage_.z.size()))) return "entry 'edge.index' names an edge the cage does not have";

@@ -48,7 +48,9 @@ class HarmonicMethod : public PlanarMethod {
     if (std::string m = report_mismatch(cached, "refinement"); !m.empty()) return m;
     const int64_t s = 2 * cached.rows("harmonic.refined.z") + cached.rows("harmonic.refined.singular");
     if (std::string m = cached.mismatch<Eigen::MatrixXcd>("harmonic.hilbert", s, static_cast<int64_t>(cage_.z.size())); !m.empty()) return m;
-    return cached.mismatch<Eigen::MatrixXd>("Hb", -1, static_cast<int64_t>(cage_.z.size()));
+    // One row per check sample: the fit figures multiply Hb by the target and compare it row by row
+    // with the samples (rows edited down read past the product, up past the samples).
+    return cached.mismatch<Eigen::MatrixXd>("Hb", static_cast<int64_t>(check_.w.size()), static_cast<int64_t>(cage_.z.size()));
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     Hb_ = cached.get_d("Hb");

@@ -59,8 +59,12 @@ Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const 
   return values;
 }
 
-/// The stage's cache key: everything the stage reads (rest mesh, handles, bone count, cut-off,
-/// budget, tolerance, the examples' contents) and its revision tag.
+/// The stage's cache key: everything the stage reads. The encoding and the selection read the rest
+/// mesh, the fields (rest mesh, handles, bone count: kSkeletalFieldsStage's key), the cut-off, the
+/// budget, the tolerance and the examples' contents; the face rotations of the example poses read
+/// the skeleton (its joints and bones: forward kinematics); the vertex fit runs through the Poisson
+/// rig, so it reads the pin mode and the root bone (its handle's vertices are the pins, its transform
+/// places the stitched example) as well.
 ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, const std::vector<LoadedExample>& loaded,
                         int budget) {
   ContentHash key;
@@ -75,8 +79,26 @@ ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, 
   for (const LoadedExample& e : loaded) {
     key.add(e.V.data(), sizeof(double) * e.V.size());
     key.add(e.rotvecs.data(), sizeof(double) * e.rotvecs.size());
+    for (const Eigen::Quaterniond& q : e.quats) key.add(q.coeffs().data(), sizeof(double) * 4);
   }
+  const Skeleton& sk = pre.in.skeleton;
+  key.add(std::string_view("skeleton"));
+  key.add(static_cast<int64_t>(sk.joints.rows()));
+  key.add(sk.joints.data(), sizeof(double) * sk.joints.size());
+  key.add(sk.bones.data(), sizeof(int) * sk.bones.size());
+  key.add(std::string_view("rig"));
+  key.add(static_cast<int64_t>(pre.options.pin == PinMode::kRootHandle ? 0 : 1));
+  key.add(static_cast<int64_t>(pre.root_bone));
   return key;
+}
+
+/// The key record's description of the stage's inputs.
+std::string anchors_inputs(const SkeletalPrecompute& pre, size_t examples, int budget) {
+  char line[200];
+  std::snprintf(line, sizeof line, "%d faces, %zu examples, budget %d anchors, cut-off %g, pin %s, root bone %d",
+                static_cast<int>(pre.in.rest.F.rows()), examples, budget, pre.options.cutoff,
+                pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation", pre.root_bone);
+  return line;
 }
 
 /// Figures of a computed stage that its cache entry does not keep (0 on a hit).
@@ -228,7 +250,7 @@ ContextAnchors context_anchors(const ContextSpec& spec, const SkeletalPrecompute
   const int budget = anchor_budget(spec, faces);
   AnchorStageTimes t;
   const Blob blob = cache.get_or_compute(
-      kSkeletalAnchorsStage, anchors_key(spec, pre, loaded, budget),
+      kSkeletalAnchorsStage, anchors_key(spec, pre, loaded, budget), anchors_inputs(pre, loaded.size(), budget),
       [&] { return anchors_to_blob(AnchorStage(spec, pre, rig, loaded, budget).compute(t)); },
       [&](const Blob& b) { return anchors_mismatch(b, faces, static_cast<int>(loaded.size()), pre.in.skeleton.bone_count()); });
   ContextAnchors a = anchors_from_blob(blob);

@@ -1,7 +1,8 @@
 #pragma once
 // The anchors stage of the context method (thesis 2.3.3-2.5): load and encode the examples, choose
 // the anchor faces, precompute the harmonic bases. Its own stage-cache entry ("skeletal-anchors"),
-// keyed by the rest mesh, handles, cut-off, the examples' contents, the anchor budget and tolerance.
+// keyed by the rest mesh, handles, cut-off, the examples' contents, the anchor budget and tolerance,
+// the skeleton, the pin mode and the root bone (the vertex fit runs through the Poisson rig).
 // Part of the context method (skeletal_method_context.cpp).
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>

@@ -86,8 +86,11 @@ std::shared_ptr<const SkeletalDeformer> skeletal_poisson_rig(const SkeletalPreco
   key.add(pins.data(), sizeof(int) * pins.size());
   key.add(static_cast<int64_t>(pre.options.pin == PinMode::kRootHandle ? 0 : 1));
   std::shared_ptr<const SkeletalDeformer> rig;
+  const std::string inputs = "rest mesh of " + std::to_string(pre.in.rest.V.rows()) + " vertices, " +
+                             std::to_string(pins.size()) + " root-handle vertices, pin " +
+                             (pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation");
   cache.get_or_compute(
-      kSkeletalPoissonStage, key,
+      kSkeletalPoissonStage, key, inputs,
       [&] {
         // Progress lines while factoring (minutes at 2M vertices; docs/PERFORMANCE.md).
         const Heartbeat alive("skeletal Poisson factorization, " + std::to_string(pre.in.rest.V.rows()) + " vertices");

@@ -33,8 +33,10 @@ std::shared_ptr<const InfluenceFields> cached_fields(const SkeletalPrecompute& p
   key.add(pre.in.handles.data(), sizeof(int) * pre.in.handles.size());
   key.add(static_cast<int64_t>(bones));
   std::shared_ptr<const InfluenceFields> solved;
+  const std::string inputs = "rest mesh of " + std::to_string(pre.in.rest.V.rows()) + " vertices and " +
+                             std::to_string(pre.in.rest.F.rows()) + " faces, " + std::to_string(bones) + " bones";
   const Blob blob = cache.get_or_compute(
-      kSkeletalFieldsStage, key,
+      kSkeletalFieldsStage, key, inputs,
       [&] {
         solved = std::make_shared<const InfluenceFields>(influence_fields(
             pre.in.rest, cotangent_laplacian(pre.in.rest, pre.source), pre.in.handles, bones, pre.source));

@@ -121,6 +121,7 @@ TEST_CASE("planar cache entries that do not fit the job are recomputed, not used
   SECTION("a missing entry") {
     check_recomputed(planar_job(), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
+      c.set_key(b.key());  // the entry stays this job's: only its contents are edited
       c.put("points", b.get_cd("points"));
       c.put("F", b.get_i("F"));
       b = c;
@@ -199,6 +200,7 @@ TEST_CASE("a skeletal Poisson factor entry that does not fit is recomputed, not 
   SECTION("a missing entry (1/D)") {
     check_recomputed(skeletal_job(), "c", stage, [](Blob& b) {
       Blob c;
+      c.set_key(b.key());  // the entry stays this job's: only its contents are edited
       for (const char* name : {"Lff_shape", "Lff_outer", "Lff_inner", "Lfp_shape", "Lfp_outer", "Lfp_inner", "perm", "lcol", "lrow"})
         c.put(name, b.get_i(name));
       for (const char* name : {"Lff_value", "Lfp_value", "lval"}) c.put(name, b.get_d(name));
@@ -287,6 +289,7 @@ TEST_CASE("chapter-4 cache entries that do not fit the job are recomputed, not u
   SECTION("riemann: the refined cage missing") {
     check_recomputed(with("riemann"), "p", "planar-coordinates", [](Blob& b) {
       Blob c;
+      c.set_key(b.key());  // the entry stays this job's: only its contents are edited
       for (const char* e : {"points", "F", "K", "boundary_modulus_error", "refinement", "riemann.coefficients"}) {
         if (std::string(e) == "refinement") c.put(e, b.get_text(e));
         else if (std::string(e) == "F") c.put(e, b.get_i(e));

@@ -83,19 +83,19 @@ TEST_CASE("the stage cache computes on a miss, reuses on a hit, and keys on cont
     ++computed;
     return make_blob(1.5);
   };
-  const Blob a = cache.get_or_compute(kStage, key, compute);
+  const Blob a = cache.get_or_compute(kStage, key, "test inputs", compute);
   CHECK(computed == 1);
   CHECK(cache.stats().misses == 1);
   // A second process (a new StageCache on the same folder) finds the file.
   StageCache other(dir.string());
-  const Blob b = other.get_or_compute(kStage, key, compute);
+  const Blob b = other.get_or_compute(kStage, key, "test inputs", compute);
   CHECK(computed == 1);
   CHECK(other.stats().hits == 1);
   CHECK(b.get_d("W") == a.get_d("W"));
   // Another input content is another key.
   ContentHash key2;
   key2.add(std::string_view("mesh bytez"));
-  other.get_or_compute(kStage, key2, compute);
+  other.get_or_compute(kStage, key2, "test inputs", compute);
   CHECK(computed == 2);
   CHECK(cache.file_for(kStage, key) != cache.file_for(kStage, key2));
 }
@@ -110,7 +110,7 @@ TEST_CASE("a corrupt or truncated cache file is detected and recomputed, never t
     ++computed;
     return make_blob(2.5);
   };
-  cache.get_or_compute(kStage, key, compute);
+  cache.get_or_compute(kStage, key, "test inputs", compute);
   const std::string file = cache.file_for(kStage, key);
   std::string bytes = read_file_bytes(file);
   SECTION("one flipped byte") {
@@ -124,7 +124,7 @@ TEST_CASE("a corrupt or truncated cache file is detected and recomputed, never t
   }
   write_text_atomic(file, bytes);
   StageCache again(dir.string());
-  const Blob b = again.get_or_compute(kStage, key, compute);
+  const Blob b = again.get_or_compute(kStage, key, "test inputs", compute);
   CHECK(computed == 2);
   CHECK(again.stats().corrupt == 1);
   CHECK(b.get_d("W")(0, 0) == 2.5);
@@ -185,14 +185,16 @@ TEST_CASE("a cache entry that fails the caller's check is recomputed and replace
   };
   auto positive = [](const Blob& b) { return b.get_d("W")(0, 0) > 0 ? std::string() : std::string("W is not positive"); };
   StageCache cache(dir.string());
-  write_text_atomic(cache.file_for(kStage, key), make_blob(-3.0).serialize());  // intact, but refused
-  const Blob c = cache.get_or_compute(kStage, key, compute, positive);
+  Blob refused = make_blob(-3.0);  // intact and of this key, but refused by the check
+  refused.set_key(StageCache::key_record(kStage, key, "test inputs"));
+  write_text_atomic(cache.file_for(kStage, key), refused.serialize());
+  const Blob c = cache.get_or_compute(kStage, key, "test inputs", compute, positive);
   CHECK(computed == 1);
   CHECK(cache.stats().mismatched == 1);
   CHECK(cache.stats().hits == 0);
   CHECK(c.get_d("W")(0, 0) == 2.0);
   StageCache again(dir.string());
-  CHECK(again.get_or_compute(kStage, key, compute, positive).get_d("W")(0, 0) == 2.0);
+  CHECK(again.get_or_compute(kStage, key, "test inputs", compute, positive).get_d("W")(0, 0) == 2.0);
   CHECK(again.stats().hits == 1);
   CHECK(computed == 1);
 }
@@ -209,7 +211,7 @@ TEST_CASE("an unreadable cache file is reported as unreadable, not corrupt, and 
     const fs::path dir = fresh_dir("cache-unreadable-dir");
     StageCache cache(dir.string());
     fs::create_directories(fs::path(cache.file_for(kStage, key)) / "x");
-    const Blob b = cache.get_or_compute(kStage, key, compute);
+    const Blob b = cache.get_or_compute(kStage, key, "test inputs", compute);
     CHECK(cache.stats().unreadable == 1);
     CHECK(cache.stats().corrupt == 0);
     CHECK(b.get_d("W")(0, 0) == 1.0);
@@ -223,7 +225,7 @@ TEST_CASE("an unreadable cache file is reported as unreadable, not corrupt, and 
       WARN("running as root: a mode-000 file stays readable; only the directory case applies");
       return;
     }
-    const Blob b = cache.get_or_compute(kStage, key, compute);
+    const Blob b = cache.get_or_compute(kStage, key, "test inputs", compute);
     CHECK(cache.stats().unreadable == 1);
     CHECK(cache.stats().corrupt == 0);
     CHECK(b.get_d("W")(0, 0) == 1.0);
