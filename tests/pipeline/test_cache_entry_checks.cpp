@@ -245,6 +245,26 @@ TEST_CASE("chapter-4 cache entries that do not fit the job are recomputed, not u
   SECTION("conformal: a refinement report that is no JSON") {
     check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) { b.put("conformal.report", std::string("{\"mode\": ")); });
   }
+  // Issue 17: Hb and edge.S were used with no check of their shapes; with sizes edited down the
+  // per-frame products read past the matrices (fit_max 4e260, edge errors of 179 degrees, exit 0).
+  SECTION("harmonic: the boundary-fit matrix Hb with rows cut off") {
+    check_recomputed(with("harmonic"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXd H = b.get_d("Hb");
+      b.put("Hb", Eigen::MatrixXd(H.topRows(H.rows() / 2)));
+    });
+  }
+  SECTION("conformal: the theta sampling edge.S with rows cut off") {
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXd S = b.get_d("edge.S");
+      b.put("edge.S", Eigen::MatrixXd(S.topRows(S.rows() / 2)));
+    });
+  }
+  SECTION("conformal: the theta sampling edge.S with columns cut off") {
+    check_recomputed(with("conformal"), "p", "planar-coordinates", [](Blob& b) {
+      const Eigen::MatrixXd S = b.get_d("edge.S");
+      b.put("edge.S", Eigen::MatrixXd(S.leftCols(S.cols() - 2)));
+    });
+  }
   SECTION("harmonic: Hilbert coefficients for another refinement") {
     check_recomputed(with("harmonic"), "p", "planar-coordinates", [](Blob& b) {
       const Eigen::MatrixXcd H = b.get_cd("harmonic.hilbert");
