@@ -14,6 +14,7 @@
 #include <mutex>
 
 #include "core/error.hpp"
+#include "core/guarded_mapping.hpp"
 
 namespace fs = std::filesystem;
 
@@ -74,6 +75,9 @@ int write_then_place(const std::string& path, const std::function<void(const std
   create_temporary(tmp);
   try {
     write(tmp);
+    // Nothing computed from a cache mapping whose file was truncated under the task (its pages
+    // read as zeros since) is placed: core/guarded_mapping.hpp.
+    check_guarded_mappings();
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);

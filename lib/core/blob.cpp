@@ -13,6 +13,7 @@
 
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
+#include "core/guarded_mapping.hpp"
 
 namespace deform {
 namespace {
@@ -227,6 +228,37 @@ bool Blob::deserialize(const std::string& bytes) {
   return parse(p, bytes.size(), storage);
 }
 
+namespace {
+
+// Reads the file's `size` bytes into a fresh buffer, the checksum taken chunk by chunk while each
+// is in cache. kCorrupt if the file shrank since fstat (a short read), kUnreadable with errno set.
+BlobLoad read_whole(int fd, size_t size, std::shared_ptr<const void>* storage, bool* sum_ok) {
+  char* buf = nullptr;
+  *storage = aligned_buffer(nullptr, size, &buf);
+  constexpr size_t kChunk = size_t(1) << 20;
+  const size_t body = size - 8;
+  ContentHash sum;
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::pread(fd, buf + done, std::min(kChunk, size - done), static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return BlobLoad::kUnreadable;
+    if (n == 0) return BlobLoad::kCorrupt;  // the file shrank since fstat
+    if (done < body) sum.add(buf + done, std::min(static_cast<size_t>(n), body - done));
+    done += static_cast<size_t>(n);
+  }
+  uint64_t stored;
+  std::memcpy(&stored, buf + body, 8);
+  *sum_ok = sum.value() == stored;
+  return BlobLoad::kOk;
+}
+
+// Files from this size on are mapped (guarded: core/guarded_mapping.hpp), smaller ones read: a read
+// of a small file costs less than setting up a mapping, and leaves no mapping to guard.
+constexpr size_t kMapFrom = size_t(1) << 20;
+
+}  // namespace
+
 BlobLoad Blob::load_file(const std::string& path, std::string* why) {
   entries_.clear();
   key_.clear();
@@ -237,14 +269,11 @@ BlobLoad Blob::load_file(const std::string& path, std::string* why) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return fail(errno == ENOENT ? BlobLoad::kMissing : BlobLoad::kUnreadable, errno);
   struct stat st;
-  if (::fstat(fd, &st) != 0) {
-    const int err = errno;
+  const bool stat_ok = ::fstat(fd, &st) == 0;
+  if (!stat_ok || !S_ISREG(st.st_mode)) {
+    const int err = !stat_ok ? errno : S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
     ::close(fd);
     return fail(BlobLoad::kUnreadable, err);
-  }
-  if (!S_ISREG(st.st_mode)) {
-    ::close(fd);
-    return fail(BlobLoad::kUnreadable, S_ISDIR(st.st_mode) ? EISDIR : EINVAL);
   }
   const size_t size = static_cast<size_t>(st.st_size);
   if (size < 32) {
@@ -252,45 +281,40 @@ BlobLoad Blob::load_file(const std::string& path, std::string* why) {
     if (why) *why = "too short";
     return BlobLoad::kCorrupt;
   }
-  // Read into memory, not mapped. The entries are used as views for the whole run (every frame's
-  // products read them), and a mapped file truncated in place (a user's `truncate`, a full disk on
-  // a network share) raises SIGBUS at the next read of a page past its new end, at any moment of any
-  // frame. None of the alternatives is sound: checking the size after mapping misses a file that
-  // shrinks later; MAP_POPULATE + mlock does not stop truncation from dropping the pages from every
-  // mapping; a SIGBUS handler would have to guard every product of every frame. A private copy
-  // cannot fault. It costs one copy at page-cache bandwidth, taken in 1 MB chunks each hashed while
-  // it is in cache, so the checksum pass the mapping needed is paid on cached data; a file that
-  // shrinks during the read gives a short read, reported as corrupt (recomputed), never a fault.
-  char* buf = nullptr;
-  std::shared_ptr<const void> storage = aligned_buffer(nullptr, size, &buf);
-  constexpr size_t kChunk = size_t(1) << 20;
-  const size_t body = size - 8;
-  ContentHash sum;
-  size_t done = 0;
-  while (done < size) {
-    const ssize_t n = ::pread(fd, buf + done, std::min(kChunk, size - done), static_cast<off_t>(done));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
+  int slot = -1;
+  std::shared_ptr<const void> storage = size >= kMapFrom ? map_guarded(fd, size, path, &slot) : nullptr;
+  bool verified = false;
+  if (!storage) {
+    const BlobLoad read = read_whole(fd, size, &storage, &verified);
+    const int err = errno;
+    if (read != BlobLoad::kOk) {
       ::close(fd);
-      return fail(BlobLoad::kUnreadable, err);
+      if (read == BlobLoad::kUnreadable) return fail(read, err);
+      if (why) *why = "the file shrank while it was read";
+      return read;
     }
-    if (n == 0) break;  // the file shrank since fstat
-    if (done < body) sum.add(buf + done, std::min(static_cast<size_t>(n), body - done));
-    done += static_cast<size_t>(n);
+    if (!verified) {
+      ::close(fd);
+      if (why) *why = "checksum or layout mismatch";
+      return BlobLoad::kCorrupt;
+    }
   }
-  ::close(fd);
-  if (done < size) {
+  ::close(fd);  // a mapping keeps the file
+  const char* bytes = static_cast<const char*>(storage.get());
+  if (std::memcmp(bytes, kMagic, 7) == 0 && bytes[7] != kMagic[7]) {
+    if (why) *why = std::string("blob format ") + bytes[7] + "; this deform reads format " + kMagic[7];
+    return BlobLoad::kOtherFormat;
+  }
+  const bool ok = parse(bytes, size, storage, verified);
+  // A mapped file that shrank during the checksum or the parse read zeros there: refused, and the
+  // loss dismissed (nothing else read the mapping).
+  if (slot >= 0 && guarded_mapping_lost(slot)) {
+    dismiss_guarded_mapping(slot);
+    entries_.clear();
     if (why) *why = "the file shrank while it was read";
     return BlobLoad::kCorrupt;
   }
-  if (std::memcmp(buf, kMagic, 7) == 0 && buf[7] != kMagic[7]) {
-    if (why) *why = std::string("blob format ") + buf[7] + "; this deform reads format " + kMagic[7];
-    return BlobLoad::kOtherFormat;
-  }
-  uint64_t stored;
-  std::memcpy(&stored, buf + body, 8);
-  if (sum.value() != stored || !parse(buf, size, storage, true)) {
+  if (!ok) {
     if (why) *why = "checksum or layout mismatch";
     return BlobLoad::kCorrupt;
   }

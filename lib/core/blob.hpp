@@ -9,10 +9,13 @@
 // hand-copied cache folder, a 64-bit collision) from its own. A file of another version loads as
 // kOtherFormat, never misread.
 //
-// A blob loaded from a file is read into one 64-byte-aligned buffer (the checksum computed chunk by
-// chunk as it arrives, while the chunk is in cache) and its entries are views into that buffer.
-// It is not mapped: see load_file. Copies of a Blob share its storage; views stay valid while any
-// copy lives.
+// A blob loaded from a file maps it (read-only, shared with the page cache; from 1 MB on, smaller
+// files are read) and its entries are views into the mapping: a farm task reading a 150 MB
+// coordinate matrix copies nothing. The mapping is guarded (core/guarded_mapping.hpp): a file
+// truncated in place under a running task cannot crash it with SIGBUS; its pages read as zeros and
+// every later atomic write fails naming the file. The checksum pass over the mapping stays (it also
+// faults the pages in, which the first frame would pay anyway). Copies of a Blob share its storage;
+// views stay valid while any copy lives.
 #include <Eigen/Core>
 #include <complex>
 #include <cstdint>
@@ -90,8 +93,8 @@ class Blob {
   /// Read the file and check it: kMissing if there is no such file, kUnreadable if it cannot be
   /// opened or read (permissions, a directory; `why` says what), kOtherFormat if it is a blob of
   /// another format version (an older deform's), kCorrupt if it is not a complete, intact blob (or
-  /// shrank while being read). The blob is left empty unless kOk. Once loaded, nothing that happens
-  /// to the file (truncated, replaced, removed) can affect the blob.
+  /// shrank while being read). The blob is left empty unless kOk. A file truncated in place after
+  /// the load cannot fault the views: see core/guarded_mapping.hpp.
   BlobLoad load_file(const std::string& path, std::string* why = nullptr);
 
  private:

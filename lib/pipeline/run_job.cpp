@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/frame_spec.hpp"
+#include "core/guarded_mapping.hpp"
 #include "core/log.hpp"
 #include "core/output_pattern.hpp"
 #include "core/parallel.hpp"
@@ -181,6 +182,9 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   }
   summary.frames_skipped = static_cast<int>(skipped.size());
   const auto finish = [&](const nlohmann::json& precompute, nlohmann::json frames_json) {
+    // A cache file truncated under the run: exit 1 naming it, whatever the frames did
+    // (core/guarded_mapping.hpp; the frames written after it failed already).
+    check_guarded_mappings();
     if (solve && !report_file.empty()) {
       write_run_report(job, report_file, precompute, std::move(frames_json), skipped);
       summary.report = report_file;

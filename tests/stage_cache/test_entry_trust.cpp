@@ -3,10 +3,19 @@
 // SIGBUS at the next read of its views).
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/guarded_mapping.hpp"
 #include "stage_cache/stage_cache.hpp"
 
 using namespace deform;
@@ -35,29 +44,96 @@ ContentHash key_of(int64_t v) {
 }
 }  // namespace
 
-TEST_CASE("a loaded entry stays intact when its file is truncated in place (was SIGBUS)") {
-  const fs::path dir = fresh("entry-truncated");
-  const std::string file = (dir / "big.deformcache").string();
-  // Several MB, so that the entry spans many pages past the truncation point.
+// The loss of a guarded mapping is sticky for the process (nothing computed since may be written),
+// so each case runs in a child process: its exit code says what it saw, a signal that it crashed.
+int in_child(const std::function<int()>& body) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    int code = 99;
+    try {
+      code = body();
+    } catch (...) {
+      code = 98;
+    }
+    std::_Exit(code);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return 1000 + WTERMSIG(status);  // SIGBUS: 1007
+  return WEXITSTATUS(status);
+}
+
+/// A blob file of several MB (mapped, not read: core/blob.cpp kMapFrom), W's values all nonzero.
+Eigen::MatrixXd big_blob_file(const std::string& file) {
   Eigen::MatrixXd W(200000, 3);
-  for (Eigen::Index i = 0; i < W.size(); ++i) W.data()[i] = 0.5 * double(i) - 7.25;
+  for (Eigen::Index i = 0; i < W.size(); ++i) W.data()[i] = 0.5 * double(i) + 7.25;
   Blob b;
   b.put("W", W);
-  b.put("note", std::string("text entry"));
   b.write_file(file);
+  return W;
+}
 
-  Blob loaded;
-  REQUIRE(loaded.load_file(file) == BlobLoad::kOk);
-  const auto view = loaded.view<Eigen::MatrixXd>("W");
-  // Truncated under the running task: a user's `truncate`, a full disk on a network share.
-  fs::resize_file(file, 100);
-  REQUIRE(fs::file_size(file) == 100);
-  // Every value read (no early exit: the pages past the truncation must be touched).
-  CHECK((view.array() == W.array()).count() == W.size());
-  CHECK(loaded.get_text("note") == "text entry");
-  // The file itself is now refused as corrupt, not read.
-  Blob again;
-  CHECK(again.load_file(file) == BlobLoad::kCorrupt);
+TEST_CASE("a mapped entry whose file is truncated in place does not crash the task (was SIGBUS)") {
+  const fs::path dir = fresh("entry-truncated");
+  const std::string file = (dir / "big.deformcache").string();
+  const Eigen::MatrixXd W = big_blob_file(file);
+  const int code = in_child([&] {
+    Blob loaded;
+    if (loaded.load_file(file) != BlobLoad::kOk) return 2;
+    const auto view = loaded.view<Eigen::MatrixXd>("W");
+    if ((view.array() == W.array()).count() != W.size()) return 3;
+    check_guarded_mappings();  // intact so far: no throw
+    // Truncated under the running task: a user's `truncate`, a full disk on a network share.
+    fs::resize_file(file, 100);
+    // Every value read (no early exit: the pages past the truncation must be touched).
+    const Eigen::Index same = (view.array() == W.array()).count();
+    if (same == W.size()) return 4;  // the pages past the new end cannot still hold the values
+    // Nothing computed since is placed, and the error names the file.
+    try {
+      write_text_atomic((dir / "frame.obj").string(), "v 0 0 0\n");
+      return 5;
+    } catch (const RuntimeFailure& e) {
+      if (std::string(e.what()).find(file) == std::string::npos) return 6;
+    }
+    if (fs::exists(dir / "frame.obj")) return 7;
+    try {
+      check_guarded_mappings();
+      return 8;
+    } catch (const RuntimeFailure&) {
+    }
+    return 0;
+  });
+  CHECK(code == 0);
+}
+
+TEST_CASE("a mapped file that shrinks before its load is refused as corrupt, and nothing is poisoned") {
+  const fs::path dir = fresh("entry-truncated-before");
+  const std::string file = (dir / "big.deformcache").string();
+  big_blob_file(file);
+  const int code = in_child([&] {
+    // Mapped at its full size, then cut: the checksum pass reads past the end (zeros after the
+    // fault). The load says corrupt; the loss is dismissed, since nothing used the mapping.
+    const size_t size = fs::file_size(file);
+    const int fd = ::open(file.c_str(), O_RDONLY);
+    int slot = -1;
+    auto map = map_guarded(fd, size, file, &slot);
+    ::close(fd);
+    if (!map) return 2;
+    fs::resize_file(file, 4096);
+    const char* p = static_cast<const char*>(map.get());
+    uint64_t sum = 0;
+    for (size_t i = 0; i < size; i += 4096) sum += static_cast<unsigned char>(p[i]);  // faults past 4096
+    if (!guarded_mapping_lost(slot)) return 3;
+    dismiss_guarded_mapping(slot);
+    map.reset();
+    check_guarded_mappings();  // dismissed: no throw
+    Blob b;
+    if (b.load_file(file) != BlobLoad::kCorrupt) return 4;
+    write_text_atomic((dir / "frame.obj").string(), "v 0 0 0\n");  // not poisoned
+    return sum == 0 ? 5 : 0;
+  });
+  CHECK(code == 0);
 }
 
 TEST_CASE("a blob keeps its key record through a file and a serialization") {
