@@ -7,7 +7,14 @@
 // WHEN TO BUMP: change a stage's revision in the same commit as any change that alters the numbers
 // it stores (its formulas, quadrature, solver, tolerances, the entries it writes or their layout),
 // not for changes that only affect what is done with a loaded entry. Write why, one line per bump.
-// The Blob file format has its own version in its magic (core/blob.hpp); older files read as corrupt.
+// A change to what a stage's key covers (a new input read) needs no bump: the key, and so the file
+// name, changes by itself.
+//
+// The revision is also written into every entry's key record (StageCache::key_record, with the
+// stage, the version and the key's 256-bit hash), and a load compares it: an entry of a stale
+// revision copied over a current file is recomputed, not used. The Blob file format has its own
+// version in its magic (core/blob.hpp, now 3: the key record); files of another version load as
+// BlobLoad::kOtherFormat and are recomputed, never misread.
 
 namespace deform {
 
@@ -50,7 +57,9 @@ inline constexpr StageId kSkeletalFieldsStage{"skeletal-fields", 2};
 ///      ordering and rounding than SimplicialLDLT's): a 1M+ entry of revision 1 would give other bytes.
 inline constexpr StageId kSkeletalPoissonStage{"skeletal-poisson", 2};
 
-/// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases.
+/// Context anchors (thesis 2.4-2.5): anchor faces, their encoded example values, harmonic bases;
+/// keyed by everything the stage reads, the Poisson rig of its vertex fit included (skeleton, pin
+/// mode, root bone: skeletal_anchors.cpp anchors_key).
 ///   1: first revision.
 ///   2: stats hold the relative field errors (selection, stored) and whether a tolerance was met.
 ///   3: anchor values fitted in area-weighted least squares (the Poisson stitch's norm).
