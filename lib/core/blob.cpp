@@ -1,10 +1,10 @@
 #include "core/blob.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +13,11 @@
 
 #include "core/content_hash.hpp"
 #include "core/error.hpp"
+#include "core/guarded_mapping.hpp"
 
 namespace deform {
 namespace {
-constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '2'};
+constexpr char kMagic[8] = {'D', 'F', 'M', 'B', 'L', 'O', 'B', '3'};  // the last byte: format version
 constexpr size_t kAlign = 64;  // entry data starts at a multiple of this file offset (SIMD loads)
 
 size_t padded(size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
@@ -49,7 +50,7 @@ const char* type_name(char type) {
 std::shared_ptr<const void> aligned_buffer(const void* src, size_t bytes, char** out) {
   void* p = std::aligned_alloc(kAlign, padded(bytes == 0 ? 1 : bytes));
   if (!p) throw std::bad_alloc();
-  if (bytes) std::memcpy(p, src, bytes);
+  if (bytes && src) std::memcpy(p, src, bytes);
   *out = static_cast<char*>(p);
   return std::shared_ptr<const void>(p, [](const void* q) { std::free(const_cast<void*>(q)); });
 }
@@ -121,6 +122,9 @@ void Blob::emit(Sink& sink) const {
     offset += n;
   };
   put(kMagic, 8);
+  const int64_t key_len = static_cast<int64_t>(key_.size());
+  put(&key_len, 8);
+  put(key_.data(), key_.size());
   const int64_t count = static_cast<int64_t>(entries_.size());
   put(&count, 8);
   for (const auto& [name, e] : entries_) {
@@ -165,13 +169,14 @@ void Blob::write_file(const std::string& path) const {
   if (err) throw RuntimeFailure("cannot write " + path + ": " + std::strerror(err));
 }
 
-bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage) {
+bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& storage, bool verified) {
   entries_.clear();
-  if (size < 24 || std::memcmp(s, kMagic, 8) != 0) return false;
+  key_.clear();
+  if (size < 32 || std::memcmp(s, kMagic, 8) != 0) return false;
   uint64_t sum;
   std::memcpy(&sum, s + size - 8, 8);
   const size_t body = size - 8;
-  if (hash_bytes(s, body) != sum) return false;
+  if (!verified && hash_bytes(s, body) != sum) return false;
   size_t pos = 8;
   auto read = [&](void* out, size_t n) {
     if (n > body - pos) return false;
@@ -179,6 +184,10 @@ bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& 
     pos += n;
     return true;
   };
+  int64_t key_len;
+  if (!read(&key_len, 8) || key_len < 0 || static_cast<uint64_t>(key_len) > body - pos) return false;
+  std::string key(s + pos, static_cast<size_t>(key_len));
+  pos += static_cast<size_t>(key_len);
   int64_t count;
   if (!read(&count, 8) || count < 0) return false;
   for (int64_t i = 0; i < count; ++i) {
@@ -209,6 +218,7 @@ bool Blob::parse(const char* s, size_t size, const std::shared_ptr<const void>& 
     entries_.clear();
     return false;
   }
+  key_ = std::move(key);
   return true;
 }
 
@@ -218,8 +228,40 @@ bool Blob::deserialize(const std::string& bytes) {
   return parse(p, bytes.size(), storage);
 }
 
+namespace {
+
+// Reads the file's `size` bytes into a fresh buffer, the checksum taken chunk by chunk while each
+// is in cache. kCorrupt if the file shrank since fstat (a short read), kUnreadable with errno set.
+BlobLoad read_whole(int fd, size_t size, std::shared_ptr<const void>* storage, bool* sum_ok) {
+  char* buf = nullptr;
+  *storage = aligned_buffer(nullptr, size, &buf);
+  constexpr size_t kChunk = size_t(1) << 20;
+  const size_t body = size - 8;
+  ContentHash sum;
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::pread(fd, buf + done, std::min(kChunk, size - done), static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return BlobLoad::kUnreadable;
+    if (n == 0) return BlobLoad::kCorrupt;  // the file shrank since fstat
+    if (done < body) sum.add(buf + done, std::min(static_cast<size_t>(n), body - done));
+    done += static_cast<size_t>(n);
+  }
+  uint64_t stored;
+  std::memcpy(&stored, buf + body, 8);
+  *sum_ok = sum.value() == stored;
+  return BlobLoad::kOk;
+}
+
+// Files from this size on are mapped (guarded: core/guarded_mapping.hpp), smaller ones read: a read
+// of a small file costs less than setting up a mapping, and leaves no mapping to guard.
+constexpr size_t kMapFrom = size_t(1) << 20;
+
+}  // namespace
+
 BlobLoad Blob::load_file(const std::string& path, std::string* why) {
   entries_.clear();
+  key_.clear();
   auto fail = [&](BlobLoad status, int err) {
     if (why) *why = std::strerror(err);
     return status;
@@ -227,29 +269,52 @@ BlobLoad Blob::load_file(const std::string& path, std::string* why) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return fail(errno == ENOENT ? BlobLoad::kMissing : BlobLoad::kUnreadable, errno);
   struct stat st;
-  if (::fstat(fd, &st) != 0) {
-    const int err = errno;
+  const bool stat_ok = ::fstat(fd, &st) == 0;
+  if (!stat_ok || !S_ISREG(st.st_mode)) {
+    const int err = !stat_ok ? errno : S_ISDIR(st.st_mode) ? EISDIR : EINVAL;
     ::close(fd);
     return fail(BlobLoad::kUnreadable, err);
   }
-  if (!S_ISREG(st.st_mode)) {
-    ::close(fd);
-    return fail(BlobLoad::kUnreadable, S_ISDIR(st.st_mode) ? EISDIR : EINVAL);
-  }
   const size_t size = static_cast<size_t>(st.st_size);
-  if (size < 24) {
+  if (size < 32) {
     ::close(fd);
     if (why) *why = "too short";
     return BlobLoad::kCorrupt;
   }
-  // MAP_POPULATE: the checksum reads every page next; populating up front costs one kernel call
-  // instead of one minor fault per 4 KB page.
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-  const int map_err = errno;
-  ::close(fd);  // the mapping keeps the file
-  if (map == MAP_FAILED) return fail(BlobLoad::kUnreadable, map_err);
-  std::shared_ptr<const void> storage(map, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
-  if (!parse(static_cast<const char*>(map), size, storage)) {
+  int slot = -1;
+  std::shared_ptr<const void> storage = size >= kMapFrom ? map_guarded(fd, size, path, &slot) : nullptr;
+  bool verified = false;
+  if (!storage) {
+    const BlobLoad read = read_whole(fd, size, &storage, &verified);
+    const int err = errno;
+    if (read != BlobLoad::kOk) {
+      ::close(fd);
+      if (read == BlobLoad::kUnreadable) return fail(read, err);
+      if (why) *why = "the file shrank while it was read";
+      return read;
+    }
+    if (!verified) {
+      ::close(fd);
+      if (why) *why = "checksum or layout mismatch";
+      return BlobLoad::kCorrupt;
+    }
+  }
+  ::close(fd);  // a mapping keeps the file
+  const char* bytes = static_cast<const char*>(storage.get());
+  if (std::memcmp(bytes, kMagic, 7) == 0 && bytes[7] != kMagic[7]) {
+    if (why) *why = std::string("blob format ") + bytes[7] + "; this deform reads format " + kMagic[7];
+    return BlobLoad::kOtherFormat;
+  }
+  const bool ok = parse(bytes, size, storage, verified);
+  // A mapped file that shrank during the checksum or the parse read zeros there: refused, and the
+  // loss dismissed (nothing else read the mapping).
+  if (slot >= 0 && guarded_mapping_lost(slot)) {
+    dismiss_guarded_mapping(slot);
+    entries_.clear();
+    if (why) *why = "the file shrank while it was read";
+    return BlobLoad::kCorrupt;
+  }
+  if (!ok) {
     if (why) *why = "checksum or layout mismatch";
     return BlobLoad::kCorrupt;
   }
