@@ -3,6 +3,8 @@
 // truncation is written.
 #include <catch2/catch.hpp>
 
+#include "support/scratch.hpp"
+
 #include <complex>
 #include <filesystem>
 #include <fstream>
@@ -28,7 +30,7 @@ CliResult run_shell(const std::string& cmd) {
 }  // namespace
 
 TEST_CASE("a cache entry truncated under a running task: exit 1 naming the file, no crash") {
-  const fs::path dir = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "cli-cache-truncated";
+  const fs::path dir = deform_test::test_tmp_dir("cli-cache-truncated");
   fs::remove_all(dir);
   fs::create_directories(dir);
   nlohmann::json cage = nlohmann::json::array();

@@ -8,6 +8,8 @@
 // cages and factored systems are part of that entry).
 #include <catch2/catch.hpp>
 
+#include "support/scratch.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -203,7 +205,7 @@ TEST_CASE("skeletal-poisson: an entry of another key or a stale revision is reco
 }
 
 TEST_CASE("skeletal-anchors: an entry of another key or a stale revision is recomputed") {
-  const fs::path data = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "entry-keys-context";
+  const fs::path data = deform_test::test_tmp_dir("entry-keys-context");
   fs::create_directories(data);
   const json a = context_job(data);
   json b = a;
@@ -228,7 +230,7 @@ TEST_CASE("planar-coordinates: an entry of another key or a stale revision is re
 // the vertex fit runs through the Poisson rig they define (and the example rotations through the
 // joints): a cache filled by one job served the other, with other frames than its cold run.
 TEST_CASE("context jobs that differ only in pin, root or a joint, sharing a cache, give their own cold frames") {
-  const fs::path data = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / "entry-keys-context";
+  const fs::path data = deform_test::test_tmp_dir("entry-keys-context");
   fs::create_directories(data);
   json a = context_job(data);
   json b = a;

@@ -2,12 +2,14 @@
 // refinement past max_functions, a precompute past --max-memory, absurd finite values, impossible
 // angle prescriptions and folded frames, and a riemann job without keys.
 #include "robustness/robust_harness.hpp"
+#include "support/scratch.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 using namespace robust;
 using nlohmann::json;
+using deform_test::fresh_dir;
 
 namespace {
 

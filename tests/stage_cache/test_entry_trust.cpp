@@ -3,6 +3,8 @@
 // SIGBUS at the next read of its views).
 #include <catch2/catch.hpp>
 
+#include "support/scratch.hpp"
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,7 +27,7 @@ namespace {
 constexpr StageId kStage{"stage", 3};
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(DEFORM_BINARY_DIR) / "test-tmp" / name;
+  const fs::path d = deform_test::test_tmp_dir(name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -67,4 +67,18 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+/// A folder for data that must outlive one scope (shared by test cases, or written by a child
+/// process): TMPDIR/deform-test-NAME, outside the source and build trees. Not created or emptied.
+inline std::filesystem::path test_tmp_dir(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("deform-test-" + name);
+}
+
+/// test_tmp_dir(name), emptied and created.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = test_tmp_dir(name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 }  // namespace deform_test
