@@ -11,6 +11,8 @@ namespace fs = std::filesystem;
 namespace deform::cli {
 
 int report_merge_command(const std::string& output, const std::vector<std::string>& inputs) {
+  // Before reading anything: a FIFO, a device node or a folder at OUT is refused, not replaced.
+  check_output_target(output, "report merge -o");
   std::error_code ec;
   for (const auto& in : inputs)
     if (fs::equivalent(in, output, ec))

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -69,6 +70,7 @@ std::string temporary_name(const fs::path& target) {
 int write_then_place(const std::string& path, const std::function<void(const std::string&)>& write,
                      const std::function<int(const std::string& tmp)>& place) {
   const fs::path target(path);
+  check_output_target(path);
   make_directories(target.parent_path().string());
   const std::string tmp = temporary_name(target);
   create_temporary(tmp);
@@ -90,6 +92,24 @@ void make_directories(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw RuntimeFailure("cannot create folder " + dir + ": " + ec.message());
+}
+
+std::string non_regular_file_kind(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return "";  // missing (or a dangling link): nothing to replace
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISDIR(st.st_mode)) return "a folder";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device node";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "a special file";
+}
+
+void check_output_target(const std::string& path, const std::string& what) {
+  const std::string kind = non_regular_file_kind(path);
+  if (kind.empty()) return;
+  throw InputError(what.empty() ? path : what + " " + path,
+                   "exists and is " + kind + ", not a regular file: refusing to replace it");
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
@@ -154,6 +174,8 @@ bool write_text_atomic_if_absent(const std::string& path, const std::string& byt
 
 std::string read_file_bytes(const std::string& path) {
   // One sized fread: a mesh or a cache file is read in a single pass, no stream copies.
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, "is a folder, not a file");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path, "cannot open file");
   std::string bytes;

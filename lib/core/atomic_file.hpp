@@ -32,7 +32,22 @@ void write_text_atomic(const std::string& path, const std::string& bytes);
 /// Write `bytes` to `path` atomically unless a file is already there (see write_file_atomic_if_absent).
 bool write_text_atomic_if_absent(const std::string& path, const std::string& bytes);
 
-/// Read a whole file into a string. @throws InputError naming the file if it cannot be read.
+/// What an existing `path` is when an output must not replace it: "a folder", "a FIFO", "a device
+/// node", "a socket" (a symbolic link is followed); empty when `path` is missing or a regular file.
+/// The rename of the atomic writers would put a regular file in its place (as root, over /dev/full).
+std::string non_regular_file_kind(const std::string& path);
+
+/// Refuse an output `path` that exists and is not a regular file (non_regular_file_kind). Every
+/// atomic writer calls it before it writes; callers that know the field or option the path comes
+/// from call it earlier, before any work, to name it.
+///
+/// @param path  the output file
+/// @param what  where the path comes from, e.g. "export -o"; empty = not known
+/// @throws InputError (exit 2) naming `what` and the path
+void check_output_target(const std::string& path, const std::string& what = "");
+
+/// Read a whole file into a string. @throws InputError naming the file if it cannot be read or is a
+/// folder.
 std::string read_file_bytes(const std::string& path);
 
 /// Create `dir` and its parents if missing. @throws RuntimeFailure

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/output_pattern.hpp"
 #include "pipeline/job_kinds.hpp"
@@ -29,6 +30,36 @@ std::vector<std::string> job_input_files(const Job& job) {
   return files;
 }
 
+namespace {
+
+// The job's inputs, resolved once, and the refusal of one output path: one that exists and is not a
+// regular file (a FIFO, a device node, a folder: the atomic rename would replace it), or one that
+// resolves to an input (the run would overwrite it).
+class OutputCheck {
+ public:
+  explicit OutputCheck(const Job& job) : job_(job) {
+    for (const std::string& f : job_input_files(job)) inputs_.emplace(resolved(f), f);
+  }
+  /// @param field  the job's JSON path (/output/report), or an option (-o) when `option`
+  void check(const std::string& output, const std::string& field, bool option = false) const {
+    std::string problem;
+    const std::string kind = non_regular_file_kind(output);
+    if (!kind.empty()) problem = "exists and is " + kind + ", not a regular file: refusing to replace it";
+    auto it = inputs_.find(resolved(output));
+    if (problem.empty() && it != inputs_.end())
+      problem = "is the input " + it->second + ": the " + (option ? "export" : "run") + " would overwrite it";
+    if (problem.empty()) return;
+    if (option) throw InputError(field + " " + output, problem + " (job " + job_.file + ")");
+    throw JobError(job_.file, field, "the output " + output + " " + problem);
+  }
+
+ private:
+  const Job& job_;
+  std::map<std::string, std::string> inputs_;  // resolved path -> as named in the job
+};
+
+}  // namespace
+
 void check_job_outputs(const Job& job, const std::vector<int>& frames, const std::string& report) {
   // Two frames writing one file would race on a farm; refuse a pattern without a frame token.
   if (frames.size() > 1) {
@@ -37,25 +68,22 @@ void check_job_outputs(const Job& job, const std::vector<int>& frames, const std
         throw JobError(job.file, "/output", "pattern '" + p + "' has no frame token (#, @ or %04d) but " +
                                                 std::to_string(frames.size()) + " frames are requested");
   }
-  std::map<std::string, std::string> inputs;  // resolved path -> as named in the job
-  for (const std::string& f : job_input_files(job)) inputs.emplace(resolved(f), f);
-  auto refuse_input = [&](const std::string& output, const std::string& field) {
-    auto it = inputs.find(resolved(output));
-    if (it != inputs.end())
-      throw JobError(job.file, field, "the output " + output + " is the input " + it->second +
-                                          ": the run would overwrite it");
-  };
-  if (!report.empty()) refuse_input(report, "/output/report");
+  const OutputCheck outputs(job);
+  if (!report.empty()) outputs.check(report, "/output/report");
   // A pattern without a token names one file; with one, at most every frame once (frames are few).
   for (const auto& [pattern, field] : {std::pair<std::string, const char*>{job.output.mesh, "/output/mesh"},
                                        std::pair<std::string, const char*>{job.output.image, "/output/image"}}) {
     if (pattern.empty()) continue;
     if (!has_frame_token(pattern) || frames.empty()) {
-      refuse_input(pattern, field);
+      outputs.check(pattern, field);
       continue;
     }
-    for (int f : frames) refuse_input(expand_frame_pattern(pattern, f), field);
+    for (int f : frames) outputs.check(expand_frame_pattern(pattern, f), field);
   }
+}
+
+void check_export_output(const Job& job, const std::string& path, const std::string& option) {
+  OutputCheck(job).check(path, option, true);
 }
 
 }  // namespace deform

@@ -9,15 +9,23 @@
 namespace deform {
 
 /// Refuse outputs that would go wrong on a farm: several frames into a pattern without a frame token
-/// (they would overwrite one file), and an output (any frame's mesh or image, or the report) that
+/// (they would overwrite one file), an output (any frame's mesh or image, or the report) that
 /// resolves to one of the job's inputs (the job file, rest mesh, skeleton, handles, poses, image,
-/// cage, mesh), which the run would overwrite.
+/// cage, mesh), which the run would overwrite, and one that exists and is not a regular file (a
+/// FIFO, a device node, a folder), which the atomic rename would replace.
 ///
 /// @param job     a parsed job
 /// @param frames  the frames the run solves
 /// @param report  the report path the run writes (after any override); empty = none
 /// @throws JobError (exit 2) naming /output
 void check_job_outputs(const Job& job, const std::vector<int>& frames, const std::string& report);
+
+/// Refuse the output of `deform export ... -o PATH` as check_job_outputs refuses a run's: one of the
+/// job's inputs, or an existing path that is not a regular file.
+///
+/// @param option  how the command line named it, e.g. "export -o"
+/// @throws InputError (exit 2) naming the option, the path and the job
+void check_export_output(const Job& job, const std::string& path, const std::string& option);
 
 /// Every input file a job reads (absolute paths as in the job), including the job file itself.
 std::vector<std::string> job_input_files(const Job& job);

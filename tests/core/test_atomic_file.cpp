@@ -33,9 +33,13 @@ void touch(const fs::path& p) { std::ofstream(p) << "partial"; }
 
 TEST_CASE("a failed rename names its own error, not the clean-up's (\": Success\")") {
   const fs::path dir = fresh_dir("rename-error");
-  fs::create_directories(dir / "target.obj" / "child");  // a non-empty folder where the file goes
   try {
-    write_text_atomic((dir / "target.obj").string(), "v 0 0 0\n");
+    // A non-empty folder appears where the file goes while it is written (after the writer's check
+    // that the target is no folder), so that the rename itself fails.
+    write_file_atomic((dir / "target.obj").string(), [&](const std::string& tmp) {
+      std::ofstream(tmp) << "v 0 0 0\n";
+      fs::create_directories(dir / "target.obj" / "child");
+    });
     FAIL("a file was moved onto a folder");
   } catch (const RuntimeFailure& e) {
     const std::string m = e.what();

@@ -3,7 +3,7 @@
 #  1. SIGKILL mid-sequence, rerun with --skip-existing: byte-identical to an uninterrupted run; a stale
 #     temporary of a dead process (outputs and cache) is swept;
 #  2. the same after truncating one written frame and the cache entry by hand (and a 0-byte frame);
-#     a directory at a frame's path is not taken as done;
+#     a directory at a frame's path is refused up front, naming it;
 #  3. SIGTERM and SIGINT: exit 143 / 130 at once, no temporary left;
 #  4. two runs started together on one job and one cache: the same files as one run.
 # Usage: task_safety.sh DEFORM SOURCE_DIR
@@ -50,10 +50,13 @@ set +e
 "$DEFORM" --cache "$FARM_TMP/cache" run job.json --frames 1-$N --skip-existing > dir.log 2>&1
 rc=$?
 set -e
-[ $rc -eq 3 ] || { cat dir.log; fail "a directory at a frame's path: exit $rc, expected 3 (that frame failed, frame 12 written)"; }
-grep -q "frame 11 failed" dir.log || { cat dir.log; fail "frame 11 not reported as failed"; }
+# Refused before the first frame, naming the path (an output that is not a regular file, issue 17).
+[ $rc -eq 2 ] || { cat dir.log; fail "a directory at a frame's path: exit $rc, expected 2 (refused up front)"; }
+grep -q "/output/mesh: the output .*human.0011.obj exists and is a folder" dir.log || { cat dir.log; fail "the folder at frame 11's path is not named"; }
+[ -d out/human.0011.obj ] && [ ! -e out/human.0012.obj ] || fail "the refused run touched the outputs"
 rmdir out/human.0011.obj
-same_frames ref out 12 12
+"$DEFORM" -q --cache "$FARM_TMP/cache" run job.json --frames 1-$N --skip-existing || fail "resume after the folder failed"
+same_frames ref out 11 12
 no_temporaries out cache
 
 echo "== 3. SIGTERM and SIGINT stop at once and cleanly"

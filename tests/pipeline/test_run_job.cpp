@@ -131,17 +131,21 @@ TEST_CASE("frames that fail are counted and reported while the others are writte
   beyond.frames = "1-5";
   CHECK_THROWS_AS(run_job(job, beyond), Error);
   CHECK_FALSE(fs::exists(dir / "out"));
-  // A folder where frame 2 goes: that frame fails alone.
-  fs::create_directories(dir / "out/cyl.0002.obj/x");
-  const RunSummary s = run_job(job, {});
+  // A file where frame 2's folder goes: that frame fails alone. (A folder at a frame's own path is
+  // refused before the first frame: test_output_paths.cpp.)
+  j["output"]["mesh"] = "out/f####/cyl.obj";
+  const Job per_folder = write_and_load(dir, j);
+  fs::create_directories(dir / "out");
+  write_text_atomic((dir / "out/f0002").string(), "not a folder\n");
+  const RunSummary s = run_job(per_folder, {});
   CHECK(s.frames_written == 2);
   CHECK(s.frames_failed == 1);
   CHECK(s.exit_code() == kExitFramesFailed);
-  CHECK(fs::exists(dir / "out/cyl.0001.obj"));
-  CHECK(fs::exists(dir / "out/cyl.0003.obj"));
+  CHECK(fs::exists(dir / "out/f0001/cyl.obj"));
+  CHECK(fs::exists(dir / "out/f0003/cyl.obj"));
   const json report = json::parse(read_file_bytes((dir / "out/report.json").string()));
   REQUIRE(report["frames"].size() == 3);
-  CHECK(report["frames"][1]["error"].get<std::string>().find("Is a directory") != std::string::npos);
+  CHECK(report["frames"][1]["error"].get<std::string>().find("cannot create folder") != std::string::npos);
 }
 
 TEST_CASE("a .ply output pattern writes binary PLY frames that read back exactly") {
