@@ -33,6 +33,19 @@ std::string chunk_report(const std::string& report, const std::vector<int>& fram
       .string();
 }
 
+// The merge of the chunks' reports into the job's report, after every solve task. With a `{frames}`
+// token and one chunk of every frame, the chunk's report is the job's report itself: that chunk
+// writes it, and a merge of it onto itself (which `report merge` refuses) is no task.
+void add_merge_task(const Job& job, FarmPlan& plan, const std::vector<std::string>& common,
+                    const std::vector<std::string>& solve_ids, const std::vector<std::string>& reports) {
+  plan.report = fs::absolute(report_path(job, RunOptions{}, plan.frames)).lexically_normal().string();
+  if (reports.size() == 1 && reports.front() == plan.report) return;
+  FarmTask m{"merge", "merge", solve_ids, common, "", plan.report};
+  m.argv.insert(m.argv.end(), {"report", "merge", "-o", plan.report});
+  m.argv.insert(m.argv.end(), reports.begin(), reports.end());
+  plan.tasks.push_back(std::move(m));
+}
+
 }  // namespace
 
 std::string shell_quote(const std::string& arg) {
@@ -86,15 +99,7 @@ FarmPlan plan_job(const Job& job, const PlanOptions& options) {
     if (!t.report.empty()) reports.push_back(t.report);
     plan.tasks.push_back(std::move(t));
   }
-  if (!report.empty() && !reports.empty()) {
-    RunOptions o;
-    plan.report = report_path(job, o, plan.frames);
-    plan.report = fs::absolute(plan.report).lexically_normal().string();
-    FarmTask m{"merge", "merge", solve_ids, common, "", plan.report};
-    m.argv.insert(m.argv.end(), {"report", "merge", "-o", plan.report});
-    m.argv.insert(m.argv.end(), reports.begin(), reports.end());
-    plan.tasks.push_back(std::move(m));
-  }
+  if (!report.empty() && !reports.empty()) add_merge_task(job, plan, common, solve_ids, reports);
   return plan;
 }
 

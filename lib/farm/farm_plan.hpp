@@ -1,6 +1,7 @@
 #pragma once
 // `deform plan`: a job as the task list of a farm scheduler (docs/FARM.md): a precompute task, an
-// anchors task where the method has one, one solve task per chunk of frames, and a report merge.
+// anchors task where the method has one, one solve task per chunk of frames, and a report merge
+// (none when the one chunk's report is the job's report itself: `report.{frames}.json`, one chunk).
 // The stage cache is the only state the tasks share; every solve task is safe to kill and retry
 // (`--skip-existing`) and writes its own report.
 #include <nlohmann/json.hpp>
