@@ -167,6 +167,11 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   summary.output_dirs.assign(dirs.begin(), dirs.end());
   const std::string cache_dir = options.cache_dir.empty() ? job.cache_dir : options.cache_dir;
   if (options.dry_run) {
+    // The kind's checks of the inputs (validate's), so that a dry run refuses what the run would
+    // refuse before its first frame, with the same error and exit code.
+    nlohmann::json warnings = nlohmann::json::array();
+    job_kind(job).validate(job, warnings);
+    for (const auto& w : warnings) log_warning(w.get<std::string>());
     print_dry_run(job, frames, report_file, cache_dir);
     return summary;
   }

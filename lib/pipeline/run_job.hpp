@@ -17,7 +17,7 @@ struct RunOptions {
   std::string cache_dir;       ///< overrides the job's cache folder; empty = the job's
   std::string report;          ///< overrides the job's report path; empty = the job's
   bool skip_existing = false;  ///< skip frames whose outputs are complete (resume a killed task)
-  bool dry_run = false;        ///< print frames and output paths, compute nothing
+  bool dry_run = false;        ///< check the job as validate does, print frames and output paths, write nothing
   Stage last_stage = Stage::kSolve;
 };
 
