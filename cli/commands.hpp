@@ -19,7 +19,8 @@ struct DiffOptions {
   double hardfail = std::numeric_limits<double>::infinity(), hardwarn = std::numeric_limits<double>::infinity();
   bool json = false;
 };
-/// `deform diff A B`: exit 0 pass, 1 warning, 2 failure, 4 unreadable input.
+/// `deform diff A B`: exit 0 pass, 1 warning, 2 failure, 4 unreadable input (5 bad usage and 6 a
+/// failure of diff itself: main() returns those).
 int diff_command(const std::string& a, const std::string& b, const DiffOptions& options);
 
 struct ExportOptions {
@@ -46,6 +47,9 @@ void install_stop_signals();
 
 /// Exit code of a `deform diff` usage error: distinct from 2, which diff returns for a real difference.
 constexpr int kExitDiffUsage = 5;
+/// Exit code of a `deform diff` that could not finish (its output could not be written, or an error
+/// that is no verdict): distinct from its verdicts, since 1 means "warning".
+constexpr int kExitDiffFailure = 6;
 
 /// `deform export weights|anchors|coords JOB -o FILE`
 int export_command(const std::string& job_file, const ExportOptions& options);

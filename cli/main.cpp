@@ -17,21 +17,23 @@ using namespace deform;
 
 namespace {
 
-// Output that could not be written (`> /dev/full`, a closed pipe) is a failure, not exit 0.
-int with_stdout_checked(int code) {
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::fprintf(stderr, "deform: cannot write to standard output: %s\n", std::strerror(errno));
-    return code == kExitOk ? kExitFailure : code;
-  }
-  return code;
+// Whether standard output was written in full; if not (`> /dev/full`, a closed pipe), says so.
+bool stdout_written() {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return true;
+  std::fprintf(stderr, "deform: cannot write to standard output: %s\n", std::strerror(errno));
+  return false;
 }
+
+// Output that could not be written is a failure, not exit 0.
+int with_stdout_checked(int code) { return stdout_written() || code != kExitOk ? code : kExitFailure; }
 
 // Every option's value and every subcommand, as CLI11 fills them.
 struct CommandLine {
   CLI::App app{"deform: detail-preserving shape deformation (Weber 2010) as a batch pipeline.\n"
                "Exit codes: 0 ok, 1 failure, 2 bad usage or bad job, 3 some frames failed (if all did: their code),\n"
                "128+N stopped by signal N (143 SIGTERM, 130 SIGINT; temporaries removed);\n"
-               "diff: 0 pass, 1 warning, 2 failure, 4 unreadable input, 5 bad usage.",
+               "diff: 0 pass, 1 warning, 2 failure, 4 unreadable input, 5 bad usage, 6 diff failed (e.g. its output\n"
+               "could not be written).",
                "deform"};
   int threads = 0;
   bool quiet = false, verbose = false;
@@ -80,7 +82,7 @@ CLI::App* add_job_command(CommandLine& c, const char* name, const char* help, St
                   "skip frames whose outputs are complete (resume a killed task; docs/FARM.md)");
     sub->add_option("--report", c.run_opts.report,
                     "report file instead of the job's; {frames} becomes FIRST-LAST (one report per farm chunk)");
-    sub->add_flag("--dry-run", c.run_opts.dry_run, "print the resolved frames and output paths, do nothing");
+    sub->add_flag("--dry-run", c.run_opts.dry_run, "check the job as validate does, print the resolved frames and output paths, write nothing");
   }
   RunOptions* opts = &c.run_opts;
   sub->callback([opts, stage] { opts->last_stage = stage; });
@@ -117,7 +119,13 @@ void add_farm_commands(CommandLine& c) {
       "plan", "print the farm task list of a job: precompute, solve chunks, report merge "
               "(docs/FARM.md: Slurm, OpenCue, Deadline, Tractor)");
   plan->add_option("job", c.job_file, "job file (JSON)")->required();
-  plan->add_option("--chunk", c.plan_opts.chunk, "frames per solve task")->capture_default_str()->check(CLI::PositiveNumber);
+  // Not CLI::PositiveNumber: its message for 0 prints the range of a double, 309 digits.
+  plan->add_option("--chunk", c.plan_opts.chunk, "frames per solve task (at least 1)")
+      ->capture_default_str()
+      ->check([](const std::string& s) {
+        int n = 0;
+        return CLI::detail::lexical_cast(s, n) && n >= 1 ? std::string() : "'" + s + "' is no number of frames of at least 1";
+      });
   c.frames_options.push_back(plan->add_option("--frames", c.plan_opts.frames, "frames to plan (default: the job's)"));
   plan->add_option("--task-threads", c.plan_opts.threads, "--threads of every task (default: not given, all cores)")
       ->check(CLI::Range(1, 1024));
@@ -173,19 +181,23 @@ int run_subcommand(CommandLine& c) {
     if (c.run->parsed() || c.pre->parsed() || c.anc->parsed() || c.sol->parsed())
       return with_stdout_checked(cli::run_command(c.job_file, c.run_opts));
     if (c.val->parsed()) return with_stdout_checked(cli::validate_command(c.job_file));
-    if (c.diff->parsed()) return with_stdout_checked(cli::diff_command(c.diff_a, c.diff_b, c.diff_opts));
+    if (c.diff->parsed()) {
+      // diff's 1 and 2 are verdicts: an output it could not write has a code of its own.
+      const int verdict = cli::diff_command(c.diff_a, c.diff_b, c.diff_opts);
+      return stdout_written() ? verdict : cli::kExitDiffFailure;
+    }
     if (c.exp->parsed()) return with_stdout_checked(cli::export_command(c.job_file, c.exp_opts));
     if (c.plan->parsed()) return with_stdout_checked(cli::plan_command(c.job_file, c.plan_opts, c.plan_json));
     if (c.merge->parsed()) return with_stdout_checked(cli::report_merge_command(c.merge_output, c.merge_inputs));
   } catch (const Error& e) {
     std::fprintf(stderr, "deform: %s\n", e.what());
-    return e.exit_code();
+    return c.diff->parsed() ? cli::kExitDiffFailure : e.exit_code();
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "deform: out of memory\n");
-    return kExitFailure;
+    return c.diff->parsed() ? cli::kExitDiffFailure : kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deform: internal error: %s\n", e.what());
-    return kExitFailure;
+    return c.diff->parsed() ? cli::kExitDiffFailure : kExitFailure;
   }
   return kExitBadJob;
 }
