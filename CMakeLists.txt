@@ -187,6 +187,9 @@ if(DEFORM_BUILD_TESTS)
   add_test(NAME farm_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/tests/farm/slurm_farm.sh $<TARGET_FILE:deform> ${CMAKE_SOURCE_DIR})
   set_tests_properties(farm_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
   set_tests_properties(farm_task_safety PROPERTIES TIMEOUT 300)
+  # slurm-submit with hostile job paths and options, through a fake sbatch (no Slurm needed).
+  add_test(NAME farm_slurm_submit_paths COMMAND bash ${CMAKE_SOURCE_DIR}/tests/farm/slurm_submit_paths.sh $<TARGET_FILE:deform> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(farm_slurm_submit_paths PROPERTIES TIMEOUT 300)
 endif()
 
 if(DEFORM_BUILD_FUZZ)

@@ -46,12 +46,39 @@ void add_merge_task(const Job& job, FarmPlan& plan, const std::vector<std::strin
   plan.tasks.push_back(std::move(m));
 }
 
+// `arg` in bash's $'...' quoting, every control character as an octal escape: a newline or a tab
+// inside a plain '...' would break the plan's one line per task and its tab-separated fields.
+std::string ansi_c_quote(const std::string& arg) {
+  std::string q = "$'";
+  for (char c : arg) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\\' || c == '\'') {
+      q += '\\';
+      q += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\%03o", u);
+      q += esc;
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+bool has_control_character(const std::string& s) {
+  for (char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string shell_quote(const std::string& arg) {
   if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:,@%") ==
                           std::string::npos)
     return arg;
+  if (has_control_character(arg)) return ansi_c_quote(arg);
   std::string q = "'";
   for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -131,7 +158,8 @@ nlohmann::json plan_to_json(const FarmPlan& plan) {
 std::string plan_to_text(const FarmPlan& plan) {
   std::string out = "# deform plan: " + std::to_string(plan.tasks.size()) + " tasks, " +
                     std::to_string(plan.frames.size()) + " frames in chunks of " + std::to_string(plan.chunk) +
-                    "\n# job: " + plan.job + "\n# cache: " + plan.cache_dir + "\n# ID\tDEPENDS\tCOMMAND\n";
+                    "\n# job: " + shell_quote(plan.job) + "\n# cache: " + shell_quote(plan.cache_dir) +
+                    "\n# ID\tDEPENDS\tCOMMAND\n";
   for (const FarmTask& t : plan.tasks) {
     std::string deps;
     for (const auto& d : t.depends_on) deps += (deps.empty() ? "" : ",") + d;

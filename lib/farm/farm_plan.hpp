@@ -42,11 +42,14 @@ FarmPlan plan_job(const Job& job, const PlanOptions& options);
 /// The plan as JSON: {job, cache, chunk, frames, report, tasks: [{id, kind, depends_on, argv, command, ...}]}.
 nlohmann::json plan_to_json(const FarmPlan& plan);
 
-/// The plan as text for shell scripts: `#` comment lines, then one line per task
-/// `ID<TAB>DEPENDS<TAB>COMMAND` (DEPENDS comma-separated ids or `-`; COMMAND shell-quoted).
+/// The plan as text for shell scripts: `#` comment lines (`# job: PATH`, `# cache: DIR`, each path
+/// shell-quoted), then one line per task `ID<TAB>DEPENDS<TAB>COMMAND` (DEPENDS comma-separated ids
+/// or `-`; COMMAND shell-quoted). No path breaks a line or a field: see shell_quote.
 std::string plan_to_text(const FarmPlan& plan);
 
-/// `arg` quoted for a POSIX shell (unchanged if it needs no quotes).
+/// `arg` quoted for a POSIX shell: unchanged if it needs no quotes, else in '...'; an argument with a
+/// control character (a newline, a tab) in bash's $'...' with octal escapes (\012, \011), so that
+/// the quoted form is one line without tabs (bash, ksh, zsh, busybox sh and POSIX.1-2024 sh read it).
 std::string shell_quote(const std::string& arg);
 
 }  // namespace deform
