@@ -88,8 +88,14 @@ std::vector<FrameOutcome> solve_frames(const std::vector<int>& frames, const std
 
 namespace {
 
-void print_dry_run(const Job& job, const std::vector<int>& frames, const std::string& report_file,
-                   const std::string& cache_dir) {
+/// --dry-run: the kind's checks of the inputs (validate's, warnings printed), so that a dry run
+/// refuses what the run would refuse before its first frame, with the same error and exit code; then
+/// the frames and their outputs. Writes nothing.
+void dry_run(const Job& job, const std::vector<int>& frames, const std::string& report_file,
+             const std::string& cache_dir) {
+  nlohmann::json warnings = nlohmann::json::array();
+  job_kind(job).validate(job, warnings);
+  for (const auto& w : warnings) log_warning(w.get<std::string>());
   for (int f : frames) {
     std::printf("frame %d:", f);
     for (const auto& o : frame_outputs(job, f)) std::printf(" %s", o.c_str());
@@ -167,12 +173,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   summary.output_dirs.assign(dirs.begin(), dirs.end());
   const std::string cache_dir = options.cache_dir.empty() ? job.cache_dir : options.cache_dir;
   if (options.dry_run) {
-    // The kind's checks of the inputs (validate's), so that a dry run refuses what the run would
-    // refuse before its first frame, with the same error and exit code.
-    nlohmann::json warnings = nlohmann::json::array();
-    job_kind(job).validate(job, warnings);
-    for (const auto& w : warnings) log_warning(w.get<std::string>());
-    print_dry_run(job, frames, report_file, cache_dir);
+    dry_run(job, frames, report_file, cache_dir);
     return summary;
   }
   summary.temporaries_swept = sweep_run_folders(summary.output_dirs, report_file, cache_dir);
