@@ -33,12 +33,52 @@ std::string chunk_report(const std::string& report, const std::vector<int>& fram
       .string();
 }
 
+// The merge of the chunks' reports into the job's report, after every solve task. With a `{frames}`
+// token and one chunk of every frame, the chunk's report is the job's report itself: that chunk
+// writes it, and a merge of it onto itself (which `report merge` refuses) is no task.
+void add_merge_task(const Job& job, FarmPlan& plan, const std::vector<std::string>& common,
+                    const std::vector<std::string>& solve_ids, const std::vector<std::string>& reports) {
+  plan.report = fs::absolute(report_path(job, RunOptions{}, plan.frames)).lexically_normal().string();
+  if (reports.size() == 1 && reports.front() == plan.report) return;
+  FarmTask m{"merge", "merge", solve_ids, common, "", plan.report};
+  m.argv.insert(m.argv.end(), {"report", "merge", "-o", plan.report});
+  m.argv.insert(m.argv.end(), reports.begin(), reports.end());
+  plan.tasks.push_back(std::move(m));
+}
+
+// `arg` in bash's $'...' quoting, every control character as an octal escape: a newline or a tab
+// inside a plain '...' would break the plan's one line per task and its tab-separated fields.
+std::string ansi_c_quote(const std::string& arg) {
+  std::string q = "$'";
+  for (char c : arg) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\\' || c == '\'') {
+      q += '\\';
+      q += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\%03o", u);
+      q += esc;
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+bool has_control_character(const std::string& s) {
+  for (char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string shell_quote(const std::string& arg) {
   if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:,@%") ==
                           std::string::npos)
     return arg;
+  if (has_control_character(arg)) return ansi_c_quote(arg);
   std::string q = "'";
   for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -86,15 +126,7 @@ FarmPlan plan_job(const Job& job, const PlanOptions& options) {
     if (!t.report.empty()) reports.push_back(t.report);
     plan.tasks.push_back(std::move(t));
   }
-  if (!report.empty() && !reports.empty()) {
-    RunOptions o;
-    plan.report = report_path(job, o, plan.frames);
-    plan.report = fs::absolute(plan.report).lexically_normal().string();
-    FarmTask m{"merge", "merge", solve_ids, common, "", plan.report};
-    m.argv.insert(m.argv.end(), {"report", "merge", "-o", plan.report});
-    m.argv.insert(m.argv.end(), reports.begin(), reports.end());
-    plan.tasks.push_back(std::move(m));
-  }
+  if (!report.empty() && !reports.empty()) add_merge_task(job, plan, common, solve_ids, reports);
   return plan;
 }
 
@@ -126,7 +158,8 @@ nlohmann::json plan_to_json(const FarmPlan& plan) {
 std::string plan_to_text(const FarmPlan& plan) {
   std::string out = "# deform plan: " + std::to_string(plan.tasks.size()) + " tasks, " +
                     std::to_string(plan.frames.size()) + " frames in chunks of " + std::to_string(plan.chunk) +
-                    "\n# job: " + plan.job + "\n# cache: " + plan.cache_dir + "\n# ID\tDEPENDS\tCOMMAND\n";
+                    "\n# job: " + shell_quote(plan.job) + "\n# cache: " + shell_quote(plan.cache_dir) +
+                    "\n# ID\tDEPENDS\tCOMMAND\n";
   for (const FarmTask& t : plan.tasks) {
     std::string deps;
     for (const auto& d : t.depends_on) deps += (deps.empty() ? "" : ",") + d;

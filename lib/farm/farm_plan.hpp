@@ -1,6 +1,7 @@
 #pragma once
 // `deform plan`: a job as the task list of a farm scheduler (docs/FARM.md): a precompute task, an
-// anchors task where the method has one, one solve task per chunk of frames, and a report merge.
+// anchors task where the method has one, one solve task per chunk of frames, and a report merge
+// (none when the one chunk's report is the job's report itself: `report.{frames}.json`, one chunk).
 // The stage cache is the only state the tasks share; every solve task is safe to kill and retry
 // (`--skip-existing`) and writes its own report.
 #include <nlohmann/json.hpp>
@@ -41,11 +42,14 @@ FarmPlan plan_job(const Job& job, const PlanOptions& options);
 /// The plan as JSON: {job, cache, chunk, frames, report, tasks: [{id, kind, depends_on, argv, command, ...}]}.
 nlohmann::json plan_to_json(const FarmPlan& plan);
 
-/// The plan as text for shell scripts: `#` comment lines, then one line per task
-/// `ID<TAB>DEPENDS<TAB>COMMAND` (DEPENDS comma-separated ids or `-`; COMMAND shell-quoted).
+/// The plan as text for shell scripts: `#` comment lines (`# job: PATH`, `# cache: DIR`, each path
+/// shell-quoted), then one line per task `ID<TAB>DEPENDS<TAB>COMMAND` (DEPENDS comma-separated ids
+/// or `-`; COMMAND shell-quoted). No path breaks a line or a field: see shell_quote.
 std::string plan_to_text(const FarmPlan& plan);
 
-/// `arg` quoted for a POSIX shell (unchanged if it needs no quotes).
+/// `arg` quoted for a POSIX shell: unchanged if it needs no quotes, else in '...'; an argument with a
+/// control character (a newline, a tab) in bash's $'...' with octal escapes (\012, \011), so that
+/// the quoted form is one line without tabs (bash, ksh, zsh, busybox sh and POSIX.1-2024 sh read it).
 std::string shell_quote(const std::string& arg);
 
 }  // namespace deform
