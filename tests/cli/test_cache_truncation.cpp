@@ -10,24 +10,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_run.hpp"
+#include "support/run_deform.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-/// A shell command's exit code and output.
-CliResult run_shell(const std::string& cmd) {
-  CliResult r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-}  // namespace
+using deform_test::CliResult;
+using deform_test::run_deform;
+using deform_test::run_shell;
+using deform_test::has;
 
 TEST_CASE("a cache entry truncated under a running task: exit 1 naming the file, no crash") {
   const fs::path dir = deform_test::test_tmp_dir("cli-cache-truncated");

@@ -8,10 +8,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_run.hpp"
+#include "support/run_deform.hpp"
 #include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::CliResult;
+using deform_test::run_deform;
+using deform_test::has;
 using nlohmann::json;
 
 namespace {
