@@ -159,7 +159,7 @@ TEST_CASE("bad planar input: self-intersecting cage, control outside, cage outsi
     j["density"] = 0.001;
     const CliResult r = run_deform("run " + write_job(dir, j));
     CHECK(r.code == 2);
-    CHECK(has(r.out, "/density: a 0.001000 px triangulation of this cage has about"));
+    CHECK(has(r.out, "/density: a 0.001 px triangulation of this cage has about"));
   }
   SECTION("an output frame beyond 16384 x 16384") {
     j["output"]["size"] = {65536, 65536};
