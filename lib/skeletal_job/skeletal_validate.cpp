@@ -21,12 +21,7 @@ namespace {
 /// fields (eq. 2.1); for the Poisson stitch (eq. 2.3) the vertices the stitcher holds fixed, which
 /// the pin mode decides (the whole root handle, or one of its vertices per component).
 std::vector<int> system_dirichlet(SkeletalSystem system, const Job& job, const SkeletalInputs& in, int root) {
-  if (system == SkeletalSystem::kInfluenceFields) {
-    std::vector<int> handles;
-    for (Eigen::Index v = 0; v < in.handles.size(); ++v)
-      if (in.handles(v) >= 0) handles.push_back(static_cast<int>(v));
-    return handles;
-  }
+  if (system == SkeletalSystem::kInfluenceFields) return all_handle_vertices(in.handles);
   const PinMode mode = job.skeletal.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   return poisson_fixed_vertices(vertex_components(in.rest.F, static_cast<int>(in.rest.V.rows())),
                                 handle_vertices(in.handles, root), mode);

@@ -77,9 +77,7 @@ InfluenceFields influence_fields(const TriMesh& mesh, const Eigen::SparseMatrix<
   for (int b = 0; b < bones; ++b)
     if (handle_size[b] == 0) out.bones_without_handle.push_back(b);
   // Free vertices 0..nf-1 (increasing), the handle vertices fixed to 1 in their bone's field.
-  std::vector<int> handle_vertex;
-  for (int v = 0; v < nv; ++v)
-    if (handles(v) >= 0) handle_vertex.push_back(v);
+  const std::vector<int> handle_vertex = all_handle_vertices(handles);
   const DirichletSplit split = dirichlet_split(nv, handle_vertex);
   out.W = Eigen::MatrixXd::Zero(nv, bones);
   for (int v : handle_vertex) out.W(v, handles(v)) = 1.0;
@@ -118,6 +116,13 @@ int default_root_bone(const Eigen::VectorXi& bone_parent, const Eigen::VectorXi&
     if (bone_parent(b) < 0 && (handles.array() == b).any()) return b;
   throw InputError("", "no root bone (a bone leaving a root joint) has a handle: the Poisson stitching "
                        "has nothing to pin");
+}
+
+std::vector<int> all_handle_vertices(const Eigen::VectorXi& handles) {
+  std::vector<int> v;
+  for (int i = 0; i < handles.size(); ++i)
+    if (handles(i) >= 0) v.push_back(i);
+  return v;
 }
 
 std::vector<int> handle_vertices(const Eigen::VectorXi& handles, int bone) {

@@ -83,4 +83,10 @@ int default_root_bone(const Eigen::VectorXi& bone_parent, const Eigen::VectorXi&
 /// @return         increasing vertex indices v with handles(v) == bone
 std::vector<int> handle_vertices(const Eigen::VectorXi& handles, int bone);
 
+/// Every handle vertex, of any bone: the Dirichlet set of the influence fields (eq. 2.1).
+///
+/// @param handles  #V bone indices, -1 for free
+/// @return         increasing vertex indices v with handles(v) >= 0
+std::vector<int> all_handle_vertices(const Eigen::VectorXi& handles);
+
 }  // namespace deform

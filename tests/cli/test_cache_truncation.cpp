@@ -19,9 +19,7 @@ using deform_test::run_shell;
 using deform_test::has;
 
 TEST_CASE("a cache entry truncated under a running task: exit 1 naming the file, no crash") {
-  const fs::path dir = deform_test::test_tmp_dir("cli-cache-truncated");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = deform_test::fresh_dir("cli-cache-truncated");
   nlohmann::json cage = nlohmann::json::array();
   for (std::complex<double> z : {std::complex<double>(10, 10), {10, 290}, {120, 290}, {120, 120}, {290, 120}, {290, 10}})
     cage.push_back({z.real(), z.imag()});

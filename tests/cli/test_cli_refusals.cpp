@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
 using deform_test::CliResult;
 using deform_test::run_deform;
 using deform_test::has;
@@ -20,12 +21,6 @@ using nlohmann::json;
 namespace {
 const std::string kHand = DEFORM_DATA "/skinning/hand";
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = deform_test::test_tmp_dir("cli-refusals-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 json hand_job() {
   return json{{"kind", "skeletal"},
               {"rest", kHand + "/rest.obj"},
@@ -55,7 +50,7 @@ json run_plan(const std::string& args) {
 }  // namespace
 
 TEST_CASE("a one-chunk plan with report.{frames}.json runs through every task, its report the job's") {
-  const fs::path dir = scratch("one-chunk");
+  const fs::path dir = fresh_dir("cli-refusals-one-chunk");
   const std::string job = write_job(dir, hand_job());
   // One chunk of every frame (--chunk beyond the frame count), then a --frames range within one chunk.
   const json all = run_plan(job + " --chunk 40");
@@ -76,7 +71,7 @@ TEST_CASE("a one-chunk plan with report.{frames}.json runs through every task, i
 }
 
 TEST_CASE("plan --chunk below 1 is refused with exit 2 in one short line") {
-  const fs::path dir = scratch("chunk");
+  const fs::path dir = fresh_dir("cli-refusals-chunk");
   const std::string job = write_job(dir, hand_job());
   for (const char* chunk : {"0", "-0", "=0", "0x0", "-3"}) {
     const CliResult r = run_deform("plan " + job + " --chunk" + (chunk[0] == '=' ? "" : " ") + chunk);
@@ -89,7 +84,7 @@ TEST_CASE("plan --chunk below 1 is refused with exit 2 in one short line") {
 }
 
 TEST_CASE("run --dry-run refuses what run refuses before its first frame, with the same message") {
-  const fs::path dir = scratch("dry-run");
+  const fs::path dir = fresh_dir("cli-refusals-dry-run");
   json bad_root = hand_job();
   bad_root["root"] = 99;
   deform::write_text_atomic((dir / "junk.obj").string(), "garbage\n");
@@ -113,7 +108,7 @@ TEST_CASE("run --dry-run refuses what run refuses before its first frame, with t
 }
 
 TEST_CASE("deform diff that cannot write its output exits 6, not 1 (its warning)") {
-  const fs::path dir = scratch("diff");
+  const fs::path dir = fresh_dir("cli-refusals-diff");
   REQUIRE(run_deform("-q run " + write_job(dir, hand_job()) + " --frames 1-2").code == 0);
   const std::string a = (dir / "out/hand.0001.obj").string(), b = (dir / "out/hand.0002.obj").string();
   CHECK(run_deform("diff " + a + " " + a + " > /dev/null").code == 0);

@@ -17,6 +17,7 @@
 #include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
 using deform_test::CliResult;
 using deform_test::run_deform;
 using deform_test::has;
@@ -25,12 +26,6 @@ using nlohmann::json;
 namespace {
 const std::string kHand = DEFORM_DATA "/skinning/hand";
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = deform_test::test_tmp_dir("cli-outputs-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // The hand job on copies of its inputs in `dir` (an export that overwrote one must not touch data/).
 std::string hand_job_on_copies(const fs::path& dir, const std::string& report = "out/report.json") {
@@ -50,7 +45,7 @@ bool still_fifo(const fs::path& p) { return fs::is_fifo(fs::symlink_status(p)); 
 }  // namespace
 
 TEST_CASE("a FIFO or a folder at a frame's or the report's path is refused, not replaced") {
-  const fs::path dir = scratch("run");
+  const fs::path dir = fresh_dir("cli-outputs-run");
   const std::string job = hand_job_on_copies(dir);
   fs::create_directories(dir / "out");
   REQUIRE(::mkfifo((dir / "out/hand.0002.obj").c_str(), 0600) == 0);
@@ -78,7 +73,7 @@ TEST_CASE("a FIFO or a folder at a frame's or the report's path is refused, not 
 }
 
 TEST_CASE("a private device node at an output path is refused, not replaced") {
-  const fs::path dir = scratch("device");
+  const fs::path dir = fresh_dir("cli-outputs-device");
   const std::string job = hand_job_on_copies(dir);
   fs::create_directories(dir / "out");
   // A character device with /dev/null's numbers, made here (needs CAP_MKNOD; skipped without it).
@@ -98,7 +93,7 @@ TEST_CASE("a private device node at an output path is refused, not replaced") {
 }
 
 TEST_CASE("export -o and report merge -o refuse a FIFO; export -o refuses the job's inputs") {
-  const fs::path dir = scratch("export");
+  const fs::path dir = fresh_dir("cli-outputs-export");
   const std::string job = hand_job_on_copies(dir);
   const fs::path fifo = dir / "w.dmat";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);

@@ -12,18 +12,13 @@
 #include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
 using deform_test::CliResult;
 using deform_test::run_deform;
 using deform_test::has;
 using nlohmann::json;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path d = deform_test::test_tmp_dir("cli-merge-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 std::string put(const fs::path& dir, const std::string& name, const std::string& text) {
   const std::string path = (dir / name).string();
   deform::write_text_atomic(path, text);
@@ -37,7 +32,7 @@ std::string report(const json& frames, const json& extra = json::object()) {
 }  // namespace
 
 TEST_CASE("report merge refuses hostile reports with exit 2, naming the file and the field") {
-  const fs::path dir = scratch("hostile");
+  const fs::path dir = fresh_dir("cli-merge-hostile");
   const std::string out = (dir / "merged.json").string();
   // A 300,000-deep array inside a frame entry: a stack overflow (SIGSEGV) before.
   const std::string deep = put(dir, "deep.json", "{\"job\": \"/jobs/shot.json\", \"frames\": [{\"frame\": 1, \"x\": " +
@@ -75,7 +70,7 @@ TEST_CASE("report merge refuses hostile reports with exit 2, naming the file and
 }
 
 TEST_CASE("report merge: frame 4294967297 is not frame 1, and a failed frame survives the merge") {
-  const fs::path dir = scratch("failed");
+  const fs::path dir = fresh_dir("cli-merge-failed");
   const std::string out = (dir / "merged.json").string();
   const std::string failed = put(dir, "a.json", report({{{"frame", 1}, {"error", "cannot read pose 1"}}, {{"frame", 2}}}));
   // Frame 4294967297 would wrap to frame 1 and its "solved" entry would hide the failure.

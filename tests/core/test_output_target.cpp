@@ -13,15 +13,10 @@
 #include "core/error.hpp"
 
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
 using namespace deform;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path d = deform_test::test_tmp_dir("core-target-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 // The exit code and message of what `f` throws; {-1, ""} if it throws nothing.
 template <class F>
 std::pair<int, std::string> thrown(F f) {
@@ -35,7 +30,7 @@ std::pair<int, std::string> thrown(F f) {
 }  // namespace
 
 TEST_CASE("write_text_atomic refuses a FIFO or a folder at its path and leaves it") {
-  const fs::path dir = scratch("write");
+  const fs::path dir = fresh_dir("core-target-write");
   const fs::path fifo = dir / "report.json", folder = dir / "frame.obj";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   fs::create_directories(folder);
@@ -59,7 +54,7 @@ TEST_CASE("write_text_atomic refuses a FIFO or a folder at its path and leaves i
 }
 
 TEST_CASE("read_file_bytes refuses a folder by name (exit 2)") {
-  const fs::path dir = scratch("read");
+  const fs::path dir = fresh_dir("core-target-read");
   const auto [code, message] = thrown([&] { read_file_bytes(dir.string()); });
   CHECK(code == kExitBadJob);
   CHECK(message == dir.string() + ": is a folder, not a file");

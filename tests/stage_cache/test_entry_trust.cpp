@@ -22,16 +22,11 @@
 
 using namespace deform;
 namespace fs = std::filesystem;
+using deform_test::fresh_dir;
 
 namespace {
 constexpr StageId kStage{"stage", 3};
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = deform_test::test_tmp_dir(name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 Blob blob_of(double v) {
   Blob b;
@@ -77,7 +72,7 @@ Eigen::MatrixXd big_blob_file(const std::string& file) {
 }
 
 TEST_CASE("a mapped entry whose file is truncated in place does not crash the task (was SIGBUS)") {
-  const fs::path dir = fresh("entry-truncated");
+  const fs::path dir = fresh_dir("entry-truncated");
   const std::string file = (dir / "big.deformcache").string();
   const Eigen::MatrixXd W = big_blob_file(file);
   const int code = in_child([&] {
@@ -110,7 +105,7 @@ TEST_CASE("a mapped entry whose file is truncated in place does not crash the ta
 }
 
 TEST_CASE("a mapped file that shrinks before its load is refused as corrupt, and nothing is poisoned") {
-  const fs::path dir = fresh("entry-truncated-before");
+  const fs::path dir = fresh_dir("entry-truncated-before");
   const std::string file = (dir / "big.deformcache").string();
   big_blob_file(file);
   const int code = in_child([&] {
@@ -139,7 +134,7 @@ TEST_CASE("a mapped file that shrinks before its load is refused as corrupt, and
 }
 
 TEST_CASE("a blob keeps its key record through a file and a serialization") {
-  const fs::path dir = fresh("entry-key-record");
+  const fs::path dir = fresh_dir("entry-key-record");
   Blob b = blob_of(1.5);
   b.set_key("stage: x\nkey: 00ff\n");
   const std::string file = (dir / "b.deformcache").string();
@@ -154,7 +149,7 @@ TEST_CASE("a blob keeps its key record through a file and a serialization") {
 }
 
 TEST_CASE("a blob of the previous format (no key record) loads as another format, not misread") {
-  const fs::path dir = fresh("entry-old-format");
+  const fs::path dir = fresh_dir("entry-old-format");
   // The layout of format 2, checksum valid: magic DFMBLOB2, count, one entry, checksum.
   std::string s = "DFMBLOB2";
   auto put64 = [&s](int64_t v) { s.append(reinterpret_cast<const char*>(&v), 8); };
@@ -194,7 +189,7 @@ TEST_CASE("a blob of the previous format (no key record) loads as another format
 }
 
 TEST_CASE("an entry of another key copied over this key's file is recomputed, not used") {
-  const fs::path dir = fresh("entry-other-key");
+  const fs::path dir = fresh_dir("entry-other-key");
   StageCache cache(dir.string());
   int computed = 0;
   cache.get_or_compute(kStage, key_of(1), "one", [&] { return ++computed, blob_of(1.0); });
@@ -216,7 +211,7 @@ TEST_CASE("an entry of another key copied over this key's file is recomputed, no
 }
 
 TEST_CASE("an entry whose key record names another revision, version or stage is recomputed") {
-  const fs::path dir = fresh("entry-stale-revision");
+  const fs::path dir = fresh_dir("entry-stale-revision");
   const ContentHash key = key_of(5);
   const std::string record = StageCache::key_record(kStage, key, "five");
   auto replace_line = [&](const std::string& field, const std::string& value) {
