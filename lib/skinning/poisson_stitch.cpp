@@ -261,7 +261,7 @@ void PoissonStitcher::divergence(const std::vector<Eigen::Matrix3d>& S, Eigen::M
   });
 }
 
-Eigen::MatrixXd PoissonStitcher::rigid_pin_targets(const Eigen::Isometry3d& transform) const {
+Eigen::MatrixXd PoissonStitcher::rigid_pin_targets(const Eigen::Affine3d& transform) const {
   Eigen::MatrixXd T(pins_.size(), 3);
   for (size_t k = 0; k < pins_.size(); ++k)
     T.row(k) = (transform * Eigen::Vector3d(rest_V_.row(pins_[k]))).transpose();

@@ -190,11 +190,12 @@ class PoissonStitcher {
     return g;
   }
 
-  /// Pin targets of a rigid motion: `transform` applied to the rest positions of the pins.
+  /// Pin targets of one bone's motion (rigid, or affine when the pose scales): `transform` applied
+  /// to the rest positions of the pins.
   ///
   /// @param transform  e.g. the root bone's absolute transform
   /// @return           #P by 3
-  Eigen::MatrixXd rigid_pin_targets(const Eigen::Isometry3d& transform) const;
+  Eigen::MatrixXd rigid_pin_targets(const Eigen::Affine3d& transform) const;
 
   const std::vector<int>& pins() const { return pins_; }
   PinMode mode() const { return mode_; }

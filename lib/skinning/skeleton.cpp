@@ -68,11 +68,11 @@ BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Ei
     const int b = skeleton.order(i), p = skeleton.bone_parent(b);
     const Eigen::Vector3d s = skeleton.joints.row(skeleton.bones(b, 0)).transpose();
     // Rotation about the rest source joint: x -> q (x - s) + s.
-    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+    Eigen::Affine3d local = Eigen::Affine3d::Identity();
     local.linear() = relative[b].normalized().toRotationMatrix();
     local.translation() = s - local.linear() * s;
     if (p < 0) {
-      Eigen::Isometry3d root = Eigen::Isometry3d::Identity();
+      Eigen::Affine3d root = Eigen::Affine3d::Identity();
       root.translation() = root_translation;
       T[b] = root * local;
     } else {

@@ -35,8 +35,10 @@ Skeleton make_skeleton(const Eigen::MatrixXd& joints, const Eigen::MatrixXi& bon
 /// @param source  the TGF file, for error messages
 Skeleton make_skeleton(const TgfSkeleton& tgf, const std::string& source = {});
 
-/// Absolute rigid transform of every bone: x -> rotation * x + translation.
-using BoneTransforms = std::vector<Eigen::Isometry3d>;
+/// Absolute transform of every bone: x -> linear * x + translation. Rigid for rotation-only poses;
+/// `linear` may also carry scale or shear (thesis 2.3.2 allows arbitrary joint transforms), so read
+/// it with `.linear()` -- an Affine3d's `.rotation()` runs a polar decomposition.
+using BoneTransforms = std::vector<Eigen::Affine3d>;
 
 /// Forward kinematics (libigl `forward_kinematics` convention): bone b rotates by its RELATIVE
 /// rotation q_b about its rest source joint s_b, then follows its parent:

@@ -151,7 +151,7 @@ TEST_CASE("exact example gradients reproduce the example with the centroid pin, 
   // pins at the exact positions also reproduce; a rigid root motion cannot
   PoissonStitcher rh(r.mesh, r.L, pins, PinMode::kRootHandle);
   REQUIRE(rel_err(rh.solve(S, targets), D) < 1e-11);
-  REQUIRE(rel_err(rh.solve(S, rh.rigid_pin_targets(Eigen::Isometry3d::Identity())), D) > 1e-4);
+  REQUIRE(rel_err(rh.solve(S, rh.rigid_pin_targets(Eigen::Affine3d::Identity())), D) > 1e-4);
 }
 
 TEST_CASE("Poisson stitching keeps a twisted tube's volume where LBS collapses") {

@@ -24,7 +24,7 @@ namespace deform_test {
 /// The pose of every bone at rest: identity transforms, zero rotation vectors.
 inline deform::SkeletalFramePose rest_pose(int bones) {
   deform::SkeletalFramePose pose;
-  pose.transforms.assign(static_cast<size_t>(bones), Eigen::Isometry3d::Identity());
+  pose.transforms.assign(static_cast<size_t>(bones), Eigen::Affine3d::Identity());
   pose.relative_rotvecs = Eigen::MatrixXd::Zero(bones, 3);
   return pose;
 }
