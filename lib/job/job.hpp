@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/key_interpolation.hpp"
+
 namespace deform {
 
 /// Where and what a job writes. Patterns hold a frame token (`#`, `@`, `%04d`).
@@ -40,6 +42,12 @@ struct PoseKey {
   int frame = 0;
   std::vector<int> bones;                   ///< bones named by this key; the others are not rotated
   std::vector<Eigen::Vector3d> rotations;   ///< per named bone: axis * angle in degrees
+  std::vector<int> translation_bones;       ///< bones given a local translation; the others get none
+  std::vector<Eigen::Vector3d> translations;  ///< per such bone: in the parent's frame, mesh units
+  std::vector<int> scale_bones;             ///< bones given a local scale; the others keep 1
+  std::vector<Eigen::Vector3d> scales;      ///< per such bone: positive scales along the rest x, y, z
+  bool has_interpolation = false;           ///< the key names its own `interpolation`
+  KeyInterpolation interpolation = KeyInterpolation::kLinear;  ///< of the segment leaving the key
   std::string json_path;                    ///< for error messages (e.g. a bone index out of range)
 };
 
@@ -62,6 +70,8 @@ struct SkeletalJob {
   int pose_ramp = 0;                    ///< >0: the DMAT holds one target pose, reached by slerp over this many frames
   int first_frame = 1;                  ///< frame number of the DMAT's first pose
   std::vector<PoseKey> keys;
+  /// Job-level `interpolation` of the keys (a key's own overrides it for the segment leaving it)
+  KeyInterpolation interpolation = KeyInterpolation::kLinear;
   std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's own fields
   std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };

@@ -42,6 +42,62 @@ void parse_selectors(const JsonValue& v, SkeletalJob& s) {
   if (s.selectors.empty()) v.fail("expected at least one handle selector");
 }
 
+/// A bone index from a key of a per-bone object ("3").
+int bone_index(const std::string& key, const JsonValue& value) {
+  size_t used = 0;
+  int idx = -1;
+  try {
+    idx = std::stoi(key, &used);
+  } catch (...) {
+  }
+  if (idx < 0 || used != key.size()) value.fail("bone keys are 0-based bone indices");
+  return idx;
+}
+
+/// Per-bone values of a key: a list (bone i = entry i) or an object by 0-based bone index.
+template <class Read>
+void per_bone(const JsonValue& v, std::vector<int>& bones, std::vector<Eigen::Vector3d>& values, Read read) {
+  if (v.is_array()) {
+    int i = 0;
+    for (const JsonValue& e : v.elements()) {
+      bones.push_back(i++);
+      values.push_back(read(e));
+    }
+    return;
+  }
+  JsonObject o(v);
+  for (auto it = v.raw().begin(); it != v.raw().end(); ++it) {
+    const JsonValue e = *o.find(it.key());
+    bones.push_back(bone_index(it.key(), e));
+    values.push_back(read(e));
+  }
+  o.finish();
+}
+
+/// A scale: a number (uniform) or [sx, sy, sz], each positive and finite.
+Eigen::Vector3d scale3(const JsonValue& e) {
+  const Eigen::Vector3d k = e.raw().is_number() ? Eigen::Vector3d::Constant(e.as_number()) : vec3(e);
+  if (!(k.array() > 0).all()) e.fail("expected a positive finite scale (a number or [sx, sy, sz])");
+  return k;
+}
+
+KeyInterpolation interpolation_of(const JsonValue& v) {
+  KeyInterpolation m;
+  if (!parse_key_interpolation(v.as_string(), m))
+    v.fail("expected " + std::string(key_interpolation_names()) + ", found \"" + v.as_string() + "\"");
+  return m;
+}
+
+/// A key's translations, scales and interpolation (beyond its rotations).
+void parse_key_extras(const JsonObject& ko, PoseKey& k) {
+  if (const auto t = ko.find("translations")) per_bone(*t, k.translation_bones, k.translations, vec3);
+  if (const auto sc = ko.find("scales")) per_bone(*sc, k.scale_bones, k.scales, scale3);
+  if (const auto m = ko.find("interpolation")) {
+    k.has_interpolation = true;
+    k.interpolation = interpolation_of(*m);
+  }
+}
+
 void parse_poses(const JsonValue& v, const Job& job, SkeletalJob& s) {
   JsonObject o(v);
   const auto dmat = o.find("dmat");
@@ -86,6 +142,7 @@ void parse_poses(const JsonValue& v, const Job& job, SkeletalJob& s) {
         }
         bo.finish();
       }
+      parse_key_extras(ko, k);
       ko.finish();
       s.keys.push_back(std::move(k));
     }
@@ -123,6 +180,10 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   if (h.is_string()) s.handles = input_path(h, job);
   else parse_selectors(h, s);
   parse_poses(top.get("poses"), job, s);
+  if (const auto m = top.find("interpolation")) {
+    if (!s.pose_dmat.empty()) m->fail("interpolates pose keys; DMAT poses give one pose per frame");
+    s.interpolation = interpolation_of(*m);
+  }
   // The name is checked against the registry of methods by make_skeletal_method.
   s.method = top.get_string("method", "poisson");
   s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");

@@ -67,6 +67,47 @@ std::vector<int> skeletal_frames(const Job& job, const Skeleton& skeleton, const
   return frames;
 }
 
+namespace {
+
+void check_bone(const Job& job, const PoseKey& k, int bone, int bones) {
+  if (bone >= bones)
+    throw JobError(job.file, k.json_path, "names bone " + std::to_string(bone) + "; the skeleton has " +
+                                              std::to_string(bones) + " bones (0.." + std::to_string(bones - 1) + ")");
+}
+
+/// The job's keys as #B by 3 channels: rotation vectors in radians, translations and scales in every
+/// key when any key has them (bones and keys not naming them: 0 and 1), each key's segment mode.
+std::vector<RotationKey> rotation_keys(const Job& job, int bones) {
+  const SkeletalJob& s = job.skeletal;
+  bool any_t = false, any_s = false;
+  for (const PoseKey& k : s.keys) any_t = any_t || !k.translations.empty(), any_s = any_s || !k.scales.empty();
+  std::vector<RotationKey> out;
+  for (const PoseKey& k : s.keys) {
+    RotationKey rk;
+    rk.frame = k.frame;
+    rk.interpolation = k.has_interpolation ? k.interpolation : s.interpolation;
+    rk.rotvec = Eigen::MatrixXd::Zero(bones, 3);
+    for (size_t i = 0; i < k.bones.size(); ++i) {
+      check_bone(job, k, k.bones[i], bones);
+      rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (kPi / 180.0);  // the job gives degrees
+    }
+    if (any_t) rk.translation = Eigen::MatrixXd::Zero(bones, 3);
+    for (size_t i = 0; i < k.translation_bones.size(); ++i) {
+      check_bone(job, k, k.translation_bones[i], bones);
+      rk.translation.row(k.translation_bones[i]) = k.translations[i].transpose();
+    }
+    if (any_s) rk.scale = Eigen::MatrixXd::Ones(bones, 3);
+    for (size_t i = 0; i < k.scale_bones.size(); ++i) {
+      check_bone(job, k, k.scale_bones[i], bones);
+      rk.scale.row(k.scale_bones[i]) = k.scales[i].transpose();
+    }
+    out.push_back(std::move(rk));
+  }
+  return out;
+}
+
+}  // namespace
+
 SkeletalInputs load_skeletal_inputs(const Job& job) {
   const SkeletalJob& s = job.skeletal;
   SkeletalInputs in;
@@ -94,24 +135,14 @@ SkeletalInputs load_skeletal_inputs(const Job& job) {
       throw JobError(job.file, "/poses/ramp", "a ramp needs a DMAT with one pose; " + s.pose_dmat + " holds " +
                                                   std::to_string(in.pose_frames));
   } else {
-    for (const PoseKey& k : s.keys) {
-      RotationKey rk;
-      rk.frame = k.frame;
-      rk.rotvec = Eigen::MatrixXd::Zero(bones, 3);
-      for (size_t i = 0; i < k.bones.size(); ++i) {
-        if (k.bones[i] >= bones)
-          throw JobError(job.file, k.json_path, "names bone " + std::to_string(k.bones[i]) + "; the skeleton has " +
-                                                    std::to_string(bones) + " bones (0.." + std::to_string(bones - 1) + ")");
-        rk.rotvec.row(k.bones[i]) = k.rotations[i].transpose() * (kPi / 180.0);  // the job gives degrees
-      }
-      in.rotation_keys.push_back(std::move(rk));
-    }
+    in.rotation_keys = rotation_keys(job, bones);
   }
   return in;
 }
 
 std::vector<Eigen::Quaterniond> frame_rotations(const Job& job, const SkeletalInputs& in, int frame,
-                                                std::vector<std::string>* warnings, Eigen::MatrixXd* rotvecs) {
+                                                std::vector<std::string>* warnings, Eigen::MatrixXd* rotvecs,
+                                                BoneLocalTRS* local) {
   const SkeletalJob& s = job.skeletal;
   const int bones = in.skeleton.bone_count();
   if (!s.pose_dmat.empty()) {
@@ -136,9 +167,13 @@ std::vector<Eigen::Quaterniond> frame_rotations(const Job& job, const SkeletalIn
                           std::to_string(frame) + ")");
     return q;
   }
-  const Eigen::MatrixXd r = interpolate_rotation_keys(in.rotation_keys, frame);
-  if (rotvecs) *rotvecs = r;
-  return quaternions_from_rotation_vectors(r);
+  KeyedPose p = interpolate_pose_keys(in.rotation_keys, frame);
+  if (rotvecs) *rotvecs = p.rotvec;
+  if (local) {
+    local->translations = std::move(p.translation);
+    local->scales = std::move(p.scale);
+  }
+  return quaternions_from_rotation_vectors(p.rotvec);
 }
 
 }  // namespace deform

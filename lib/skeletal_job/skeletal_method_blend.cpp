@@ -4,6 +4,7 @@
 
 #include "skeletal_job/skeletal_method.hpp"
 #include "skinning/blend_skinning.hpp"
+#include "skinning/skeleton.hpp"
 #include "skinning/sparse_weights.hpp"
 
 namespace deform {
@@ -18,10 +19,11 @@ class BlendSkinningMethod : public SkeletalMethod {
   void prepare(const SkeletalPrecompute& pre, StageCache&, Stage, nlohmann::json&) override {
     weights_ = std::make_shared<const SparseWeights>(truncate_weights(pre.fields->W, 1.0));
     rest_ = &pre.in.rest.V;
+    pivots_ = bone_pivots(pre.in.skeleton);  // where a scaling bone's stretch is centred (dqs)
   }
 
   Eigen::MatrixXd solve(const SkeletalFramePose& pose, nlohmann::json&) const override {
-    return dual_quaternion_ ? dual_quaternion_skinning(*rest_, *weights_, pose.transforms)
+    return dual_quaternion_ ? dual_quaternion_skinning(*rest_, *weights_, pose.transforms, &pivots_)
                             : linear_blend_skinning(*rest_, *weights_, pose.transforms);
   }
 
@@ -29,6 +31,7 @@ class BlendSkinningMethod : public SkeletalMethod {
   bool dual_quaternion_;
   std::shared_ptr<const SparseWeights> weights_;
   const Eigen::MatrixXd* rest_ = nullptr;  // the precompute's rest positions, which outlive the method
+  Eigen::MatrixXd pivots_;                 // #B by 3 rest source joints
 };
 
 }  // namespace

@@ -44,8 +44,10 @@ struct ContextRuntime {
     // A named reference: inside the lambda below, `buffer` would name the worker thread's own.
     ContextAnchorWeights& aw = buffer;
     context_anchor_weights(wpsd_weights(wpsd, pose.relative_rotvecs), aw);  // #A by D+1
+    // R(f) S(f): with a stretching pose the kernel's R(m) exp(log Q) S becomes R(f) S(f) A_f, the
+    // example's correction applied in the rest frame before the pose's stretch and rotation.
     const std::vector<Eigen::Matrix3d> R =
-        rig->face_rotations(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
+        rig->face_transforms(pose.transforms, pose.hints.empty() ? nullptr : &pose.hints);
     terms.resize(3 * static_cast<Eigen::Index>(R.size()), 3);
     const long blocks = (static_cast<long>(R.size()) + kContextLanes - 1) / kContextLanes;
     parallel_for(blocks, 512, [&](long begin, long end) {

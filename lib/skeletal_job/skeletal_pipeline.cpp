@@ -21,7 +21,8 @@ namespace {
 /// logged and returned.
 SkeletalFramePose frame_pose(const Job& job, const SkeletalInputs& in, int frame, std::vector<std::string>& warnings) {
   SkeletalFramePose pose;
-  const auto relative = frame_rotations(job, in, frame, &warnings, &pose.relative_rotvecs);
+  BoneLocalTRS local;
+  const auto relative = frame_rotations(job, in, frame, &warnings, &pose.relative_rotvecs, &local);
   for (const auto& w : warnings) log_warning(w);
   if (pose.relative_rotvecs.size() > 0) {
     pose.hints = unwrapped_rotation_vectors(in.skeleton, pose.relative_rotvecs);
@@ -30,7 +31,8 @@ SkeletalFramePose frame_pose(const Job& job, const SkeletalInputs& in, int frame
     for (size_t b = 0; b < relative.size(); ++b)
       pose.relative_rotvecs.row(static_cast<Eigen::Index>(b)) = rotation_vector_from_quaternion(relative[b]).transpose();
   }
-  pose.transforms = forward_kinematics(in.skeleton, relative);
+  // Keys with translations or scales pose beyond rotation; without, this is the rotation-only FK.
+  pose.transforms = forward_kinematics(in.skeleton, relative, local);
   return pose;
 }
 

@@ -5,13 +5,23 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "skinning/bone_stretch.hpp"
 #include "skinning/rotation_keys.hpp"
 
 namespace deform {
 
 std::vector<Eigen::Quaterniond> bone_rotations(const BoneTransforms& transforms) {
   std::vector<Eigen::Quaterniond> q(transforms.size());
-  for (size_t b = 0; b < transforms.size(); ++b) q[b] = Eigen::Quaterniond(transforms[b].linear()).normalized();
+  for (size_t b = 0; b < transforms.size(); ++b) {
+    const Eigen::Matrix3d& A = transforms[b].linear();
+    if (is_rotation(A)) {
+      q[b] = Eigen::Quaterniond(A).normalized();  // rigid: exactly the arithmetic of rotation-only poses
+      continue;
+    }
+    Eigen::Matrix3d R, S;
+    bone_polar(A, R, S);  // A = R S (thesis 2.3.2): the stretch is blended apart
+    q[b] = Eigen::Quaterniond(R).normalized();
+  }
   return q;
 }
 

@@ -43,9 +43,11 @@ std::vector<Eigen::Vector3d> unwrapped_rotation_vectors(const Skeleton& skeleton
 /// @param hint  3-vector
 Eigen::Vector3d rotation_vector_near(const Eigen::Quaterniond& q, const Eigen::Vector3d& hint);
 
-/// The rotation part of each bone transform, as unit quaternions.
+/// The rotation part of each bone transform, as unit quaternions: the linear part itself when it is
+/// a rotation (is_rotation), else the R of its polar decomposition A = R S (bone_stretch.hpp).
 ///
-/// @param transforms  #B absolute rigid transforms
+/// @param transforms  #B absolute transforms
+/// @throws InputError for a mirroring or collapsing bone (bone_polar)
 /// @return            #B unit quaternions
 std::vector<Eigen::Quaterniond> bone_rotations(const BoneTransforms& transforms);
 

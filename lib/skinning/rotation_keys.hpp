@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/key_interpolation.hpp"
+
 namespace deform {
 
 /// One key: a frame number and a relative rotation vector per bone, in RADIANS (the job layer
@@ -12,7 +14,33 @@ namespace deform {
 struct RotationKey {
   double frame = 0;
   Eigen::MatrixXd rotvec;  ///< #B by 3 axis * angle, relative to the parent bone
+  /// #B by 3 local translations (in the parent's frame, mesh units); empty in every key or in none
+  Eigen::MatrixXd translation;
+  /// #B by 3 positive local per-axis scales; empty in every key or in none
+  Eigen::MatrixXd scale;
+  /// Mode of the segment leaving this key (key_interpolation.hpp)
+  KeyInterpolation interpolation = KeyInterpolation::kLinear;
 };
+
+/// A keyed pose evaluated at one frame.
+struct KeyedPose {
+  Eigen::MatrixXd rotvec;       ///< #B by 3 relative rotation vectors (radians, unwrapped)
+  Eigen::MatrixXd translation;  ///< #B by 3 local translations, or empty when the keys have none
+  Eigen::MatrixXd scale;        ///< #B by 3 local scales (exp of the interpolated logs; a key's own on its frame), or empty
+};
+
+/// Rotation, translation and scale keys at `frame`, each key's segment in its own mode (linear,
+/// step, smooth: interpolate_keyed). Rotation vectors are interpolated as vectors, so unwrapped (a
+/// key of 360 degrees is a full turn); translations likewise; scales in log space (a geometric
+/// mean halfway, never through zero; on a key's frame and where a step holds, the key's scale
+/// itself). All keys linear gives interpolate_rotation_keys's rotation
+/// vectors to the bit.
+///
+/// @param keys   keys sorted by strictly increasing frame, each #B by 3 (translation and scale
+///               empty in all or none; scales positive)
+/// @param frame  frame to evaluate
+/// @throws InternalError for no keys, keys out of order or of different shapes
+KeyedPose interpolate_pose_keys(const std::vector<RotationKey>& keys, double frame);
 
 /// Rotation vectors at `frame`, interpolated linearly per bone between the surrounding keys and
 /// held constant before the first and after the last key. Linear in the vector, NOT shortest-path:

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "mesh/cotangent_laplacian.hpp"
 #include "skinning/blend_skinning.hpp"
+#include "skinning/bone_stretch.hpp"
 #include "skinning/rotation_blend.hpp"
 
 namespace deform {
@@ -86,6 +87,16 @@ std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransfor
   return blend_rotations(face_weights_, bone_rotations(transforms), unwrapped);
 }
 
+std::vector<Eigen::Matrix3d> SkeletalDeformer::face_transforms(const BoneTransforms& transforms,
+                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {
+  std::vector<Eigen::Matrix3d> M = face_rotations(transforms, unwrapped);
+  const BoneStretches stretches = bone_stretches(transforms);
+  if (stretches.rigid()) return M;
+  const std::vector<Eigen::Matrix3d> S = blend_stretches(face_weights_, stretches);
+  for (size_t f = 0; f < M.size(); ++f) M[f] = M[f] * S[f];
+  return M;
+}
+
 Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
                                          PoissonStats* stats) const {
   return stitcher_.solve(S, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
@@ -98,7 +109,7 @@ Eigen::MatrixXd SkeletalDeformer::stitch_corner_terms(const Eigen::Matrix<double
 
 Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats,
                                        const std::vector<Eigen::Vector3d>* unwrapped) const {
-  return stitch(face_rotations(transforms, unwrapped), transforms, stats);
+  return stitch(face_transforms(transforms, unwrapped), transforms, stats);
 }
 
 Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms) const {
@@ -106,7 +117,8 @@ Eigen::MatrixXd SkeletalDeformer::linear_blend(const BoneTransforms& transforms)
 }
 
 Eigen::MatrixXd SkeletalDeformer::dual_quaternion(const BoneTransforms& transforms) const {
-  return dual_quaternion_skinning(rest_.V, truncate_weights(fields_->W, 1.0), transforms);
+  const Eigen::MatrixXd pivots = bone_pivots(skeleton_);
+  return dual_quaternion_skinning(rest_.V, truncate_weights(fields_->W, 1.0), transforms, &pivots);
 }
 
 }  // namespace deform

@@ -74,8 +74,19 @@ class SkeletalDeformer {
   std::vector<Eigen::Matrix3d> face_rotations(const BoneTransforms& transforms,
                                               const std::vector<Eigen::Vector3d>* unwrapped = nullptr) const;
 
-  /// Poisson-stitched pose: blend, divergence, back-substitute (eq. 2.3), pins following the root
-  /// bone's transform.
+  /// Per-face transforms R(f) S(f) of a pose: face_rotations times the bones' polar stretches
+  /// blended in log space with the same face weights (bone_stretch.hpp). Exactly face_rotations
+  /// when every bone is rigid.
+  ///
+  /// @param transforms  #B absolute bone transforms (rotation, translation, scale)
+  /// @param unwrapped   optional #B branch hints, as face_rotations
+  /// @return            #F 3x3
+  /// @throws InputError for a mirroring or collapsing bone transform
+  std::vector<Eigen::Matrix3d> face_transforms(const BoneTransforms& transforms,
+                                               const std::vector<Eigen::Vector3d>* unwrapped = nullptr) const;
+
+  /// Poisson-stitched pose: blend (face_transforms), divergence, back-substitute (eq. 2.3), pins
+  /// following the root bone's transform (its translation and scale included).
   ///
   /// @param transforms  #B absolute bone transforms
   /// @param stats       out (optional): relative residual

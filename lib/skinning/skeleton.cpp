@@ -82,6 +82,44 @@ BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Ei
   return T;
 }
 
+BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
+                                  const BoneLocalTRS& local, const Eigen::Vector3d& root_translation) {
+  const int nb = skeleton.bone_count();
+  const bool has_t = local.translations.size() > 0, has_s = local.scales.size() > 0;
+  if (!has_t && !has_s) return forward_kinematics(skeleton, relative, root_translation);
+  if (static_cast<int>(relative.size()) != nb || (has_t && (local.translations.rows() != nb || local.translations.cols() != 3)) ||
+      (has_s && (local.scales.rows() != nb || local.scales.cols() != 3)))
+    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) + " rotations, " +
+                                                  std::to_string(local.translations.rows()) + " translations and " +
+                                                  std::to_string(local.scales.rows()) + " scales; the skeleton has " +
+                                                  std::to_string(nb) + " bones");
+  BoneTransforms T(nb);
+  for (int i = 0; i < nb; ++i) {
+    const int b = skeleton.order(i), p = skeleton.bone_parent(b);
+    const Eigen::Vector3d s = skeleton.joints.row(skeleton.bones(b, 0)).transpose();
+    // x -> t + q K (x - s) + s: scale along the rest axes and rotate about the source joint, then translate.
+    Eigen::Affine3d L = Eigen::Affine3d::Identity();
+    L.linear() = relative[b].normalized().toRotationMatrix();
+    if (has_s) L.linear() = L.linear() * local.scales.row(b).transpose().asDiagonal();
+    L.translation() = s - L.linear() * s;
+    if (has_t) L.translation() += local.translations.row(b).transpose();
+    if (p < 0) {
+      Eigen::Affine3d root = Eigen::Affine3d::Identity();
+      root.translation() = root_translation;
+      T[b] = root * L;
+    } else {
+      T[b] = T[p] * L;
+    }
+  }
+  return T;
+}
+
+Eigen::MatrixXd bone_pivots(const Skeleton& skeleton) {
+  Eigen::MatrixXd P(skeleton.bone_count(), 3);
+  for (int b = 0; b < skeleton.bone_count(); ++b) P.row(b) = skeleton.joints.row(skeleton.bones(b, 0));
+  return P;
+}
+
 Eigen::MatrixXd posed_bone_endpoints(const Skeleton& skeleton, const BoneTransforms& transforms) {
   const int nb = skeleton.bone_count();
   Eigen::MatrixXd P(2 * nb, 3);

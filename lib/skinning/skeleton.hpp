@@ -52,6 +52,37 @@ using BoneTransforms = std::vector<Eigen::Affine3d>;
 BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
                                   const Eigen::Vector3d& root_translation = Eigen::Vector3d::Zero());
 
+/// Local pose of every bone beyond its rotation: a translation (in the parent's frame, mesh units)
+/// and a scale per rest axis about the bone's source joint, applied before the bone's rotation.
+struct BoneLocalTRS {
+  Eigen::MatrixXd translations;  ///< #B by 3, or empty for none
+  Eigen::MatrixXd scales;        ///< #B by 3 positive scale factors along the rest x, y, z axes, or empty for 1
+};
+
+/// Forward kinematics with local translation and scale (thesis 2.3.2 allows arbitrary joint
+/// transforms): bone b scales by K_b = diag(scales_b) and rotates by q_b about its rest source joint
+/// s_b, is translated by t_b in its parent's frame, then follows its parent (children inherit scale,
+/// so a child stays attached at its parent's scaled tip):
+///   T_b = T_parent(b) * [translate(t_b + s_b) * q_b * K_b * translate(-s_b)],
+///   T_root-parent = translate(t_root).
+/// With `local` empty it is the rotation-only forward_kinematics above, to the bit.
+///
+/// @param skeleton          #B bones
+/// @param relative          #B unit quaternions, each relative to the parent bone
+/// @param local             BoneLocalTRS: translations and scales #B by 3 each (or empty)
+/// @param root_translation  translation applied to every root bone after its own transform
+/// @return                  #B absolute (affine) transforms
+/// @throws InternalError for sizes other than #B (the pose readers check what users give)
+BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
+                                  const BoneLocalTRS& local,
+                                  const Eigen::Vector3d& root_translation = Eigen::Vector3d::Zero());
+
+/// Rest source joint of every bone: where forward_kinematics scales it about (a DQS pivot).
+///
+/// @param skeleton  #B bones
+/// @return          #B by 3
+Eigen::MatrixXd bone_pivots(const Skeleton& skeleton);
+
 /// Bones at their posed positions: #B by 2 rows of (source, target) points after `transforms`,
 /// for checking that a pose keeps bone lengths and joint connectivity.
 ///
