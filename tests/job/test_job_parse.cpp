@@ -187,3 +187,55 @@ TEST_CASE("a missing generated input names the command that makes it (inputs_fro
   j["inputs_from"] = json::array({"x"});
   CHECK_THAT(error_of(j), Catch::Contains("/inputs_from"));
 }
+
+TEST_CASE("skeletal keys take translations, scales and interpolation modes; bad ones are refused by path") {
+  json j = skeletal_job();
+  j["poses"] = {{"keys",
+                 {{{"frame", 1}, {"rotations", {{0, 0, 0}, {0, 0, 0}}}, {"translations", {{1, 2, 3}}}, {"scales", {2, {1, 0.5, 3}}},
+                   {"interpolation", "step"}},
+                  {{"frame", 5}, {"bones", {{"1", {0, 0, 90}}}}, {"translations", {{"0", {0, 0, 1}}}}, {"scales", {{"1", 1.5}}}}}}};
+  j["interpolation"] = "smooth";
+  const Job job = parse_job(j.dump(), "job.json", kData);
+  CHECK(job.skeletal.interpolation == KeyInterpolation::kSmooth);
+  const auto& k = job.skeletal.keys;
+  REQUIRE(k.size() == 2);
+  CHECK(k[0].has_interpolation);
+  CHECK(k[0].interpolation == KeyInterpolation::kStep);
+  CHECK_FALSE(k[1].has_interpolation);
+  CHECK(k[0].translation_bones == std::vector<int>{0});
+  CHECK(k[0].translations[0] == Eigen::Vector3d(1, 2, 3));
+  CHECK(k[0].scale_bones == std::vector<int>{0, 1});
+  CHECK(k[0].scales[0] == Eigen::Vector3d(2, 2, 2));
+  CHECK(k[0].scales[1] == Eigen::Vector3d(1, 0.5, 3));
+  CHECK(k[1].translation_bones == std::vector<int>{0});
+  CHECK(k[1].scale_bones == std::vector<int>{1});
+  CHECK(k[1].scales[0] == Eigen::Vector3d(1.5, 1.5, 1.5));
+  const auto common = job.skeletal.common_fields;
+  CHECK(std::find(common.begin(), common.end(), "interpolation") != common.end());
+
+  json bad = j;
+  bad["poses"]["keys"][1]["scales"] = {{"1", 0}};
+  CHECK(contains(error_of(bad), "/poses/keys/1/scales/1"));
+  CHECK(contains(error_of(bad), "positive finite scale"));
+  bad["poses"]["keys"][1]["scales"] = json::array({1, {1, -2, 1}});
+  CHECK(contains(error_of(bad), "/poses/keys/1/scales/1"));
+  bad = j;
+  bad["poses"]["keys"][0]["scales"] = {1e308 * 10};  // JSON has no infinity: the parser's own limit
+  CHECK_FALSE(error_of(bad).empty());
+  bad = j;
+  bad["poses"]["keys"][0]["translations"] = {{1, 2}};
+  CHECK(contains(error_of(bad), "/poses/keys/0/translations/0"));
+  bad = j;
+  bad["poses"]["keys"][0]["interpolation"] = "cubic";
+  CHECK(contains(error_of(bad), "/poses/keys/0/interpolation"));
+  CHECK(contains(error_of(bad), "linear, step or smooth"));
+  bad = j;
+  bad["interpolation"] = "bezier";
+  CHECK(contains(error_of(bad), "/interpolation"));
+  bad = skeletal_job();
+  bad["interpolation"] = "step";
+  CHECK(contains(error_of(bad), "DMAT poses"));
+  bad = j;
+  bad["poses"]["keys"][1]["translations"] = {{"x", {0, 0, 1}}};
+  CHECK(contains(error_of(bad), "0-based bone indices"));
+}

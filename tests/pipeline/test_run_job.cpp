@@ -223,3 +223,42 @@ TEST_CASE("a user's 2D mesh is mapped vertex by vertex, keeping its vertices and
   write_text_atomic((dir / "shape.obj").string(), "v 10 10 0\nv 95 95 0\nv 10 40 0\nf 1 2 3\n");
   CHECK_THROWS_WITH(run_job(write_and_load(dir, j), {}), Catch::Contains("vertex 1 lies outside the cage"));
 }
+
+TEST_CASE("translation and scale keys: a root translation and a uniform 2x scale are reproduced by every method") {
+  const TriMesh rest = read_mesh(kCyl + "/rest.obj");
+  const double diag = (rest.V.colwise().maxCoeff() - rest.V.colwise().minCoeff()).norm();
+  const Eigen::RowVector3d t1(0.5, -1, 2), t3(-3, 0.25, 1);
+  // Both bones of the cylinder leave joint 0 at the origin: both are roots.
+  const json keys = {{{"frame", 1}, {"translations", {{0.5, -1, 2}, {0.5, -1, 2}}}},
+                     {{"frame", 3}, {"translations", {{"0", {-3, 0.25, 1}}, {"1", {-3, 0.25, 1}}}}, {"scales", {2, {2, 2, 2}}}}};
+  for (const char* method : {"poisson", "lbs", "dqs"}) {
+    INFO(method);
+    const ScratchDir dir(std::string("trs-keys-") + method);
+    json j = cylinder_job(method, keys);
+    j["interpolation"] = "step";
+    const RunSummary s = run_job(write_and_load(dir, j), {});
+    REQUIRE(s.frames_written == 3);
+    const Eigen::MatrixXd X1 = read_mesh((dir / "out/cyl.0001.obj").string()).V;
+    const Eigen::MatrixXd X2 = read_mesh((dir / "out/cyl.0002.obj").string()).V;
+    const Eigen::MatrixXd X3 = read_mesh((dir / "out/cyl.0003.obj").string()).V;
+    const double tol = std::string(method) == "poisson" ? 1e-9 * diag : 1e-12 * diag;
+    CHECK((X1 - (rest.V.rowwise() + t1)).cwiseAbs().maxCoeff() <= tol);
+    CHECK(X2 == X1);  // step: frame 2 holds key 1
+    CHECK((X3 - ((2.0 * rest.V).rowwise() + t3)).cwiseAbs().maxCoeff() <= tol);
+  }
+}
+
+TEST_CASE("a key scale that is not positive is refused at its JSON path (exit 2)") {
+  const ScratchDir dir("trs-bad-scale");
+  const json keys = {{{"frame", 1}}, {{"frame", 3}, {"scales", {1, -2}}}};
+  try {
+    write_and_load(dir, cylinder_job("lbs", keys));
+    FAIL("a negative scale was accepted");
+  } catch (const JobError& e) {
+    CHECK(e.exit_code() == kExitBadJob);
+    CHECK(std::string(e.what()).find("/poses/keys/1/scales/1") != std::string::npos);
+  }
+  // A bone the skeleton does not have, named by a translation: refused when the inputs load.
+  const json far = {{{"frame", 1}, {"translations", {{"7", {0, 0, 1}}}}}};
+  CHECK_THROWS_AS(run_job(write_and_load(dir, cylinder_job("lbs", far)), {}), JobError);
+}
