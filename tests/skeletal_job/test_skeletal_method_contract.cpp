@@ -58,3 +58,31 @@ TEST_CASE("a method builds the system it declares: only a Poisson-stitch method 
     CHECK(p.summary["method"] == name);
   }
 }
+
+// Poses beyond rotation: with every bone at one similarity x -> s Q x + t (a root scale, rotation
+// and translation that the children inherit) every registered method returns s Q V + t: poisson and
+// context blend the stretches to s I and their pins follow the root's transform, lbs blends equal
+// affine maps, dqs splits each into the scale about its pivot and the rigid rest.
+TEST_CASE("every registered skeletal method moves the mesh by a similarity of the whole skeleton") {
+  const Eigen::Affine3d G = Eigen::Translation3d(0.3, -0.2, 0.7) *
+                            Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, -1).normalized()) * Eigen::Scaling(1.6);
+  for (const std::string& name : skeletal_method_names()) {
+    DYNAMIC_SECTION(name) {
+      const std::string config = deform_test::smallest_method_config("skeletal", name);
+      REQUIRE(!config.empty());
+      const deform_test::ScratchDir dir("skeletal-similarity-" + name);
+      const Job job = load_job(config);
+      StageCache cache((dir / "cache").string());
+      const SkeletalPrecompute pre = skeletal_precompute(job, cache);
+      const auto method = make_skeletal_method(job);
+      nlohmann::json summary, report;
+      method->prepare(pre, cache, Stage::kSolve, summary);
+      SkeletalFramePose pose = deform_test::rest_pose(pre.in.skeleton.bone_count());
+      pose.transforms.assign(pose.transforms.size(), G);
+      const Eigen::MatrixXd& V = pre.in.rest.V;
+      const Eigen::MatrixXd expect = (V * G.linear().transpose()).rowwise() + G.translation().transpose();
+      const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+      CHECK((method->solve(pose, report) - expect).cwiseAbs().maxCoeff() < 1e-9 * diagonal);
+    }
+  }
+}
