@@ -69,9 +69,9 @@ std::vector<int> skeletal_frames(const Job& job, const Skeleton& skeleton, const
 
 namespace {
 
-void check_bone(const Job& job, const PoseKey& k, int bone, int bones) {
+void check_bone(const Job& job, const PoseKey& k, int bone, int bones, const char* field = "") {
   if (bone >= bones)
-    throw JobError(job.file, k.json_path, "names bone " + std::to_string(bone) + "; the skeleton has " +
+    throw JobError(job.file, k.json_path + field, "names bone " + std::to_string(bone) + "; the skeleton has " +
                                               std::to_string(bones) + " bones (0.." + std::to_string(bones - 1) + ")");
 }
 
@@ -93,12 +93,12 @@ std::vector<RotationKey> rotation_keys(const Job& job, int bones) {
     }
     if (any_t) rk.translation = Eigen::MatrixXd::Zero(bones, 3);
     for (size_t i = 0; i < k.translation_bones.size(); ++i) {
-      check_bone(job, k, k.translation_bones[i], bones);
+      check_bone(job, k, k.translation_bones[i], bones, "/translations");
       rk.translation.row(k.translation_bones[i]) = k.translations[i].transpose();
     }
     if (any_s) rk.scale = Eigen::MatrixXd::Ones(bones, 3);
     for (size_t i = 0; i < k.scale_bones.size(); ++i) {
-      check_bone(job, k, k.scale_bones[i], bones);
+      check_bone(job, k, k.scale_bones[i], bones, "/scales");
       rk.scale.row(k.scale_bones[i]) = k.scales[i].transpose();
     }
     out.push_back(std::move(rk));

@@ -260,5 +260,6 @@ TEST_CASE("a key scale that is not positive is refused at its JSON path (exit 2)
   }
   // A bone the skeleton does not have, named by a translation: refused when the inputs load.
   const json far = {{{"frame", 1}, {"translations", {{"7", {0, 0, 1}}}}}};
-  CHECK_THROWS_AS(run_job(write_and_load(dir, cylinder_job("lbs", far)), {}), JobError);
+  CHECK_THROWS_WITH(run_job(write_and_load(dir, cylinder_job("lbs", far)), {}),
+                    Catch::Contains("/poses/keys/0/translations: names bone 7; the skeleton has 2 bones"));
 }
