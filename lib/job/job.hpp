@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/key_interpolation.hpp"
+
 namespace deform {
 
 /// Where and what a job writes. Patterns hold a frame token (`#`, `@`, `%04d`).
@@ -72,6 +74,9 @@ struct SkeletalJob {
 struct PlanarKey {
   int frame = 0;
   std::string json_path;  ///< e.g. "/keys/2"
+  /// How the segment leaving this key is interpolated: the key's `"interpolation"`, else the job's
+  /// (every key kind of every method alike: cage, control and angle keys).
+  KeyInterpolation interpolation = KeyInterpolation::kLinear;
 };
 
 /// The fields every planar job has. The method's own fields (control points, lambda, singular
@@ -87,6 +92,7 @@ struct PlanarJob {
   double density = 8.0;              ///< triangulation: longest edge in pixels
   std::string precision = "double";  ///< coordinate matrix storage: double | float
   int supersamples = 4;              ///< antialiasing: samples per pixel side
+  KeyInterpolation interpolation = KeyInterpolation::kLinear;  ///< `"interpolation"`: the keys' default mode
   std::vector<PlanarKey> keys;       ///< at least one, frames increasing; a job without "keys" has
                                      ///< one, frame 1 (json_path "/keys"), and no key objects
   std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's fields

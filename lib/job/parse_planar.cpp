@@ -5,6 +5,18 @@
 #include "job/parse_planar.hpp"
 
 namespace deform {
+namespace {
+
+/// A key interpolation mode field: `"interpolation": "linear" | "step" | "smooth"`.
+KeyInterpolation read_interpolation(const JsonValue& v) {
+  const std::string name = v.as_string();
+  KeyInterpolation mode;
+  if (!parse_key_interpolation(name, mode))
+    v.fail("'" + name + "' is not a key interpolation: expected " + key_interpolation_names());
+  return mode;
+}
+
+}  // namespace
 
 void parse_planar(const JsonObject& top, Job& job) {
   PlanarJob& p = job.planar;
@@ -41,9 +53,12 @@ void parse_planar(const JsonObject& top, Job& job) {
   // Keys are optional: a job without them is one frame, frame 1, for a method whose map does not
   // depend on keys (riemann). A method that needs keys refuses their absence in its own unit, naming
   // /keys (require_keys, planar_job/planar_method.hpp): the parser knows no method's name.
+  // The keys' interpolation, the job's default for the segment leaving each key (its own
+  // "interpolation" overrides it); read here once for every method and key kind.
+  if (auto m = top.find("interpolation")) p.interpolation = read_interpolation(*m);
   const auto keys = top.find("keys");
   if (!keys) {
-    p.keys.push_back({1, "/keys"});
+    p.keys.push_back({1, "/keys", p.interpolation});
     return;
   }
   int last = 0;
@@ -54,6 +69,8 @@ void parse_planar(const JsonObject& top, Job& job) {
     k.frame = ko.get("frame").as_int();
     if (!p.keys.empty() && k.frame <= last) ko.get("frame").fail("key frames must increase");
     last = k.frame;
+    const auto mode = ko.find("interpolation");
+    k.interpolation = mode ? read_interpolation(*mode) : p.interpolation;
     p.keys.push_back(std::move(k));
   }
   if (p.keys.empty()) keys->fail("expected at least one key");

@@ -1,6 +1,6 @@
 #pragma once
 // The fields every `"kind": "planar"` job has (thesis chapters 3 and 4): image, mesh, cage, method name,
-// density, precision, supersamples, key frames. The method's own fields and key contents are read by
+// density, precision, supersamples, key frames and their interpolation. The method's own fields and key contents are read by
 // its unit (planar_job/planar_method.hpp).
 #include "job/json_reader.hpp"
 

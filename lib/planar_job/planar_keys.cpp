@@ -8,7 +8,7 @@ CageKeys read_cage_keys(PlanarMethodFields& fields) {
   const PlanarJob& p = fields.job->planar;
   require_keys(fields, "a list of {\"frame\": F, \"cage\": [[x, y], ...]}");
   CageKeys k;
-  k.frames = fields.frames;
+  k.times = fields.times;
   for (size_t i = 0; i < fields.keys.size(); ++i) {
     const JsonValue v = fields.keys[i].get("cage");
     k.given.push_back(read_points(v, 3));
@@ -33,7 +33,7 @@ ControlKeys read_control_keys(PlanarMethodFields& fields) {
   require_keys(fields, "a list of {\"frame\": F, \"controls\": [[x, y], ...]}");
   ControlKeys k;
   k.controls = read_points(fields.top.get("controls"), 1);
-  k.frames = fields.frames;
+  k.times = fields.times;
   for (JsonObject& ko : fields.keys) {
     const JsonValue v = ko.get("controls");
     k.target.push_back(read_points(v, 1));

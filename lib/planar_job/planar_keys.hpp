@@ -1,7 +1,7 @@
 #pragma once
 // The two key types of the position-driven planar methods: a target cage per key (cauchy-green,
 // szego, and every method that interpolates the cage, harmonic included) and control-point targets
-// per key (p2p, mls). Both interpolate positions linearly (interpolate_keys).
+// per key (p2p, mls). Both interpolate positions the job's way (PlanarKeyTimes, interpolate_keyed).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -13,7 +13,7 @@ namespace deform {
 
 /// Keys `{"frame": F, "cage": [[x, y], ...]}`: a target cage, same count and order as the source cage.
 struct CageKeys {
-  std::vector<int> frames;
+  PlanarKeyTimes times;
   std::vector<Eigen::VectorXcd> given;   ///< per key, in the job's (input) order
   std::vector<Eigen::VectorXcd> target;  ///< per key, in the cage's counter-clockwise order (after bind)
   std::vector<std::string> paths;        ///< per key, "/keys/i"
@@ -29,7 +29,7 @@ void bind_cage_keys(CageKeys& keys, const Cage& cage, const std::string& job_fil
 /// Control points `"controls": [[x, y], ...]` and keys `{"frame": F, "controls": [...]}` of targets.
 struct ControlKeys {
   Eigen::VectorXcd controls;             ///< p control points
-  std::vector<int> frames;
+  PlanarKeyTimes times;
   std::vector<Eigen::VectorXcd> target;  ///< per key, p targets
 };
 

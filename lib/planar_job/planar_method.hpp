@@ -15,12 +15,22 @@
 
 #include "core/blob.hpp"
 #include "core/content_hash.hpp"
+#include "core/key_interpolation.hpp"
 #include "job/job.hpp"
 #include "job/json_reader.hpp"
 #include "planar/cage.hpp"
 #include "planar/coordinate_field.hpp"
 
 namespace deform {
+
+/// When a planar job's keys sit and how the segment leaving each is interpolated: what every unit
+/// blends its key values with, through interpolate_keyed (core/key_interpolation.hpp), held before
+/// the first key and after the last. Positions (target cages, control targets) and angles (theta,
+/// unwrapped: a key of 1080 degrees passes through three full turns) alike.
+struct PlanarKeyTimes {
+  std::vector<double> frames;           ///< k increasing key frames
+  std::vector<KeyInterpolation> modes;  ///< k modes: the key's "interpolation", else the job's
+};
 
 /// The fields of a planar job left to its method: the job object with the common fields already
 /// taken, and each key object with its "frame" taken. A unit reads its own fields from `top` and the
@@ -30,7 +40,7 @@ struct PlanarMethodFields {
   JsonObject top;
   std::vector<JsonObject> keys;  ///< one per key of job->planar.keys, same order; empty for a job
                                  ///< without "keys" (one frame, frame 1: require_keys)
-  std::vector<int> frames;       ///< the keys' frames, increasing
+  PlanarKeyTimes times;          ///< the keys' frames (increasing) and interpolation modes
 };
 
 class PlanarMethod {
@@ -104,21 +114,6 @@ class PlanarMethod {
   virtual CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int width,
                                            int height) const = 0;
 };
-
-/// Keyframe interpolation of a vector-valued key: linear between keys, held before the first and
-/// after the last. Positions (target cages, control targets) and angles (theta, unwrapped: a key of
-/// 1080 degrees passes through three full turns) alike.
-/// @param frames  k increasing key frames
-/// @param values  k values of one length
-template <class Vector>
-Vector interpolate_keys(const std::vector<int>& frames, const std::vector<Vector>& values, int frame) {
-  if (frame <= frames.front()) return values.front();
-  if (frame >= frames.back()) return values.back();
-  size_t i = 1;
-  while (frames[i] < frame) ++i;
-  const double t = double(frame - frames[i - 1]) / double(frames[i] - frames[i - 1]);
-  return (1 - t) * values[i - 1] + t * values[i];
-}
 
 /// A coordinate function evaluated at the grid points inside the cage (for methods whose functions
 /// are no Cauchy-Green combination): point (x, y) = origin + step * (x, y), row-major.

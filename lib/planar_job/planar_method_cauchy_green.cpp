@@ -37,7 +37,7 @@ class CauchyGreenMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keys(keys_.frames, keys_.target, frame);
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
     // Distance of the mapped boundary to the target cage (Szegő's eq. 3.10 measure), exact |g'|.
     const FitError fe = fit_error(fit_, target, target);
     quality["fit_mean"] = fe.mean;

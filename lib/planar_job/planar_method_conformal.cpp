@@ -1,8 +1,8 @@
 // `"method": "conformal"` (thesis chapter 4): a conformal map by angle prescription. Keys prescribe the
 // boundary's change of direction theta at the singular vertices, by rotational handles (4.7.1) or by a
-// target cage with optional per-edge tension (4.7.2); keys blend theta linearly per frame, unwrapped
-// (4.3.3), so every frame is conformal (f' = exp(g) never vanishes) and a handle turned by 1080 degrees
-// passes through three full turns. The three global degrees of freedom are fixed by an anchor point or
+// target cage with optional per-edge tension (4.7.2); keys blend theta per frame (linearly by default,
+// or step or smooth: the job's "interpolation"), unwrapped (4.3.3), so every frame is conformal
+// (f' = exp(g) never vanishes) and a handle turned by 1080 degrees passes through three full turns. The three global degrees of freedom are fixed by an anchor point or
 // by a scale and translation fit to the (interpolated) target cage, or to the source cage for handles.
 #include <cmath>
 #include <cstdio>
@@ -38,7 +38,9 @@ struct HandleKey {
 class ConformalMethod : public PlanarMethod {
  public:
   explicit ConformalMethod(PlanarMethodFields& f) : file_(f.job->file), opt_(read_refine_options(f)) {
-    frames_ = f.frames;
+    times_ = f.times;
+    for (const JsonObject& ko : f.keys)  // where a key's mode comes from, for check_smooth_segments
+      mode_paths_.push_back(ko.has("interpolation") ? ko.value().path() + "/interpolation" : "/interpolation");
     read_singular(f.top);
     if (auto a = f.top.find("anchor")) read_anchor(*a);
     require_keys(f, "a list of {\"frame\": F, \"cage\": [[x, y], ...]} or {\"frame\": F, \"handles\": [...]}");
@@ -78,6 +80,7 @@ class ConformalMethod : public PlanarMethod {
       for (const HandleKey& hk : handle_keys_) theta_.push_back(handle_key_theta(hk, singular_input));
     }
     for (size_t k = 0; k < theta_.size(); ++k) check_corner_angles(k);
+    check_smooth_segments();
     // the corners some key opens, where f' vanishes: the antiderivative's fit weighs them up
     opt_.vanishing = vanishing_exponents(cage_, singular_, theta_);
     size_ = checked_refinement(file_, cage_, singular_, opt_);
@@ -170,7 +173,7 @@ class ConformalMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXd theta = interpolate_keys(frames_, theta_, frame);
+    const Eigen::VectorXd theta = interpolate_keyed(times_.frames, theta_, times_.modes, frame);
     Placement pl;
     if (anchor_point_) {
       pl.mode = Placement::Mode::anchor;
@@ -178,7 +181,7 @@ class ConformalMethod : public PlanarMethod {
       pl.scale = anchor_scale_;
     } else {
       pl.mode = Placement::Mode::fit_cage;
-      pl.cage = by_cage_ ? interpolate_keys(cage_keys_.frames, cage_keys_.target, frame) : cage_.z;
+      pl.cage = by_cage_ ? interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame) : cage_.z;
     }
     double residual = 0;
     const Eigen::VectorXcd c = conformal_coefficients(pre_, theta, pl, &residual);
@@ -202,7 +205,7 @@ class ConformalMethod : public PlanarMethod {
     quality["edge_direction_error_deg"] = per_edge;
     quality["edge_direction_error_deg_max"] = *std::max_element(per_edge.begin(), per_edge.end());
     if (by_cage_) {  // the mapped cage vertices against the target
-      const Eigen::VectorXcd target = interpolate_keys(cage_keys_.frames, cage_keys_.target, frame);
+      const Eigen::VectorXcd target = interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame);
       const Eigen::ArrayXd d = (pre_.vertex_coords * c - target).array().abs();
       quality["vertex_error_mean"] = d.mean();
       quality["vertex_error_max"] = d.maxCoeff();
@@ -361,28 +364,54 @@ class ConformalMethod : public PlanarMethod {
     }
   }
 
-  // At singular vertex i of interior angle alpha, key k's image corner is beta = alpha - (theta^+ -
-  // theta^-) (thesis 4.3.1, corner_exponents): f ~ (z - z_j)^(beta / alpha) is a map only for beta in
-  // (0, 360] degrees. A corner opened past a full turn, or closed past zero, is refused at the handle
-  // (or the target vertex) that asks for it; keys blend theta linearly, so the frames in between lie
-  // between the keys' corners.
-  void check_corner_angles(size_t k) const {
-    const Eigen::VectorXd& th = theta_[k];
+  // At singular vertex i of interior angle alpha, the image corner of angles th is beta = alpha -
+  // (theta^+ - theta^-) (thesis 4.3.1, corner_exponents): f ~ (z - z_j)^(beta / alpha) is a map only
+  // for beta in (0, 360] degrees. @return the first singular index whose corner is not, or -1
+  Eigen::Index bad_corner(const Eigen::VectorXd& th, double& alpha, double& beta) const {
     for (Eigen::Index i = 0; i < singular_.size(); ++i) {
-      const double alpha = interior_angle(cage_.z, singular_[i]);
-      const double beta = alpha - (th[2 * i + 1] - th[2 * i]);
-      if (beta > 1e-9 && beta <= 2 * kPi + 1e-9) continue;
-      const int input = cage_index(cage_, singular_[i]);  // the vertex as the job numbers it
-      std::string at = by_cage_ ? cage_keys_.paths[k] + "/cage/" + std::to_string(input) : "/keys/" + std::to_string(k);
-      if (!by_cage_)
-        for (size_t j = 0; j < handle_keys_[k].vertex.size(); ++j)
-          if (handle_keys_[k].vertex[j] == input) at = handle_keys_[k].paths[j] + "/open";
-      char m[240];
-      std::snprintf(m, sizeof m,
-                    "the corner at vertex %d (interior angle %.6g degrees) becomes %.6g degrees; a conformal map "
-                    "needs an angle above 0 and at most 360",
-                    input, alpha / kDegree, beta / kDegree);
-      throw JobError(file_, at, m);
+      alpha = interior_angle(cage_.z, singular_[i]);
+      beta = alpha - (th[2 * i + 1] - th[2 * i]);
+      if (!(beta > 1e-9 && beta <= 2 * kPi + 1e-9)) return i;
+    }
+    return -1;
+  }
+
+  std::string corner_message(Eigen::Index i, double alpha, double beta) const {
+    char m[240];
+    std::snprintf(m, sizeof m,
+                  "the corner at vertex %d (interior angle %.6g degrees) becomes %.6g degrees; a conformal map "
+                  "needs an angle above 0 and at most 360",
+                  cage_index(cage_, singular_[i]), alpha / kDegree, beta / kDegree);
+    return m;
+  }
+
+  // A corner opened past a full turn, or closed past zero, is refused at the handle (or the target
+  // vertex) that asks for it. Linear and step keys give frames whose corners lie between the keys'.
+  void check_corner_angles(size_t k) const {
+    double alpha = 0, beta = 0;
+    const Eigen::Index i = bad_corner(theta_[k], alpha, beta);
+    if (i < 0) return;
+    const int input = cage_index(cage_, singular_[i]);  // the vertex as the job numbers it
+    std::string at = by_cage_ ? cage_keys_.paths[k] + "/cage/" + std::to_string(input) : "/keys/" + std::to_string(k);
+    if (!by_cage_)
+      for (size_t j = 0; j < handle_keys_[k].vertex.size(); ++j)
+        if (handle_keys_[k].vertex[j] == input) at = handle_keys_[k].paths[j] + "/open";
+    throw JobError(file_, at, corner_message(i, alpha, beta));
+  }
+
+  // A smooth segment is a cubic through its keys and may overshoot them: check the corners at every
+  // frame it passes through (frames are integers, the only ones rendered), naming the key's mode.
+  void check_smooth_segments() const {
+    for (size_t k = 0; k + 1 < theta_.size(); ++k) {
+      if (times_.modes[k] != KeyInterpolation::kSmooth) continue;
+      for (double f = times_.frames[k] + 1; f < times_.frames[k + 1]; ++f) {
+        double alpha = 0, beta = 0;
+        const Eigen::Index i = bad_corner(interpolate_keyed(times_.frames, theta_, times_.modes, f), alpha, beta);
+        if (i >= 0)
+          throw JobError(file_, mode_paths_[k],
+                         "smooth keys overshoot at frame " + std::to_string(static_cast<long long>(f)) + ": " +
+                             corner_message(i, alpha, beta) + " (use linear keys here, or more keys)");
+      }
     }
   }
 
@@ -406,7 +435,8 @@ class ConformalMethod : public PlanarMethod {
 
   std::string file_;
   RefineOptions opt_;
-  std::vector<int> frames_;
+  PlanarKeyTimes times_;
+  std::vector<std::string> mode_paths_;  ///< per key, the field its mode comes from
   std::vector<int> singular_given_;
   std::string singular_path_ = "/singular";
   std::optional<std::complex<double>> anchor_point_;

@@ -62,7 +62,7 @@ class HarmonicMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keys(keys_.frames, keys_.target, frame);
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
     // The map on the boundary against the target cage at the same parameter (it interpolates it up
     // to the Dirichlet fit's residual).
     const Eigen::ArrayXd d = (Hb_ * target - sample_values(check_, target)).array().abs();

@@ -46,7 +46,7 @@ class MlsMethod : public PlanarMethod {
   void load(const Blob& cached, nlohmann::json&) override { Kc_ = cached.get_cd("Kc"); }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keys(keys_.frames, keys_.target, frame);
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
     add_control_error(Kc_, target, target, quality);  // how closely the controls meet their targets
     return target;
   }

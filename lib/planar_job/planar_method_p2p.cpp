@@ -53,7 +53,7 @@ class P2PMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keys(keys_.frames, keys_.target, frame);
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
     const Eigen::VectorXcd c = P_ * target;  // Cauchy-Green coefficients of the frame
     add_control_error(Kc_, c, target, quality);
     add_derivative_range(D1_, c, quality);

@@ -55,7 +55,7 @@ class SzegoMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keys(keys_.frames, keys_.target, frame);
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
     const Eigen::VectorXcd c = M_ * target;  // the virtual polygon u = M f (eq. 3.11)
     const FitError fe = fit_error(fit_, target, c);
     quality["fit_mean"] = fe.mean;

@@ -46,8 +46,12 @@ std::unique_ptr<PlanarMethod> make_planar_method(const Job& job) {
     for (const JsonValue& e : keys->elements()) {
       f.keys.emplace_back(e);
       f.keys.back().find("frame");
+      f.keys.back().find("interpolation");  // read by parse_planar into PlanarKey::interpolation
     }
-  for (const PlanarKey& k : p.keys) f.frames.push_back(k.frame);
+  for (const PlanarKey& k : p.keys) {
+    f.times.frames.push_back(k.frame);
+    f.times.modes.push_back(k.interpolation);
+  }
   const auto* entry = registry().find(p.method);
   if (!entry) f.top.get("method").fail("'" + p.method + "' is not one of: " + registry().name_list());
   std::unique_ptr<PlanarMethod> method = entry->make(f);
