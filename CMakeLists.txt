@@ -42,6 +42,7 @@ foreach(_t OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
     endif()
   endif()
 endforeach()
+find_package(Imath CONFIG REQUIRED)  # half floats of the EXR rows (lib/raster/exr_file.cpp)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
 # CGAL (header-only in Debian 12): the constrained Delaunay triangulation of a cage's interior.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
@@ -117,6 +118,16 @@ function(deform_check_module_cycles name path)
   endforeach()
 endfunction()
 
+# The image I/O plugin (lib/raster/image_io_plugin.hpp, docs/DESIGN.md section 6): OpenImageIO behind
+# a small interface in libdeform_image_io.so, opened with dlopen only by a process that reads or
+# writes an image, so that the rest start without OpenImageIO's dependency chain (~0.4 s). It is
+# built beside the deform executable, where lib/raster/image_io.cpp looks for it first; deform_raster
+# depends on it so that building any target that can load it builds it.
+add_library(deform_image_io MODULE ${CMAKE_SOURCE_DIR}/plugins/image_io/image_io_plugin.cpp)
+target_include_directories(deform_image_io PRIVATE ${CMAKE_SOURCE_DIR}/lib)
+target_link_libraries(deform_image_io PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(deform_image_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 file(GLOB _module_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*)
 foreach(_dir ${_module_dirs})
   if(IS_DIRECTORY ${_dir})
@@ -175,6 +186,13 @@ if(DEFORM_BUILD_TESTS)
     endif()
   endforeach()
 endif()
+
+# The image tests read and write files with OpenImageIO directly, as the oracle of deform's own I/O.
+foreach(_t test_raster test_diff)
+  if(TARGET ${_t})
+    target_link_libraries(${_t} PRIVATE OpenImageIO::OpenImageIO)
+  endif()
+endforeach()
 
 if(DEFORM_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/scripts/bench/CMakeLists.txt)
   add_subdirectory(scripts/bench)

@@ -1,12 +1,11 @@
 #include "diff/image_diff.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
+#include "raster/image_io.hpp"
 
 namespace deform {
 
@@ -70,26 +69,25 @@ struct Pixels {
 };
 
 Pixels read_pixels(const std::string& path) {
-  OIIO::ImageBuf buf(path);
-  if (!buf.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
-    std::string why = buf.geterror();
+  StoredImage s;
+  std::string why;
+  const ImageIoStatus st = image_io_plugin().read_buffer(path, s, why);
+  if (st == ImageIoStatus::kOpenFailed) {
     if (why.empty()) why = "cannot be read";
     throw InputError(path, "cannot read image: " + why);
   }
-  const OIIO::ImageSpec& s = buf.spec();
+  if (st == ImageIoStatus::kReadFailed) throw InputError(path, "cannot read pixels: " + why);
   Pixels p;
   p.width = s.width;
   p.height = s.height;
-  p.channels = s.nchannels;
+  p.channels = s.channels;
   p.x0 = s.x;
   p.y0 = s.y;
   p.full_width = s.full_width;
   p.full_height = s.full_height;
   p.full_x = s.full_x;
   p.full_y = s.full_y;
-  p.data.resize(static_cast<size_t>(s.width) * s.height * s.nchannels);
-  if (!buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, p.data.data()))
-    throw InputError(path, "cannot read pixels: " + buf.geterror());
+  p.data = std::move(s.data);
   return p;
 }
 

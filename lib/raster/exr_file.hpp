@@ -1,5 +1,6 @@
 #pragma once
-// The one place that talks to OpenImageIO's OpenEXR writer: fixed metadata, forced format, atomic rename.
+// The one EXR writer: OpenImageIO's OpenEXR writer through the image I/O plugin (image_io_plugin.hpp),
+// fixed metadata, forced format, atomic rename.
 #include <string>
 #include <vector>
 

@@ -1,12 +1,11 @@
 #include "raster/image.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 #include "core/error.hpp"
+#include "raster/image_io.hpp"
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -30,25 +29,20 @@ Image::Image(int w, int h) : width(w), height(h) {
 }
 
 Image read_image(const std::string& path) {
-  // Ask for the stored (unassociated) values so that the premultiply below is the only one applied.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string why = OIIO::geterror();
+  // The stored (unassociated) values, so that the premultiply below is the only one applied.
+  StoredImage spec;
+  std::string why;
+  const ImageIoStatus st = image_io_plugin().read_stored(path, spec, why);
+  if (st == ImageIoStatus::kOpenFailed)
     throw InputError(path, "cannot read image" + (why.empty() ? std::string() : ": " + why));
-  }
-  const OIIO::ImageSpec spec = in->spec();
   if (spec.deep) throw InputError(path, "deep images are not supported");
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.full_width <= 0 ||
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0 || spec.full_width <= 0 ||
       spec.full_height <= 0)
     throw InputError(path, "image has no pixels");
-  const int nc = spec.nchannels, w = spec.width, h = spec.height;
-  std::vector<float> data(static_cast<size_t>(w) * h * nc);
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, data.data())) {
-    std::string why = in->geterror();
+  if (st == ImageIoStatus::kReadFailed)
     throw InputError(path, "cannot decode image" + (why.empty() ? std::string() : ": " + why));
-  }
+  const int nc = spec.channels, w = spec.width, h = spec.height;
+  const std::vector<float>& data = spec.data;
   for (float v : data)
     if (!std::isfinite(v)) throw InputError(path, "image holds NaN or infinite values");
 
@@ -56,7 +50,7 @@ Image read_image(const std::string& path) {
   if (alpha < 0 && nc == 2) alpha = 1;                 // grey + alpha without a channel name
   if (alpha >= 0 && nc >= 3 && alpha < 3) alpha = -1;  // an alpha among the first three: treat as colour
   const bool grey = nc < 3;
-  const bool unassociated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+  const bool unassociated = spec.unassociated;
 
   // The image covers the display window; the data window is placed inside it (EXR allows both to differ).
   Image img(spec.full_width, spec.full_height);

@@ -17,6 +17,11 @@ The runs are interleaved in rounds (start, one-frame, chunk in every other round
 taken within a round. Prints one markdown row per case; medians of --repeat rounds (default 5), of
 the differences for per frame and setup, wall times beside.
 Usage: scripts/bench/task_overhead.py build/deform [--threads N] [--repeat N] [case ...]
+
+  start       process start beside a previous binary (issue 17: OpenImageIO loaded only by image
+              tasks): `deform --version`, `validate` of the hand and the human skeletal jobs and the
+              human's one-frame warm run, wall and CPU, medians of --repeat interleaved rounds of both executables:
+              scripts/bench/task_overhead.py build/deform --before OLD_DEFORM [--repeat N] start
 """
 import json
 import math
@@ -112,10 +117,38 @@ def run(exe, name, make, threads, repeat):
               f"**{100 * share:.1f}%** of the {chunk} frames ({setup / per_frame:.1f} frames) |")
 
 
+def start(exes, threads, repeat):
+    """Rows of process start, validate and a one-frame warm skeletal run for each executable."""
+    with tempfile.TemporaryDirectory() as d:
+        job, _, _, _ = human(d)
+        subprocess.run([exes[0], "-q", "--threads", threads, "precompute", job], check=True)
+        hand = os.path.join(ROOT, "configs", "hand-poisson.json")
+        cmds = {"`deform --version`": lambda e: [e, "--version"],
+                "`validate` of the hand skeletal job (configs/hand-poisson.json)": lambda e: [e, "-q", "validate", hand],
+                "`validate` of the human skeletal job (its condition estimate included)": lambda e: [e, "-q", "validate", job],
+                "one-frame warm skeletal run (human, Poisson)": lambda e: [e, "-q", "--threads", threads, "run", job, "--frames", "1"]}
+        got = {(m, e): [] for m in cmds for e in exes}
+        for _ in range(repeat):  # interleaved: the machine's load drifts over seconds
+            for e in exes:
+                for m, c in cmds.items():
+                    shutil.rmtree(d + "/out", ignore_errors=True)
+                    got[(m, e)].append(timed(c(e)))
+        med = statistics.median
+        print("| measure | " + " | ".join(f"`{e}` wall (CPU)" for e in exes) + " |")
+        print("|---|" + "---|" * len(exes))
+        for m in cmds:
+            cells = [f"{med(x[0] for x in got[(m, e)]) * 1000:.0f} ms ({med(x[1] for x in got[(m, e)]) * 1000:.0f} ms)" for e in exes]
+            print(f"| {m} | " + " | ".join(cells) + " |")
+
+
 def main():
     exe = sys.argv[1]
     threads = arg("--threads", "1")
     repeat = int(arg("--repeat", "5"))
+    if "start" in sys.argv[2:]:
+        before = arg("--before", None)
+        start(([before] if before else []) + [exe], threads, repeat)
+        return
     cases = [c for c in sys.argv[2:] if c in ("planar2048", "human")] or ["planar2048", "human"]
     print("| case | shape | process start, CPU | one-frame warm run, CPU | setup (run - start - frame) | per frame | chunk run, CPU | setup share |")
     print("|---|---|---|---|---|---|---|---|")
