@@ -1,7 +1,8 @@
 // OpenImageIO is the image I/O plugin's (lib/raster/image_io_plugin.hpp), loaded only by a process
-// that reads or writes an image: the start, `validate` and a skeletal run never load it (the dynamic
-// loader's own list of the libraries it maps is the oracle), an image job loads it, and a missing
-// plugin is a clear failure (exit 1) naming where it was looked for, with nothing written.
+// that reads or writes an image: the start, `validate`, a skeletal run and a mesh diff never load it
+// (the dynamic loader's own list of the libraries it maps is the oracle), an image job and an image
+// diff do, and a missing plugin is a clear failure (exit 1) naming where it was looked for, with
+// nothing written.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -54,7 +55,7 @@ bool loads_oiio(const CliResult& r) { return has(r.out, "libOpenImageIO"); }
 
 }  // namespace
 
-TEST_CASE("the start, validate and a skeletal run do not load OpenImageIO; an image job does") {
+TEST_CASE("the start, validate, a skeletal run and a mesh diff do not load OpenImageIO; an image job and diff do") {
   const ScratchDir dir("image-io-plugin-lazy");
   CliResult r = traced("--version");
   REQUIRE(r.code == 0);
@@ -68,10 +69,18 @@ TEST_CASE("the start, validate and a skeletal run do not load OpenImageIO; an im
   INFO(r.out.substr(0, 2000));
   CHECK(r.code == 0);
   CHECK(!loads_oiio(r));
+  const std::string mesh = (dir / "hand.0001.obj").string();
+  r = traced("diff " + mesh + " " + mesh);  // a mesh diff
+  CHECK(r.code == 0);
+  CHECK(!loads_oiio(r));
   r = traced("-q run " + planar_job(dir) + " --frames 1");
   CHECK(r.code == 0);
   CHECK(loads_oiio(r));
   CHECK(has(r.out, "libdeform_image_io.so"));
+  const std::string image = (dir / "h.0001.exr").string();
+  r = traced("diff " + image + " " + image);  // an image diff
+  CHECK(r.code == 0);
+  CHECK(loads_oiio(r));
 }
 
 TEST_CASE("without the plugin an image job fails with exit 1 naming where it looked, a mesh job runs") {

@@ -278,4 +278,12 @@ TEST_CASE("conformal: smooth keys whose cubic opens a corner past 360 degrees ar
   j.erase("interpolation");
   j["keys"][1]["interpolation"] = "smooth";
   CHECK(contains(method_error(j), "/keys/1/interpolation: smooth keys overshoot"));
+  // A segment of two billion frames is checked at its extremes, not frame by frame.
+  j["keys"][2]["frame"] = 2000000000;
+  CHECK(contains(method_error(j), "/keys/1/interpolation: smooth keys overshoot"));
+  // Keys whose cubic stays within (0, 360] pass: the same corner opened to 260 and 200 degrees.
+  j["keys"][1]["handles"][0]["open"] = 170;
+  j["keys"][2]["handles"][0]["open"] = 110;
+  j["keys"][2]["frame"] = 12;
+  CHECK(method_error(j).empty());
 }
