@@ -29,6 +29,7 @@ struct ExportOptions {
   int function = 0;  ///< coords: the coordinate function index
   int resolution = 512;
   std::string cache_dir;
+  std::string frames;  ///< gltf: frame spec; empty = the job's frames
 };
 /// `deform plan JOB --chunk N [--json]`: the farm task list (docs/FARM.md).
 int plan_command(const std::string& job_file, PlanOptions options, bool json);

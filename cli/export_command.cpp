@@ -13,6 +13,7 @@ int export_command(const std::string& job_file, const ExportOptions& options) {
   request.path = options.output;
   request.function = options.function;
   request.resolution = options.resolution;
+  request.frames = options.frames;
   export_job_data(job, cache, request);
   log_info("wrote " + options.output);
   return kExitOk;

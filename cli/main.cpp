@@ -139,13 +139,14 @@ void add_farm_commands(CommandLine& c) {
 }
 
 void add_export_command(CommandLine& c) {
-  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR)");
-  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords")
+  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR); gltf: the written frames as one .glb");
+  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords | gltf")
       ->required()
-      ->check(CLI::IsMember({"weights", "anchors", "coords"}));
+      ->check(CLI::IsMember({"weights", "anchors", "coords", "gltf"}));
   exp->add_option("job", c.job_file, "job file (JSON)")->required();
   exp->add_option("-o,--output", c.exp_opts.output, "output file")->required();
   exp->add_option("--function", c.exp_opts.function, "coords: index of the coordinate function")->capture_default_str();
+  exp->add_option("--frames", c.exp_opts.frames, "gltf: the frames (default: the job's frames)");
   exp->add_option("--resolution", c.exp_opts.resolution, "coords: longest side of the EXR in pixels")->capture_default_str()
       ->check(CLI::Range(16, 16384));
 }

@@ -37,6 +37,14 @@ void parse_output(const JsonValue& v, Job& job) {
   check_pattern("mesh", job.output.mesh, {".obj", ".ply"});
   check_pattern("image", job.output.image, {".exr"});
   if (auto r = o.find("report")) job.output.report = output_path(*r, job.dir);
+  const auto g = o.find("gltf");
+  if (g) {
+    // One file for the whole run, so no frame token; the frames are the run's (docs/DESIGN.md 5.7).
+    job.output.gltf = output_path(*g, job.dir);
+    if (fs::path(job.output.gltf).extension() != ".glb")
+      g->fail("expected a file ending in .glb, found '" + fs::path(job.output.gltf).extension().string() + "'");
+  }
+  if (auto n = o.find("normals")) job.output.normals = n->as_bool();
   job.output.half = o.get_choice("pixel", {"half", "float"}, "half") == "half";
   if (auto s = o.find("size")) {
     const auto wh = s->as_numbers(2);
@@ -50,6 +58,9 @@ void parse_output(const JsonValue& v, Job& job) {
   o.finish();
   if (job.output.mesh.empty() && job.output.image.empty())
     v.fail("names no output: give \"mesh\" and/or \"image\"");
+  // The frames' meshes are the record a resumed or chunked run assembles the .glb from.
+  if (!job.output.gltf.empty() && job.output.mesh.empty())
+    g->fail("a .glb is assembled from the frame meshes: give \"mesh\" too");
 }
 
 }  // namespace
@@ -79,6 +90,10 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
     } catch (const Error& e) {
       fr->fail(e.what());
     }
+  }
+  if (auto v = top.find("fps")) {
+    job.fps = v->as_number();
+    if (!(job.fps > 0 && job.fps <= 1000)) v->fail("expected frames per second in (0, 1000]");
   }
   parse_output(top.get("output"), job);
   if (auto c = top.find("cache")) {

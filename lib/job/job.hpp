@@ -15,6 +15,8 @@ struct OutputSpec {
   std::string mesh;    ///< OBJ (or .ply) pattern; empty = no mesh output
   std::string image;   ///< EXR pattern (planar jobs); empty = no image output
   std::string report;  ///< report.json path; empty = no report
+  std::string gltf;    ///< one binary glTF 2.0 file (.glb) of the run's frames; empty = none (needs `mesh`)
+  bool normals = true; ///< OBJ meshes carry per-vertex normals (`vn`)
   bool half = true;    ///< EXR pixel type: half (true) or float
   int width = 0, height = 0;  ///< planar output frame; 0 = the source image's size
 };
@@ -100,6 +102,7 @@ struct Job {
   std::string frames;     ///< default frame spec; empty = every frame the poses/keys define
   std::string cache_dir;  ///< stage cache folder (absolute)
   std::string inputs_from;  ///< `inputs_from`: the command that makes generated inputs, named when one is missing
+  double fps = 24;        ///< `fps`: frames per second of the sequence (glTF animation times (n - first) / fps)
   OutputSpec output;
   SkeletalJob skeletal;
   PlanarJob planar;

@@ -12,7 +12,7 @@ namespace deform {
 namespace {
 
 void check_shapes(const char* what, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-                  const Eigen::MatrixXd* UV) {
+                  const Eigen::MatrixXd* UV, const Eigen::MatrixXd* N = nullptr) {
   const std::string w(what);
   if (V.rows() > 0 && V.cols() != 3)
     throw RuntimeFailure(w + ": vertices must be #V by 3, got " + std::to_string(V.cols()) + " columns");
@@ -21,6 +21,10 @@ void check_shapes(const char* what, const Eigen::MatrixXd& V, const Eigen::Matri
   if (UV && (UV->rows() != V.rows() || UV->cols() != 2))
     throw RuntimeFailure(w + ": UV must be #V by 2, got " + std::to_string(UV->rows()) + " by " +
                          std::to_string(UV->cols()));
+  if (N && (N->rows() != V.rows() || N->cols() != 3))
+    throw RuntimeFailure(w + ": normals must be #V by 3, got " + std::to_string(N->rows()) + " by " +
+                         std::to_string(N->cols()));
+  if (N && !N->allFinite()) throw RuntimeFailure(w + ": normals hold NaN or inf");
   if (!V.allFinite()) {
     for (Eigen::Index i = 0; i < V.rows(); ++i)
       if (!V.row(i).allFinite()) throw RuntimeFailure(w + ": vertex " + std::to_string(i) + " is not finite");
@@ -43,13 +47,15 @@ inline char* put_int(char* p, long v) { return std::to_chars(p, p + 24, v).ptr; 
 
 }  // namespace
 
-std::string format_obj(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd* UV) {
-  check_shapes("format_obj", V, F, UV);
+std::string format_obj(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd* UV,
+                       const Eigen::MatrixXd* N) {
+  check_shapes("format_obj", V, F, UV, N);
   // Upper bounds per line (24 chars per double, 11 per index) so the buffer is sized once and
   // written through a raw pointer: no reallocation, no per-number std::string.
   const size_t bound = static_cast<size_t>(V.rows()) * (3 + 3 * 25) +
                        (UV ? static_cast<size_t>(V.rows()) * (4 + 2 * 25) : 0) +
-                       static_cast<size_t>(F.rows()) * (2 + 3 * (UV ? 24 : 12)) + 16;
+                       (N ? static_cast<size_t>(V.rows()) * (4 + 3 * 25) : 0) +
+                       static_cast<size_t>(F.rows()) * (2 + 3 * (12 + (UV ? 12 : 0) + (N ? 13 : 0))) + 16;
   std::string out;
   out.resize(bound);
   char* p = out.data();
@@ -72,6 +78,17 @@ std::string format_obj(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const
       *p++ = '\n';
     }
   }
+  if (N) {
+    for (Eigen::Index i = 0; i < V.rows(); ++i) {
+      *p++ = 'v';
+      *p++ = 'n';
+      for (int k = 0; k < 3; ++k) {
+        *p++ = ' ';
+        p = put_double(p, (*N)(i, k));
+      }
+      *p++ = '\n';
+    }
+  }
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     *p++ = 'f';
     for (int k = 0; k < 3; ++k) {
@@ -79,6 +96,11 @@ std::string format_obj(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const
       const long idx = F(f, k) + 1;
       p = put_int(p, idx);
       if (UV) {
+        *p++ = '/';
+        p = put_int(p, idx);
+      }
+      if (N) {  // per-vertex normals, indexed as the vertices: `a//a` or `a/a/a`
+        if (!UV) *p++ = '/';
         *p++ = '/';
         p = put_int(p, idx);
       }
@@ -90,8 +112,8 @@ std::string format_obj(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const
 }
 
 void write_obj(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-               const Eigen::MatrixXd* UV) {
-  write_text_atomic(path, format_obj(V, F, UV));
+               const Eigen::MatrixXd* UV, const Eigen::MatrixXd* N) {
+  write_text_atomic(path, format_obj(V, F, UV, N));
 }
 
 void write_ply(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {

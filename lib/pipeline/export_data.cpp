@@ -1,6 +1,10 @@
 #include "pipeline/export_data.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
+#include "pipeline/gltf_output.hpp"
+#include "pipeline/run_job.hpp"
 #include "pipeline/job_checks.hpp"
 #include "pipeline/job_kinds.hpp"
 
@@ -10,6 +14,17 @@ void export_job_data(const Job& job, StageCache& cache, const ExportRequest& req
   const JobKind& kind = job_kind(job);
   // Before any stage runs: a refused output costs nothing.
   check_export_output(job, request.path, "export -o");
+  if (request.what == "gltf") {
+    // Every kind's frames: the written frame meshes as one .glb (the farm's assembly step).
+    if (job.output.mesh.empty()) throw JobError(job.file, "/output", "export gltf reads the frame meshes: the job writes none");
+    RunOptions frames;
+    frames.frames = request.frames;
+    std::vector<int> list = resolve_frames(job, frames);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    if (list.empty()) throw JobError(job.file, "/frames", "export gltf: no frame to write");
+    return write_job_gltf(job, list, nullptr, request.path);
+  }
   std::string offered;
   for (const JobExport& e : kind.exports) {
     if (request.what == e.what) return e.write(job, cache, request);

@@ -1,7 +1,7 @@
 #pragma once
 // `deform export`: precomputed data for other tools, whatever each job kind offers (job_kinds.hpp):
 // skeletal jobs their influence fields (DMAT) and anchors (JSON), planar jobs a coordinate function
-// (EXR).
+// (EXR); for every kind, `gltf`: the written frame meshes as one .glb (gltf_output.hpp).
 #include "job/job.hpp"
 #include "stage_cache/prepared_job.hpp"
 #include "stage_cache/stage_cache.hpp"

@@ -70,6 +70,7 @@ void check_job_outputs(const Job& job, const std::vector<int>& frames, const std
   }
   const OutputCheck outputs(job);
   if (!report.empty()) outputs.check(report, "/output/report");
+  if (!job.output.gltf.empty()) outputs.check(job.output.gltf, "/output/gltf");
   // A pattern without a token names one file; with one, at most every frame once (frames are few).
   for (const auto& [pattern, field] : {std::pair<std::string, const char*>{job.output.mesh, "/output/mesh"},
                                        std::pair<std::string, const char*>{job.output.image, "/output/image"}}) {

@@ -9,7 +9,7 @@
 namespace deform {
 
 /// Refuse outputs that would go wrong on a farm: several frames into a pattern without a frame token
-/// (they would overwrite one file), an output (any frame's mesh or image, or the report) that
+/// (they would overwrite one file), an output (any frame's mesh or image, the .glb, the report) that
 /// resolves to one of the job's inputs (the job file, rest mesh, skeleton, handles, poses, image,
 /// cage, mesh), which the run would overwrite, and one that exists and is not a regular file (a
 /// FIFO, a device node, a folder), which the atomic rename would replace.

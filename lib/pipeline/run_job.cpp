@@ -17,6 +17,7 @@
 #include "core/parallel.hpp"
 #include "core/version.hpp"
 #include "stage_cache/frame_manifest.hpp"
+#include "pipeline/gltf_output.hpp"
 #include "pipeline/job_checks.hpp"
 #include "pipeline/job_frames.hpp"
 #include "pipeline/job_kinds.hpp"
@@ -102,6 +103,7 @@ void dry_run(const Job& job, const std::vector<int>& frames, const std::string& 
     for (const auto& o : frame_outputs(job, f)) std::printf(" %s", o.c_str());
     std::printf("\n");
   }
+  if (!job.output.gltf.empty()) std::printf("gltf: %s\n", job.output.gltf.c_str());
   if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
   std::printf("cache: %s\n", cache_dir.c_str());
 }
@@ -158,6 +160,27 @@ nlohmann::json collect_outcomes(const std::vector<int>& todo, std::vector<FrameO
   return frames_json;
 }
 
+/// output.gltf after the frames: every frame of the run that did not fail (skipped ones read back
+/// from their meshes). @return the report's figures of it
+nlohmann::json write_run_gltf(const Job& job, const std::vector<int>& frames, const std::vector<FrameOutcome>& outcomes,
+                              const std::vector<int>& todo, const FrameMeshes& meshes) {
+  std::set<int> failed;
+  for (size_t i = 0; i < outcomes.size(); ++i)
+    if (!outcomes[i].error.empty()) failed.insert(todo[i]);
+  std::vector<int> kept;
+  for (int f : frames)
+    if (!failed.count(f)) kept.push_back(f);
+  std::sort(kept.begin(), kept.end());
+  if (kept.empty()) return nullptr;
+  if (!failed.empty())
+    log_warning(job.file + ": " + job.output.gltf + " holds " + std::to_string(kept.size()) + " frames, without the " +
+                std::to_string(failed.size()) + " that failed");
+  const auto t0 = std::chrono::steady_clock::now();
+  write_job_gltf(job, kept, &meshes, job.output.gltf);
+  return {{"file", job.output.gltf}, {"frames", kept.size()},
+          {"write_ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()}};
+}
+
 }  // namespace
 
 RunSummary run_job(const Job& job, const RunOptions& options) {
@@ -198,7 +221,15 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
     summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return summary;
   };
-  if (solve && todo.empty()) return finish(nullptr, nlohmann::json::array());
+  if (solve && todo.empty()) {
+    // Every frame written before (a resumed run): the .glb may still be missing.
+    if (!job.output.gltf.empty() && !frames.empty()) {
+      std::vector<int> sorted(frames);
+      std::sort(sorted.begin(), sorted.end());
+      write_job_gltf(job, sorted, nullptr, job.output.gltf);
+    }
+    return finish(nullptr, nlohmann::json::array());
+  }
   StageCache cache(cache_dir);
   PreparedJob prepared = job_kind(job).prepare(job, cache, options.last_stage);
   Progress progress(static_cast<long>(todo.size()));
@@ -215,6 +246,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   }
   nlohmann::json frames_json = collect_outcomes(todo, outcomes, summary);
   summary.cache = cache.stats();
+  if (solve && prepared.meshes) prepared.summary["gltf"] = write_run_gltf(job, frames, outcomes, todo, *prepared.meshes);
   return finish(prepared.summary, std::move(frames_json));
 }
 

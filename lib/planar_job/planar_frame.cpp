@@ -48,7 +48,7 @@ void check_warp_reach(const Job& job, const Eigen::VectorXcd& w, int frame) {
 }
 
 /// The mapped triangulation as an OBJ (z = 0), texture coordinates the source positions normalised
-/// to the image (v up, as OBJ expects).
+/// to the image (v up, as OBJ expects); kept for the .glb too when the job writes one.
 void write_planar_mesh(const PlanarFrameInputs& fi, const Eigen::MatrixXd& xy, int frame) {
   Eigen::MatrixXd V = Eigen::MatrixXd::Zero(xy.rows(), 3);
   V.leftCols(2) = xy;
@@ -57,7 +57,8 @@ void write_planar_mesh(const PlanarFrameInputs& fi, const Eigen::MatrixXd& xy, i
     tex.col(0) /= fi.in->image->width;
     tex.col(1) = 1.0 - tex.col(1).array() / fi.in->image->height;
   }
-  write_mesh(expand_frame_pattern(fi.job->output.mesh, frame), V, fi.coords->F, &tex);
+  write_mesh(expand_frame_pattern(fi.job->output.mesh, frame), V, fi.coords->F, &tex, fi.job->output.normals);
+  if (fi.meshes) fi.meshes->add(frame, V, fi.coords->F, &tex);
 }
 
 /// The source image warped by the mapped triangulation, written as EXR; timings into `r`.

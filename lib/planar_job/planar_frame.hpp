@@ -8,6 +8,7 @@
 #include "planar_job/planar_coordinates_stage.hpp"
 #include "planar_job/planar_inputs.hpp"
 #include "raster/mip_sampler.hpp"
+#include "stage_cache/frame_meshes.hpp"
 
 namespace deform {
 
@@ -18,6 +19,7 @@ struct PlanarFrameInputs {
   std::shared_ptr<const PlanarCoordinates> coords;   ///< points, faces, K
   Eigen::MatrixXd uv;                                ///< m by 2 source positions of the points
   std::shared_ptr<const MipPyramid> pyramid;         ///< the source image's, if an image is written
+  std::shared_ptr<FrameMeshes> meshes;               ///< each frame's mesh kept here if non-null (output.gltf)
 };
 
 /// Solve and write one frame.

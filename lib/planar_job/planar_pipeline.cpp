@@ -52,6 +52,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   out.summary["precompute_ms"] = ms_since(t0);
   fi->in = in;
   if (last != Stage::kSolve) return out;
+  if (!job.output.gltf.empty()) out.meshes = fi->meshes = std::make_shared<FrameMeshes>();
   out.solve_frame = [fi](int frame) { return solve_planar_frame(*fi, frame); };
   return out;
 }

@@ -34,8 +34,10 @@ SkeletalFramePose frame_pose(const Job& job, const SkeletalInputs& in, int frame
   return pose;
 }
 
-/// One frame: pose, the method's solve, the mesh written; its report entry.
-nlohmann::json solve_skeletal_frame(const Job& job, const SkeletalPrecompute& pre, const SkeletalMethod& method, int frame) {
+/// One frame: pose, the method's solve, the mesh written (and kept in `meshes` if non-null, for the
+/// .glb); its report entry.
+nlohmann::json solve_skeletal_frame(const Job& job, const SkeletalPrecompute& pre, const SkeletalMethod& method, int frame,
+                                    FrameMeshes* meshes) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_ms();
   std::vector<std::string> warnings;
@@ -46,8 +48,9 @@ nlohmann::json solve_skeletal_frame(const Job& job, const SkeletalPrecompute& pr
   r["solve_ms"] = ms_since(t0);
   r["solve_thread_cpu_ms"] = thread_cpu_ms() - cpu0;
   const auto t1 = std::chrono::steady_clock::now();
-  write_mesh(expand_frame_pattern(job.output.mesh, frame), X, pre.in.rest.F);
+  write_mesh(expand_frame_pattern(job.output.mesh, frame), X, pre.in.rest.F, nullptr, job.output.normals);
   r["write_ms"] = ms_since(t1);
+  if (meshes) meshes->add(frame, X, pre.in.rest.F);
   if (!warnings.empty()) r["warnings"] = warnings;
   return r;
 }
@@ -77,7 +80,9 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
              " bones have no handle and get zero influence (listed in the report)");
   if (last != Stage::kSolve) return out;
   const Job* jp = &job;
-  out.solve_frame = [pre, method, jp](int frame) { return solve_skeletal_frame(*jp, *pre, *method, frame); };
+  if (!job.output.gltf.empty()) out.meshes = std::make_shared<FrameMeshes>();
+  FrameMeshes* meshes = out.meshes.get();
+  out.solve_frame = [pre, method, jp, meshes](int frame) { return solve_skeletal_frame(*jp, *pre, *method, frame, meshes); };
   return out;
 }
 

@@ -2,8 +2,11 @@
 // The stage model: a job runs precompute -> anchors -> solve, each stage's result cached by a content
 // key (stage_cache.hpp). What a job kind hands to the frame driver after its first stages.
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "stage_cache/frame_meshes.hpp"
 
 namespace deform {
 
@@ -16,14 +19,18 @@ struct PreparedJob {
   /// was prepared for Stage::kSolve.
   std::function<nlohmann::json(int frame)> solve_frame;
   nlohmann::json summary;  ///< figures of the precompute (counts, timings, conditioning, notes)
+  /// Set by the family when the job writes a sequence file (output.gltf): solve_frame adds each
+  /// frame's mesh here, the driver writes the sequence after the frames (pipeline/gltf_output.hpp).
+  std::shared_ptr<FrameMeshes> meshes;
 };
 
 /// What `deform export` asks of a job kind: the data named `what` written to `path`.
 struct ExportRequest {
-  std::string what;       ///< weights | anchors | coords (each kind lists what it has)
+  std::string what;       ///< weights | anchors | coords (each kind lists what it has) | gltf (every kind)
   std::string path;       ///< the output file
   int function = 0;       ///< coords: the coordinate function, 0-based
   int resolution = 512;   ///< coords: pixels along the longer side of the cage's bounding box
+  std::string frames;     ///< gltf: frame spec; empty = the job's frames
 };
 
 }  // namespace deform
