@@ -14,6 +14,10 @@ packages=(
   slurm-wlm munge    # tests/farm: a single-node Slurm cluster for scripts/farm/slurm-submit (docs/FARM.md)
   clang-14           # scripts/hardening.sh: libFuzzer targets (tests/fuzz) and the ASan+UBSan test build
   libclang-rt-14-dev # scripts/hardening.sh: clang's libFuzzer and sanitizer runtimes
+  libassimp-dev      # rig import (issue 16): FBX, glTF 2.0, COLLADA, .x skinned characters read through assimp
+  assimp-utils       # `assimp info FILE`: what a rig file holds (meshes, bones, animations), for users and tests
+  assimp-testmodels  # test data: the skinned characters of /usr/share/assimp/models (FBX, glTF2, X)
+  blender            # tests/blender: the real client: imports deform's .glb and evaluates rigs' armatures headless (blender -b)
   libsuitesparse-dev # lib/skinning (required): CHOLMOD factors the Poisson and influence-field systems of large meshes; also scripts/bench/bench_poisson_scale (docs/PERFORMANCE.md)
 )
 missing=()
