@@ -6,7 +6,8 @@ For every Blender frame given (Blender's glTF importer puts animation time 0 at 
 times with the scene's fps, 24 by default), the evaluated mesh (depsgraph: shape keys driven by the
 imported animation) is dumped in world coordinates, with the importer's Y-up -> Z-up conversion
 ((x, y, z)_glTF -> (x, -z, y)_Blender) undone, so the positions are deform's own coordinates:
-{"frames": {"F": [[x, y, z], ...]}, "fps": scene fps, "vertices": n, "shape_keys": k}.
+{"frames": {"F": [[x, y, z], ...]}, "fps": scene fps, "vertices": n, "shape_keys": k, "uv": [[u, v], ...]
+per vertex if the mesh has a UV layer (Blender's v up, as in OBJ)}.
 """
 import json
 import sys
@@ -30,6 +31,12 @@ def main():
     scene = bpy.context.scene
     result = {"fps": scene.render.fps / scene.render.fps_base, "frames": {},
               "shape_keys": len(obj.data.shape_keys.key_blocks) if obj.data.shape_keys else 0}
+    if obj.data.uv_layers:
+        uv = [None] * len(obj.data.vertices)
+        layer = obj.data.uv_layers.active.data
+        for loop in obj.data.loops:
+            uv[loop.vertex_index] = list(layer[loop.index].uv)
+        result["uv"] = uv
     for f in frames:
         scene.frame_set(f)
         dg = bpy.context.evaluated_depsgraph_get()
