@@ -41,9 +41,13 @@
 #                   writes about 6.5 GB)
 #   --keep          keep the outputs and caches of identical jobs too
 #   --keep-going    (default) every job is run even after a difference
+#   --ignore-normals  OBJ files that differ in bytes are compared again without their normals (`vn`
+#                   lines dropped, face corners `a//n` -> `a` and `a/t/n` -> `a/t`): the check of a
+#                   change that adds or drops OBJ normals (issue 16) and nothing else; the line says
+#                   how many files were equal only so
 set -euo pipefail
 
-usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,44p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 
 max_frames=3
 frames_spec=""
@@ -51,6 +55,7 @@ only=""
 threads=()
 work=""
 keep=0
+ignore_normals=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --max-frames) [ $# -ge 2 ] || usage; max_frames="$2"; shift 2 ;;
@@ -61,6 +66,7 @@ while [ $# -gt 0 ]; do
     --work) [ $# -ge 2 ] || usage; work="$2"; shift 2 ;;
     --keep-going) shift ;;
     --keep) keep=1; shift ;;
+    --ignore-normals) ignore_normals=1; shift ;;
     -h|--help) usage ;;
     -*) echo "same_bytes: unknown option $1" >&2; usage ;;
     *) break ;;
@@ -113,7 +119,7 @@ def for_run(job_file, run_dir):
     with open(job_file) as f:
         job = json.load(f)
     out = job.get("output", {})
-    for key in ("mesh", "image"):
+    for key in ("mesh", "image", "gltf"):
         if key in out:
             out[key] = os.path.join(run_dir, "out", os.path.basename(out[key]))
     out["report"] = os.path.join(run_dir, "report.json")
@@ -195,6 +201,28 @@ def reports(before_dir, after_dir):
     diff = first_difference(docs[0], docs[1])
     if diff:
         print("report " + diff); sys.exit(1)
+
+def without_normals(path):
+    """An OBJ's text without its normals: vn lines dropped, the normal index of face corners removed."""
+    out = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("vn "):
+                continue
+            if line.startswith("f "):
+                corners = []
+                for tok in line.split()[1:]:
+                    parts = tok.split("/")
+                    if len(parts) == 3:  # a//n -> a, a/t/n -> a/t
+                        tok = parts[0] if parts[1] == "" else parts[0] + "/" + parts[1]
+                    corners.append(tok)
+                line = "f " + " ".join(corners) + "\n"
+            out.append(line)
+    return "".join(out)
+
+def same_without_normals(a, b):
+    """Exit 0 if two OBJ files are equal once their normals are removed."""
+    sys.exit(0 if without_normals(a) == without_normals(b) else 1)
 
 def same_json(a, b):
     """Exit 0 if two JSON files hold the same value."""
@@ -294,10 +322,15 @@ for i in "${!names[@]}"; do
     dc=0
     "$after" diff "$rb/out" "$ra/out" --fail 0 --warn 0 > "$work/runs/$slug/diff.txt" 2>&1 || dc=$?
     [ "$dc" = 0 ] || what+=("deform diff exit $dc ($work/runs/$slug/diff.txt)")
-    ncmp=0
+    ncmp=0 nnormals=0
     while IFS= read -r f; do
       [ -n "$f" ] && [ -f "$rb/out/$f" ] || continue
-      cmp -s "$rb/out/$f" "$ra/out/$f" || ncmp=$((ncmp + 1))
+      cmp -s "$rb/out/$f" "$ra/out/$f" && continue
+      if [ "$ignore_normals" = 1 ] && [ "${f##*.}" = obj ] && py same_without_normals "$rb/out/$f" "$ra/out/$f"; then
+        nnormals=$((nnormals + 1))
+      else
+        ncmp=$((ncmp + 1))
+      fi
     done <<< "$la"
     [ "$ncmp" = 0 ] || what+=("$ncmp files differ in bytes")
   else
@@ -305,7 +338,9 @@ for i in "${!names[@]}"; do
   fi
   rep="$(py reports "$rb" "$ra")" || what+=("$rep")
   if [ ${#what[@]} -eq 0 ]; then
-    printf 'same  %s: %d frames, %d files, report.json (%ss)\n' "$name" "$nframes" "$nfiles" "$((t1 - t0))"
+    normals_note=""
+    [ "${nnormals:-0}" = 0 ] || normals_note=" ($nnormals OBJ equal without normals)"
+    printf 'same  %s: %d frames, %d files%s, report.json (%ss)\n' "$name" "$nframes" "$nfiles" "$normals_note" "$((t1 - t0))"
     [ "$keep" = 1 ] || rm -rf "$work/runs/$slug"
   else
     status=1
