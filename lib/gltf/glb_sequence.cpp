@@ -37,8 +37,7 @@ class GlbBuilder {
   /// when asked (glTF requires them for POSITION and animation inputs). @return its index
   int add_floats(const Eigen::MatrixXf& m, int target, bool bounds) {
     const size_t at = bin.size();
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      for (Eigen::Index k = 0; k < m.cols(); ++k) put_le(bin, m(i, k) == 0 ? 0.0f : m(i, k));
+    put_rows(m);
     nlohmann::json a = {{"bufferView", add_view(at, target)}, {"componentType", kFloat}, {"count", m.rows()},
                         {"type", m.cols() == 1 ? "SCALAR" : "VEC" + std::to_string(m.cols())}};
     if (bounds && m.rows() > 0) {
@@ -66,6 +65,24 @@ class GlbBuilder {
   }
 
  private:
+  /// `m` row after row (glTF's interleaving of a VECn accessor), -0 written as 0; one resize and a
+  /// copy per value (appending 4 bytes at a time cost more than the rest of the file).
+  void put_rows(const Eigen::MatrixXf& m) {
+    const size_t at = bin.size();
+    bin.resize(at + 4 * static_cast<size_t>(m.size()));
+    char* p = bin.data() + at;
+    const uint16_t probe = 1;
+    const bool little = *reinterpret_cast<const unsigned char*>(&probe) == 1;
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index k = 0; k < m.cols(); ++k, p += 4) {
+        const float v = m(i, k) == 0 ? 0.0f : m(i, k);
+        uint32_t u;
+        std::memcpy(&u, &v, 4);
+        if (!little) u = (u >> 24) | ((u >> 8) & 0xff00u) | ((u << 8) & 0xff0000u) | (u << 24);
+        std::memcpy(p, &u, 4);
+      }
+  }
+
   int add_view(size_t at, int target) {
     nlohmann::json v = {{"buffer", 0}, {"byteOffset", at}, {"byteLength", bin.size() - at}};
     if (target != 0) v["target"] = target;
@@ -128,21 +145,24 @@ nlohmann::json weight_animation(GlbBuilder& b, const std::vector<int>& numbers, 
 
 /// The glTF container: 12-byte header, the JSON chunk (space-padded to 4 bytes), the BIN chunk
 /// (zero-padded).
-std::string glb_container(const nlohmann::json& doc, std::string bin) {
+std::string glb_container(const nlohmann::json& doc, const std::string& bin_in) {
   std::string text = doc.dump();
   while (text.size() % 4 != 0) text += ' ';
-  while (bin.size() % 4 != 0) bin += '\0';
+  const size_t pad = (4 - bin_in.size() % 4) % 4;
+  const std::string bin_pad(pad, '\0');
+  const size_t blen = bin_in.size() + pad;
   std::string out;
-  out.reserve(28 + text.size() + bin.size());
+  out.reserve(28 + text.size() + blen);
   put_le(out, static_cast<uint32_t>(0x46546C67));  // "glTF"
   put_le(out, static_cast<uint32_t>(2));
-  put_le(out, static_cast<uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
+  put_le(out, static_cast<uint32_t>(12 + 8 + text.size() + 8 + blen));
   put_le(out, static_cast<uint32_t>(text.size()));
   put_le(out, static_cast<uint32_t>(0x4E4F534A));  // "JSON"
   out += text;
-  put_le(out, static_cast<uint32_t>(bin.size()));
+  put_le(out, static_cast<uint32_t>(blen));
   put_le(out, static_cast<uint32_t>(0x004E4942));  // "BIN\0"
-  out += bin;
+  out += bin_in;
+  out += bin_pad;
   return out;
 }
 
@@ -153,6 +173,8 @@ std::string format_glb_sequence(const Eigen::MatrixXi& F, const std::vector<Eige
                                 const std::string& generator) {
   check_sequence(F, frames, frame_numbers, fps, UV);
   GlbBuilder b;
+  const size_t nv = static_cast<size_t>(frames[0].rows()), n = frames.size();
+  b.bin.reserve(12 * static_cast<size_t>(F.rows()) + nv * (24 + (UV ? 8 : 0)) + (n - 1) * 24 * nv + 4 * n * n + 16);
   nlohmann::json prim = {{"mode", 4}, {"indices", b.add_indices(F)}};
   const Eigen::MatrixXd N0 = vertex_normals(frames[0], F);
   prim["attributes"]["POSITION"] = b.add_floats(frames[0].cast<float>(), kArrayBuffer, true);
@@ -195,7 +217,7 @@ std::string format_glb_sequence(const Eigen::MatrixXi& F, const std::vector<Eige
   nlohmann::json buffer;
   buffer["byteLength"] = (b.bin.size() + 3) / 4 * 4;
   doc["buffers"] = nlohmann::json::array({buffer});
-  return glb_container(doc, std::move(b.bin));
+  return glb_container(doc, b.bin);
 }
 
 void write_glb_sequence(const std::string& path, const Eigen::MatrixXi& F, const std::vector<Eigen::MatrixXd>& frames,

@@ -29,24 +29,22 @@ TriMesh read_frame_mesh(const Job& job, int frame) {
 
 }  // namespace
 
-void write_job_gltf(const Job& job, const std::vector<int>& frames, const FrameMeshes* computed, const std::string& path) {
+void write_job_gltf(const Job& job, const std::vector<int>& frames, FrameMeshes* computed, const std::string& path) {
   if (frames.empty()) throw InternalError("write_job_gltf", "no frame to write");
   std::vector<Eigen::MatrixXd> V;
   V.reserve(frames.size());
   Eigen::MatrixXi F;
   bool have_faces = false;
-  if (computed && !computed->frames().empty()) {
+  if (computed && !computed->frames().empty()) {  // before the frames are taken
     F = computed->faces();
     have_faces = true;
   }
   std::string first_file;  // the first frame read back, for its texture coordinates
   for (int f : frames) {
-    if (computed) {
-      const auto it = computed->frames().find(f);
-      if (it != computed->frames().end()) {
-        V.push_back(it->second);
-        continue;
-      }
+    Eigen::MatrixXd kept;
+    if (computed && computed->take(f, kept)) {
+      V.push_back(std::move(kept));
+      continue;
     }
     TriMesh m = read_frame_mesh(job, f);
     if (!have_faces) {

@@ -15,10 +15,10 @@ namespace deform {
 ///
 /// @param job       the job (output.mesh, fps)
 /// @param frames    frame numbers, increasing, at least one
-/// @param computed  meshes kept by this run, or nullptr
+/// @param computed  meshes kept by this run, or nullptr; the frames used are moved out of it
 /// @param path      the .glb to write (atomically)
 /// @throws InputError naming the file for a frame mesh that is missing, unreadable or of another
 ///         topology than the first frame's; RuntimeFailure if the file cannot be written
-void write_job_gltf(const Job& job, const std::vector<int>& frames, const FrameMeshes* computed, const std::string& path);
+void write_job_gltf(const Job& job, const std::vector<int>& frames, FrameMeshes* computed, const std::string& path);
 
 }  // namespace deform

@@ -163,7 +163,7 @@ nlohmann::json collect_outcomes(const std::vector<int>& todo, std::vector<FrameO
 /// output.gltf after the frames: every frame of the run that did not fail (skipped ones read back
 /// from their meshes). @return the report's figures of it
 nlohmann::json write_run_gltf(const Job& job, const std::vector<int>& frames, const std::vector<FrameOutcome>& outcomes,
-                              const std::vector<int>& todo, const FrameMeshes& meshes) {
+                              const std::vector<int>& todo, FrameMeshes& meshes) {
   std::set<int> failed;
   for (size_t i = 0; i < outcomes.size(); ++i)
     if (!outcomes[i].error.empty()) failed.insert(todo[i]);

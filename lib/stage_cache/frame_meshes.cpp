@@ -15,4 +15,13 @@ void FrameMeshes::add(int frame, const Eigen::MatrixXd& V, const Eigen::MatrixXi
   }
 }
 
+bool FrameMeshes::take(int frame, Eigen::MatrixXd& V) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = frames_.find(frame);
+  if (it == frames_.end()) return false;
+  V = std::move(it->second);
+  frames_.erase(it);
+  return true;
+}
+
 }  // namespace deform

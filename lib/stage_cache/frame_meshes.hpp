@@ -19,6 +19,9 @@ class FrameMeshes {
   /// @param UV     optional #V by 2 texture coordinates (OBJ convention, v up)
   void add(int frame, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const Eigen::MatrixXd* UV = nullptr);
 
+  /// Move frame `frame`'s mesh into `V` (no copy of a long sequence). @return false if not kept
+  bool take(int frame, Eigen::MatrixXd& V);
+
   /// The kept frames by number (call after the frames are solved).
   const std::map<int, Eigen::MatrixXd>& frames() const { return frames_; }
   const Eigen::MatrixXi& faces() const { return F_; }
