@@ -187,3 +187,42 @@ TEST_CASE("a missing generated input names the command that makes it (inputs_fro
   j["inputs_from"] = json::array({"x"});
   CHECK_THAT(error_of(j), Catch::Contains("/inputs_from"));
 }
+
+TEST_CASE("output.gltf, output.normals and fps: defaults, values, refusals naming the path") {
+  const Job plain = parse_job(skeletal_job().dump(), "job.json", kData);
+  CHECK(plain.output.gltf.empty());
+  CHECK(plain.output.normals);
+  CHECK(plain.fps == 24.0);
+  json j = skeletal_job();
+  j["output"]["gltf"] = "out/seq.glb";
+  j["output"]["normals"] = false;
+  j["fps"] = 30;
+  const Job job = parse_job(j.dump(), "job.json", kData);
+  CHECK(job.output.gltf == kData + "/out/seq.glb");
+  CHECK(!job.output.normals);
+  CHECK(job.fps == 30.0);
+  const auto refused = [&](json bad, const std::string& path) {
+    try {
+      parse_job(bad.dump(), "job.json", kData);
+      FAIL("accepted: " << bad.dump());
+    } catch (const JobError& e) {
+      CHECK(e.json_path() == path);
+    }
+  };
+  json bad = j;
+  bad["output"]["gltf"] = "out/seq.gltf";
+  refused(bad, "/output/gltf");
+  bad = j;
+  bad["output"].erase("mesh");
+  bad["output"]["image"] = "out/x.####.exr";
+  bad["kind"] = "planar";
+  refused(bad, "/output/gltf");
+  for (const json fps : {json(0), json(-1), json(1e9), json("24")}) {
+    bad = j;
+    bad["fps"] = fps;
+    refused(bad, "/fps");
+  }
+  bad = j;
+  bad["output"]["normals"] = "yes";
+  refused(bad, "/output/normals");
+}
