@@ -14,6 +14,8 @@ packages=(
   slurm-wlm munge    # tests/farm: a single-node Slurm cluster for scripts/farm/slurm-submit (docs/FARM.md)
   clang-14           # scripts/hardening.sh: libFuzzer targets (tests/fuzz) and the ASan+UBSan test build
   libclang-rt-14-dev # scripts/hardening.sh: clang's libFuzzer and sanitizer runtimes
+  libassimp-dev      # lib/rig (required): rig files (FBX, glTF, COLLADA, .x, ...) through assimp
+  assimp-testmodels  # test data: the skinned characters of tests/rig and the rig configs
   libsuitesparse-dev # lib/skinning (required): CHOLMOD factors the Poisson and influence-field systems of large meshes; also scripts/bench/bench_poisson_scale (docs/PERFORMANCE.md)
 )
 missing=()

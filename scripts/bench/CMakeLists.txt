@@ -12,6 +12,9 @@ foreach(_src ${_bench_src})
     target_link_libraries(${_name} PRIVATE ${CHOLMOD_LIBRARY})
   endif()
   target_link_libraries(${_name} PRIVATE deform_farm deform_pipeline deform_diff)
+  if(_name STREQUAL "bench_rig")  # lib/rig directly
+    target_link_libraries(${_name} PRIVATE deform_rig)
+  endif()
   if(TARGET deform_conformal)  # bench_conformal drives lib/conformal directly
     target_link_libraries(${_name} PRIVATE deform_conformal)
   endif()
