@@ -62,6 +62,12 @@ struct SkeletalJob {
   int pose_ramp = 0;                    ///< >0: the DMAT holds one target pose, reached by slerp over this many frames
   int first_frame = 1;                  ///< frame number of the DMAT's first pose
   std::vector<PoseKey> keys;
+  // A rig file (FBX, glTF, .x, ... through assimp) in place of rest + skeleton + handles + poses.
+  std::string rig;                      ///< rig file; empty for the classic inputs
+  std::string rig_mesh;                 ///< "" = every skinned mesh merged, else one mesh by name
+  std::string animation;                ///< "" = the first, a decimal index, or a name
+  double fps = 0;                       ///< job frames per second; 0 = the file's rate, else 24
+  std::string weights = "harmonic";     ///< harmonic (eq. 2.1 fields) | asset (the rig file's skin weights)
   std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's own fields
   std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };

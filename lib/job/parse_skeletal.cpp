@@ -94,9 +94,7 @@ void parse_poses(const JsonValue& v, const Job& job, SkeletalJob& s) {
   o.finish();
 }
 
-}  // namespace
-
-void parse_skeletal(const JsonObject& top, Job& job) {
+void parse_classic(const JsonObject& top, Job& job) {
   SkeletalJob& s = job.skeletal;
   s.rest = input_path(top.get("rest"), job);
   s.repair = top.get_bool("repair", false);
@@ -123,6 +121,45 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   if (h.is_string()) s.handles = input_path(h, job);
   else parse_selectors(h, s);
   parse_poses(top.get("poses"), job, s);
+}
+
+
+/// A rig job's fields (issue 16): the rig file and what to take from it. rest, skeleton and poses
+/// come from the file and may not be given; handles (selectors or a DMAT) may override the rule
+/// that derives them from the weights.
+void parse_rig(const JsonObject& top, Job& job) {
+  SkeletalJob& s = job.skeletal;
+  s.rig = input_path(top.get("rig"), job);
+  s.repair = top.get_bool("repair", false);
+  for (const char* f : {"rest", "skeleton", "poses"})
+    if (top.find(f)) top.get(f).fail(std::string("a rig job takes its ") + f + " from \"rig\"; remove this field");
+  s.rig_mesh = top.get_string("rig_mesh", "");
+  if (const auto a = top.find("animation")) {
+    if (a->is_string()) s.animation = a->as_string();
+    else {
+      const int i = a->as_int();
+      if (i < 0) a->fail("expected an animation index >= 0 or a name");
+      s.animation = std::to_string(i);
+    }
+  }
+  s.fps = top.get_number("fps", 0);
+  if (top.find("fps") && !(s.fps > 0 && s.fps <= 1e4)) top.get("fps").fail("expected frames per second in (0, 10000]");
+  s.weights = top.get_choice("weights", {"harmonic", "asset"}, "harmonic");
+  if (const auto h = top.find("handles")) {
+    if (h->is_string()) s.handles = input_path(*h, job);
+    else parse_selectors(*h, s);
+  }
+}
+
+}  // namespace
+
+void parse_skeletal(const JsonObject& top, Job& job) {
+  SkeletalJob& s = job.skeletal;
+  if (top.find("rig")) {
+    parse_rig(top, job);
+  } else {
+    parse_classic(top, job);
+  }
   // The name is checked against the registry of methods by make_skeletal_method.
   s.method = top.get_string("method", "poisson");
   s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");

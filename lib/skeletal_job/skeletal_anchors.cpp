@@ -64,7 +64,8 @@ Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const 
 /// budget, the tolerance and the examples' contents; the face rotations of the example poses read
 /// the skeleton (its joints and bones: forward kinematics); the vertex fit runs through the Poisson
 /// rig, so it reads the pin mode and the root bone (its handle's vertices are the pins, its transform
-/// places the stitched example) as well.
+/// places the stitched example) as well. A rig job adds its fields W themselves (asset weights do not
+/// follow from the handles).
 ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, const std::vector<LoadedExample>& loaded,
                         int budget) {
   ContentHash key;
@@ -89,6 +90,10 @@ ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, 
   key.add(std::string_view("rig"));
   key.add(static_cast<int64_t>(pre.options.pin == PinMode::kRootHandle ? 0 : 1));
   key.add(static_cast<int64_t>(pre.root_bone));
+  if (pre.in.rig) {  // a rig job: its fields may be the file's weights, not the handles' harmonic ones
+    key.add(std::string_view("rig-fields"));
+    key.add(pre.fields->W.data(), sizeof(double) * pre.fields->W.size());
+  }
   return key;
 }
 

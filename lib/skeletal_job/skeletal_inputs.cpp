@@ -9,6 +9,7 @@
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/tgf_io.hpp"
+#include "skeletal_job/skeletal_rig_inputs.hpp"
 #include "skinning/handles.hpp"
 
 namespace deform {
@@ -70,6 +71,10 @@ std::vector<int> skeletal_frames(const Job& job, const Skeleton& skeleton, const
 SkeletalInputs load_skeletal_inputs(const Job& job) {
   const SkeletalJob& s = job.skeletal;
   SkeletalInputs in;
+  if (!s.rig.empty()) {
+    load_rig_inputs(job, in);
+    return in;
+  }
   in.skeleton = load_skeleton(job);
   const int bones = in.skeleton.bone_count();
   MeshReadOptions opt;

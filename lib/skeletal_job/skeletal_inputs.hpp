@@ -2,10 +2,12 @@
 // Loading a skeletal job's inputs (rest mesh, skeleton, handles, poses) into library types, and the
 // per-frame relative bone rotations the poses define.
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "job/job.hpp"
 #include "mesh/tri_mesh.hpp"
+#include "rig/rig_asset.hpp"
 #include "skinning/rotation_keys.hpp"
 #include "skinning/skeleton.hpp"
 
@@ -18,6 +20,12 @@ struct SkeletalInputs {
   Eigen::MatrixXd pose_rows;  ///< DMAT poses: (#B * frames) by 4 quaternions; empty for keys
   int pose_frames = 0;        ///< frames in pose_rows
   std::vector<RotationKey> rotation_keys;  ///< rotation-vector keys, #B by 3 each, in radians
+  // A rig job (`"rig"`): the file's character and its chosen animation (skeletal_rig_inputs.hpp).
+  std::shared_ptr<const RigAsset> rig;  ///< null for the classic inputs
+  int rig_animation = -1;               ///< index into rig->animations
+  double rig_fps = 24;                  ///< job frames per second
+  int rig_frames = 0;                   ///< frames 1..rig_frames cover the animation
+  int rig_attached_parts = 0;           ///< components without a handle attached to their dominant bone
 };
 
 /// The job's skeleton (TGF or inline joints). @throws JobError / InputError

@@ -6,12 +6,18 @@
 #include "skeletal_job/skeletal_inputs.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_precompute.hpp"
+#include "skeletal_job/skeletal_rig_inputs.hpp"
 #include "skinning/skeleton.hpp"
 
 namespace deform {
 
 std::vector<int> skeletal_job_frames(const Job& job) {
   make_skeletal_method(job);  // its fields are read (and typos refused) even when only frames are listed
+  if (!job.skeletal.rig.empty()) {
+    SkeletalInputs in;
+    load_rig_inputs(job, in);
+    return rig_job_frames(in);
+  }
   const Skeleton skeleton = load_skeleton(job);
   const Eigen::MatrixXd rows = job.skeletal.pose_dmat.empty() ? Eigen::MatrixXd() : read_dmat(job.skeletal.pose_dmat);
   return skeletal_frames(job, skeleton, rows);
@@ -19,6 +25,11 @@ std::vector<int> skeletal_job_frames(const Job& job) {
 
 std::pair<int, int> skeletal_frame_span(const Job& job) {
   const SkeletalJob& s = job.skeletal;
+  if (!s.rig.empty()) {
+    SkeletalInputs in;
+    load_rig_inputs(job, in);
+    return {1, in.rig_frames};
+  }
   if (s.pose_dmat.empty()) return {s.keys.front().frame, s.keys.back().frame};
   const Skeleton skeleton = load_skeleton(job);
   const int count = s.pose_ramp > 0 ? s.pose_ramp : pose_frame_count(read_dmat(s.pose_dmat), skeleton.bone_count(), s.pose_dmat);
@@ -28,7 +39,7 @@ std::pair<int, int> skeletal_frame_span(const Job& job) {
 std::vector<std::string> skeletal_input_files(const Job& job) {
   const SkeletalJob& s = job.skeletal;
   std::vector<std::string> files;
-  for (const std::string& f : {s.rest, s.skeleton, s.handles, s.pose_dmat})
+  for (const std::string& f : {s.rig, s.rest, s.skeleton, s.handles, s.pose_dmat})
     if (!f.empty()) files.push_back(f);
   for (const std::string& f : make_skeletal_method(job)->input_files()) files.push_back(f);
   return files;

@@ -11,6 +11,8 @@
 #include "mesh/write_mesh.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_precompute.hpp"
+#include "skeletal_job/skeletal_rig_inputs.hpp"
+#include "rig/rig_pose.hpp"
 #include "skinning/rotation_blend.hpp"
 #include "skinning/rotation_keys.hpp"
 
@@ -21,6 +23,11 @@ namespace {
 /// logged and returned.
 SkeletalFramePose frame_pose(const Job& job, const SkeletalInputs& in, int frame, std::vector<std::string>& warnings) {
   SkeletalFramePose pose;
+  if (in.rig) {  // a rig job: the animation's absolute transforms; relative rotations from them
+    pose.transforms = rig_frame_transforms(in, frame);
+    pose.relative_rotvecs = relative_rotation_vectors(*in.rig, pose.transforms);
+    return pose;
+  }
   const auto relative = frame_rotations(job, in, frame, &warnings, &pose.relative_rotvecs);
   for (const auto& w : warnings) log_warning(w);
   if (pose.relative_rotvecs.size() > 0) {
@@ -72,6 +79,13 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
   out.summary["precompute_ms"] = pre->precompute_ms + ms_since(t0);
   for (auto it = method_summary.begin(); it != method_summary.end(); ++it) out.summary[it.key()] = it.value();
   out.summary["bones_without_handle"] = pre->fields->bones_without_handle;
+  if (pre->in.rig) {
+    out.summary["rig"] = {{"file", s.rig}, {"weights", s.weights}, {"fps", pre->in.rig_fps}, {"frames", pre->in.rig_frames},
+                          {"animation", pre->in.rig->animations[static_cast<size_t>(pre->in.rig_animation)].name},
+                          {"parts", pre->in.rig->part_names}, {"attached_parts", pre->in.rig_attached_parts},
+                          {"unweighted_bones", pre->in.rig->unweighted_bones}, {"warnings", pre->in.rig->warnings}};
+    for (const auto& w : pre->in.rig->warnings) log_warning(s.rig + ": " + w);
+  }
   if (!pre->fields->bones_without_handle.empty())
     log_info("note: " + std::to_string(pre->fields->bones_without_handle.size()) +
              " bones have no handle and get zero influence (listed in the report)");

@@ -65,7 +65,17 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   pre.options.root_bone = s.root;
   pre.source = s.handles.empty() ? job.file : s.handles;
-  pre.fields = cached_fields(pre, cache);
+  if (s.weights == "asset" && pre.in.rig) {
+    // The rig file's skin weights in place of the harmonic fields (issue 16): nothing to solve or cache.
+    auto f = std::make_shared<InfluenceFields>();
+    f->W = Eigen::MatrixXd(pre.in.rig->weights);
+    f->bones_without_handle = pre.in.rig->unweighted_bones;
+    f->min_value = f->W.size() ? f->W.minCoeff() : 0;
+    f->max_value = f->W.size() ? f->W.maxCoeff() : 0;
+    pre.fields = std::move(f);
+  } else {
+    pre.fields = cached_fields(pre, cache);
+  }
   pre.precompute_ms = ms_since(t0);
   return pre;
 }

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "skinning/influence_fields.hpp"
 #include "skinning/mesh_components.hpp"
+#include "skeletal_job/skeletal_methods.hpp"
 
 namespace deform {
 
@@ -20,6 +21,15 @@ int check_skeletal_rig(const Job& job, const SkeletalInputs& in) {
                                           std::to_string(bones) + " bones");
   if (root >= 0 && !(in.handles.array() == root).any())
     throw JobError(job.file, "/root", "root bone " + std::to_string(root) + " has no handle vertex to pin");
+  const bool rig = !job.skeletal.rig.empty();
+  // A rig job whose method does not stitch (lbs, dqs) needs no pin: its parts follow their bones.
+  if (rig && make_skeletal_method(job)->system() != SkeletalSystem::kPoissonStitch) return root;
+  if (root < 0 && rig) {
+    // A rig's root joints often carry no handle (a hip bone shared by the legs): the first bone in
+    // parents-first order that has a handle vertex is the root the pins follow.
+    for (int i = 0; i < bones && root < 0; ++i)
+      if ((in.handles.array() == in.skeleton.order(i)).any()) root = in.skeleton.order(i);
+  }
   if (root < 0) {
     try {
       root = default_root_bone(in.skeleton.bone_parent, in.handles);

@@ -7,7 +7,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <chrono>
+#include <ctime>
 #include <map>
 
 #include "core/error.hpp"
@@ -183,15 +183,19 @@ TEST_CASE("rig: step keys hold, repeat wraps, and relative rotations unwrap past
 
 TEST_CASE("rig: importing BCN_Epileptic.X and sampling 1,000 frames of its 54 bones takes under 0.2 s") {
   RIG_MODEL_OR_SKIP(path, "X/BCN_Epileptic.X");
-  const auto t0 = std::chrono::steady_clock::now();
+  // Process CPU time (one thread does it all): on the shared build machine the wall clock measures
+  // the other processes' load (scripts/bench/bench_rig prints both).
+  timespec c0, c1;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
   const RigAsset a = read_rig(path);
   const RigAnimation& an = a.animations.at(0);
   std::vector<double> times(1000);
   for (int i = 0; i < 1000; ++i) times[static_cast<size_t>(i)] = an.duration_seconds() * i / 999.0;
   const RigFrames f = sample_rig_frames(a, an, times);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+  const double s = double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec);
   CHECK(f.transforms.size() == 1000);
-  WARN("import + 1000 frames: " << s << " s");
+  WARN("import + 1000 frames: " << s << " s CPU");
   CHECK(s < 0.2);
 }
 

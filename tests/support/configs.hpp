@@ -36,7 +36,7 @@ inline nlohmann::json read_json(const std::filesystem::path& path) {
 /// resolves against the job file's folder).
 inline bool is_input_path_field(const std::string& key) {
   return key == "rest" || key == "skeleton" || key == "handles" || key == "dmat" || key == "image" ||
-         key == "mesh" || key == "obj" || key == "pose";
+         key == "mesh" || key == "obj" || key == "pose" || key == "rig";
 }
 
 namespace detail {

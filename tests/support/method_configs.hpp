@@ -23,6 +23,7 @@ inline std::string smallest_method_config(const std::string& kind, const std::st
     const nlohmann::json j = read_json(config);
     const std::string default_method = kind == "skeletal" ? "poisson" : "cauchy-green";
     if (j.value("kind", "") != kind || j.value("method", default_method) != method) continue;
+    if (j.contains("rig")) continue;  // rig jobs (assimp-testmodels characters): tests/rig, tests/cli
     std::uintmax_t size = 0;
     for (const char* field : {"rest", "image", "mesh"})
       if (j.contains(field) && j[field].is_string()) {
