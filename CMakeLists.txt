@@ -52,7 +52,7 @@ set(DEFORM_DATA_DIR "${CMAKE_SOURCE_DIR}/data")  # the data sets the repository 
 # One static library per module, one module per folder: every lib/<module>/ builds as deform_<module>
 # from its *.cpp files, with the dependencies its own lib/<module>/module.cmake names (a folder without
 # one depends on core only), so a new folder cannot silently not build. Dependencies run one way:
-#   core <- mesh, skinning, planar, raster <- conformal; job, stage_cache, diff
+#   core <- mesh, skinning, rig, planar, raster <- conformal; job, stage_cache, diff
 #     <- skeletal_job, planar_job <- pipeline (the driver) <- farm <- cli
 # and a cycle among the modules stops the configure (CMake itself would link a cycle of static
 # libraries without a word).
