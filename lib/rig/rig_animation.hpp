@@ -6,11 +6,12 @@
 // pre/post behaviour (aiAnimBehaviour) for times outside the keys. Its keys carry NO interpolation
 // mode: assimp interpolates positions and scales linearly and rotations by slerp. Its glTF importer
 // drops the sampler's mode: a STEP sampler arrives as plain keys, a CUBICSPLINE one as its spline
-// vertices only (the in and out tangents are discarded). So for .gltf/.glb files read_rig reads the
-// samplers' modes from the file's own JSON (rig_gltf_modes.hpp): STEP keys are held; CUBICSPLINE
-// keys are interpolated with a Catmull-Rom Hermite through the spline vertices (the file's tangents
-// are not available through assimp; a warning says so). Every other format: linear / slerp, which is
-// what assimp itself and Blender's importers do with these keys.
+// vertices only (the in and out tangents are discarded). read_rig does not (yet) recover the glTF
+// sampler modes from the file's JSON: every channel is imported as kLinear (linear / slerp), which
+// is exact for LINEAR samplers, and for STEP and CUBICSPLINE samplers differs from the file between
+// keys (equal at the keys). RigVectorKeys / RigQuatKeys carry a mode so that such a reader can set
+// kStep or kSmooth; the sampling below already honours them. Every other format: linear / slerp,
+// which is what assimp itself and Blender's importers do with these keys.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
