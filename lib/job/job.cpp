@@ -93,6 +93,7 @@ Job parse_job(const std::string& text, const std::string& file, const std::strin
   }
   if (auto v = top.find("fps")) {
     job.fps = v->as_number();
+    job.fps_given = true;
     if (!(job.fps > 0 && job.fps <= 1000)) v->fail("expected frames per second in (0, 1000]");
   }
   parse_output(top.get("output"), job);

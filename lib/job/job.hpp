@@ -74,6 +74,11 @@ struct SkeletalJob {
   std::vector<PoseKey> keys;
   /// Job-level `interpolation` of the keys (a key's own overrides it for the segment leaving it)
   KeyInterpolation interpolation = KeyInterpolation::kLinear;
+  // A rig file (FBX, glTF, .x, ... through assimp) in place of rest + skeleton + handles + poses.
+  std::string rig;                      ///< rig file; empty for the classic inputs
+  std::string rig_mesh;                 ///< "" = every skinned mesh merged, else one mesh by name
+  std::string animation;                ///< "" = the first, a decimal index, or a name
+  std::string weights = "harmonic";     ///< harmonic (eq. 2.1 fields) | asset (the rig file's skin weights)
   std::shared_ptr<const nlohmann::json> json;  ///< the whole job object, for the method's own fields
   std::vector<std::string> common_fields;      ///< top-level fields the job parser has read
 };
@@ -117,6 +122,7 @@ struct Job {
   std::string cache_dir;  ///< stage cache folder (absolute)
   std::string inputs_from;  ///< `inputs_from`: the command that makes generated inputs, named when one is missing
   double fps = 24;        ///< `fps`: frames per second of the sequence (glTF animation times (n - first) / fps)
+  bool fps_given = false; ///< whether the job gave `fps` (a rig job otherwise takes its file's rate)
   OutputSpec output;
   SkeletalJob skeletal;
   PlanarJob planar;

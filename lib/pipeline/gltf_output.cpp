@@ -8,6 +8,7 @@
 #include "gltf/glb_sequence.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/obj_texcoords.hpp"
+#include "pipeline/job_kinds.hpp"
 
 namespace fs = std::filesystem;
 
@@ -64,7 +65,7 @@ void write_job_gltf(const Job& job, const std::vector<int>& frames, FrameMeshes*
     uv = read_obj_texcoords(first_file);
     if (uv.rows() == V.front().rows() && uv.rows() > 0) UV = &uv;
   }
-  write_glb_sequence(path, F, V, frames, job.fps, UV, std::string("deform ") + version());
+  write_glb_sequence(path, F, V, frames, job_kind(job).sequence_fps(job), UV, std::string("deform ") + version());
 }
 
 }  // namespace deform

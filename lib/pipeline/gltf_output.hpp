@@ -11,7 +11,7 @@ namespace deform {
 /// Write the .glb of `frames`: each frame's mesh from `computed` if it holds the frame, else read back
 /// from the frame's written mesh file (output.mesh: a resumed run's skipped frames, the chunks of a
 /// farm run). Texture coordinates from `computed`, else from the first OBJ's `vt` records (planar
-/// jobs). Animation times (n - frames[0]) / job.fps.
+/// jobs). Animation times (n - frames[0]) / fps, fps the kind's sequence_fps (job_kinds.hpp).
 ///
 /// @param job       the job (output.mesh, fps)
 /// @param frames    frame numbers, increasing, at least one

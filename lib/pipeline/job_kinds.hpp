@@ -25,6 +25,9 @@ struct JobKind {
   std::vector<int> (*frames)(const Job& job);
   /// The first and last frame, without listing them (a ramp of 1e9 frames costs nothing).
   std::pair<int, int> (*frame_span)(const Job& job);
+  /// Frames per second of the job's sequence (the .glb animation): `fps`, or what the inputs say
+  /// (a rig job's file rate).
+  double (*sequence_fps)(const Job& job);
   /// The input files besides the job file (absolute).
   std::vector<std::string> (*input_files)(const Job& job);
   /// Whether the job has an anchors stage between precompute and solve.

@@ -60,4 +60,6 @@ nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings) {
   return r;
 }
 
+double planar_sequence_fps(const Job& job) { return job.fps; }
+
 }  // namespace deform

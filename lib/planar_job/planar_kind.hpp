@@ -15,6 +15,9 @@ namespace deform {
 /// @throws JobError at a bad method field
 std::vector<int> planar_job_frames(const Job& job);
 
+/// Frames per second of the job's sequence: its `fps` (default 24).
+double planar_sequence_fps(const Job& job);
+
 /// The first and last key frame.
 std::pair<int, int> planar_frame_span(const Job& job);
 

@@ -17,6 +17,9 @@ namespace deform {
 /// @throws JobError / InputError if the poses or the method's fields cannot be read
 std::vector<int> skeletal_job_frames(const Job& job);
 
+/// Frames per second of the job's sequence: `fps`, else a rig job's file rate (else 24).
+double skeletal_sequence_fps(const Job& job);
+
 /// The first and last frame the poses define, without listing them.
 std::pair<int, int> skeletal_frame_span(const Job& job);
 
