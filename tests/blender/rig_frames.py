@@ -1,12 +1,16 @@
 """Blender side of tests/blender: a rig's armature deformation evaluated by Blender (the oracle of lbs
 with the asset's weights).
 
-    blender -b --factory-startup --python rig_frames.py -- RIG OUT.json [COUNT]
+    blender -b --factory-startup --python rig_frames.py -- RIG OUT.json [COUNT [keys]]
 
 Imports RIG (.fbx, .gltf, .glb; the FBX importer with anim_offset 0, so that animation time 0 is
 Blender frame 0 as with glTF), takes the first animated armature's action frame range [b0, b1], and
 evaluates every skinned mesh (through the depsgraph: armature modifiers, in world coordinates) at COUNT
-(default 6) frames spread evenly over it, b0 and b1 included. Dumps
+(default 6) frames spread evenly over it, b0 and b1 included; with `keys`, COUNT frames spread evenly
+over the action's keyframes instead. glTF needs that: Blender's importer turns a LINEAR rotation
+sampler into per-component linear quaternion curves (normalised lerp), where glTF specifies slerp, so
+between keys Blender and deform (which slerps, as the specification and three.js do) differ by
+design (4e-4 of the diagonal on simple_skin.gltf); at the keys both are the file's values. Dumps
   {"file", "fps": the scene's frames per second, "frame_range": [b0, b1], "meshes": [names, in order],
    "counts": [vertices per mesh], "rest": [[x, y, z], ...] (the meshes' undeformed vertices in world
    coordinates, concatenated), "frames": [{"blender_frame": b, "time": b / fps, "positions": [...]}],
@@ -53,6 +57,15 @@ def action_range():
     sys.exit("rig_frames: no animated armature in the file")
 
 
+def key_frames():
+    frames = set()
+    for o in bpy.context.scene.objects:
+        if o.type == "ARMATURE" and o.animation_data and o.animation_data.action:
+            for fc in o.animation_data.action.fcurves:
+                frames.update(int(round(k.co.x)) for k in fc.keyframe_points)
+    return sorted(frames)
+
+
 def world_positions(objs, evaluated):
     dg = bpy.context.evaluated_depsgraph_get()
     pts = []
@@ -76,7 +89,11 @@ def main():
         sys.exit("rig_frames: no mesh with an armature modifier in " + path)
     b0, b1 = action_range()
     fps = scene.render.fps / scene.render.fps_base
-    frames = sorted({int(round(b0 + (b1 - b0) * i / (count - 1))) for i in range(count)})
+    if len(args) > 3 and args[3] == "keys":
+        keys = key_frames()
+        frames = sorted({keys[int(round((len(keys) - 1) * i / (count - 1)))] for i in range(count)})
+    else:
+        frames = sorted({int(round(b0 + (b1 - b0) * i / (count - 1))) for i in range(count)})
     scene.frame_set(frames[0])
     result = {"file": path, "fps": fps, "frame_range": [b0, b1], "meshes": [o.name for o in objs],
               "counts": [len(o.data.vertices) for o in objs], "rest": world_positions(objs, False),

@@ -44,7 +44,11 @@ json blender_dump(const std::string& rig, const fs::path& dir) {
     return nullptr;
   }
   const fs::path out = dir / "blender.json";
-  const CliResult r = run_blender_script("rig_frames.py", "'" + (kModels / rig).string() + "' '" + out.string() + "' 6");
+  // glTF at its keyframes: between them Blender's importer nlerps quaternions where glTF slerps
+  // (rig_frames.py); FBX at frames spread evenly (Blender and assimp both give the file's curves).
+  const bool at_keys = fs::path(rig).extension() == ".gltf" || fs::path(rig).extension() == ".glb";
+  const CliResult r = run_blender_script("rig_frames.py", "'" + (kModels / rig).string() + "' '" + out.string() + "' 6" +
+                                                              (at_keys ? " keys" : ""));
   INFO(r.out);
   REQUIRE(r.code == 0);
   for (size_t at = r.out.find("BLENDER_EVAL_MS"); at != std::string::npos; at = r.out.find("BLENDER_EVAL_MS", at + 1))
@@ -149,12 +153,6 @@ TEST_CASE("lbs with the asset's weights equals Blender's armature deformation (6
                       {"output", {{"mesh", (dir / "frame.####.obj").string()}}}};
     deform::write_text_atomic((dir / "job.json").string(), job.dump(1));
     const CliResult v = run_deform("validate '" + (dir / "job.json").string() + "'");
-    if (v.code == 2 && (has(v.out, ": /rig:") || has(v.out, ": /rest: required field is missing"))) {
-      // LEAD: remove this skip when rig import is merged (deform validate then accepts the job).
-      print_skip("lbs vs Blender on " + rig, "deform validate refuses the `rig` field (rig import not merged): " +
-                                                  v.out.substr(0, v.out.find('\n')));
-      continue;
-    }
     INFO(v.out);
     REQUIRE(v.code == 0);
     std::string frames, pairs;
