@@ -70,3 +70,11 @@ TEST_CASE("Blender plays a skeletal .glb: evaluated at frame f it is deform's OB
 TEST_CASE("Blender plays a planar .glb as a textured mesh: frame f is deform's OBJ of frame f (horse, Cauchy-Green)") {
   check_glb_in_blender("horse-cauchy-green", "1-12", {1, 4, 7, 10, 12}, true);
 }
+
+TEST_CASE("Blender plays the .glb of a real character: an FBX rig by lbs with its own weights, frame f = deform's OBJ") {
+  check_glb_in_blender("rig-fbx-lbs", "1-21x5", {1, 6, 11, 16, 21}, false);
+}
+
+TEST_CASE("Blender plays the .glb of a glTF skin through the Poisson stitching: frame f = deform's OBJ") {
+  check_glb_in_blender("rig-gltf-poisson", "1-133x33", {1, 34, 67, 100, 133}, false);
+}
