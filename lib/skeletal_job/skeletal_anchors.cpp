@@ -18,6 +18,7 @@
 #include "skeletal_job/anchors_entry.hpp"
 #include "skinning/anchor_selection.hpp"
 #include "skinning/anchor_vertex_fit.hpp"
+#include "skinning/poisson_pins.hpp"
 #include "skinning/example_encoding.hpp"
 #include "skinning/rotation_keys.hpp"
 #include "skinning/wpsd.hpp"
@@ -65,7 +66,7 @@ Eigen::MatrixXd fitted_anchor_values(const SparseWeights& u, int anchors, const 
 /// the skeleton (its joints and bones: forward kinematics); the vertex fit runs through the Poisson
 /// rig, so it reads the pin mode and the root bone (its handle's vertices are the pins, its transform
 /// places the stitched example) as well. A rig job adds its fields W themselves (asset weights do not
-/// follow from the handles).
+/// follow from the handles), and its part pins (each part's pins and bones).
 ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, const std::vector<LoadedExample>& loaded,
                         int budget) {
   ContentHash key;
@@ -93,6 +94,13 @@ ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, 
   if (pre.in.rig) {  // a rig job: its fields may be the file's weights, not the handles' harmonic ones
     key.add(std::string_view("rig-fields"));
     key.add(pre.fields->W.data(), sizeof(double) * pre.fields->W.size());
+  }
+  if (pre.options.part_pins) {
+    // Part pins: the stitched examples follow each part's own pinned bone (stitch_pins).
+    const StitchPins pins = stitch_pins(pre.in.rest.F, pre.in.handles, pre.root_bone, true);
+    key.add(std::string_view("part-pins"));
+    key.add(pins.vertices.data(), sizeof(int) * pins.vertices.size());
+    key.add(pins.bones.data(), sizeof(int) * pins.bones.size());
   }
   return key;
 }

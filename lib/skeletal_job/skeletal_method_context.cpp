@@ -80,6 +80,7 @@ class ContextMethod : public SkeletalMethod {
     // The Poisson rig's factor from the stage cache, as the poisson method: a warm task does not refactor.
     rt_->rig = skeletal_poisson_rig(pre, cache);
     summary["factor_nonzeros"] = rt_->rig->stitcher().factor_nonzeros();
+    if (pre.options.part_pins) summary["part_pinned_components"] = rt_->rig->pins().part_pinned;
     if (last == Stage::kPrecompute) return;
     rt_->anchors = context_anchors(spec_, pre, *rt_->rig, cache);
     rt_->wpsd = anchor_wpsd_model(pre);

@@ -16,6 +16,7 @@ class PoissonMethod : public SkeletalMethod {
   void prepare(const SkeletalPrecompute& pre, StageCache& cache, Stage, nlohmann::json& summary) override {
     rig_ = skeletal_poisson_rig(pre, cache);
     summary["factor_nonzeros"] = rig_->stitcher().factor_nonzeros();
+    if (pre.options.part_pins) summary["part_pinned_components"] = rig_->pins().part_pinned;
   }
 
   Eigen::MatrixXd solve(const SkeletalFramePose& pose, nlohmann::json& report) const override {

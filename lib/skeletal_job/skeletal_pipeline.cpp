@@ -13,6 +13,7 @@
 #include "skeletal_job/skeletal_precompute.hpp"
 #include "skeletal_job/skeletal_rig_inputs.hpp"
 #include "rig/rig_pose.hpp"
+#include "skinning/deformation_quality.hpp"
 #include "skinning/rotation_blend.hpp"
 #include "skinning/rotation_keys.hpp"
 
@@ -46,7 +47,7 @@ SkeletalFramePose frame_pose(const Job& job, const SkeletalInputs& in, int frame
 /// One frame: pose, the method's solve, the mesh written (and kept in `meshes` if non-null, for the
 /// .glb); its report entry.
 nlohmann::json solve_skeletal_frame(const Job& job, const SkeletalPrecompute& pre, const SkeletalMethod& method, int frame,
-                                    FrameMeshes* meshes) {
+                                    const QualityReference& quality, FrameMeshes* meshes) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_ms();
   std::vector<std::string> warnings;
@@ -56,6 +57,12 @@ nlohmann::json solve_skeletal_frame(const Job& job, const SkeletalPrecompute& pr
   if (!X.allFinite()) throw RuntimeFailure("frame " + std::to_string(frame) + ": the solve produced non-finite positions");
   r["solve_ms"] = ms_since(t0);
   r["solve_thread_cpu_ms"] = thread_cpu_ms() - cpu0;
+  // The frame's quality against the rest (deformation_quality.hpp): one pass over faces and vertices.
+  const auto tq = std::chrono::steady_clock::now();
+  const DeformationQuality q = quality.measure(X);
+  r["quality"] = {{"volume_ratio", q.volume_ratio}, {"min_edge_ratio", q.min_edge_ratio},
+                  {"max_edge_ratio", q.max_edge_ratio}, {"inverted_faces", q.inverted_faces}};
+  r["quality_ms"] = ms_since(tq);
   const auto t1 = std::chrono::steady_clock::now();
   write_mesh(expand_frame_pattern(job.output.mesh, frame), X, pre.in.rest.F, nullptr, job.output.normals);
   r["write_ms"] = ms_since(t1);
@@ -98,7 +105,10 @@ PreparedJob prepare_skeletal(const Job& job, StageCache& cache, Stage last) {
   const Job* jp = &job;
   if (!job.output.gltf.empty()) out.meshes = std::make_shared<FrameMeshes>();
   FrameMeshes* meshes = out.meshes.get();
-  out.solve_frame = [pre, method, jp, meshes](int frame) { return solve_skeletal_frame(*jp, *pre, *method, frame, meshes); };
+  auto quality = std::make_shared<const QualityReference>(pre->in.rest.V, pre->in.rest.F);
+  out.solve_frame = [pre, method, jp, meshes, quality](int frame) {
+    return solve_skeletal_frame(*jp, *pre, *method, frame, *quality, meshes);
+  };
   return out;
 }
 

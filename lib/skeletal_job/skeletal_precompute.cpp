@@ -64,6 +64,12 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   pre.options.cutoff = s.cutoff;
   pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   pre.options.root_bone = s.root;
+  if (pre.in.rig) {
+    // Rig jobs: the rig pins the root the checks chose (a rig's root joints often carry no handle),
+    // and each part without a root-handle vertex by its own dominant bone (lib/skinning/README.md).
+    pre.options.root_bone = pre.root_bone;
+    pre.options.part_pins = true;
+  }
   pre.source = s.handles.empty() ? job.file : s.handles;
   if (s.weights == "asset" && pre.in.rig) {
     // The rig file's skin weights in place of the harmonic fields (issue 16): nothing to solve or cache.

@@ -37,6 +37,10 @@ int check_skeletal_rig(const Job& job, const SkeletalInputs& in) {
       throw InputError(source, e.what());
     }
   }
+  // A rig job's character is several meshes and parts: a part without a root-handle vertex is
+  // pinned by its own dominant bone's handle (stitch_pins, poisson_pins.hpp), never refused. Every
+  // part holds a handle vertex (checked above), so every part gets pins.
+  if (rig) return root;
   std::vector<char> pinned(parts.count(), 0);
   for (int v = 0; v < nv; ++v)
     if (in.handles(v) == root) pinned[parts.id(v)] = 1;

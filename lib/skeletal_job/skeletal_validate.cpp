@@ -24,7 +24,7 @@ std::vector<int> system_dirichlet(SkeletalSystem system, const Job& job, const S
   if (system == SkeletalSystem::kInfluenceFields) return all_handle_vertices(in.handles);
   const PinMode mode = job.skeletal.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   return poisson_fixed_vertices(vertex_components(in.rest.F, static_cast<int>(in.rest.V.rows())),
-                                handle_vertices(in.handles, root), mode);
+                                stitch_pins(in.rest.F, in.handles, root, !job.skeletal.rig.empty()).vertices, mode);
 }
 
 nlohmann::json conditioning_figures(SkeletalSystem system, const Job& job, const SkeletalInputs& in, int root,

@@ -51,7 +51,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(checked(std::move(fields), rest, skeleton, source)),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, cotangent_laplacian(rest, source), handle_vertices(handles, root_bone_), options.pin, source,
+      part_pins_(options.part_pins),
+      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
+      stitcher_(rest, cotangent_laplacian(rest, source), pins_.vertices, options.pin, source,
                 options.backend) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
@@ -62,7 +64,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(checked(std::move(fields), rest, skeleton, source)),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, std::move(factor), handle_vertices(handles, root_bone_), options.pin, source) {}
+      part_pins_(options.part_pins),
+      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
+      stitcher_(rest, std::move(factor), pins_.vertices, options.pin, source) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    const SkinningOptions& options, const std::string& source)
@@ -76,7 +80,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(std::make_shared<const InfluenceFields>(influence_fields(rest, L, handles, skeleton.bone_count(), source))),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      stitcher_(rest, L, handle_vertices(handles, root_bone_), options.pin, source, options.backend) {}
+      part_pins_(options.part_pins),
+      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
+      stitcher_(rest, L, pins_.vertices, options.pin, source, options.backend) {}
 
 std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {
@@ -97,14 +103,24 @@ std::vector<Eigen::Matrix3d> SkeletalDeformer::face_transforms(const BoneTransfo
   return M;
 }
 
+Eigen::MatrixXd SkeletalDeformer::pin_targets(const BoneTransforms& transforms) const {
+  // Without part pins every pin follows the root: the thesis's targets, in their operation order.
+  if (!part_pins_) return stitcher_.rigid_pin_targets(transforms.at(root_bone_));
+  Eigen::MatrixXd T(pins_.vertices.size(), 3);
+  for (size_t k = 0; k < pins_.vertices.size(); ++k)
+    T.row(static_cast<Eigen::Index>(k)) =
+        (transforms.at(static_cast<size_t>(pins_.bones[k])) * Eigen::Vector3d(rest_.V.row(pins_.vertices[k]))).transpose();
+  return T;
+}
+
 Eigen::MatrixXd SkeletalDeformer::stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
                                          PoissonStats* stats) const {
-  return stitcher_.solve(S, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
+  return stitcher_.solve(S, pin_targets(transforms), stats);
 }
 
 Eigen::MatrixXd SkeletalDeformer::stitch_corner_terms(const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& terms,
                                                       const BoneTransforms& transforms, PoissonStats* stats) const {
-  return stitcher_.solve_corner_terms(terms, stitcher_.rigid_pin_targets(transforms.at(root_bone_)), stats);
+  return stitcher_.solve_corner_terms(terms, pin_targets(transforms), stats);
 }
 
 Eigen::MatrixXd SkeletalDeformer::pose(const BoneTransforms& transforms, PoissonStats* stats,

@@ -9,6 +9,7 @@
 
 #include "mesh/tri_mesh.hpp"
 #include "skinning/influence_fields.hpp"
+#include "skinning/poisson_pins.hpp"
 #include "skinning/poisson_stitch.hpp"
 #include "skinning/skeleton.hpp"
 #include "skinning/sparse_weights.hpp"
@@ -22,6 +23,10 @@ struct SkinningOptions {
   /// rigidly, as the thesis does.
   PinMode pin = PinMode::kTranslation;
   int root_bone = -1;                 ///< bone whose handle is pinned; -1 = default_root_bone
+  /// Pin each connected component without a root-handle vertex by its dominant bone's handle
+  /// (stitch_pins, poisson_pins.hpp): rig jobs, whose characters are several meshes and parts.
+  /// Off: every component must hold a root-handle vertex (the thesis's rule).
+  bool part_pins = false;
   /// Who factors the Poisson system: by size (no job field; tests force a backend).
   PoissonBackend backend = PoissonBackend::kBySize;
 };
@@ -59,7 +64,7 @@ class SkeletalDeformer {
   ///
   /// @param fields  as above
   /// @param factor  stitcher().factor() of a rig with the same mesh, pins (root bone's handle) and
-  ///                pin mode, or views into its cache entry
+  ///                pin mode, or views into its cache entry (with part pins: the same pins())
   /// @throws InputError as above
   /// @throws RuntimeFailure if `factor` does not fit (PoissonStitcher)
   SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
@@ -86,7 +91,8 @@ class SkeletalDeformer {
                                                const std::vector<Eigen::Vector3d>* unwrapped = nullptr) const;
 
   /// Poisson-stitched pose: blend (face_transforms), divergence, back-substitute (eq. 2.3), pins
-  /// following the root bone's transform (its translation and scale included).
+  /// following the root bone's transform (its translation and scale included); with part pins each
+  /// part's pins follow their own bone's (pins()).
   ///
   /// @param transforms  #B absolute bone transforms
   /// @param stats       out (optional): relative residual
@@ -98,7 +104,8 @@ class SkeletalDeformer {
   /// Poisson stitching of arbitrary per-face gradients (examples: R(f) A_f), same pins.
   ///
   /// @param S           #F 3x3 deformation gradients
-  /// @param transforms  #B absolute bone transforms (the root bone's moves the pins)
+  /// @param transforms  #B absolute bone transforms (the root bone's moves the pins; with part pins
+  ///                    each pin's bone)
   /// @param stats       out (optional)
   /// @return            #V by 3
   Eigen::MatrixXd stitch(const std::vector<Eigen::Matrix3d>& S, const BoneTransforms& transforms,
@@ -125,6 +132,13 @@ class SkeletalDeformer {
   const SparseWeights& face_weights() const { return face_weights_; }
   const PoissonStitcher& stitcher() const { return stitcher_; }
   int root_bone() const { return root_bone_; }
+  /// The stitch's pins and the bone each follows (fixed at construction, only their targets move).
+  const StitchPins& pins() const { return pins_; }
+  /// Where the pins go in a pose: each pin's bone transform applied to its rest position.
+  ///
+  /// @param transforms  #B absolute bone transforms
+  /// @return            #P by 3, in pins().vertices order
+  Eigen::MatrixXd pin_targets(const BoneTransforms& transforms) const;
 
  private:
   TriMesh rest_;
@@ -132,6 +146,8 @@ class SkeletalDeformer {
   std::shared_ptr<const InfluenceFields> fields_;  // shared with the pipeline's precompute
   SparseWeights face_weights_;
   int root_bone_;
+  bool part_pins_;
+  StitchPins pins_;  // before stitcher_, which is built from pins_.vertices
   PoissonStitcher stitcher_;
 
   /// The field-solving constructor's body, with the Laplacian computed once for fields and stitcher.
