@@ -73,9 +73,11 @@ TEST_CASE("rig jobs: an FBX character runs with lbs and asset weights, frames fr
   CHECK(rep.dump().find("\"fps\":24") != std::string::npos);
 }
 
-TEST_CASE("rig jobs: BCN_Epileptic.X's three meshes run with lbs and dqs, every part placed") {
+TEST_CASE("rig jobs: BCN_Epileptic.X's three meshes run with lbs, dqs and poisson, every part placed") {
   MODEL_OR_SKIP("X/BCN_Epileptic.X");
-  for (const char* method : {"lbs", "dqs"}) {
+  // poisson: the parts without a root-handle vertex are pinned by their own bones (stitch_pins), not
+  // refused; every frame's report entry carries its quality figures.
+  for (const char* method : {"lbs", "dqs", "poisson"}) {
     const fs::path dir = fresh_dir(std::string("rig-bcn-") + method);
     json job = rig_job(kModels + "X/BCN_Epileptic.X", method);
     job["frames"] = "1,40";
@@ -84,6 +86,13 @@ TEST_CASE("rig jobs: BCN_Epileptic.X's three meshes run with lbs and dqs, every 
     REQUIRE(r.code == 0);
     CHECK(fs::exists(dir / "out" / "m.0040.obj"));
     CHECK(slurp((dir / "out" / "m.0040.obj").string()).find("nan") == std::string::npos);
+    const json rep = json::parse(slurp((dir / "out" / "report.json").string()));
+    for (const json& f : rep["frames"]) {
+      INFO(f.dump());
+      CHECK(f["quality"]["min_edge_ratio"].get<double>() > 0);
+      CHECK(f["quality"].contains("inverted_faces"));
+    }
+    if (std::string(method) == "poisson") CHECK(rep["precompute"]["part_pinned_components"].get<int>() >= 1);
   }
 }
 
