@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace deform {
@@ -44,18 +45,23 @@ double centred_signed_volume(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F)
 
 std::vector<char> faces_agree_with_neighbourhood(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
   // Twice-area normals, summed at the vertices; a face's neighbourhood is its corners' sums minus
-  // its own three contributions.
-  Eigen::MatrixXd N(F.rows(), 3);
-  Eigen::MatrixXd at_vertex = Eigen::MatrixXd::Zero(V.rows(), 3);
+  // its own three contributions. Plain 3-vectors (one cache line per face), not strided Eigen rows.
+  std::vector<Eigen::Vector3d> N(static_cast<size_t>(F.rows()));
+  std::vector<Eigen::Vector3d> at_vertex(static_cast<size_t>(V.rows()), Eigen::Vector3d::Zero());
+  const long nv = V.rows();
+  const double* x = V.data();
+  const auto point = [&](int v) { return Eigen::Vector3d(x[v], x[v + nv], x[v + 2 * nv]); };
   for (long f = 0; f < F.rows(); ++f) {
-    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    N.row(f) = (b - a).cross(c - a).transpose();
-    for (int k = 0; k < 3; ++k) at_vertex.row(F(f, k)) += N.row(f);
+    const Eigen::Vector3d a = point(F(f, 0));
+    N[static_cast<size_t>(f)] = (point(F(f, 1)) - a).cross(point(F(f, 2)) - a);
+    for (int k = 0; k < 3; ++k) at_vertex[static_cast<size_t>(F(f, k))] += N[static_cast<size_t>(f)];
   }
   std::vector<char> agree(static_cast<size_t>(F.rows()), 1);
   for (long f = 0; f < F.rows(); ++f) {
-    const Eigen::RowVector3d around = at_vertex.row(F(f, 0)) + at_vertex.row(F(f, 1)) + at_vertex.row(F(f, 2)) - 3 * N.row(f);
-    agree[static_cast<size_t>(f)] = N.row(f).dot(around) >= 0;
+    const Eigen::Vector3d& n = N[static_cast<size_t>(f)];
+    const Eigen::Vector3d around = at_vertex[static_cast<size_t>(F(f, 0))] + at_vertex[static_cast<size_t>(F(f, 1))] +
+                                   at_vertex[static_cast<size_t>(F(f, 2))] - 3 * n;
+    agree[static_cast<size_t>(f)] = n.dot(around) >= 0;
   }
   return agree;
 }
@@ -78,7 +84,11 @@ DeformationQuality QualityReference::measure(const Eigen::MatrixXd& deformed) co
     for (int c = 0; c < 3; ++c) {
       const double inv = rest_inverse_length_(3 * f + c);
       if (inv == 0) continue;
-      const double r = (deformed.row(F_(f, c)) - deformed.row(F_(f, (c + 1) % 3))).norm() * inv;
+      const long nv = deformed.rows();
+      const double* x = deformed.data();
+      const int i = F_(f, c), j = F_(f, (c + 1) % 3);
+      const double dx = x[i] - x[j], dy = x[i + nv] - x[j + nv], dz = x[i + 2 * nv] - x[j + 2 * nv];
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz) * inv;
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
