@@ -139,10 +139,10 @@ void add_farm_commands(CommandLine& c) {
 }
 
 void add_export_command(CommandLine& c) {
-  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR); gltf: the written frames as one .glb");
-  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords | gltf")
+  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR); rest: a skeletal job's rest mesh (a rig's bind pose); gltf: the written frames as one .glb");
+  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords | rest | gltf")
       ->required()
-      ->check(CLI::IsMember({"weights", "anchors", "coords", "gltf"}));
+      ->check(CLI::IsMember({"weights", "anchors", "coords", "rest", "gltf"}));
   exp->add_option("job", c.job_file, "job file (JSON)")->required();
   exp->add_option("-o,--output", c.exp_opts.output, "output file")->required();
   exp->add_option("--function", c.exp_opts.function, "coords: index of the coordinate function")->capture_default_str();

@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
+#include "mesh/write_mesh.hpp"
 #include "skeletal_job/skeletal_inputs.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_precompute.hpp"
@@ -56,6 +57,12 @@ bool skeletal_has_anchors_stage(const Job& job) { return make_skeletal_method(jo
 
 void export_skeletal_weights(const Job& job, StageCache& cache, const ExportRequest& request) {
   write_dmat(request.path, skeletal_precompute(job, cache).fields->W);
+}
+
+void export_skeletal_rest(const Job& job, StageCache& cache, const ExportRequest& request) {
+  (void)cache;
+  const SkeletalInputs in = load_skeletal_inputs(job);
+  write_mesh(request.path, in.rest.V, in.rest.F);
 }
 
 void export_skeletal_anchors(const Job& job, StageCache& cache, const ExportRequest& request) {

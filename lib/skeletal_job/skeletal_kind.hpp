@@ -32,6 +32,10 @@ bool skeletal_has_anchors_stage(const Job& job);
 /// `deform export weights`: the harmonic influence fields (#V by #B) as DMAT (libigl's format).
 void export_skeletal_weights(const Job& job, StageCache& cache, const ExportRequest& request);
 
+/// `deform export rest`: the rest mesh the job deforms (a rig job's bind-pose mesh, merged and welded
+/// as lib/rig documents), as OBJ or PLY by the path's extension.
+void export_skeletal_rest(const Job& job, StageCache& cache, const ExportRequest& request);
+
 /// `deform export anchors`: the anchors stage of the job's method, as JSON.
 /// @throws JobError at /method if the method has no anchors stage
 void export_skeletal_anchors(const Job& job, StageCache& cache, const ExportRequest& request);

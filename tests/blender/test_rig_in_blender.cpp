@@ -166,8 +166,19 @@ TEST_CASE("lbs with the asset's weights equals Blender's armature deformation (6
     const CliResult r = run_deform("-q run '" + (dir / "job.json").string() + "' --frames " + frames);
     INFO(r.out);
     REQUIRE(r.code == 0);
-    // Matched at the first frame (t = 0): deform's rest mesh of a rig is not written as a file.
-    const json c = compare(dir, "--match-at " + std::to_string(b["frames"][0]["blender_frame"].get<int>()) + pairs);
+    // FBX: matched by rest position, deform's bind-pose mesh of the rig (`export rest`) against
+    // Blender's undeformed mesh, through one fitted similarity (the importers' axes and units).
+    // glTF: matched at t = 0 instead. Blender's glTF importer moves the skin's bind offset into the
+    // mesh object (simple_skin's joints sit 0.5 from their inverse bind matrices, so its undeformed
+    // mesh in Blender is the file's mesh shifted by 0.5), which a rest fit would count twice.
+    const bool gltf = fs::path(rig).extension() == ".gltf";
+    const CliResult e = run_deform("-q export rest '" + (dir / "job.json").string() + "' -o '" + (dir / "rest.obj").string() + "'");
+    INFO(e.out);
+    REQUIRE(e.code == 0);
+    const std::string match = gltf ? "--match-at " + std::to_string(b["frames"][0]["blender_frame"].get<int>())
+                                   : "'" + (dir / "rest.obj").string() + "'";
+    const json c = compare(dir, match + pairs);
+    if (!gltf) CHECK(c["rest_error"].get<double>() < 1e-5);
     CHECK(c["max_error"].get<double>() < 1e-5);
   }
 }
