@@ -62,15 +62,37 @@ void key_span(const Keys& keys, double& lo, double& hi) {
   hi = std::max(hi, keys.time.back());
 }
 
+/// The glTF spec's cubic Hermite spline (Appendix C, "Cubic Spline Interpolation") at `ticks` on
+/// values v with in-tangents a and out-tangents b per tick; held outside the keys (k >= 2).
+template <class Tangent>
+Tangent gltf_cubic(const std::vector<double>& time, const std::vector<Tangent>& v, const std::vector<Tangent>& a,
+                   const std::vector<Tangent>& b, double ticks) {
+  const KeyStencil s = key_stencil(time, {}, ticks);  // linear stencil: the segment and its s
+  const size_t i = static_cast<size_t>(s.index[0]);
+  if (s.count == 1) return v[i];
+  const size_t j = static_cast<size_t>(s.index[1]);
+  const double u = s.linear_t, u2 = u * u, u3 = u2 * u, d = time[j] - time[i];
+  return (2 * u3 - 3 * u2 + 1) * v[i] + d * (u3 - 2 * u2 + u) * b[i] + (-2 * u3 + 3 * u2) * v[j] + d * (u3 - u2) * a[j];
+}
+
 }  // namespace
 
 Eigen::Vector3d sample_vector_keys(const RigVectorKeys& keys, double ticks) {
   if (keys.time.size() == 1) return keys.value.front();
+  if (!keys.out_tangent.empty())
+    return gltf_cubic(keys.time, keys.value, keys.in_tangent, keys.out_tangent, ticks);
   return interpolate_keyed(keys.time, keys.value, modes_of(keys.mode, keys.time.size()), ticks);
 }
 
 Eigen::Quaterniond sample_quat_keys(const RigQuatKeys& keys, double ticks) {
   if (keys.time.size() == 1) return keys.value.front();
+  if (!keys.out_tangent.empty()) {  // the spline on the raw components, normalised after (glTF spec)
+    std::vector<Eigen::Vector4d> c(keys.value.size());
+    for (size_t k = 0; k < c.size(); ++k) c[k] = keys.value[k].coeffs();
+    const Eigen::Vector4d q = gltf_cubic(keys.time, c, keys.in_tangent, keys.out_tangent, ticks);
+    if (!(q.norm() > 1e-12)) throw RuntimeFailure("a glTF CUBICSPLINE rotation passes through the zero quaternion between its keys");
+    return Eigen::Quaterniond(q(3), q(0), q(1), q(2)).normalized();
+  }
   const KeyStencil s = key_stencil(keys.time, modes_of(keys.mode, keys.time.size()), ticks);
   const auto& v = keys.value;
   if (s.count == 1) return v[static_cast<size_t>(s.index[0])];

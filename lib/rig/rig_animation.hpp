@@ -6,12 +6,11 @@
 // pre/post behaviour (aiAnimBehaviour) for times outside the keys. Its keys carry NO interpolation
 // mode: assimp interpolates positions and scales linearly and rotations by slerp. Its glTF importer
 // drops the sampler's mode: a STEP sampler arrives as plain keys, a CUBICSPLINE one as its spline
-// vertices only (the in and out tangents are discarded). read_rig does not (yet) recover the glTF
-// sampler modes from the file's JSON: every channel is imported as kLinear (linear / slerp), which
-// is exact for LINEAR samplers, and for STEP and CUBICSPLINE samplers differs from the file between
-// keys (equal at the keys). RigVectorKeys / RigQuatKeys carry a mode so that such a reader can set
-// kStep or kSmooth; the sampling below already honours them. Every other format: linear / slerp,
-// which is what assimp itself and Blender's importers do with these keys.
+// vertices only (the in and out tangents are discarded). read_rig therefore reads the samplers of a
+// .gltf / .glb itself (rig_gltf_samplers.hpp) and gives each STEP channel kStep and each CUBICSPLINE
+// channel kSmooth with the file's tangents (the glTF spec's Hermite; rotations normalised after);
+// LINEAR channels keep assimp's keys as they are (linear / slerp, as glTF specifies). Every other
+// format: linear / slerp, which is what assimp itself and Blender's importers do with these keys.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -26,6 +25,12 @@ struct RigVectorKeys {
   std::vector<double> time;             ///< k strictly increasing key times, in ticks
   std::vector<Eigen::Vector3d> value;   ///< k values
   KeyInterpolation mode = KeyInterpolation::kLinear;
+  /// A glTF CUBICSPLINE sampler (mode kSmooth): k in- and out-tangents a_i, b_i in value units per
+  /// TICK (the file's per-second tangents divided by the tick rate), so that the segment from key i
+  /// to i+1 with d = t_{i+1} - t_i ticks and s = (t - t_i) / d is the spec's Hermite
+  /// (2s^3-3s^2+1) v_i + d (s^3-2s^2+s) b_i + (-2s^3+3s^2) v_{i+1} + d (s^3-s^2) a_{i+1}.
+  /// Empty otherwise (kSmooth without tangents is the Catmull-Rom of core/key_interpolation).
+  std::vector<Eigen::Vector3d> in_tangent, out_tangent;
 };
 
 /// Keys of one rotation channel.
@@ -33,6 +38,9 @@ struct RigQuatKeys {
   std::vector<double> time;                ///< k strictly increasing key times, in ticks
   std::vector<Eigen::Quaterniond> value;   ///< k unit quaternions
   KeyInterpolation mode = KeyInterpolation::kLinear;  ///< kLinear = slerp
+  /// glTF CUBICSPLINE (mode kSmooth): k tangents per tick in Quaterniond::coeffs() order (x y z w);
+  /// the Hermite of RigVectorKeys on the four components, then normalised (glTF spec). Else empty.
+  std::vector<Eigen::Vector4d> in_tangent, out_tangent;
 };
 
 /// What a channel does outside its keys (aiAnimBehaviour). DEFAULT, CONSTANT and LINEAR all hold the
@@ -92,7 +100,7 @@ std::vector<Eigen::Affine3d> sample_node_locals(const RigNodes& nodes, const Rig
 /// Interpolated value of a vector channel at time `ticks` (the channel must have >= 1 key).
 Eigen::Vector3d sample_vector_keys(const RigVectorKeys& keys, double ticks);
 
-/// Interpolated value of a rotation channel at time `ticks` (slerp; >= 1 key).
+/// Interpolated value of a rotation channel at time `ticks` (slerp, step, or a spline; >= 1 key).
 Eigen::Quaterniond sample_quat_keys(const RigQuatKeys& keys, double ticks);
 
 /// Map an animation time in seconds to channel ticks by the channel's pre / post behaviour.

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "rig/rig_animation_import.hpp"
 #include "rig/rig_bones.hpp"
+#include "rig/rig_gltf_samplers.hpp"
 #include "rig/rig_mesh_merge.hpp"
 #include "rig/rig_scene.hpp"
 
@@ -57,6 +58,8 @@ RigAsset read_rig(const std::string& path, const RigImportOptions& options) {
   out.inverse_bind = bones.inverse_bind;
   out.nodes = ix.nodes;
   out.animations = import_animations(*scene, ix, is_fbx(*scene), out.warnings, path);
+  // assimp drops glTF's STEP and CUBICSPLINE modes (rig_animation.hpp): read them from the file
+  if (is_gltf_path(path)) apply_gltf_mode_channels(read_gltf_mode_channels(path), out.nodes, out.animations, out.warnings, path);
   if (out.dropped_faces > 0)
     out.warnings.push_back(std::to_string(out.dropped_faces) + " faces dropped (points, lines, or degenerate after welding)");
   return out;
