@@ -52,4 +52,9 @@ for _ in range(3):
     t.append(time.time() - s)
 print(f"| {sys.argv[1]}, 394 frames | median of 3 runs: {statistics.median(t):.2f} s wall (min {min(t):.2f} s) |")
 PY
+  if command -v blender >/dev/null && [ -d /usr/share/assimp/models ]; then
+    echo
+    echo "### Rig frames: asset vs harmonic weights, deform vs Blender (issue 16)"
+    python3 scripts/bench/rig_vs_blender.py ./build/deform --repeat 5
+  fi
 } | tee "$out"
