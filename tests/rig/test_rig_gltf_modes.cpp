@@ -5,6 +5,8 @@
 // node transforms against closed forms: STEP holds each key; a CUBICSPLINE whose tangents are a cubic
 // polynomial's derivatives reproduces the polynomial; a rotation spline equals the glTF spec's Hermite
 // of the raw components, normalised, written out below.
+// (Blender 3.4's glTF importer is no oracle here: between keys its CUBICSPLINE curves leave the spec's
+// Hermite, e.g. the scale polynomial's y at t = 1/24 s is 0.98776, Blender's 0.99815; keys and STEP agree.)
 #include <catch2/catch.hpp>
 
 #include <cmath>
