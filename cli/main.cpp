@@ -82,6 +82,8 @@ CLI::App* add_job_command(CommandLine& c, const char* name, const char* help, St
                   "skip frames whose outputs are complete (resume a killed task; docs/FARM.md)");
     sub->add_option("--report", c.run_opts.report,
                     "report file instead of the job's; {frames} becomes FIRST-LAST (one report per farm chunk)");
+    sub->add_flag("--no-gltf", c.run_opts.no_gltf,
+                  "leave output.gltf unwritten (a farm chunk: the plan's gltf task assembles it; docs/FARM.md)");
     sub->add_flag("--dry-run", c.run_opts.dry_run, "check the job as validate does, print the resolved frames and output paths, write nothing");
   }
   RunOptions* opts = &c.run_opts;

@@ -121,12 +121,20 @@ FarmPlan plan_job(const Job& job, const PlanOptions& options) {
     t.report = chunk_report(report, chunk);
     // --skip-existing: a retried or preempted task resumes where the killed one stopped.
     t.argv = command({"solve", plan.job, "--frames", t.frames, "--skip-existing"});
+    if (!job.output.gltf.empty()) t.argv.push_back("--no-gltf");
     if (!t.report.empty()) t.argv.insert(t.argv.end(), {"--report", t.report});
     solve_ids.push_back(t.id);
     if (!t.report.empty()) reports.push_back(t.report);
     plan.tasks.push_back(std::move(t));
   }
   if (!report.empty() && !reports.empty()) add_merge_task(job, plan, common, solve_ids, reports);
+  if (!job.output.gltf.empty()) {
+    // One .glb of every chunk's frames, after them all: the chunks leave it (--no-gltf).
+    FarmTask g{"gltf", "gltf", solve_ids, common, "", ""};
+    g.argv.insert(g.argv.end(), {"export", "gltf", plan.job, "-o", fs::absolute(job.output.gltf).lexically_normal().string(),
+                                 "--frames", format_frame_spec(plan.frames)});
+    plan.tasks.push_back(std::move(g));
+  }
   return plan;
 }
 

@@ -21,8 +21,8 @@ struct PlanOptions {
 };
 
 struct FarmTask {
-  std::string id;                       ///< precompute | anchors | solve-FIRST-LAST | merge
-  std::string kind;                     ///< precompute | anchors | solve | merge
+  std::string id;                       ///< precompute | anchors | solve-FIRST-LAST | merge | gltf
+  std::string kind;                     ///< precompute | anchors | solve | merge | gltf
   std::vector<std::string> depends_on;  ///< ids of tasks that must succeed first
   std::vector<std::string> argv;        ///< the exact command line
   std::string frames;                   ///< solve: its frame spec

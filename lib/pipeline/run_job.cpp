@@ -223,7 +223,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   };
   if (solve && todo.empty()) {
     // Every frame written before (a resumed run): the .glb may still be missing.
-    if (!job.output.gltf.empty() && !frames.empty()) {
+    if (!job.output.gltf.empty() && !frames.empty() && !options.no_gltf) {
       std::vector<int> sorted(frames);
       std::sort(sorted.begin(), sorted.end());
       write_job_gltf(job, sorted, nullptr, job.output.gltf);
@@ -246,7 +246,7 @@ RunSummary run_job(const Job& job, const RunOptions& options) {
   }
   nlohmann::json frames_json = collect_outcomes(todo, outcomes, summary);
   summary.cache = cache.stats();
-  if (solve && prepared.meshes) prepared.summary["gltf"] = write_run_gltf(job, frames, outcomes, todo, *prepared.meshes);
+  if (solve && prepared.meshes && !options.no_gltf) prepared.summary["gltf"] = write_run_gltf(job, frames, outcomes, todo, *prepared.meshes);
   return finish(prepared.summary, std::move(frames_json));
 }
 

@@ -18,6 +18,9 @@ struct RunOptions {
   std::string report;          ///< overrides the job's report path; empty = the job's
   bool skip_existing = false;  ///< skip frames whose outputs are complete (resume a killed task)
   bool dry_run = false;        ///< check the job as validate does, print frames and output paths, write nothing
+  /// Leave output.gltf unwritten: a farm chunk, whose plan assembles the .glb after every chunk
+  /// (`export gltf`), so that chunks never race on one file.
+  bool no_gltf = false;
   Stage last_stage = Stage::kSolve;
 };
 

@@ -22,6 +22,7 @@
 #include "planar_job/planar_keys.hpp"
 #include "planar/derivative_sample.hpp"
 #include "planar_job/planar_method.hpp"
+#include "planar_job/smooth_opening_extremes.hpp"
 #include "planar/quality.hpp"
 
 namespace deform {
@@ -405,7 +406,7 @@ class ConformalMethod : public PlanarMethod {
   void check_smooth_segments() const {
     for (size_t k = 0; k + 1 < theta_.size(); ++k) {
       if (times_.modes[k] != KeyInterpolation::kSmooth) continue;
-      for (const double f : extreme_frames(k)) {
+      for (const double f : smooth_opening_extremes(times_, theta_, singular_.size(), k)) {
         double alpha = 0, beta = 0;
         const Eigen::Index i = bad_corner(interpolate_keyed(times_.frames, theta_, times_.modes, f), alpha, beta);
         if (i >= 0)
@@ -414,39 +415,6 @@ class ConformalMethod : public PlanarMethod {
                              corner_message(i, alpha, beta) + " (use linear keys here, or more keys)");
       }
     }
-  }
-
-  /// The integer frames strictly inside segment k next to an extremum of some corner's angle: each
-  /// corner's opening theta^+ - theta^- is a cubic there, whose extremes over the integers lie beside
-  /// its critical points (found from four samples: frames a segment's length apart never need a loop
-  /// over the frames, however many).
-  std::vector<double> extreme_frames(size_t k) const {
-    const double fa = times_.frames[k], fb = times_.frames[k + 1];
-    std::array<Eigen::VectorXd, 4> y;  // theta at s = 0, 1, 2, 3 (t = s / 3)
-    for (int j = 0; j < 4; ++j) y[j] = interpolate_keyed(times_.frames, theta_, times_.modes, fa + (fb - fa) * j / 3);
-    std::vector<double> out;
-    const auto add = [&](double s) {
-      if (!(s > 0 && s < 3)) return;
-      const double f = fa + (fb - fa) * s / 3;
-      for (const double g : {std::floor(f), std::ceil(f)})
-        if (g > fa && g < fb) out.push_back(g);
-    };
-    for (Eigen::Index i = 0; i < singular_.size(); ++i) {
-      std::array<double, 4> d;
-      for (int j = 0; j < 4; ++j) d[j] = y[j][2 * i + 1] - y[j][2 * i];
-      // Newton form on s = 0..3: p'(s) = A s^2 + B s + C
-      const double d1 = d[1] - d[0], d2 = d[2] - 2 * d[1] + d[0], d3 = d[3] - 3 * d[2] + 3 * d[1] - d[0];
-      const double A = d3 / 2, B = d2 - d3, C = d1 - d2 / 2 + d3 / 3;
-      if (std::abs(A) > 1e-12 * (std::abs(B) + std::abs(C))) {
-        const double disc = B * B - 4 * A * C;
-        if (disc < 0) continue;
-        add((-B + std::sqrt(disc)) / (2 * A));
-        add((-B - std::sqrt(disc)) / (2 * A));
-      } else if (B != 0) {
-        add(-C / B);
-      }
-    }
-    return out;
   }
 
   // Graded refinement toward the corners whose angle some key changes (changed_corners): a target

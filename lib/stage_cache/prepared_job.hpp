@@ -26,7 +26,7 @@ struct PreparedJob {
 
 /// What `deform export` asks of a job kind: the data named `what` written to `path`.
 struct ExportRequest {
-  std::string what;       ///< weights | anchors | coords (each kind lists what it has) | gltf (every kind)
+  std::string what;       ///< weights | anchors | coords | rest (each kind lists what it has) | gltf (every kind)
   std::string path;       ///< the output file
   int function = 0;       ///< coords: the coordinate function, 0-based
   int resolution = 512;   ///< coords: pixels along the longer side of the cage's bounding box

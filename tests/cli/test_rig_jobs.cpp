@@ -73,6 +73,33 @@ TEST_CASE("rig jobs: an FBX character runs with lbs and asset weights, frames fr
   CHECK(rep.dump().find("\"fps\":24") != std::string::npos);
 }
 
+TEST_CASE("export rest writes a rig's bind-pose mesh: the vertices and faces every frame has") {
+  MODEL_OR_SKIP("FBX/huesitos.fbx");
+  const fs::path dir = fresh_dir("rig-export-rest");
+  json job = rig_job(kModels + "FBX/huesitos.fbx");
+  job["frames"] = "1";
+  const std::string file = write_job(dir, job);
+  const auto e = run_deform("export rest " + file + " -o " + (dir / "rest.obj").string());
+  INFO(e.out);
+  REQUIRE(e.code == 0);
+  REQUIRE(run_deform("-q run " + file).code == 0);
+  const auto count = [](const std::string& text, const char* prefix) {
+    size_t n = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) n += line.rfind(prefix, 0) == 0;
+    return n;
+  };
+  const std::string rest = slurp((dir / "rest.obj").string()), frame = slurp((dir / "out" / "m.0001.obj").string());
+  CHECK(count(rest, "v ") > 0);
+  CHECK(count(rest, "v ") == count(frame, "v "));
+  CHECK(count(rest, "f ") == count(frame, "f "));
+  // A planar job has no rest mesh to export: refused naming what it exports.
+  const auto p = run_deform("export rest " + std::string(DEFORM_SOURCE_DIR) + "/configs/horse-cauchy-green.json -o " +
+                            (dir / "x.obj").string());
+  CHECK(p.code == 2);
+  CHECK(!fs::exists(dir / "x.obj"));
+}
+
 TEST_CASE("rig jobs: BCN_Epileptic.X's three meshes run with lbs, dqs and poisson, every part placed") {
   MODEL_OR_SKIP("X/BCN_Epileptic.X");
   // poisson: the parts without a root-handle vertex are pinned by their own bones (stitch_pins), not

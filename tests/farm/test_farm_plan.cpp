@@ -2,6 +2,7 @@
 // completeness check of --skip-existing, and the checks validate shares with run.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "mesh/dmat_io.hpp"
 #include "farm/farm_plan.hpp"
 #include "stage_cache/frame_manifest.hpp"
+#include "pipeline/export_data.hpp"
 #include "pipeline/job_checks.hpp"
 #include "farm/report_merge.hpp"
 #include "pipeline/run_job.hpp"
@@ -219,4 +221,47 @@ TEST_CASE("validate goes through run's checks: root, handles, components, frame 
   j = cylinder_job(3);
   j["output"]["mesh"] = kCyl + "/../cylinder/rest.####.obj";
   CHECK_NOTHROW(validate_job(write_and_load(dir, j)));  // frames rest.0001.obj ... are not inputs
+}
+
+TEST_CASE("a job with output.gltf: chunks leave the .glb to one gltf task after them all, the same bytes as one run") {
+  const ScratchDir dir("farm-gltf");
+  json j = cylinder_job(7);
+  j["output"]["gltf"] = "out/seq.glb";
+  const Job job = write_and_load(dir, j);
+  PlanOptions o;
+  o.chunk = 3;
+  o.executable = "/opt/deform/bin/deform";
+  const FarmPlan plan = plan_job(job, o);
+  const std::string glb = (dir / "out/seq.glb").string();
+  std::vector<std::string> solves;
+  for (const FarmTask& t : plan.tasks)
+    if (t.kind == "solve") {
+      solves.push_back(t.id);
+      CHECK(t.argv.back() != glb);
+      CHECK(std::find(t.argv.begin(), t.argv.end(), "--no-gltf") != t.argv.end());
+    }
+  REQUIRE(solves.size() == 3);
+  const auto g = std::find_if(plan.tasks.begin(), plan.tasks.end(), [](const FarmTask& t) { return t.kind == "gltf"; });
+  REQUIRE(g != plan.tasks.end());
+  CHECK(g->depends_on == solves);
+  CHECK(g->argv == std::vector<std::string>{o.executable, "--cache", (dir / "out/cache").string(), "export", "gltf",
+                                            (dir / "job.json").string(), "-o", glb, "--frames", "1-7"});
+  // The chunks as the plan runs them write no .glb; the gltf task's export then writes it.
+  for (const char* chunk : {"1-3", "4-6", "7"}) {
+    RunOptions r;
+    r.frames = chunk;
+    r.no_gltf = true;
+    REQUIRE(run_job(job, r).exit_code() == kExitOk);
+  }
+  CHECK_FALSE(std::filesystem::exists(glb));
+  StageCache cache(job.cache_dir);
+  ExportRequest e;
+  e.what = "gltf";
+  e.path = glb;
+  e.frames = "1-7";
+  export_job_data(job, cache, e);
+  const std::string assembled = read_file_bytes(glb);
+  std::filesystem::remove_all(dir / "out");
+  REQUIRE(run_job(job, RunOptions{}).exit_code() == kExitOk);
+  CHECK(read_file_bytes(glb) == assembled);
 }
