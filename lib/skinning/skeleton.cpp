@@ -57,52 +57,25 @@ Skeleton make_skeleton(const TgfSkeleton& tgf, const std::string& source) {
   return make_skeleton(tgf.joints, tgf.bones, source);
 }
 
-BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
-                                  const Eigen::Vector3d& root_translation) {
-  const int nb = skeleton.bone_count();
-  if (static_cast<int>(relative.size()) != nb)
-    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) +
-                                                  " rotations; the skeleton has " + std::to_string(nb) + " bones");
-  BoneTransforms T(nb);
-  for (int i = 0; i < nb; ++i) {
-    const int b = skeleton.order(i), p = skeleton.bone_parent(b);
-    const Eigen::Vector3d s = skeleton.joints.row(skeleton.bones(b, 0)).transpose();
-    // Rotation about the rest source joint: x -> q (x - s) + s.
-    Eigen::Affine3d local = Eigen::Affine3d::Identity();
-    local.linear() = relative[b].normalized().toRotationMatrix();
-    local.translation() = s - local.linear() * s;
-    if (p < 0) {
-      Eigen::Affine3d root = Eigen::Affine3d::Identity();
-      root.translation() = root_translation;
-      T[b] = root * local;
-    } else {
-      T[b] = T[p] * local;
-    }
-  }
-  return T;
-}
+namespace {
 
-BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
-                                  const BoneLocalTRS& local, const Eigen::Vector3d& root_translation) {
+/// The kinematic chain of both forward_kinematics overloads: bone b's local transform
+/// x -> t_b + q_b K_b (x - s_b) + s_b (scale along the rest axes, rotation about the rest source
+/// joint, then translation), composed parents first. Without translations and scales this is the
+/// rotation-only chain, operation for operation.
+BoneTransforms compose_chain(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
+                             const BoneLocalTRS* local, const Eigen::Vector3d& root_translation) {
   const int nb = skeleton.bone_count();
-  const bool has_t = local.translations.size() > 0, has_s = local.scales.size() > 0;
-  if (!has_t && !has_s) return forward_kinematics(skeleton, relative, root_translation);
-  if (static_cast<int>(relative.size()) != nb || (has_t && (local.translations.rows() != nb || local.translations.cols() != 3)) ||
-      (has_s && (local.scales.rows() != nb || local.scales.cols() != 3)))
-    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) + " rotations, " +
-                                                  std::to_string(local.translations.rows()) + " translations and " +
-                                                  std::to_string(local.scales.rows()) + " scales; the skeleton has " +
-                                                  std::to_string(nb) + " bones");
+  const bool has_t = local && local->translations.size() > 0, has_s = local && local->scales.size() > 0;
   BoneTransforms T(nb);
   for (int i = 0; i < nb; ++i) {
     const int b = skeleton.order(i), p = skeleton.bone_parent(b);
     const Eigen::Vector3d s = skeleton.joints.row(skeleton.bones(b, 0)).transpose();
-    // x -> t + q K (x - s) + s: scale along the rest axes and rotate about the source joint, then translate.
     Eigen::Affine3d L = Eigen::Affine3d::Identity();
     L.linear() = relative[b].normalized().toRotationMatrix();
-    if (has_s) L.linear() = L.linear() * local.scales.row(b).transpose().asDiagonal();
+    if (has_s) L.linear() = L.linear() * local->scales.row(b).transpose().asDiagonal();
     L.translation() = s - L.linear() * s;
-    if (has_t) L.translation() += local.translations.row(b).transpose();
+    if (has_t) L.translation() += local->translations.row(b).transpose();
     if (p < 0) {
       Eigen::Affine3d root = Eigen::Affine3d::Identity();
       root.translation() = root_translation;
@@ -112,6 +85,30 @@ BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Ei
     }
   }
   return T;
+}
+
+}  // namespace
+
+BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
+                                  const Eigen::Vector3d& root_translation) {
+  const int nb = skeleton.bone_count();
+  if (static_cast<int>(relative.size()) != nb)
+    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) +
+                                                  " rotations; the skeleton has " + std::to_string(nb) + " bones");
+  return compose_chain(skeleton, relative, nullptr, root_translation);
+}
+
+BoneTransforms forward_kinematics(const Skeleton& skeleton, const std::vector<Eigen::Quaterniond>& relative,
+                                  const BoneLocalTRS& local, const Eigen::Vector3d& root_translation) {
+  const int nb = skeleton.bone_count();
+  const bool has_t = local.translations.size() > 0, has_s = local.scales.size() > 0;
+  if (static_cast<int>(relative.size()) != nb || (has_t && (local.translations.rows() != nb || local.translations.cols() != 3)) ||
+      (has_s && (local.scales.rows() != nb || local.scales.cols() != 3)))
+    throw InternalError("forward_kinematics", "the pose has " + std::to_string(relative.size()) + " rotations, " +
+                                                  std::to_string(local.translations.rows()) + " translations and " +
+                                                  std::to_string(local.scales.rows()) + " scales; the skeleton has " +
+                                                  std::to_string(nb) + " bones");
+  return compose_chain(skeleton, relative, &local, root_translation);
 }
 
 Eigen::MatrixXd bone_pivots(const Skeleton& skeleton) {
