@@ -10,6 +10,7 @@
 #include "core/stopwatch.hpp"
 #include "mesh/write_mesh.hpp"
 #include "planar/map_points.hpp"
+#include "planar_job/boundary_crossings.hpp"
 #include "planar_job/triangle_quality.hpp"
 #include "raster/exr_write.hpp"
 #include "raster/warp_image.hpp"
@@ -104,6 +105,7 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
   xy.col(0) = w.real();
   xy.col(1) = w.imag();
   q.update(triangle_quality(fi.uv, xy, fi.coords->F));
+  q["boundary_crossings"] = boundary_crossings(xy, fi.coords->F);
   r["quality"] = std::move(q);
   if (!job.output.mesh.empty()) write_planar_mesh(fi, xy, frame);
   if (!job.output.image.empty()) write_planar_image(fi, xy, frame, r);
@@ -114,6 +116,14 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
     log_warning(job.file + ": frame " + std::to_string(frame) + ": " + std::to_string(folds) + " of " +
                 std::to_string(fi.coords->F.rows()) +
                 " triangles fold (the map is not one-to-one there; report: frames[].quality.folds)");
+  // No triangle folds, yet the image overlaps itself: the boundary winds over itself (a handle turned
+  // by several full turns). Locally one-to-one only; said on stderr too.
+  const long crossings = r["quality"]["boundary_crossings"].get<long>();
+  if (crossings > 0)
+    log_warning(job.file + ": frame " + std::to_string(frame) + ": the mapped boundary crosses itself " +
+                std::to_string(crossings) +
+                " times (the image overlaps itself: the map is not globally one-to-one; report: "
+                "frames[].quality.boundary_crossings)");
   r["frame_ms"] = ms_since(t0);
   return r;
 }

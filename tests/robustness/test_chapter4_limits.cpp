@@ -198,6 +198,26 @@ TEST_CASE("a written frame that folds is warned on stderr with the frame and the
   CHECK_FALSE(has(clean.out, "fold"));
 }
 
+TEST_CASE("a handle turned by 1080 degrees: the mapped boundary crosses itself, counted in the report and warned") {
+  const fs::path dir = fresh_dir("chapter4-crossings");
+  // The square of configs/square-handles-conformal.json with one corner turned three full turns: the
+  // image of the boundary winds over itself, whatever the derivative does.
+  json j = {{"kind", "planar"}, {"method", "conformal"}, {"cage", {{"points", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}}},
+            {"singular", {0, 1, 2, 3}}, {"anchor", {{"point", {200, 200}}, {"target", {200, 200}}, {"scale", 1}}},
+            {"refine", {{"mode", "uniform"}, {"pieces", 64}}}, {"density", 10},
+            {"keys", {{{"frame", 1}, {"handles", json::array()}}, {{"frame", 2}, {"handles", {{{"vertex", 1}, {"rotate", 1080}}}}}}},
+            {"output", {{"mesh", "out/m.####.obj"}, {"report", "out/report.json"}}}};
+  const Run r = run_job(dir, j, "run");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const json report = json::parse(read_bytes(dir / "out" / "report.json"));
+  CHECK(report["frames"][0]["quality"]["boundary_crossings"] == 0);  // frame 1: the square itself
+  const long crossings = report["frames"][1]["quality"]["boundary_crossings"].get<long>();
+  CHECK(crossings > 0);
+  CHECK(has(r.out, "job.json: frame 2: the mapped boundary crosses itself " + std::to_string(crossings) + " times"));
+  CHECK_FALSE(has(r.out, "frame 1: the mapped boundary"));
+}
+
 TEST_CASE("absurd finite values: a cage at 1e150 px, a density of 1e-300, a conformal target at 1e200") {
   const fs::path dir = fresh_dir("chapter4-absurd");
   json j = square_handles({{{"vertex", 3}, {"open", 20}}});

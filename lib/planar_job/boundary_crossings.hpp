@@ -1,0 +1,20 @@
+#pragma once
+// Global injectivity of a written planar frame. The maps of chapters 3 and 4 keep f' away from zero,
+// which makes them locally one-to-one only: a handle turned by 1080 degrees folds no triangle, yet the
+// image of the boundary winds over itself and the warped image overlaps itself. A map of a disk-like
+// domain is one-to-one exactly when its boundary image is a simple curve, so the count of the mapped
+// boundary's self-crossings is the figure that says so.
+#include <Eigen/Core>
+
+namespace deform {
+
+/// Proper crossings between the mapped boundary edges of a triangulation (edges used by one
+/// triangle): pairs of edges without a common vertex whose interiors cross; touching or collinear
+/// overlaps are not counted.
+///
+/// @param xy  #V by 2 mapped vertex positions
+/// @param F   #F by 3 triangles
+/// @return    the number of crossing pairs; 0 for a simple boundary image
+long boundary_crossings(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F);
+
+}  // namespace deform
