@@ -8,13 +8,19 @@
 
 namespace deform {
 
-/// Proper crossings between the mapped boundary edges of a triangulation (edges used by one
-/// triangle): pairs of edges without a common vertex whose interiors cross; touching or collinear
-/// overlaps are not counted.
+/// The boundary edges of a triangulation: the edges used by exactly one triangle, as (smaller,
+/// larger) vertex pairs in increasing order. Computed once per job (the triangulation is fixed).
 ///
-/// @param xy  #V by 2 mapped vertex positions
-/// @param F   #F by 3 triangles
-/// @return    the number of crossing pairs; 0 for a simple boundary image
-long boundary_crossings(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F);
+/// @param F  #F by 3 triangles
+/// @return   #E by 2 vertex pairs
+Eigen::MatrixXi boundary_edges(const Eigen::MatrixXi& F);
+
+/// Proper crossings between mapped boundary edges: pairs of edges without a common vertex whose
+/// interiors cross; touching or collinear overlaps are not counted.
+///
+/// @param xy     #V by 2 mapped vertex positions
+/// @param edges  #E by 2 boundary edges (boundary_edges)
+/// @return       the number of crossing pairs; 0 for a simple boundary image
+long boundary_crossings(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& edges);
 
 }  // namespace deform

@@ -105,7 +105,7 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
   xy.col(0) = w.real();
   xy.col(1) = w.imag();
   q.update(triangle_quality(fi.uv, xy, fi.coords->F));
-  q["boundary_crossings"] = boundary_crossings(xy, fi.coords->F);
+  q["boundary_crossings"] = boundary_crossings(xy, fi.boundary);
   r["quality"] = std::move(q);
   if (!job.output.mesh.empty()) write_planar_mesh(fi, xy, frame);
   if (!job.output.image.empty()) write_planar_image(fi, xy, frame, r);

@@ -18,6 +18,7 @@ struct PlanarFrameInputs {
   std::shared_ptr<const PlanarInputs> in;            ///< the method, loaded from the precompute
   std::shared_ptr<const PlanarCoordinates> coords;   ///< points, faces, K
   Eigen::MatrixXd uv;                                ///< m by 2 source positions of the points
+  Eigen::MatrixXi boundary;                          ///< the triangulation's boundary edges (boundary_edges)
   std::shared_ptr<const MipPyramid> pyramid;         ///< the source image's, if an image is written
   std::shared_ptr<FrameMeshes> meshes;               ///< each frame's mesh kept here if non-null (output.gltf)
 };

@@ -7,6 +7,7 @@
 #include "core/log.hpp"
 #include "core/memory_budget.hpp"
 #include "core/stopwatch.hpp"
+#include "planar_job/boundary_crossings.hpp"
 #include "planar_job/planar_conformal_options.hpp"
 #include "planar_job/planar_coordinates_stage.hpp"
 #include "planar_job/planar_frame.hpp"
@@ -44,6 +45,7 @@ PreparedJob prepare_planar(const Job& job, StageCache& cache, Stage last) {
   fi->uv.resize(st->z.size(), 2);
   fi->uv.col(0) = st->z.real();
   fi->uv.col(1) = st->z.imag();
+  fi->boundary = boundary_edges(st->F);
   if (in->image && !job.output.image.empty()) fi->pyramid = std::make_shared<MipPyramid>(build_mip_pyramid(*in->image));
   PreparedJob out;
   in->method->load(st->blob, out.summary);

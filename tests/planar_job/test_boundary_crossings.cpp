@@ -49,10 +49,10 @@ long all_pairs(const Eigen::MatrixXd& p, const Eigen::MatrixXi& F) {
 TEST_CASE("a simple boundary image has no crossing: the identity and a rigid motion", "[crossings]") {
   const Eigen::MatrixXd V = grid_vertices(7, 4, 3.0, 2.0);
   const Eigen::MatrixXi F = grid_faces(7, 4);
-  CHECK(boundary_crossings(V, F) == 0);
+  CHECK(boundary_crossings(V, deform::boundary_edges(F)) == 0);
   Eigen::Matrix2d R;
   R << std::cos(2.0), -std::sin(2.0), std::sin(2.0), std::cos(2.0);
-  CHECK(boundary_crossings((V * R.transpose()).rowwise() + Eigen::RowVector2d(5, -3), F) == 0);
+  CHECK(boundary_crossings((V * R.transpose()).rowwise() + Eigen::RowVector2d(5, -3), deform::boundary_edges(F)) == 0);
 }
 
 TEST_CASE("a figure eight crosses once: (x, y) -> (x, (2x - 1)(y - 1/2)) on the unit square", "[crossings]") {
@@ -61,7 +61,7 @@ TEST_CASE("a figure eight crosses once: (x, y) -> (x, (2x - 1)(y - 1/2)) on the 
   const Eigen::MatrixXd V = grid_vertices(5, 3, 1.0, 1.0);
   Eigen::MatrixXd W = V;
   for (Eigen::Index i = 0; i < V.rows(); ++i) W(i, 1) = (2 * V(i, 0) - 1) * (V(i, 1) - 0.5);
-  CHECK(boundary_crossings(W, grid_faces(5, 3)) == 1);
+  CHECK(boundary_crossings(W, deform::boundary_edges(grid_faces(5, 3))) == 1);
 }
 
 TEST_CASE("tangled boundaries: the sweep counts what all pairs count", "[crossings]") {
@@ -73,7 +73,7 @@ TEST_CASE("tangled boundaries: the sweep counts what all pairs count", "[crossin
     Eigen::MatrixXd W = V;
     for (Eigen::Index i = 0; i < W.size(); ++i) W(i) += n(rng);
     const long expected = all_pairs(W, F);
-    CHECK(boundary_crossings(W, F) == expected);
+    CHECK(boundary_crossings(W, deform::boundary_edges(F)) == expected);
     if (trial == 0) CHECK(expected > 0);  // the noise does tangle the boundary
   }
 }
