@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/output_pattern.hpp"
 #include "core/version.hpp"
+#include "gltf/corner_split.hpp"
 #include "gltf/glb_sequence.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/obj_texcoords.hpp"
@@ -65,7 +66,16 @@ void write_job_gltf(const Job& job, const std::vector<int>& frames, FrameMeshes*
     uv = read_obj_texcoords(first_file);
     if (uv.rows() == V.front().rows() && uv.rows() > 0) UV = &uv;
   }
-  write_glb_sequence(path, F, V, frames, job_kind(job).sequence_fps(job), UV, std::string("deform ") + version());
+  const double fps = job_kind(job).sequence_fps(job);
+  const std::string generator = std::string("deform ") + version();
+  const Eigen::MatrixXd corner = UV ? Eigen::MatrixXd() : job_kind(job).corner_texcoords(job);
+  if (corner.rows() > 0 && corner.rows() == 3 * F.rows()) {
+    // A rig's texture coordinates are per corner: a render vertex per (vertex, coordinate) pair.
+    const CornerSplit split = split_corners_by_uv(F, corner);
+    for (Eigen::MatrixXd& frame : V) frame = gather_rows(frame, split.source);
+    return write_glb_sequence(path, split.F, V, frames, fps, &split.uv, generator);
+  }
+  write_glb_sequence(path, F, V, frames, fps, UV, generator);
 }
 
 }  // namespace deform

@@ -62,4 +62,9 @@ nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings) {
 
 double planar_sequence_fps(const Job& job) { return job.fps; }
 
+Eigen::MatrixXd planar_corner_texcoords(const Job& job) {
+  (void)job;
+  return {};
+}
+
 }  // namespace deform

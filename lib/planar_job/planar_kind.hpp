@@ -18,6 +18,9 @@ std::vector<int> planar_job_frames(const Job& job);
 /// Frames per second of the job's sequence: its `fps` (default 24).
 double planar_sequence_fps(const Job& job);
 
+/// Empty: a planar frame's texture coordinates are per vertex, in its OBJ and its kept meshes.
+Eigen::MatrixXd planar_corner_texcoords(const Job& job);
+
 /// The first and last key frame.
 std::pair<int, int> planar_frame_span(const Job& job);
 

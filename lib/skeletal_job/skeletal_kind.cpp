@@ -31,6 +31,14 @@ double skeletal_sequence_fps(const Job& job) {
   return in.rig_fps;
 }
 
+Eigen::MatrixXd skeletal_corner_texcoords(const Job& job) {
+  if (job.skeletal.rig.empty()) return {};
+  SkeletalInputs in;
+  load_rig_inputs(job, in);
+  const Eigen::MatrixXd& uv = in.rig->corner_uv;
+  return uv.rows() == 3 * in.rest.F.rows() ? uv : Eigen::MatrixXd();
+}
+
 std::pair<int, int> skeletal_frame_span(const Job& job) {
   const SkeletalJob& s = job.skeletal;
   if (!s.rig.empty()) {

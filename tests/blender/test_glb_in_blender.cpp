@@ -42,11 +42,25 @@ void check_glb_in_blender(const std::string& config, const std::string& frames, 
     opt.check = false;
     const deform::TriMesh m = deform::read_mesh((dir / name).string(), opt);
     const auto& pts = got["frames"][std::to_string(n - numbers.front())];
-    REQUIRE(pts.size() == static_cast<size_t>(m.V.rows()));
     const double diag = (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
     double worst = 0;
-    for (Eigen::Index i = 0; i < m.V.rows(); ++i)
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(pts[i][k].get<double>() - m.V(i, k)));
+    if (pts.size() == static_cast<size_t>(m.V.rows())) {  // one glTF vertex per OBJ vertex, in order
+      for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(pts[i][k].get<double>() - m.V(i, k)));
+    } else {
+      // A rig's UV seams split vertices in the .glb (gltf/corner_split.hpp): every glTF vertex sits
+      // on an OBJ vertex, and every OBJ vertex has one on it.
+      REQUIRE(pts.size() > static_cast<size_t>(m.V.rows()));
+      Eigen::MatrixXd P(static_cast<Eigen::Index>(pts.size()), 3);
+      for (Eigen::Index i = 0; i < P.rows(); ++i)
+        for (int k = 0; k < 3; ++k) P(i, k) = pts[static_cast<size_t>(i)][k].get<double>();
+      const auto nearest = [](const Eigen::MatrixXd& from, const Eigen::MatrixXd& to) {
+        double w = 0;
+        for (Eigen::Index i = 0; i < from.rows(); ++i) w = std::max(w, std::sqrt((to.rowwise() - from.row(i)).rowwise().squaredNorm().minCoeff()));
+        return w;
+      };
+      worst = std::max(nearest(P, m.V), nearest(m.V, P));
+    }
     std::printf("%s frame %d: Blender's evaluated .glb vs deform's OBJ: max |d| / bbox diagonal = %.3g\n",
                 config.c_str(), n, worst / diag);
     CHECK(worst / diag < 1e-6);

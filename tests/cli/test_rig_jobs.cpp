@@ -4,6 +4,8 @@
 // nothing written. Each test skips, saying so, when assimp-testmodels is not installed.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -98,6 +100,37 @@ TEST_CASE("export rest writes a rig's bind-pose mesh: the vertices and faces eve
                             (dir / "x.obj").string());
   CHECK(p.code == 2);
   CHECK(!fs::exists(dir / "x.obj"));
+}
+
+TEST_CASE("rig jobs: the .glb carries the rig's texture coordinates, a render vertex per UV seam side; export gltf writes the same bytes") {
+  MODEL_OR_SKIP("FBX/animation_with_skeleton.fbx");
+  const fs::path dir = fresh_dir("rig-glb-uv");
+  json job = rig_job(kModels + "FBX/animation_with_skeleton.fbx");
+  job["frames"] = "1,11,21";
+  job["output"]["gltf"] = "out/seq.glb";
+  const std::string file = write_job(dir, job);
+  const auto r = run_deform("-q run " + file);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  const std::string glb = slurp((dir / "out" / "seq.glb").string());
+  REQUIRE(glb.size() > 20);
+  uint32_t json_len = 0;
+  std::memcpy(&json_len, glb.data() + 12, 4);
+  const json g = json::parse(glb.substr(20, json_len));
+  const json& attr = g["meshes"][0]["primitives"][0]["attributes"];
+  REQUIRE(attr.contains("TEXCOORD_0"));
+  const long rendered = g["accessors"][attr["POSITION"].get<int>()]["count"].get<long>();
+  const long uvs = g["accessors"][attr["TEXCOORD_0"].get<int>()]["count"].get<long>();
+  CHECK(uvs == rendered);
+  size_t welded = 0, faces = 0;
+  std::istringstream obj(slurp((dir / "out" / "m.0001.obj").string()));
+  for (std::string line; std::getline(obj, line);) welded += line.rfind("v ", 0) == 0, faces += line.rfind("f ", 0) == 0;
+  CHECK(rendered > static_cast<long>(welded));  // the character has UV seams
+  CHECK(rendered <= 3 * static_cast<long>(faces));
+  const auto e = run_deform("-q export gltf " + file + " -o " + (dir / "again.glb").string());
+  INFO(e.out);
+  REQUIRE(e.code == 0);
+  CHECK(slurp((dir / "again.glb").string()) == glb);
 }
 
 TEST_CASE("rig jobs: BCN_Epileptic.X's three meshes run with lbs, dqs and poisson, every part placed") {
