@@ -66,10 +66,11 @@ void write_job_gltf(const Job& job, const std::vector<int>& frames, FrameMeshes*
     uv = read_obj_texcoords(first_file);
     if (uv.rows() == V.front().rows() && uv.rows() > 0) UV = &uv;
   }
-  const double fps = job_kind(job).sequence_fps(job);
+  const SequenceLayout layout = job_kind(job).sequence_layout(job);
+  const double fps = layout.fps;
   const std::string generator = std::string("deform ") + version();
-  const Eigen::MatrixXd corner = UV ? Eigen::MatrixXd() : job_kind(job).corner_texcoords(job);
-  if (corner.rows() > 0 && corner.rows() == 3 * F.rows()) {
+  const Eigen::MatrixXd& corner = layout.corner_uv;
+  if (!UV && corner.rows() > 0 && corner.rows() == 3 * F.rows()) {
     // A rig's texture coordinates are per corner: a render vertex per (vertex, coordinate) pair.
     const CornerSplit split = split_corners_by_uv(F, corner);
     for (Eigen::MatrixXd& frame : V) frame = gather_rows(frame, split.source);

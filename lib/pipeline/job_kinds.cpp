@@ -12,9 +12,9 @@ namespace deform {
 
 const JobKind& job_kind(const Job& job) {
   static const std::vector<JobKind> kinds = {
-      {"skeletal", skeletal_job_frames, skeletal_frame_span, skeletal_sequence_fps, skeletal_corner_texcoords, skeletal_input_files, skeletal_has_anchors_stage,
+      {"skeletal", skeletal_job_frames, skeletal_frame_span, skeletal_sequence_layout, skeletal_input_files, skeletal_has_anchors_stage,
        prepare_skeletal, validate_skeletal, {{"weights", export_skeletal_weights}, {"anchors", export_skeletal_anchors}, {"rest", export_skeletal_rest}}},
-      {"planar", planar_job_frames, planar_frame_span, planar_sequence_fps, planar_corner_texcoords, planar_input_files, planar_has_anchors_stage, prepare_planar,
+      {"planar", planar_job_frames, planar_frame_span, planar_sequence_layout, planar_input_files, planar_has_anchors_stage, prepare_planar,
        validate_planar, {{"coords", export_planar_coords}}},
   };
   for (const JobKind& k : kinds)

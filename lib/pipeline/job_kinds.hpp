@@ -25,12 +25,8 @@ struct JobKind {
   std::vector<int> (*frames)(const Job& job);
   /// The first and last frame, without listing them (a ramp of 1e9 frames costs nothing).
   std::pair<int, int> (*frame_span)(const Job& job);
-  /// Frames per second of the job's sequence (the .glb animation): `fps`, or what the inputs say
-  /// (a rig job's file rate).
-  double (*sequence_fps)(const Job& job);
-  /// 3#F by 2 per-corner texture coordinates of the frame meshes where the inputs have them and the
-  /// frame files do not carry them (a rig's, whose corners are welded by position); else empty.
-  Eigen::MatrixXd (*corner_texcoords)(const Job& job);
+  /// The sequence file's frame rate and texture coordinates (output.gltf, export gltf).
+  SequenceLayout (*sequence_layout)(const Job& job);
   /// The input files besides the job file (absolute).
   std::vector<std::string> (*input_files)(const Job& job);
   /// Whether the job has an anchors stage between precompute and solve.

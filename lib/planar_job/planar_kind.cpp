@@ -60,11 +60,10 @@ nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings) {
   return r;
 }
 
-double planar_sequence_fps(const Job& job) { return job.fps; }
-
-Eigen::MatrixXd planar_corner_texcoords(const Job& job) {
-  (void)job;
-  return {};
+SequenceLayout planar_sequence_layout(const Job& job) {
+  SequenceLayout out;
+  out.fps = job.fps;
+  return out;
 }
 
 }  // namespace deform

@@ -15,11 +15,9 @@ namespace deform {
 /// @throws JobError at a bad method field
 std::vector<int> planar_job_frames(const Job& job);
 
-/// Frames per second of the job's sequence: its `fps` (default 24).
-double planar_sequence_fps(const Job& job);
-
-/// Empty: a planar frame's texture coordinates are per vertex, in its OBJ and its kept meshes.
-Eigen::MatrixXd planar_corner_texcoords(const Job& job);
+/// The sequence file's layout: the job's `fps` (default 24); no corner coordinates (a planar frame's
+/// are per vertex, in its OBJ and its kept meshes).
+SequenceLayout planar_sequence_layout(const Job& job);
 
 /// The first and last key frame.
 std::pair<int, int> planar_frame_span(const Job& job);

@@ -24,19 +24,15 @@ std::vector<int> skeletal_job_frames(const Job& job) {
   return skeletal_frames(job, skeleton, rows);
 }
 
-double skeletal_sequence_fps(const Job& job) {
-  if (job.skeletal.rig.empty() || job.fps_given) return job.fps;
+SequenceLayout skeletal_sequence_layout(const Job& job) {
+  SequenceLayout out;
+  out.fps = job.fps;
+  if (job.skeletal.rig.empty()) return out;
   SkeletalInputs in;
-  load_rig_inputs(job, in);
-  return in.rig_fps;
-}
-
-Eigen::MatrixXd skeletal_corner_texcoords(const Job& job) {
-  if (job.skeletal.rig.empty()) return {};
-  SkeletalInputs in;
-  load_rig_inputs(job, in);
-  const Eigen::MatrixXd& uv = in.rig->corner_uv;
-  return uv.rows() == 3 * in.rest.F.rows() ? uv : Eigen::MatrixXd();
+  load_rig_inputs(job, in);  // once for both answers
+  if (!job.fps_given) out.fps = in.rig_fps;
+  if (in.rig->corner_uv.rows() == 3 * in.rest.F.rows()) out.corner_uv = in.rig->corner_uv;
+  return out;
 }
 
 std::pair<int, int> skeletal_frame_span(const Job& job) {

@@ -17,12 +17,9 @@ namespace deform {
 /// @throws JobError / InputError if the poses or the method's fields cannot be read
 std::vector<int> skeletal_job_frames(const Job& job);
 
-/// Frames per second of the job's sequence: `fps`, else a rig job's file rate (else 24).
-double skeletal_sequence_fps(const Job& job);
-
-/// A rig job's per-corner texture coordinates (3#F by 2, lib/rig's corner_uv), for the .glb; empty
-/// for other jobs and for rigs without any.
-Eigen::MatrixXd skeletal_corner_texcoords(const Job& job);
+/// The sequence file's layout: `fps`, else a rig job's file rate (else 24); a rig's per-corner texture
+/// coordinates (3#F by 2, lib/rig's corner_uv), empty for other jobs and for rigs without any.
+SequenceLayout skeletal_sequence_layout(const Job& job);
 
 /// The first and last frame the poses define, without listing them.
 std::pair<int, int> skeletal_frame_span(const Job& job);

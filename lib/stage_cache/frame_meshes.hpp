@@ -7,6 +7,14 @@
 
 namespace deform {
 
+/// What a job kind says of its sequence file beyond the frames (read once per .glb).
+struct SequenceLayout {
+  double fps = 24;            ///< frames per second: `fps`, or what the inputs say (a rig's file rate)
+  /// 3#F by 2 per-corner texture coordinates where the inputs have them and the frame files do not
+  /// carry them (a rig's, whose corners are welded by position); else empty
+  Eigen::MatrixXd corner_uv;
+};
+
 /// Thread-safe: frames are solved several at once (solve_frames).
 class FrameMeshes {
  public:
