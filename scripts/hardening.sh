@@ -32,7 +32,7 @@ budget() {  # budget TARGET: the libFuzzer options that bound a run, and their d
   fi
 }
 jobs=${JOBS:-2}
-export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 cache=()
 command -v ccache > /dev/null && cache=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # -O1 -g: about twice as fast to build as -O2 under the sanitizers, stacks still readable.

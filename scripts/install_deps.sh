@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
+  ccache             # scripts/build.sh, scripts/hardening.sh: a rebuild (CI's second build, the sanitizer build) hits the cache
   libeigen3-dev libspectra-dev libcli11-dev nlohmann-json3-dev
   libopenmesh-dev libopenimageio-dev catch2
   openimageio-tools  # libopenimageio-dev's CMake config exports its tools as imported targets (/usr/bin/iconvert ...) but does not depend on them
