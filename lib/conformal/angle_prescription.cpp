@@ -51,6 +51,20 @@ Eigen::VectorXd theta_from_handles(const Cage& cage, const Eigen::VectorXi& sing
   return theta;
 }
 
+Eigen::VectorXd target_edge_rotations(const Cage& cage, const Eigen::VectorXcd& target) {
+  const long n = cage.z.size();
+  Eigen::VectorXcd E(n), T(n);
+  for (long e = 0; e < n; ++e) {
+    E[e] = cage.z[(e + 1) % n] - cage.z[e];
+    T[e] = target[(e + 1) % n] - target[e];
+  }
+  // edge 0 the short way, every next edge by the difference of the turning angles at their vertex
+  Eigen::VectorXd rot(n);
+  rot[0] = std::arg(T[0] / E[0]);
+  for (long e = 1; e < n; ++e) rot[e] = rot[e - 1] + std::arg(T[e] / T[e - 1]) - std::arg(E[e] / E[e - 1]);
+  return rot;
+}
+
 Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& singular,
                                        const Eigen::VectorXcd& target, const Eigen::VectorXd& tension,
                                        const std::string& where) {
@@ -81,11 +95,9 @@ Eigen::VectorXd theta_from_target_cage(const Cage& cage, const Eigen::VectorXi& 
       throw InputError(where, m.str());
     }
   }
-  // unwrapped rotation of every edge
-  Eigen::VectorXd rot(n), turn_target(n);
+  Eigen::VectorXd turn_target(n);
   for (long v = 0; v < n; ++v) turn_target[v] = std::arg(T[v] / T[(v + n - 1) % n]);
-  rot[0] = std::arg(T[0] / E[0]);
-  for (long e = 1; e < n; ++e) rot[e] = rot[e - 1] + turn_target[e] - std::arg(E[e] / E[e - 1]);
+  const Eigen::VectorXd rot = target_edge_rotations(cage, target);
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(n);
   for (long e = 0; e < tension.size(); ++e)
     if (std::isfinite(tension[e])) beta[e] = (turn_target[e] + turn_target[(e + 1) % n]) / (4 * (1 + tension[e]));

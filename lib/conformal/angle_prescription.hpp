@@ -33,6 +33,16 @@ struct RotationalHandle {
 Eigen::VectorXd theta_from_handles(const Cage& cage, const Eigen::VectorXi& singular,
                                    const std::vector<RotationalHandle>& handles, const std::string& where = "");
 
+/// The rotation of every edge from the source to the target direction, unwrapped along the cage:
+/// edge 0 the short way (in (-pi, pi]), edge e that of edge e-1 plus the difference of the target's
+/// and the source's turning angles at vertex e. theta_from_target_cage builds theta from these; a
+/// key that turns the cage by full turns adds 2 pi k to all of them.
+///
+/// @param cage    n vertices, counter-clockwise
+/// @param target  n target vertices in cage order, no zero-length edge (theta_from_target_cage checks)
+/// @return        n radians, edge e running z_e -> z_{e+1}
+Eigen::VectorXd target_edge_rotations(const Cage& cage, const Eigen::VectorXcd& target);
+
 /// theta from a target cage (4.7.2): each edge's rotation from source to target direction, unwrapped
 /// along the cage (the rotation of edge e is that of edge e-1 plus the difference of the target's
 /// and the source's turning angles at vertex e), so straight target edges with those directions

@@ -33,4 +33,23 @@ namespace deform {
 Eigen::MatrixXcd p2p_matrix(const Cage& cage, const Eigen::VectorXcd& controls, double lambda,
                             double per_edge = 16);
 
+/// p2p_matrix with derivative handles (thesis 3.3.2: a control may also prescribe g'(r), a rotation
+/// and a scale): m more rows in the same least squares,
+///     sum_i |g(r_i) - q_i|^2 + (mu L)^2 sum_j |g'(h_j) - d_j|^2 + lambda^2 L^3 \oint |g''(w)|^2 ds,
+/// so c = N [q; d] with N of p + m columns. g' has no unit while g does (px): the factor L =
+/// cage_scale(cage) weighs a derivative miss of 1 like a position miss of L px, so mu is scale-free.
+/// With no handle (m = 0) A, the solve and N are those of p2p_matrix, bit for bit. N [r; 1] = z
+/// (the identity meets every position and every derivative 1 and has g'' = 0) and N [1; 0] = 1.
+///
+/// @param cage               n vertices
+/// @param controls           p >= 1 control points r_i inside the cage or on it
+/// @param derivative_points  m >= 0 handle points h_j inside the cage (in practice some of the r_i)
+/// @param derivative_weight  mu > 0
+/// @param lambda             smoothness weight >= 0
+/// @param per_edge           mean boundary samples per edge
+/// @return                   n by (p + m)
+Eigen::MatrixXcd p2p_matrix(const Cage& cage, const Eigen::VectorXcd& controls,
+                            const Eigen::VectorXcd& derivative_points, double derivative_weight, double lambda,
+                            double per_edge);
+
 }  // namespace deform

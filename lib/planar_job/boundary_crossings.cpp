@@ -64,4 +64,18 @@ long boundary_crossings(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& edges)
   return crossings;
 }
 
+bool image_overlaps(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F, long crossings) {
+  if (crossings > 0) return true;
+  Eigen::VectorXd area(F.rows());
+  for (Eigen::Index f = 0; f < F.rows(); ++f) area[f] = orient(xy, F(f, 0), F(f, 1), F(f, 2));
+  if (area.size() == 0) return false;
+  const double tiny = 1e-12 * area.cwiseAbs().maxCoeff();
+  bool positive = false, negative = false;
+  for (Eigen::Index f = 0; f < area.size(); ++f) {
+    positive = positive || area[f] > tiny;
+    negative = negative || area[f] < -tiny;
+  }
+  return positive && negative;
+}
+
 }  // namespace deform

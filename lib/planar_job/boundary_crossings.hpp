@@ -23,4 +23,21 @@ Eigen::MatrixXi boundary_edges(const Eigen::MatrixXi& F);
 /// @return       the number of crossing pairs; 0 for a simple boundary image
 long boundary_crossings(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& edges);
 
+/// Whether the mapped triangulation covers some point twice (the report's `quality.overlaps`): true
+/// when the mapped boundary crosses itself, or when both orientations occur among the mapped
+/// triangles (a fold: a triangle turned over lies on the same side of an edge it shares with an
+/// unturned one, so the two overlap). A triangle whose mapped area is within 1e-12 of the largest
+/// one's counts for neither orientation. Why this is the whole answer: with every triangle of one
+/// orientation the number of triangles covering a point w is the winding number of the mapped
+/// boundary around w (the argument principle on a piecewise-linear map); with the boundary's images
+/// simple and pairwise disjoint, that number is 0 or 1 everywhere for a connected triangulation, so
+/// no point is covered twice. A mirror image (every triangle turned over) does not overlap.
+/// Touching without a proper crossing (a vertex landing on an edge) is not detected.
+///
+/// @param xy         #V by 2 mapped vertex positions
+/// @param F          #F by 3 triangles
+/// @param crossings  boundary_crossings(xy, boundary_edges(F))
+/// @return           true when the image overlaps itself
+bool image_overlaps(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F, long crossings);
+
 }  // namespace deform

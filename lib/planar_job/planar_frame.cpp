@@ -105,7 +105,9 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
   xy.col(0) = w.real();
   xy.col(1) = w.imag();
   q.update(triangle_quality(fi.uv, xy, fi.coords->F));
-  q["boundary_crossings"] = boundary_crossings(xy, fi.boundary);
+  const long crossings = boundary_crossings(xy, fi.boundary);
+  q["boundary_crossings"] = crossings;
+  q["overlaps"] = image_overlaps(xy, fi.coords->F, crossings);
   r["quality"] = std::move(q);
   if (!job.output.mesh.empty()) write_planar_mesh(fi, xy, frame);
   if (!job.output.image.empty()) write_planar_image(fi, xy, frame, r);
@@ -118,12 +120,11 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
                 " triangles fold (the map is not one-to-one there; report: frames[].quality.folds)");
   // No triangle folds, yet the image overlaps itself: the boundary winds over itself (a handle turned
   // by several full turns). Locally one-to-one only; said on stderr too.
-  const long crossings = r["quality"]["boundary_crossings"].get<long>();
   if (crossings > 0)
     log_warning(job.file + ": frame " + std::to_string(frame) + ": the mapped boundary crosses itself " +
                 std::to_string(crossings) +
                 " times (the image overlaps itself: the map is not globally one-to-one; report: "
-                "frames[].quality.boundary_crossings)");
+                "frames[].quality.boundary_crossings and overlaps)");
   r["frame_ms"] = ms_since(t0);
   return r;
 }

@@ -17,6 +17,8 @@
 #include "conformal/generalized_cauchy.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "planar_job/conformal_cage_winding.hpp"
+#include "planar_job/conformal_keyed_anchor.hpp"
 #include "planar_job/planar_conformal_cache.hpp"
 #include "planar_job/planar_conformal_options.hpp"
 #include "planar_job/planar_keys.hpp"
@@ -44,7 +46,7 @@ class ConformalMethod : public PlanarMethod {
     for (const JsonObject& ko : f.keys)  // where a key's mode comes from, for check_smooth_segments
       mode_paths_.push_back(ko.has("interpolation") ? ko.value().path() + "/interpolation" : "/interpolation");
     read_singular(f.top);
-    if (auto a = f.top.find("anchor")) read_anchor(*a);
+    anchor_ = read_conformal_anchor(f);
     require_keys(f, "a list of {\"frame\": F, \"cage\": [[x, y], ...]} or {\"frame\": F, \"handles\": [...]}");
     // All keys of one kind: target cages, or rotational handles.
     by_cage_ = !f.keys.empty() && f.keys.front().has("cage");
@@ -56,7 +58,10 @@ class ConformalMethod : public PlanarMethod {
     }
     if (by_cage_) {
       cage_keys_ = read_cage_keys(f);
-      for (JsonObject& ko : f.keys) read_tensions(ko);
+      for (JsonObject& ko : f.keys) {
+        read_tensions(ko);
+        edge_angles_.push_back(read_edge_angles(ko));
+      }
     } else {
       if (singular_given_.empty())
         f.top.get("singular").fail("rotational handles need the singular vertices they turn");
@@ -67,9 +72,9 @@ class ConformalMethod : public PlanarMethod {
   void bind(const Cage& cage) override {
     cage_ = cage;
     const std::set<int> singular_input = bind_singular(cage);
-    if (anchor_point_ && !strictly_inside(cage, *anchor_point_)) {
+    if (anchor_.point && !strictly_inside(cage, *anchor_.point)) {
       std::ostringstream m;
-      m << "(" << anchor_point_->real() << ", " << anchor_point_->imag() << ") is not inside the cage";
+      m << "(" << anchor_.point->real() << ", " << anchor_.point->imag() << ") is not inside the cage";
       throw JobError(file_, "/anchor/point", m.str());
     }
     theta_.clear();
@@ -99,17 +104,17 @@ class ConformalMethod : public PlanarMethod {
   void hash(ContentHash& key) const override {
     key.add(std::string_view("conformal"));
     key.add(singular_.data(), sizeof(int) * singular_.size());
-    key.add(static_cast<int64_t>(anchor_point_.has_value()));
-    if (anchor_point_) {
-      key.add(anchor_point_->real());
-      key.add(anchor_point_->imag());
+    key.add(static_cast<int64_t>(anchor_.point.has_value()));
+    if (anchor_.point) {
+      key.add(anchor_.point->real());
+      key.add(anchor_.point->imag());
     }
     hash_refine_options(opt_, key);
   }
 
   void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     // The coordinates at the points come from coordinates() (pre.coords stays empty).
-    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_.point);
     // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
     // angle changes), at most kDerivativeSamples points spread evenly.
     cached.put("D1", generalized_cauchy_d1(pre.refined, derivative_sample_points(cage_, points)));
@@ -171,16 +176,15 @@ class ConformalMethod : public PlanarMethod {
     edge_index_ = cached.get_i("edge.index").col(0);
     summary["refinement"] = refinement_json(pre_.report);
     summary["singular"] = std::vector<int>(singular_.data(), singular_.data() + singular_.size());
-    summary["placement"] = anchor_point_ ? "anchor" : by_cage_ ? "fit to the target cage" : "fit to the source cage";
+    summary["placement"] = anchor_.point ? "anchor" : by_cage_ ? "fit to the target cage" : "fit to the source cage";
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
     const Eigen::VectorXd theta = interpolate_keyed(times_.frames, theta_, times_.modes, frame);
     Placement pl;
-    if (anchor_point_) {
+    if (anchor_.point) {
       pl.mode = Placement::Mode::anchor;
-      pl.target = anchor_target_;
-      pl.scale = anchor_scale_;
+      conformal_anchor_at(anchor_, times_, frame, pl.target, pl.scale);
     } else {
       pl.mode = Placement::Mode::fit_cage;
       pl.cage = by_cage_ ? interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame) : cage_.z;
@@ -216,11 +220,11 @@ class ConformalMethod : public PlanarMethod {
   }
 
   int function_count() const override {
-    return build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_).refined.functions;
+    return build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_.point).refined.functions;
   }
   std::string function_noun() const override { return "generalized Cauchy coordinates"; }
   CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int w, int h) const override {
-    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_.point);
     if (j >= pre.refined.functions)
       throw JobError(file_, "", "--function " + std::to_string(j) + ": the refined cage has " +
                                     std::to_string(pre.refined.functions) + " functions");
@@ -236,20 +240,6 @@ class ConformalMethod : public PlanarMethod {
       for (const JsonValue& e : s->elements()) singular_given_.push_back(e.as_int());
       if (singular_given_.empty()) s->fail("expected at least one singular vertex");
     }
-  }
-
-  void read_anchor(const JsonValue& a) {
-    JsonObject ao(a);
-    const auto p = ao.get("point").as_numbers(2);
-    anchor_point_ = std::complex<double>(p[0], p[1]);
-    anchor_target_ = *anchor_point_;
-    if (auto t = ao.find("target")) {
-      const auto q = t->as_numbers(2);
-      anchor_target_ = {q[0], q[1]};
-    }
-    anchor_scale_ = ao.get_number("scale", 1.0);
-    if (!(anchor_scale_ > 0)) ao.get("scale").fail("expected a scale > 0 (|f'| at the anchor point)");
-    ao.finish();
   }
 
   /// A target-cage key's per-edge tensions (4.7.2), null for a straight edge; none given = all straight.
@@ -327,8 +317,12 @@ class ConformalMethod : public PlanarMethod {
       return theta_from_target_cage(cage_, singular_, cage_keys_.target[k], tension, "");
     }, cage_keys_.paths[k] + "/cage");
     // A cage holds directions, not turns: unwrap against the previous key, so that keys blend
-    // along the shorter way round.
-    if (k > 0) th += (2 * kPi) * ((theta_[k - 1] - th) / (2 * kPi)).array().round().matrix();
+    // along the shorter way round, unless the key says how far its edges turned (edge_angles).
+    if (!edge_angles_[k].empty())
+      th.array() += 2 * kPi * static_cast<double>(edge_angle_turns(cage_, cage_keys_.target[k], edge_angles_[k], file_,
+                                                                   cage_keys_.paths[k] + "/edge_angles"));
+    else if (k > 0)
+      th += (2 * kPi) * ((theta_[k - 1] - th) / (2 * kPi)).array().round().matrix();
     return th;
   }
 
@@ -441,13 +435,12 @@ class ConformalMethod : public PlanarMethod {
   std::vector<std::string> mode_paths_;  ///< per key, the field its mode comes from
   std::vector<int> singular_given_;
   std::string singular_path_ = "/singular";
-  std::optional<std::complex<double>> anchor_point_;
-  std::complex<double> anchor_target_;
-  double anchor_scale_ = 1;
+  ConformalAnchor anchor_;
   bool by_cage_ = true;
   CageKeys cage_keys_;
   std::vector<std::vector<double>> tension_given_;
   std::vector<std::string> tension_paths_;
+  std::vector<std::vector<double>> edge_angles_;  ///< per cage key, in degrees, or empty
   std::vector<HandleKey> handle_keys_;
   // bound
   Cage cage_;

@@ -2,6 +2,7 @@
 // refinement past max_functions, a precompute past --max-memory, absurd finite values, impossible
 // angle prescriptions and folded frames, and a riemann job without keys.
 #include "robustness/robust_harness.hpp"
+#include "support/mesh_cover.hpp"
 #include "support/scratch.hpp"
 
 #include <cmath>
@@ -212,8 +213,17 @@ TEST_CASE("a handle turned by 1080 degrees: the mapped boundary crosses itself, 
   REQUIRE(r.code == 0);
   const json report = json::parse(read_bytes(dir / "out" / "report.json"));
   CHECK(report["frames"][0]["quality"]["boundary_crossings"] == 0);  // frame 1: the square itself
+  CHECK(report["frames"][0]["quality"]["overlaps"] == false);
   const long crossings = report["frames"][1]["quality"]["boundary_crossings"].get<long>();
   CHECK(crossings > 0);
+  // no triangle folds (f' = exp(g) never vanishes), yet the image overlaps itself
+  CHECK(report["frames"][1]["quality"]["folds"] == 0);
+  CHECK(report["frames"][1]["quality"]["overlaps"] == true);
+  // the written mesh covers points twice (the brute-force count, support/mesh_cover.hpp)
+  Eigen::MatrixXd xy;
+  Eigen::MatrixXi F;
+  deform_test::read_obj_triangles(read_bytes(dir / "out" / "m.0002.obj"), xy, F);
+  CHECK(deform_test::max_cover(xy, F, 120) >= 2);
   CHECK(has(r.out, "job.json: frame 2: the mapped boundary crosses itself " + std::to_string(crossings) + " times"));
   CHECK_FALSE(has(r.out, "frame 1: the mapped boundary"));
 }
