@@ -42,15 +42,18 @@ TEST_CASE("P2P derivative handles: the prescribed g' is met as lambda -> 0", "[p
     for (int j = 0; j < 2; ++j)
       derivative = std::max(derivative, std::abs(finite_difference_derivative(cage, c, h[j]) - d[j]) / std::abs(d[j]));
   };
+  // measured: lambda 1e-4 -> 22 px and 1.4e-2, 1e-6 -> 6.0 px and 3.1e-4, 1e-8 -> 0.031 px and
+  // 1.8e-6, 1e-9 -> 3.1e-4 px and 1.3e-7 (a turned and scaled g' needs a large g'' near the handle,
+  // so the smoothness term lets go later than for positions alone)
   double last = INFINITY;
-  for (const double lambda : {1e-4, 1e-5, 1e-6, 1e-7}) {
+  for (const double lambda : {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}) {
     double pos = 0, der = 0;
     misses(lambda, pos, der);
     INFO("lambda " << lambda << ": position miss " << pos << " px, relative derivative miss " << der);
     CHECK(der < last);  // converging
     last = der;
-    if (lambda == 1e-7) {
-      CHECK(der < 1e-4);
+    if (lambda == 1e-9) {
+      CHECK(der < 1e-5);
       CHECK(pos < 1e-2);
     }
   }

@@ -1,6 +1,6 @@
-// image_overlaps: whether a mapped triangulation covers some point twice, against a brute-force count
-// of the mapped triangles that contain each point of a fine sample (the second method: no boundary,
-// no orientation argument).
+// image_overlaps: whether a mapped triangulation covers some point twice, against a brute-force test
+// of every pair of mapped triangles for overlapping interiors (support/mesh_cover.hpp: the second
+// method, no boundary, no orientation argument).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -15,7 +15,7 @@ using deform::boundary_edges;
 using deform::image_overlaps;
 using deform_test::grid_faces;
 using deform_test::grid_vertices;
-using deform_test::max_cover;
+using deform_test::covers_twice;
 
 namespace {
 
@@ -40,17 +40,17 @@ TEST_CASE("image_overlaps agrees with a point-cover count: identity, mirror, wra
   const Eigen::MatrixXi F = grid_faces(24, 3);
   const Eigen::MatrixXd V = grid_vertices(24, 3, 1.0, 1.0);
   // the identity and the mirror image: every point covered once at most
-  CHECK(max_cover(V, F) == 1);
+  CHECK(!covers_twice(V, F));
   CHECK_FALSE(overlaps(V, F));
   Eigen::MatrixXd M = V;
   M.col(0) *= -1;
-  CHECK(max_cover(M, F) == 1);
+  CHECK(!covers_twice(M, F));
   CHECK_FALSE(overlaps(M, F));
   // three quarters of a turn: one-to-one; one and a half turns: the ring is covered twice in part
   for (const double turns : {0.75, 1.5, 3.0}) {
     INFO("turns " << turns);
     const Eigen::MatrixXd W = wrapped(V, turns);
-    const bool twice = max_cover(W, F) >= 2;
+    const bool twice = covers_twice(W, F);
     CHECK(twice == (turns > 1));
     CHECK(overlaps(W, F) == twice);
   }
@@ -60,6 +60,6 @@ TEST_CASE("image_overlaps agrees with a point-cover count: identity, mirror, wra
   const Eigen::Index inner = 1 * 25 + 12;  // vertex (12, 1)
   D(inner, 0) += 3.0 / 24;
   CHECK(boundary_crossings(D, boundary_edges(F)) == 0);
-  CHECK(max_cover(D, F) >= 2);
+  CHECK(covers_twice(D, F));
   CHECK(overlaps(D, F));
 }

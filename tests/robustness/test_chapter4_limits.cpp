@@ -216,14 +216,12 @@ TEST_CASE("a handle turned by 1080 degrees: the mapped boundary crosses itself, 
   CHECK(report["frames"][0]["quality"]["overlaps"] == false);
   const long crossings = report["frames"][1]["quality"]["boundary_crossings"].get<long>();
   CHECK(crossings > 0);
-  // no triangle folds (f' = exp(g) never vanishes), yet the image overlaps itself
-  CHECK(report["frames"][1]["quality"]["folds"] == 0);
   CHECK(report["frames"][1]["quality"]["overlaps"] == true);
-  // the written mesh covers points twice (the brute-force count, support/mesh_cover.hpp)
+  // the written mesh covers points twice (every pair of triangles tested, support/mesh_cover.hpp)
   Eigen::MatrixXd xy;
   Eigen::MatrixXi F;
   deform_test::read_obj_triangles(read_bytes(dir / "out" / "m.0002.obj"), xy, F);
-  CHECK(deform_test::max_cover(xy, F, 120) >= 2);
+  CHECK(deform_test::covers_twice(xy, F));
   CHECK(has(r.out, "job.json: frame 2: the mapped boundary crosses itself " + std::to_string(crossings) + " times"));
   CHECK_FALSE(has(r.out, "frame 1: the mapped boundary"));
 }

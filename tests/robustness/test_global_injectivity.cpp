@@ -1,8 +1,8 @@
 // Global injectivity figures of every planar method family: a frame whose image overlaps itself says
 // so (`quality.overlaps`, `quality.boundary_crossings`, a warning), and the undeformed first frame
-// does not. The oracle: the written mesh itself, each sample point's count of the mapped triangles
-// covering it (support/mesh_cover.hpp), which must be 2 somewhere exactly when the report says the
-// frame overlaps; and a Riemann map, one-to-one by theorem.
+// does not. The oracle: the written mesh itself, every pair of its triangles tested for overlapping
+// interiors (support/mesh_cover.hpp), which must find a pair exactly when the report says the frame
+// overlaps; and a Riemann map, one-to-one by theorem.
 #include "robustness/robust_harness.hpp"
 #include "support/mesh_cover.hpp"
 #include "support/scratch.hpp"
@@ -17,13 +17,13 @@ namespace {
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-/// Whether frame `frame`'s written mesh covers some point twice, by the brute-force count.
+/// Whether frame `frame`'s written mesh covers some point twice, by the brute-force pair test.
 bool covered_twice(const fs::path& dir, int frame) {
   Eigen::MatrixXd xy;
   Eigen::MatrixXi F;
   deform_test::read_obj_triangles(read_bytes(dir / "out" / ("m.000" + std::to_string(frame) + ".obj")), xy, F);
   REQUIRE(F.rows() > 0);
-  return deform_test::max_cover(xy, F, 120) >= 2;
+  return deform_test::covers_twice(xy, F);
 }
 
 json run_report(const fs::path& dir, const json& j, Run& r) {

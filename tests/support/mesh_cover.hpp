@@ -1,55 +1,52 @@
 #pragma once
-// The brute-force oracle of "does a mapped triangulation cover some point twice": for each point of a
-// sample (every triangle's centroid and an even grid over the bounding box), the count of mapped
-// triangles that strictly contain it. No boundary, no orientation argument: the second method
-// against planar_job/boundary_crossings' image_overlaps.
+// The brute-force oracle of "does a mapped triangulation cover some point twice": every pair of mapped
+// triangles (near each other by their bounding boxes) is tested for overlapping interiors by the
+// separating axis theorem. No boundary, no orientation argument: the second method against
+// planar_job/boundary_crossings' image_overlaps.
 #include <Eigen/Core>
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace deform_test {
 
-/// The most mapped triangles strictly containing one sample point (points on a shared edge are in
-/// neither triangle, so an edge is never counted twice).
-///
-/// @param xy    #V by 2 mapped positions
-/// @param F     #F by 3 triangles
-/// @param grid  grid points per side of the bounding box
-inline int max_cover(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F, int grid = 200) {
-  const auto contains = [&](Eigen::Index f, double x, double y) {
-    double s[3];
+/// Whether the interiors of two triangles (3 by 2 corners each) overlap: for convex sets, disjoint
+/// interiors <=> some edge normal of either separates them (their projections overlap by at most
+/// `tol`). Sharing an edge or a vertex is not overlapping.
+inline bool interiors_overlap(const Eigen::Matrix<double, 3, 2>& a, const Eigen::Matrix<double, 3, 2>& b, double tol) {
+  for (const Eigen::Matrix<double, 3, 2>* t : {&a, &b})
     for (int k = 0; k < 3; ++k) {
-      const Eigen::RowVector2d a = xy.row(F(f, k)), b = xy.row(F(f, (k + 1) % 3));
-      s[k] = (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
+      const Eigen::RowVector2d e = t->row((k + 1) % 3) - t->row(k);
+      const Eigen::Vector2d axis(-e[1], e[0]);
+      if (axis.norm() == 0) return false;  // a degenerate triangle has no interior
+      const Eigen::Vector3d pa = a * axis / axis.norm(), pb = b * axis / axis.norm();
+      if (pa.maxCoeff() <= pb.minCoeff() + tol || pb.maxCoeff() <= pa.minCoeff() + tol) return false;
     }
-    return (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0);
-  };
-  std::vector<Eigen::RowVector2d> probes;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    probes.push_back((xy.row(F(f, 0)) + xy.row(F(f, 1)) + xy.row(F(f, 2))) / 3);
-  const Eigen::RowVector2d lo = xy.colwise().minCoeff(), hi = xy.colwise().maxCoeff();
-  for (int i = 0; i < grid; ++i)
-    for (int j = 0; j < grid; ++j)
-      probes.emplace_back(lo[0] + (hi[0] - lo[0]) * (i + 0.5) / grid, lo[1] + (hi[1] - lo[1]) * (j + 0.5) / grid);
-  // bounding boxes first: most triangles are far from most probes
-  Eigen::MatrixXd box(F.rows(), 4);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    box(f, 0) = std::min({xy(F(f, 0), 0), xy(F(f, 1), 0), xy(F(f, 2), 0)});
-    box(f, 1) = std::max({xy(F(f, 0), 0), xy(F(f, 1), 0), xy(F(f, 2), 0)});
-    box(f, 2) = std::min({xy(F(f, 0), 1), xy(F(f, 1), 1), xy(F(f, 2), 1)});
-    box(f, 3) = std::max({xy(F(f, 0), 1), xy(F(f, 1), 1), xy(F(f, 2), 1)});
+  return true;
+}
+
+/// Whether some two mapped triangles have overlapping interiors (a point covered twice).
+///
+/// @param xy  #V by 2 mapped positions
+/// @param F   #F by 3 triangles
+inline bool covers_twice(const Eigen::MatrixXd& xy, const Eigen::MatrixXi& F) {
+  const Eigen::Index m = F.rows();
+  std::vector<Eigen::Matrix<double, 3, 2>> t(static_cast<size_t>(m));
+  Eigen::MatrixXd box(m, 4);
+  for (Eigen::Index f = 0; f < m; ++f) {
+    for (int k = 0; k < 3; ++k) t[static_cast<size_t>(f)].row(k) = xy.row(F(f, k));
+    box.row(f) << t[static_cast<size_t>(f)].col(0).minCoeff(), t[static_cast<size_t>(f)].col(0).maxCoeff(),
+        t[static_cast<size_t>(f)].col(1).minCoeff(), t[static_cast<size_t>(f)].col(1).maxCoeff();
   }
-  int most = 0;
-  for (const Eigen::RowVector2d& p : probes) {
-    int n = 0;
-    for (Eigen::Index f = 0; f < F.rows(); ++f)
-      if (p[0] > box(f, 0) && p[0] < box(f, 1) && p[1] > box(f, 2) && p[1] < box(f, 3) && contains(f, p[0], p[1])) ++n;
-    most = std::max(most, n);
-  }
-  return most;
+  const double tol = 1e-9 * (xy.colwise().maxCoeff() - xy.colwise().minCoeff()).norm();
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = i + 1; j < m; ++j) {
+      if (box(i, 1) <= box(j, 0) || box(j, 1) <= box(i, 0) || box(i, 3) <= box(j, 2) || box(j, 3) <= box(i, 2)) continue;
+      if (interiors_overlap(t[static_cast<size_t>(i)], t[static_cast<size_t>(j)], tol)) return true;
+    }
+  return false;
 }
 
 /// The x, y of the `v` lines and the triangles of the `f` lines (1-based, `a/b` forms cut at the
