@@ -12,7 +12,11 @@ namespace deform {
 std::vector<double> read_edge_angles(JsonObject& key) {
   std::vector<double> a;
   if (auto v = key.find("edge_angles")) {
-    for (const JsonValue& e : v->elements()) a.push_back(e.as_number());
+    for (const JsonValue& e : v->elements()) {
+      a.push_back(e.as_number());
+      // 10,000 turns: far beyond any animation, and the turns stay exact integers in a double
+      if (std::abs(a.back()) > 3.6e6) e.fail("expected an angle within +-3.6e6 degrees (10,000 turns)");
+    }
     if (a.empty()) v->fail("expected one angle (degrees) per cage edge");
   }
   return a;

@@ -21,7 +21,8 @@ namespace deform {
 constexpr double kEdgeAngleToleranceDegrees = 0.5;
 
 /// A key's "edge_angles" (degrees, finite), or empty when it has none.
-/// @throws JobError at /keys/k/edge_angles for an empty list or a non-number
+/// @throws JobError at /keys/k/edge_angles for an empty list, at /keys/k/edge_angles/e for a
+///         non-number or an angle beyond +-3.6e6 degrees
 std::vector<double> read_edge_angles(JsonObject& key);
 
 /// The full turns k that the edge angles add to the key's cage: every edge e's angle is

@@ -3,6 +3,7 @@
 // handles (p2p_derivative_handles.hpp) N has p + m columns and a frame's vector is [q; d].
 #include <memory>
 
+#include "core/error.hpp"
 #include "core/row_blocked_product.hpp"
 #include "planar_job/planar_holomorphic_figures.hpp"
 #include "planar_job/planar_keys.hpp"
@@ -36,6 +37,13 @@ class P2PMethod : public PlanarMethod {
   void bind(const Cage& cage) override {
     cage_ = cage;
     check_controls_inside(keys_, cage, file_);
+    // g' of the Cauchy-Green coordinates has no limit at a cage vertex and only one-sided ones on an
+    // edge: a derivative handle belongs strictly inside
+    for (size_t j = 0; j < handles_.controls.size(); ++j)
+      if (!strictly_inside(cage, handle_points_[static_cast<Eigen::Index>(j)]))
+        throw JobError(file_, "/derivatives/controls/" + std::to_string(j),
+                       "control " + std::to_string(handles_.controls[j]) +
+                           " lies on the cage: a derivative handle needs a control strictly inside it");
   }
   double coordinate_columns() const override { return double(columns()); }
   void hash(ContentHash& key) const override {

@@ -133,6 +133,7 @@ TEST_CASE("conformal keys: a winding that disagrees with its cage and bad keyed 
   // edge 1 winds no turn where edge 0 winds one
   check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"edge_angles", {360, 0, 0, 0}}}), "/keys/1/edge_angles/1");
   check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"edge_angles", {360, 360}}}), "/keys/1/edge_angles");
+  check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"edge_angles", {1e300, 0, 0, 0}}}), "/keys/1/edge_angles/0");
   // a square turned by 90 degrees: 90 + 360 agrees; -270 too
   const json turned = {{300, 100}, {300, 300}, {100, 300}, {100, 100}};
   CHECK(run_job(dir, keyed({{"frame", 3}, {"cage", turned}, {"edge_angles", {450, 450, 450, 450}}}), "validate").code == 0);

@@ -106,6 +106,15 @@ TEST_CASE("p2p: bad derivative handles and sampling are refused naming the field
   j["derivatives"]["controls"] = {0, 0};
   check_refused(dir, j, "/derivatives/controls/1");
   j = with({{"scale", 1}});
+  j["derivatives"]["weight"] = 0;
+  check_refused(dir, j, "/derivatives/weight");
+  // a control on the cage's edge: allowed as a position, not as a derivative handle
+  j = with({{"scale", 1}});
+  j["controls"][0] = {100, 150};
+  j["keys"][0]["controls"][0] = {100, 150};
+  j["keys"][1]["controls"][0] = {100, 150};
+  check_refused(dir, j, "/derivatives/controls/0");
+  j = with({{"scale", 1}});
   j["keys"][1]["derivatives"] = json::array();
   check_refused(dir, j, "/keys/1/derivatives");
   j = p2p_job();
