@@ -18,15 +18,20 @@ struct DiffOptions {
   double fail = 1e-6, warn = 1e-6, failpercent = 0, warnpercent = 0;  // idiff's defaults
   double hardfail = std::numeric_limits<double>::infinity(), hardwarn = std::numeric_limits<double>::infinity();
   bool json = false;
+  std::string image_dir;  ///< --image: folder of the difference pictures (diff/diff_pictures.hpp); empty = none
+  double scale = 1.0;     ///< --scale: factor of the difference images (idiff -scale)
 };
 /// `deform diff A B`: exit 0 pass, 1 warning, 2 failure, 4 unreadable input (5 bad usage and 6 a
 /// failure of diff itself: main() returns those).
 int diff_command(const std::string& a, const std::string& b, const DiffOptions& options);
 
 struct ExportOptions {
-  std::string what;  ///< weights | anchors | coords
+  std::string what;  ///< weights | anchors | coords | rest | gltf | derivative
   std::string output;
-  int function = 0;  ///< coords: the coordinate function index
+  std::vector<int> functions{0};  ///< coords: the coordinate function indices (--function 0,3,5)
+  bool has_frame = false;         ///< coords, derivative: --frame given
+  int frame = 0;                  ///< coords: pictures on g(Omega) of this frame too; derivative: g' of it
+  int bone = -1;                  ///< weights -o W.ply: the one bone coloured, -1 all
   int resolution = 512;
   std::string cache_dir;
   std::string frames;  ///< gltf: frame spec; empty = the job's frames
@@ -52,7 +57,7 @@ constexpr int kExitDiffUsage = 5;
 /// that is no verdict): distinct from its verdicts, since 1 means "warning".
 constexpr int kExitDiffFailure = 6;
 
-/// `deform export weights|anchors|coords JOB -o FILE`
+/// `deform export weights|anchors|coords|rest|gltf|derivative JOB -o FILE`
 int export_command(const std::string& job_file, const ExportOptions& options);
 
 }  // namespace deform::cli

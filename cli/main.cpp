@@ -2,6 +2,7 @@
 // and turned into messages and exit codes (docs/DESIGN.md section 4).
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -114,6 +115,17 @@ void add_diff_command(CommandLine& c) {
   diff->add_option("--hardfail", o.hardfail, "fail if any error exceeds this, whatever --failpercent says");
   diff->add_option("--hardwarn", o.hardwarn, "warn if any error exceeds this, whatever --warnpercent says");
   diff->add_flag("--json", o.json, "print a machine-readable JSON report");
+  CLI::Option* image = diff->add_option(
+      "--image", o.image_dir,
+      "write pictures of the differences into this folder: NAME.diff.exr (|B - A| of an image pair, as idiff -abs), "
+      "NAME.diff.ply (mesh B coloured by each vertex's distance to A); the verdict is unchanged");
+  diff->add_option("--scale", o.scale, "multiply the difference images by this factor (idiff -scale)")
+      ->needs(image)
+      ->check([](const std::string& s) {
+        double v = 0;
+        return CLI::detail::lexical_cast(s, v) && std::isfinite(v) && v > 0 ? std::string()
+                                                                           : "'" + s + "' is no positive finite factor";
+      });
 }
 
 void add_farm_commands(CommandLine& c) {
@@ -140,16 +152,52 @@ void add_farm_commands(CommandLine& c) {
   c.merge->add_option("reports", c.merge_inputs, "chunk reports")->required();
 }
 
+/// "0,3,5" -> {0, 3, 5}; false for anything but a comma-separated list of integers.
+bool parse_index_list(const std::string& s, std::vector<int>& out) {
+  out.clear();
+  size_t begin = 0;
+  while (begin <= s.size()) {
+    const size_t end = std::min(s.find(',', begin), s.size());
+    int v = 0;
+    if (!CLI::detail::lexical_cast(s.substr(begin, end - begin), v)) return false;
+    out.push_back(v);
+    begin = end + 1;
+  }
+  return !out.empty();
+}
+
 void add_export_command(CommandLine& c) {
-  CLI::App* exp = c.exp = c.app.add_subcommand("export", "write precomputed data: weights (DMAT), anchors, coords (EXR); rest: a skeletal job's rest mesh (a rig's bind pose); gltf: the written frames as one .glb");
-  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords | rest | gltf")
+  CLI::App* exp = c.exp = c.app.add_subcommand(
+      "export", "write precomputed data: weights (DMAT, or PLY with vertex colours), anchors, coords (EXR, or pictures "
+                "into a folder); derivative: |g'| and arg g' of a planar frame; rest: a skeletal job's rest mesh (a "
+                "rig's bind pose); gltf: the written frames as one .glb");
+  exp->add_option("what", c.exp_opts.what, "weights | anchors | coords | derivative | rest | gltf")
       ->required()
-      ->check(CLI::IsMember({"weights", "anchors", "coords", "rest", "gltf"}));
+      ->check(CLI::IsMember({"weights", "anchors", "coords", "derivative", "rest", "gltf"}));
   exp->add_option("job", c.job_file, "job file (JSON)")->required();
-  exp->add_option("-o,--output", c.exp_opts.output, "output file")->required();
-  exp->add_option("--function", c.exp_opts.function, "coords: index of the coordinate function")->capture_default_str();
+  exp->add_option("-o,--output", c.exp_opts.output,
+                  "output file; coords: FILE.exr (one function's channels) or a folder of pictures; derivative: a folder")
+      ->required();
+  std::vector<int>* functions = &c.exp_opts.functions;
+  exp->add_option_function<std::string>(
+         "--function",
+         [functions](const std::string& s) { parse_index_list(s, *functions); },
+         "coords: index of the coordinate function, or a list 0,3,5 (pictures into the -o folder)")
+      ->default_str("0")
+      ->check([](const std::string& s) {
+        std::vector<int> v;
+        return parse_index_list(s, v) ? std::string() : "'" + s + "' is no function index or list such as 0,3,5";
+      });
+  cli::ExportOptions* eo = &c.exp_opts;
+  exp->add_option_function<int>(
+      "--frame", [eo](int f) { eo->has_frame = true, eo->frame = f; },
+      "coords (folder): also the pictures over the deformed domain g(Omega) of this frame; derivative: the frame "
+      "(default: the first)");
+  exp->add_option("--bone", c.exp_opts.bone, "weights -o W.ply: colour this bone's weight (viridis) instead of all bones")
+      ->check(CLI::NonNegativeNumber);
   exp->add_option("--frames", c.exp_opts.frames, "gltf: the frames (default: the job's frames)");
-  exp->add_option("--resolution", c.exp_opts.resolution, "coords: longest side of the EXR in pixels")->capture_default_str()
+  exp->add_option("--resolution", c.exp_opts.resolution, "coords, derivative: longest side of the EXR in pixels")
+      ->capture_default_str()
       ->check(CLI::Range(16, 16384));
 }
 

@@ -65,6 +65,8 @@ namespace {
 struct Pixels {
   int width = 0, height = 0, channels = 0, x0 = 0, y0 = 0;      // data window
   int full_width = 0, full_height = 0, full_x = 0, full_y = 0;  // display window
+  std::vector<std::string> channel_names;
+  int alpha_channel = -1;
   std::vector<float> data;
 };
 
@@ -87,6 +89,8 @@ Pixels read_pixels(const std::string& path) {
   p.full_height = s.full_height;
   p.full_x = s.full_x;
   p.full_y = s.full_y;
+  p.channel_names = std::move(s.channel_names);
+  p.alpha_channel = s.alpha_channel;
   p.data = std::move(s.data);
   return p;
 }
@@ -103,16 +107,62 @@ std::vector<float> place(const Pixels& p, int x0, int y0, int w, int h) {
   return out;
 }
 
+bool same_frame(const Pixels& a, const Pixels& b) {
+  return a.full_width == b.full_width && a.full_height == b.full_height && a.full_x == b.full_x &&
+         a.full_y == b.full_y;
+}
+
+bool same_data_window(const Pixels& a, const Pixels& b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.width == b.width && a.height == b.height;
+}
+
 }  // namespace
+
+DifferenceImage difference_image(const std::string& path_a, const std::string& path_b, double scale) {
+  const Pixels a = read_pixels(path_a);
+  const Pixels b = read_pixels(path_b);
+  if (!same_frame(a, b) || a.channels != b.channels)
+    throw InputError(path_b, "no difference image: its size " + std::to_string(b.full_width) + "x" +
+                                 std::to_string(b.full_height) + "x" + std::to_string(b.channels) + " is not that of " +
+                                 path_a + " (" + std::to_string(a.full_width) + "x" + std::to_string(a.full_height) +
+                                 "x" + std::to_string(a.channels) + ")");
+  DifferenceImage d;
+  d.full_width = a.full_width;
+  d.full_height = a.full_height;
+  d.channel_names = a.channel_names;
+  d.channel_names.resize(static_cast<size_t>(a.channels));
+  for (size_t c = 0; c < d.channel_names.size(); ++c)
+    if (d.channel_names[c].empty()) d.channel_names[c] = "channel" + std::to_string(c);
+  d.alpha_channel = a.alpha_channel;
+  std::vector<float> va, vb;
+  if (same_data_window(a, b)) {
+    d.x = a.x0, d.y = a.y0, d.width = a.width, d.height = a.height;
+  } else {
+    d.x = std::min(a.x0, b.x0), d.y = std::min(a.y0, b.y0);
+    d.width = std::max(a.x0 + a.width, b.x0 + b.width) - d.x;
+    d.height = std::max(a.y0 + a.height, b.y0 + b.height) - d.y;
+    va = place(a, d.x, d.y, d.width, d.height);
+    vb = place(b, d.x, d.y, d.width, d.height);
+  }
+  const std::vector<float>& pa = va.empty() ? a.data : va;
+  const std::vector<float>& pb = vb.empty() ? b.data : vb;
+  d.data.resize(pa.size());
+  // float arithmetic as OIIO's absdiff and mul: |a - b| in float, then times the scale in float
+  const float k = static_cast<float>(scale);
+  for (size_t i = 0; i < pa.size(); ++i) {
+    const float e = std::abs(pa[i] - pb[i]);
+    d.data[i] = k == 1.0f ? e : e * k;
+  }
+  return d;
+}
 
 ImageDiff diff_images(const std::string& path_a, const std::string& path_b, double warn, double fail) {
   const Pixels a = read_pixels(path_a);
   const Pixels b = read_pixels(path_b);
   ImageDiff d;
-  const bool same_frame = a.full_width == b.full_width && a.full_height == b.full_height &&
-                          a.full_x == b.full_x && a.full_y == b.full_y;
-  if (same_frame && a.channels == b.channels) {
-    if (a.x0 == b.x0 && a.y0 == b.y0 && a.width == b.width && a.height == b.height) {
+  const bool frame_equal = same_frame(a, b);
+  if (frame_equal && a.channels == b.channels) {
+    if (same_data_window(a, b)) {
       d = diff_pixels(a.data, b.data, a.width, a.height, a.channels, warn, fail, a.x0, a.y0);
     } else {
       // different data windows in one frame: compare over their union
@@ -128,7 +178,7 @@ ImageDiff diff_images(const std::string& path_a, const std::string& path_b, doub
   d.width_b = b.full_width;
   d.height_b = b.full_height;
   d.channels_b = b.channels;
-  d.size_equal = same_frame;
+  d.size_equal = frame_equal;
   d.channels_equal = a.channels == b.channels;
   return d;
 }

@@ -51,4 +51,24 @@ ImageDiff diff_pixels(const std::vector<float>& a, const std::vector<float>& b, 
 /// @throws InputError naming the file if either cannot be read
 ImageDiff diff_images(const std::string& path_a, const std::string& path_b, double warn, double fail);
 
+/// The absolute-difference image of two images, as OpenImageIO's `idiff -o D -abs [-scale K] A B`
+/// writes it: per channel value scale * |b - a|, over the window diff_images compares (the union of
+/// the data windows, a pixel outside an image's data window being 0 there), channel names of A.
+struct DifferenceImage {
+  int width = 0, height = 0, x = 0, y = 0;  ///< data window (the compared window)
+  int full_width = 0, full_height = 0;      ///< display window of A (and of B)
+  std::vector<std::string> channel_names;   ///< A's channel names
+  int alpha_channel = -1;                   ///< A's alpha channel, -1 none
+  std::vector<float> data;                  ///< width * height * channels, interleaved
+};
+
+/// Read two images (as diff_images does) and form their difference image. Non-finite differences
+/// (NaN or inf in one image) stay as the float arithmetic gives them, as idiff's do.
+///
+/// @param path_a, path_b  reference image and image to compare
+/// @param scale           factor of every difference (idiff -scale), finite
+/// @throws InputError naming a file that cannot be read, or both files when their display windows
+///         or channel counts differ (diff_images' FAIL: there is no pixel-by-pixel difference)
+DifferenceImage difference_image(const std::string& path_a, const std::string& path_b, double scale = 1.0);
+
 }  // namespace deform

@@ -12,9 +12,9 @@ namespace deform {
 
 void export_job_data(const Job& job, StageCache& cache, const ExportRequest& request) {
   const JobKind& kind = job_kind(job);
-  // Before any stage runs: a refused output costs nothing.
-  check_export_output(job, request.path, "export -o");
   if (request.what == "gltf") {
+    // Before any stage runs: a refused output costs nothing.
+    check_export_output(job, request.path, "export -o");
     // Every kind's frames: the written frame meshes as one .glb (the farm's assembly step).
     if (job.output.mesh.empty()) throw JobError(job.file, "/output", "export gltf reads the frame meshes: the job writes none");
     RunOptions frames;
@@ -27,7 +27,10 @@ void export_job_data(const Job& job, StageCache& cache, const ExportRequest& req
   }
   std::string offered;
   for (const JobExport& e : kind.exports) {
-    if (request.what == e.what) return e.write(job, cache, request);
+    if (request.what != e.what) continue;
+    if (e.writes_folder && e.writes_folder(request)) check_export_folder(job, request.path, "export -o");
+    else check_export_output(job, request.path, "export -o");
+    return e.write(job, cache, request);
     offered += (offered.empty() ? "" : ", ") + std::string(e.what);
   }
   throw JobError(job.file, "/kind", "export " + request.what + ": a " + job.kind + " job has no " + request.what +

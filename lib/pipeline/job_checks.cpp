@@ -87,4 +87,13 @@ void check_export_output(const Job& job, const std::string& path, const std::str
   OutputCheck(job).check(path, option, true);
 }
 
+void check_export_folder(const Job& job, const std::string& path, const std::string& option) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))
+    throw InputError(option + " " + path, "exists and is not a folder: the pictures go into a folder (job " + job.file + ")");
+  for (const std::string& f : job_input_files(job))
+    if (std::filesystem::weakly_canonical(f, ec) == std::filesystem::weakly_canonical(path, ec))
+      throw InputError(option + " " + path, "is the input " + f + " (job " + job.file + ")");
+}
+
 }  // namespace deform

@@ -27,6 +27,11 @@ void check_job_outputs(const Job& job, const std::vector<int>& frames, const std
 /// @throws InputError (exit 2) naming the option, the path and the job
 void check_export_output(const Job& job, const std::string& path, const std::string& option);
 
+/// The same for an export that writes pictures into the folder `path`: refused when something
+/// other than a folder is there, or the path is one of the job's inputs.
+/// @throws InputError (exit 2) naming the option, the path and the job
+void check_export_folder(const Job& job, const std::string& path, const std::string& option);
+
 /// Every input file a job reads (absolute paths as in the job), including the job file itself.
 std::vector<std::string> job_input_files(const Job& job);
 

@@ -17,6 +17,8 @@ namespace deform {
 struct JobExport {
   const char* what;  ///< the name on the command line
   void (*write)(const Job& job, StageCache& cache, const ExportRequest& request);
+  /// Whether the request's -o names a folder of pictures rather than one file (null: always a file).
+  bool (*writes_folder)(const ExportRequest& request) = nullptr;
 };
 
 struct JobKind {

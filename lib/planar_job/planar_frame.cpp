@@ -16,23 +16,25 @@
 #include "raster/warp_image.hpp"
 
 namespace deform {
-namespace {
 
-/// One product of the precomputed coordinates with the frame's coefficients; blocked, the same
-/// product a block of rows at a time (map_points' rows do not depend on the blocking).
-Eigen::VectorXcd map_shape(const PlanarFrameInputs& fi, const Eigen::VectorXcd& c) {
-  const PlanarCoordinates& st = *fi.coords;
+Eigen::VectorXcd map_planar_shape(const PlanarCoordinates& st, const PlanarMethod& method, const Eigen::VectorXcd& c) {
   const Eigen::VectorXcf cf = c.cast<std::complex<float>>();
   if (st.block == 0)
     return st.single ? Eigen::VectorXcd(map_points(st.Kf, cf).cast<std::complex<double>>()) : map_points(st.K, c);
   Eigen::VectorXcd w(st.z.size());
   for (Eigen::Index r0 = 0; r0 < st.z.size(); r0 += st.block) {
     const Eigen::Index len = std::min(st.block, st.z.size() - r0);
-    const Eigen::MatrixXcd Kb = fi.in->method->coordinates(st.z.segment(r0, len));
+    const Eigen::MatrixXcd Kb = method.coordinates(st.z.segment(r0, len));
     if (st.single) w.segment(r0, len) = map_points(Eigen::MatrixXcf(Kb.cast<std::complex<float>>()), cf).cast<std::complex<double>>();
     else w.segment(r0, len) = map_points(Kb, c);
   }
   return w;
+}
+
+namespace {
+
+Eigen::VectorXcd map_shape(const PlanarFrameInputs& fi, const Eigen::VectorXcd& c) {
+  return map_planar_shape(*fi.coords, *fi.in->method, c);
 }
 
 /// Checked before any output of the frame is written: a failure inside the rasterizer came after

@@ -23,6 +23,12 @@ struct PlanarFrameInputs {
   std::shared_ptr<FrameMeshes> meshes;               ///< each frame's mesh kept here if non-null (output.gltf)
 };
 
+/// The shape points mapped by coefficients c: one product w = K c with the precomputed coordinates,
+/// or blocked, the same product a block of rows at a time (map_points' rows do not depend on the
+/// blocking). @param st  the precompute; @param method  loaded from it; @param c  s coefficients
+/// @return  m mapped points
+Eigen::VectorXcd map_planar_shape(const PlanarCoordinates& st, const PlanarMethod& method, const Eigen::VectorXcd& c);
+
 /// Solve and write one frame.
 /// @return  its report entry (timings, the method's and the triangulation's quality figures)
 /// @throws JobError for a key that maps the shape beyond what the warp draws, RuntimeFailure for a

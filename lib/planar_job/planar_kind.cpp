@@ -1,6 +1,7 @@
 // Frames, inputs, checks and exports of a planar job (planar_kind.hpp).
 #include "planar_job/planar_kind.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <complex>
 
@@ -8,6 +9,7 @@
 #include "planar/coordinate_field.hpp"
 #include "planar_job/planar_inputs.hpp"
 #include "planar_job/planar_methods.hpp"
+#include "planar_job/planar_pictures.hpp"
 #include "raster/complex_field_exr.hpp"
 
 namespace deform {
@@ -30,19 +32,36 @@ std::vector<std::string> planar_input_files(const Job& job) {
 
 bool planar_has_anchors_stage(const Job&) { return false; }
 
-void export_planar_coords(const Job& job, StageCache&, const ExportRequest& request) {
+namespace {
+
+bool ends_with_exr(const std::string& path) {
+  std::string e = path.size() >= 4 ? path.substr(path.size() - 4) : path;
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".exr";
+}
+
+}  // namespace
+
+bool planar_coords_writes_folder(const ExportRequest& request) { return !ends_with_exr(request.path); }
+
+void export_planar_coords(const Job& job, StageCache& cache, const ExportRequest& request) {
+  // -o FILE.exr: one function's channels in one file; -o DIR: pictures (planar_pictures.hpp)
+  if (!ends_with_exr(request.path)) return export_planar_coord_pictures(job, cache, request);
+  if (request.functions.size() > 1 || request.has_frame)
+    throw JobError(job.file, "", "export coords -o " + request.path +
+                                     ": several functions or --frame write pictures into a folder: give -o a folder "
+                                     "(not ending in .exr)");
   const PlanarInputs in = load_planar_inputs(job);
   const int count = in.method->function_count();
-  const int function = request.function;
+  const int function = request.functions.empty() ? request.function : request.functions.front();
   if (function < 0 || function >= count)
     throw JobError(job.file, "", "--function " + std::to_string(function) + ": the job has " + std::to_string(count) +
                                      " " + in.method->function_noun() + " (0.." + std::to_string(count - 1) + ")");
   const auto& z = in.cage.z;
-  const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
-  const double step = std::max(x1 - x0, y1 - y0) / request.resolution;
-  const int w = std::max(1, static_cast<int>(std::ceil((x1 - x0) / step))), h = std::max(1, static_cast<int>(std::ceil((y1 - y0) / step)));
-  const std::complex<double> origin(x0 + 0.5 * step, y0 + 0.5 * step);
-  const CoordinateField field = in.method->coordinate_field(function, origin, step, w, h);
+  const PictureGrid g = picture_grid(z.real().minCoeff(), z.real().maxCoeff(), z.imag().minCoeff(), z.imag().maxCoeff(),
+                                     request.resolution);
+  const int w = g.width, h = g.height;
+  const CoordinateField field = in.method->coordinate_field(function, g.origin, g.step, w, h);
   std::vector<std::complex<double>> values(field.value.data(), field.value.data() + field.value.size());
   std::vector<unsigned char> mask(static_cast<size_t>(field.valid.size()));
   for (Eigen::Index i = 0; i < field.valid.size(); ++i) mask[static_cast<size_t>(i)] = field.valid[i] ? 1 : 0;

@@ -34,6 +34,9 @@ bool planar_has_anchors_stage(const Job& job);
 /// @throws JobError for a function index the method does not have
 void export_planar_coords(const Job& job, StageCache& cache, const ExportRequest& request);
 
+/// Whether `export coords` writes pictures into a folder: -o not ending in .exr (planar_pictures.hpp).
+bool planar_coords_writes_folder(const ExportRequest& request);
+
 /// `deform validate` of a planar job: cage (orientation), method checks, image and output sizes.
 /// @param warnings  receives warnings (strings)
 nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings);

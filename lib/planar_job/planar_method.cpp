@@ -26,6 +26,10 @@ CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, dou
   return field;
 }
 
+Eigen::VectorXcd PlanarMethod::derivative(const Eigen::VectorXcd&, int) const {
+  throw InternalError("PlanarMethod::derivative", "the method offers no derivative (offers_derivative() is false)");
+}
+
 void require_keys(const PlanarMethodFields& fields, const std::string& what) {
   if (fields.top.has("keys")) return;
   throw JobError(fields.job->file, fields.top.value().path() + "/keys",

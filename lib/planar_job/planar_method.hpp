@@ -113,6 +113,17 @@ class PlanarMethod {
   /// @return  values, with valid = inside the cage or on it
   virtual CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int width,
                                            int height) const = 0;
+
+  /// `deform export derivative`: whether derivative() gives g' of the frame's map. A method whose
+  /// map is no holomorphic function of z, or that does not offer its derivative, keeps false.
+  virtual bool offers_derivative() const { return false; }
+
+  /// The derivative g'(z) of the frame's holomorphic map at `points`, after load(); only called
+  /// when offers_derivative().
+  /// @param points  b points inside the cage (off its vertices, where derivative coordinates are singular)
+  /// @param frame   any frame, as coefficients()
+  /// @return        b values g'(points)
+  virtual Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int frame) const;
 };
 
 /// A coordinate function evaluated at the grid points inside the cage (for methods whose functions

@@ -52,6 +52,12 @@ class CauchyGreenMethod : public PlanarMethod {
   CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int w, int h) const override {
     return deform::coordinate_field(cage_, Eigen::MatrixXcd(), j, origin, step, w, h);
   }
+  // g = sum_j C_j f_j with f the target cage: g' = sum_j C_j' f_j (first-derivative coordinates, Appendix C)
+  bool offers_derivative() const override { return true; }
+  Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int frame) const override {
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
+    return cauchy_green_d1(cage_, points) * target;
+  }
 
  private:
   std::string file_;

@@ -70,6 +70,12 @@ class SzegoMethod : public PlanarMethod {
   CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int w, int h) const override {
     return deform::coordinate_field(cage_, szego_matrix(cage_, samples_), j, origin, step, w, h);
   }
+  // g = C (M f) with the virtual polygon M f (eq. 3.11): g' = C' (M f)
+  bool offers_derivative() const override { return true; }
+  Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int frame) const override {
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
+    return cauchy_green_d1(cage_, points) * (M_ * target);
+  }
 
  private:
   std::string file_;

@@ -16,13 +16,14 @@
 namespace deform {
 
 /// Bumped whenever this header changes: a plugin of another version is not used.
-constexpr int kImageIoPluginVersion = 1;
+constexpr int kImageIoPluginVersion = 2;
 
 /// An image as OpenImageIO stores it: float channels of the data window, interleaved.
 struct StoredImage {
   int width = 0, height = 0, channels = 0, x = 0, y = 0;        ///< data window
   int full_width = 0, full_height = 0, full_x = 0, full_y = 0;  ///< display window
   int alpha_channel = -1;                                      ///< OIIO's alpha channel, -1 none
+  std::vector<std::string> channel_names;                      ///< OIIO's names, one per channel
   bool deep = false;                                           ///< a deep image (then no pixels read)
   bool unassociated = false;                                   ///< the values are unassociated alpha
   std::vector<float> data;                                     ///< width * height * channels

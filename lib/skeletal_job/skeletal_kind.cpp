@@ -1,14 +1,18 @@
 // Frames, inputs, stages and exports of a skeletal job (skeletal_kind.hpp).
 #include "skeletal_job/skeletal_kind.hpp"
 
+#include <cctype>
+
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
+#include "mesh/ply_writer.hpp"
 #include "mesh/write_mesh.hpp"
 #include "skeletal_job/skeletal_inputs.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_precompute.hpp"
 #include "skeletal_job/skeletal_rig_inputs.hpp"
 #include "skinning/skeleton.hpp"
+#include "skinning/weight_colours.hpp"
 
 namespace deform {
 
@@ -59,8 +63,47 @@ std::vector<std::string> skeletal_input_files(const Job& job) {
 
 bool skeletal_has_anchors_stage(const Job& job) { return make_skeletal_method(job)->has_anchors_stage(); }
 
+namespace {
+
+bool ends_with_ply(const std::string& path) {
+  std::string e = path.size() >= 4 ? path.substr(path.size() - 4) : path;
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e == ".ply";
+}
+
+/// The rest mesh coloured by its weights (weight_colours), the weights as float properties
+/// (`weight` for one bone, `weight_0` .. `weight_<B-1>` for all).
+void write_weights_ply(const Job& job, const SkeletalPrecompute& pre, int bone, const std::string& path) {
+  const Eigen::MatrixXd& W = pre.fields->W;
+  if (bone >= W.cols())
+    throw JobError(job.file, "", "--bone " + std::to_string(bone) + ": the skeleton has " + std::to_string(W.cols()) +
+                                     " bones (0.." + std::to_string(W.cols() - 1) + ")");
+  std::vector<PlyScalar> scalars;
+  if (bone >= 0) {
+    scalars.push_back({"weight", W.col(bone)});
+  } else {
+    for (Eigen::Index b = 0; b < W.cols(); ++b) scalars.push_back({"weight_" + std::to_string(b), W.col(b)});
+  }
+  const std::string what = bone >= 0 ? "viridis of the weight of bone " + std::to_string(bone)
+                                     : "sum over bones b of w_b * index colour of b (thesis Fig. 2.1)";
+  // Preview hook: a rendered PNG of the same coloured rest mesh belongs beside this file.
+  write_coloured_ply(path, pre.in.rest.V, pre.in.rest.F, weight_colours(W, bone), scalars,
+                     {"deform export weights: vertex colours = " + what});
+}
+
+}  // namespace
+
 void export_skeletal_weights(const Job& job, StageCache& cache, const ExportRequest& request) {
-  write_dmat(request.path, skeletal_precompute(job, cache).fields->W);
+  if (!ends_with_ply(request.path)) {
+    if (request.bone >= 0)
+      throw JobError(job.file, "", "--bone colours a PLY: give -o a .ply file (" + request.path + " is written as DMAT)");
+    return write_dmat(request.path, skeletal_precompute(job, cache).fields->W);
+  }
+  const SkeletalPrecompute pre = skeletal_precompute(job, cache);
+  if (pre.fields->W.rows() != pre.in.rest.V.rows())
+    throw InternalError("export_skeletal_weights", "weights of " + std::to_string(pre.fields->W.rows()) +
+                                                       " vertices for a mesh of " + std::to_string(pre.in.rest.V.rows()));
+  write_weights_ply(job, pre, request.bone, request.path);
 }
 
 void export_skeletal_rest(const Job& job, StageCache& cache, const ExportRequest& request) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "stage_cache/frame_meshes.hpp"
 
@@ -31,6 +32,11 @@ struct ExportRequest {
   int function = 0;       ///< coords: the coordinate function, 0-based
   int resolution = 512;   ///< coords: pixels along the longer side of the cage's bounding box
   std::string frames;     ///< gltf: frame spec; empty = the job's frames
+  /// coords: every function of `--function LIST` (pictures into a folder); empty = {function}
+  std::vector<int> functions;
+  bool has_frame = false;  ///< coords, derivative: `--frame` given
+  int frame = 0;           ///< coords: also the pictures on g(Omega) of this frame; derivative: g' of it
+  int bone = -1;           ///< weights as PLY: the one bone coloured (viridis), -1 = all (Fig. 2.1)
 };
 
 }  // namespace deform

@@ -25,6 +25,7 @@ void take_spec(const OIIO::ImageSpec& s, StoredImage& out) {
   out.full_x = s.full_x;
   out.full_y = s.full_y;
   out.alpha_channel = s.alpha_channel;
+  out.channel_names = s.channelnames;
   out.deep = s.deep;
   out.unassociated = s.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
 }
