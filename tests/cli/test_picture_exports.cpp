@@ -2,6 +2,7 @@
 // exit codes unchanged, bad folders and scales refused), `export weights -o W.ply` (Fig. 2.1
 // colours at the handles), `export coords -o DIR` (Cauchy-Green reproduction, |k| = |re + i im|, the
 // pictures on g(Omega) of a similarity) and `export derivative` (g' of a similarity is its factor).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -205,12 +206,18 @@ TEST_CASE("export coords -o DIR: re, im, |k_j| of several functions reproduce z;
   REQUIRE(run_deform(cache_of(dir) + "export coords " + job + " --function 2 --resolution 32 -o " +
                      (dir / "k2.exr").string()).code == 0);
   const deform::StoredImage exr = read_exr(dir / "k2.exr");
-  REQUIRE(exr.channel_names == std::vector<std::string>{"R", "G", "B", "A", "re", "im", "abs"});
+  auto channel = [&](const char* name) {  // EXR stores its channels in its own order
+    const auto it = std::find(exr.channel_names.begin(), exr.channel_names.end(), name);
+    REQUIRE(it != exr.channel_names.end());
+    return static_cast<int>(it - exr.channel_names.begin());
+  };
+  const int cre = channel("re"), cim = channel("im");
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
-      const double r = at(exr, x, y, 4), i = at(exr, x, y, 5);
+      const double r = at(exr, x, y, cre), i = at(exr, x, y, cim);
       CHECK(at(ab[2], x, y, 0) == Approx(std::sqrt(r * r + i * i)).epsilon(1e-6).margin(1e-9));
-      CHECK(at(re[2], x, y, 0) == at(exr, x, y, 4));
+      CHECK(at(re[2], x, y, 0) == at(exr, x, y, cre));
+      CHECK(at(im[2], x, y, 0) == at(exr, x, y, cim));
     }
   // one thread or two: the same bytes
   const fs::path t1 = dir / "t1", t2 = dir / "t2";

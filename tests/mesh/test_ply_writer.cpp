@@ -35,7 +35,7 @@ Fixture grid() {
   f.rgb.resize(9, 3);
   f.s.resize(9);
   for (int i = 0; i < 9; ++i) {
-    f.V.row(i) << (i % 3) / 3.0, (i / 3) * std::sqrt(2.0), -0.1 * i;
+    f.V.row(i) << (i % 3) / 3.0, (i / 3) * std::sqrt(2.0), 0.05 - 0.1 * i;
     f.rgb.row(i) << static_cast<unsigned char>(i * 31), static_cast<unsigned char>(255 - i * 31),
         static_cast<unsigned char>(i == 4 ? 255 : 7);
     f.s[i] = 0.5 * i - 1.25;
@@ -99,7 +99,7 @@ TEST_CASE("write_coloured_ply: same bytes for the same mesh; bad arguments refus
   Fixture f = grid();
   const std::string a = (dir / "a.ply").string(), b = (dir / "b.ply").string();
   write_coloured_ply(a, f.V, f.F, f.rgb);
-  f.V(0, 0) = -0.0;  // -0 is written as 0
+  f.V(0, 0) = -0.0;  // -0 (the fixture has +0 there) is written as 0
   write_coloured_ply(b, f.V, f.F, f.rgb);
   CHECK(bytes_of(a) == bytes_of(b));
   const std::string bad = (dir / "bad.ply").string();
