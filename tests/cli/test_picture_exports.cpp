@@ -245,6 +245,19 @@ TEST_CASE("export coords pictures: bad function lists and frames are refused wit
   CHECK(r.code == 2);
   CHECK(has(r.out, "give -o a folder"));
   CHECK(run_deform(base + "--function 0 --frame 2 -o " + (dir / "e.exr").string()).code == 2);
+  // a folder export: a file in the folder's place is refused and left alone, an existing folder is fine
+  deform::write_text_atomic((dir / "f.txt").string(), "keep");
+  r = run_deform(base + "--function 0 -o " + (dir / "f.txt").string());
+  CHECK(r.code == 2);
+  CHECK(has(r.out, "exists and is not a folder"));
+  CHECK(bytes_of(dir / "f.txt") == "keep");
+  fs::create_directories(dir / "g");
+  CHECK(run_deform(base + "--function 0 -o " + (dir / "g").string()).code == 0);
+  CHECK(fs::exists(dir / "g/k0_re.exr"));
+  r = run_deform(base + "--function 0 -o " + fs::path(job).parent_path().string() + "/../" +
+                 fs::path(job).parent_path().filename().string() + "/" + fs::path(job).filename().string());
+  CHECK(r.code == 2);
+  CHECK(has(r.out, "exists and is not a folder"));
 }
 
 TEST_CASE("export derivative: |g'| and arg g' of a similarity key are its factor's modulus and angle") {
