@@ -224,6 +224,12 @@ TEST_CASE("export coords -o DIR: re, im, |k_j| of several functions reproduce z;
   REQUIRE(run_deform("--threads 1 " + cache_of(dir) + "export coords " + job + " --function 1 --frame 2 --resolution 32 -o " + t1.string()).code == 0);
   REQUIRE(run_deform("--threads 2 " + cache_of(dir) + "export coords " + job + " --function 1 --frame 2 --resolution 32 -o " + t2.string()).code == 0);
   for (const char* f : {"k1_re.exr", "k1_abs_frame2.exr"}) CHECK(bytes_of(t1 / f) == bytes_of(t2 / f));
+  // and the difference image of two float EXRs: same bytes too
+  const std::string pair = (out / "k0_re.exr").string() + " " + (out / "k1_re.exr").string();
+  CHECK(run_deform("--threads 1 diff " + pair + " --image " + (dir / "d1").string()).code == 2);
+  CHECK(run_deform("--threads 2 diff " + pair + " --image " + (dir / "d2").string()).code == 2);
+  CHECK(bytes_of(dir / "d1/k0_re.exr.diff.exr").size() > 100);
+  CHECK(bytes_of(dir / "d1/k0_re.exr.diff.exr") == bytes_of(dir / "d2/k0_re.exr.diff.exr"));
 }
 
 TEST_CASE("export coords pictures: bad function lists and frames are refused with exit 2") {
