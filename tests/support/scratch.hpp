@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -68,9 +69,16 @@ class ScratchDir {
 };
 
 /// A folder for data that must outlive one scope (shared by test cases, or written by a child
-/// process): TMPDIR/deform-test-NAME, outside the source and build trees. Not created or emptied.
+/// process): TMPDIR/deform-test-NAME-B, outside the source and build trees, where B is a hash of the
+/// folder of the running test executable, so that the suites of two build trees running at once
+/// (two checkouts, a Release and a sanitizer build) never share it. Not created or emptied.
 inline std::filesystem::path test_tmp_dir(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("deform-test-" + name);
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const size_t build = std::hash<std::string>{}(ec ? std::string() : exe.parent_path().string());
+  char tag[20];
+  std::snprintf(tag, sizeof tag, "%08zx", build & 0xffffffffu);
+  return std::filesystem::temp_directory_path() / ("deform-test-" + name + "-" + tag);
 }
 
 /// test_tmp_dir(name), emptied and created.
