@@ -52,6 +52,19 @@ constexpr int kExitDiffUsage = 5;
 /// that is no verdict): distinct from its verdicts, since 1 means "warning".
 constexpr int kExitDiffFailure = 6;
 
+/// `deform preview JOB`'s options as typed (parsed and checked by preview_command).
+struct PreviewCliOptions {
+  std::string frames, output, contact_sheet, cache_dir;
+  std::string size = "1024x1024", tile = "256x256";  ///< WxH
+  std::string shading = "gouraud";                    ///< flat | gouraud
+  bool edges = false, no_texture = false;
+  std::string colour_by = "none";
+  std::string camera;                                 ///< AZ,EL[,ZOOM]; "" = 0,0,1
+  std::string range;                                  ///< LO,HI; "" = each frame's own
+};
+/// `deform preview JOB [-o PATTERN] [--contact-sheet FILE] ...`: PNG pictures of the written frames.
+int preview_command(const std::string& job_file, const PreviewCliOptions& options);
+
 /// `deform export weights|anchors|coords JOB -o FILE`
 int export_command(const std::string& job_file, const ExportOptions& options);
 

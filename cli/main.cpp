@@ -52,6 +52,8 @@ struct CommandLine {
   CLI::App* merge = nullptr;
   cli::ExportOptions exp_opts;
   CLI::App* exp = nullptr;
+  cli::PreviewCliOptions preview_opts;
+  CLI::App* preview = nullptr;
 };
 
 void add_global_options(CommandLine& c) {
@@ -153,6 +155,26 @@ void add_export_command(CommandLine& c) {
       ->check(CLI::Range(16, 16384));
 }
 
+void add_preview_command(CommandLine& c) {
+  CLI::App* p = c.preview = c.app.add_subcommand(
+      "preview", "PNG pictures of the written frame meshes (software rasterizer, deterministic) and a contact sheet");
+  cli::PreviewCliOptions& o = c.preview_opts;
+  p->add_option("job", c.job_file, "job file (JSON)")->required();
+  p->add_option("--frames", o.frames, "frames to draw (default: the job's frames)");
+  p->add_option("-o,--output", o.output, "PNG per frame: a pattern with a frame token, e.g. out/preview.####.png");
+  p->add_option("--contact-sheet", o.contact_sheet, "one PNG with every frame in a grid, labelled with frame numbers");
+  p->add_option("--size", o.size, "picture size WxH")->capture_default_str();
+  p->add_option("--tile", o.tile, "contact sheet tile size WxH")->capture_default_str();
+  p->add_option("--shading", o.shading, "flat | gouraud")->capture_default_str()->check(CLI::IsMember({"flat", "gouraud"}));
+  p->add_flag("--edges", o.edges, "draw the visible triangle edges");
+  p->add_flag("--no-texture", o.no_texture, "planar jobs: do not texture the frames with the source image");
+  p->add_option("--colour-by", o.colour_by,
+                "none | distance:OTHER (another run's frame meshes, a pattern) | edge-ratio | influence:BONE (skeletal)")
+      ->capture_default_str();
+  p->add_option("--camera", o.camera, "AZ,EL[,ZOOM[,X,Y,Z]]: azimuth about +y, elevation (degrees), zoom, target point (default 0,0,1, the rest box centre: along -z)");
+  p->add_option("--range", o.range, "LO,HI: the scalar range of the palette (default: each frame's own)");
+}
+
 /// Parses the command line; a usage error is printed with its exit code (an exit code < 0: go on).
 int parse_command_line(CommandLine& c, int argc, char** argv) {
   try {
@@ -180,6 +202,7 @@ int run_subcommand(CommandLine& c) {
   c.run_opts.cache_dir = c.cache_dir;
   c.exp_opts.cache_dir = c.cache_dir;
   c.plan_opts.cache_dir = c.cache_dir;
+  c.preview_opts.cache_dir = c.cache_dir;
   try {
     if (c.run->parsed() || c.pre->parsed() || c.anc->parsed() || c.sol->parsed())
       return with_stdout_checked(cli::run_command(c.job_file, c.run_opts));
@@ -190,6 +213,7 @@ int run_subcommand(CommandLine& c) {
       return stdout_written() ? verdict : cli::kExitDiffFailure;
     }
     if (c.exp->parsed()) return with_stdout_checked(cli::export_command(c.job_file, c.exp_opts));
+    if (c.preview->parsed()) return with_stdout_checked(cli::preview_command(c.job_file, c.preview_opts));
     if (c.plan->parsed()) return with_stdout_checked(cli::plan_command(c.job_file, c.plan_opts, c.plan_json));
     if (c.merge->parsed()) return with_stdout_checked(cli::report_merge_command(c.merge_output, c.merge_inputs));
   } catch (const Error& e) {
@@ -216,6 +240,7 @@ int main(int argc, char** argv) {
   add_diff_command(c);
   add_farm_commands(c);
   add_export_command(c);
+  add_preview_command(c);
   const int usage = parse_command_line(c, argc, argv);
   if (usage >= 0) return usage;
   return run_subcommand(c);

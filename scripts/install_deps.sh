@@ -19,6 +19,7 @@ packages=(
   assimp-utils       # `assimp info FILE`: what a rig file holds (meshes, bones, animations), for users and tests
   assimp-testmodels  # test data: the skinned characters of tests/rig, tests/blender and the rig configs (/usr/share/assimp/models)
   blender            # tests/blender: the real client: imports deform's .glb and evaluates rigs' armatures headless (blender -b)
+  fonts-dejavu-core  # deform preview: the TrueType file its labels are drawn with (a path, not a font name: lib/raster/png_file.hpp)
   libsuitesparse-dev # lib/skinning (required): CHOLMOD factors the Poisson and influence-field systems of large meshes; also scripts/bench/bench_poisson_scale (docs/PERFORMANCE.md)
 )
 missing=()

@@ -13,9 +13,10 @@ namespace deform {
 const JobKind& job_kind(const Job& job) {
   static const std::vector<JobKind> kinds = {
       {"skeletal", skeletal_job_frames, skeletal_frame_span, skeletal_sequence_layout, skeletal_input_files, skeletal_has_anchors_stage,
-       prepare_skeletal, validate_skeletal, {{"weights", export_skeletal_weights}, {"anchors", export_skeletal_anchors}, {"rest", export_skeletal_rest}}},
+       prepare_skeletal, validate_skeletal, {{"weights", export_skeletal_weights}, {"anchors", export_skeletal_anchors}, {"rest", export_skeletal_rest}},
+       skeletal_preview_scene, {{"influence", skeletal_influence_values}}},
       {"planar", planar_job_frames, planar_frame_span, planar_sequence_layout, planar_input_files, planar_has_anchors_stage, prepare_planar,
-       validate_planar, {{"coords", export_planar_coords}}},
+       validate_planar, {{"coords", export_planar_coords}}, planar_preview_scene, {}},
   };
   for (const JobKind& k : kinds)
     if (job.kind == k.name) return k;

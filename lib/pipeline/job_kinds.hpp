@@ -19,6 +19,14 @@ struct JobExport {
   void (*write)(const Job& job, StageCache& cache, const ExportRequest& request);
 };
 
+/// `deform preview --colour-by NAME[:ARG]`: a per-vertex field a kind offers.
+struct JobPreviewField {
+  const char* name;  ///< the name on the command line
+  /// #V values for the rest mesh's vertices; `arg` the text after the colon ("" if none).
+  /// @throws InputError naming `--colour-by` for a bad arg
+  Eigen::VectorXd (*values)(const Job& job, StageCache& cache, const std::string& arg);
+};
+
 struct JobKind {
   const char* name;  ///< the job's "kind"
   /// Every frame the job defines; reads the method's fields (refusing unknown ones).
@@ -36,6 +44,10 @@ struct JobKind {
   /// `deform validate`'s checks and figures of the kind; warnings into the list.
   nlohmann::json (*validate)(const Job& job, nlohmann::json& warnings);
   std::vector<JobExport> exports;
+  /// `deform preview`: the rest mesh (or box) the camera frames, and the source texture.
+  PreviewScene (*preview_scene)(const Job& job);
+  /// `deform preview --colour-by`: the kind's own per-vertex fields (the mesh-only ones are the driver's).
+  std::vector<JobPreviewField> preview_fields;
 };
 
 /// The kind of a parsed job. @throws InternalError for a kind the parser would not have accepted

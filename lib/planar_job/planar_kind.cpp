@@ -66,4 +66,15 @@ SequenceLayout planar_sequence_layout(const Job& job) {
   return out;
 }
 
+PreviewScene planar_preview_scene(const Job& job) {
+  const Eigen::VectorXcd cage = job.planar.cage_obj.empty() ? job.planar.cage : read_cage_obj(job.planar.cage_obj);
+  PreviewScene scene;
+  scene.V = Eigen::MatrixXd::Zero(cage.size(), 3);
+  scene.V.col(0) = cage.real();
+  scene.V.col(1) = cage.imag();
+  scene.y_down = true;
+  scene.texture = job.planar.image;
+  return scene;
+}
+
 }  // namespace deform

@@ -38,4 +38,8 @@ void export_planar_coords(const Job& job, StageCache& cache, const ExportRequest
 /// @param warnings  receives warnings (strings)
 nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings);
 
+/// `deform preview`: the cage's vertices (z = 0, picture coordinates: +y down), whose box the camera
+/// frames, and the source image the frames' texture coordinates index.
+PreviewScene planar_preview_scene(const Job& job);
+
 }  // namespace deform

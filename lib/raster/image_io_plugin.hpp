@@ -7,6 +7,7 @@
 // Host and plugin are built together from this header; the plugin reports no deform errors: it
 // returns a status and OpenImageIO's message, and the host throws (raster/image.cpp, exr_file.cpp,
 // diff/image_diff.cpp), so the messages and exit codes stay in one place.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@
 namespace deform {
 
 /// Bumped whenever this header changes: a plugin of another version is not used.
-constexpr int kImageIoPluginVersion = 1;
+constexpr int kImageIoPluginVersion = 2;
 
 /// An image as OpenImageIO stores it: float channels of the data window, interleaved.
 struct StoredImage {
@@ -53,6 +54,21 @@ struct ImageIoPlugin {
   /// @return "" or the reason of the failure
   std::string (*write_exr)(const std::string& path, const ExrLayout& layout, int exr_threads, int block_rows,
                            const std::function<ExrRows(int, int)>& rows);
+  /// Write an 8-bit RGBA PNG to `path` (the host's temporary: the format is named, not guessed), with
+  /// fixed settings and no metadata that varies (no time, no software name), so equal pixels give
+  /// equal bytes.
+  /// @param rgba  width * height * 4 bytes, row-major, top row first, unassociated alpha
+  /// @return "" or the reason of the failure
+  std::string (*write_png)(const std::string& path, int width, int height, const std::uint8_t* rgba);
+  /// Draw `text` into an 8-bit RGBA buffer in place, with OpenImageIO's render_text (FreeType), on one
+  /// thread. The glyphs are blended over the pixels with `colour` (4 floats in [0, 1]).
+  /// @param rgba       width * height * 4 bytes, as for write_png
+  /// @param x, y       the left end of the text's baseline, in pixels
+  /// @param font_size  pixels
+  /// @param font_file  a TrueType file (a path: the machine's font configuration is not consulted)
+  /// @return "" or the reason of the failure (a missing or unreadable font among them)
+  std::string (*render_text)(std::uint8_t* rgba, int width, int height, int x, int y, const std::string& text,
+                             int font_size, const std::string& font_file, const float* colour);
 };
 
 }  // namespace deform

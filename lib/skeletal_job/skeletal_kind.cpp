@@ -79,4 +79,28 @@ void export_skeletal_anchors(const Job& job, StageCache& cache, const ExportRequ
   method->export_anchors(pre, cache, request.path);
 }
 
+PreviewScene skeletal_preview_scene(const Job& job) {
+  const SkeletalInputs in = load_skeletal_inputs(job);
+  PreviewScene scene;
+  scene.V = in.rest.V;
+  scene.F = in.rest.F;
+  return scene;
+}
+
+Eigen::VectorXd skeletal_influence_values(const Job& job, StageCache& cache, const std::string& bone) {
+  const SkeletalPrecompute pre = skeletal_precompute(job, cache);
+  const Eigen::MatrixXd& W = pre.fields->W;
+  size_t used = 0;
+  long b = -1;
+  try {
+    b = std::stol(bone, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != bone.size() || b < 0 || b >= W.cols())
+    throw InputError("", "--colour-by influence:" + bone + ": name a bone index 0.." + std::to_string(W.cols() - 1) +
+                             " (the skeleton has " + std::to_string(W.cols()) + " bones)");
+  return W.col(b);
+}
+
 }  // namespace deform

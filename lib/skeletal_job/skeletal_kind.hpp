@@ -41,4 +41,12 @@ void export_skeletal_rest(const Job& job, StageCache& cache, const ExportRequest
 /// @throws JobError at /method if the method has no anchors stage
 void export_skeletal_anchors(const Job& job, StageCache& cache, const ExportRequest& request);
 
+/// `deform preview`: the rest mesh (a rig job's bind-pose mesh), which the camera frames.
+PreviewScene skeletal_preview_scene(const Job& job);
+
+/// `deform preview --colour-by influence:BONE`: bone BONE's harmonic influence field w_BONE (eq. 2.1),
+/// from the precompute (the stage cache when it holds it).
+/// @throws InputError naming --colour-by if BONE is not a bone index of the skeleton
+Eigen::VectorXd skeletal_influence_values(const Job& job, StageCache& cache, const std::string& bone);
+
 }  // namespace deform

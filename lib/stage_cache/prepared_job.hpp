@@ -1,6 +1,7 @@
 #pragma once
 // The stage model: a job runs precompute -> anchors -> solve, each stage's result cached by a content
 // key (stage_cache.hpp). What a job kind hands to the frame driver after its first stages.
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,14 @@ struct PreparedJob {
   /// Set by the family when the job writes a sequence file (output.gltf): solve_frame adds each
   /// frame's mesh here, the driver writes the sequence after the frames (pipeline/gltf_output.hpp).
   std::shared_ptr<FrameMeshes> meshes;
+};
+
+/// What `deform preview` shows of a job beside its written frames (pipeline/preview_output.hpp).
+struct PreviewScene {
+  Eigen::MatrixXd V;      ///< #V by 3 rest positions: the camera frames their bounding box (every frame alike)
+  Eigen::MatrixXi F;      ///< #F by 3 rest faces (the rest mesh, for --colour-by edge-ratio); empty = V is only a box
+  bool y_down = false;    ///< the frames are in picture coordinates, +y down (planar jobs)
+  std::string texture;    ///< the image the frames' texture coordinates index (a planar job's source), or ""
 };
 
 /// What `deform export` asks of a job kind: the data named `what` written to `path`.

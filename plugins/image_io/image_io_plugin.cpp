@@ -1,6 +1,7 @@
 // libdeform_image_io.so: the image I/O plugin (raster/image_io_plugin.hpp) over OpenImageIO. Only
 // OpenImageIO calls live here; checks, messages and conversions stay in the host (raster, diff).
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <exception>
@@ -108,7 +109,44 @@ std::string write_exr(const std::string& path, const ExrLayout& layout, int exr_
   return e.what();
 }
 
-const deform::ImageIoPlugin kPlugin{deform::kImageIoPluginVersion, read_stored, read_buffer, write_exr};
+std::string write_png(const std::string& path, int width, int height, const std::uint8_t* rgba) try {
+  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = 3;
+  // Fixed zlib level and filter: the bytes depend on the pixels only (docs/DESIGN.md section 5).
+  spec.attribute("png:compressionLevel", 6);
+  spec.attribute("png:filter", 0);
+  spec.erase_attribute("DateTime");
+  spec.erase_attribute("Software");
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) return "no PNG writer: " + OIIO::geterror();
+  if (!out->open(path, spec)) return out->geterror();
+  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgba);
+  const std::string why = ok ? std::string() : out->geterror();
+  const bool closed = out->close();
+  if (ok && closed) return "";
+  const std::string more = why.empty() ? out->geterror() : why;
+  return more.empty() ? "the PNG write failed" : more;
+} catch (const std::exception& e) {
+  return e.what();
+}
+
+std::string render_text(std::uint8_t* rgba, int width, int height, int x, int y, const std::string& text, int font_size,
+                        const std::string& font_file, const float* colour) try {
+  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = 3;
+  OIIO::ImageBuf buf(spec, rgba);  // wraps the host's pixels: drawn in place
+  if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, font_size, font_file, {colour, 4}, OIIO::ImageBufAlgo::TextAlignX::Left,
+                                       OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, {}, /*nthreads=*/1)) {
+    const std::string why = buf.geterror();
+    return why.empty() ? "render_text failed" : why;
+  }
+  return "";
+} catch (const std::exception& e) {
+  return e.what();
+}
+
+const deform::ImageIoPlugin kPlugin{deform::kImageIoPluginVersion, read_stored, read_buffer, write_exr, write_png,
+                                    render_text};
 
 }  // namespace
 
