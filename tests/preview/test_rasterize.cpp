@@ -124,7 +124,8 @@ TEST_CASE("render_mesh: a flat-shaded face has Lambert's colour for its normal")
   m.V.row(2) = (2 * t2).transpose();
   m.F.resize(1, 3);
   m.F << 0, 1, 2;
-  if ((m.V.row(1) - m.V.row(0)).cross(m.V.row(2) - m.V.row(0)).dot(n.transpose()) < 0) m.F << 0, 2, 1;
+  const Eigen::Vector3d e1 = m.V.row(1) - m.V.row(0), e2 = m.V.row(2) - m.V.row(0);
+  if (e1.cross(e2).dot(n) < 0) m.F << 0, 2, 1;
   const Camera cam = frame_box(m.V.colwise().minCoeff(), m.V.colwise().maxCoeff(), 64, 64, CameraView{});
   PreviewOptions opt;
   opt.shading = Shading::kFlat;
