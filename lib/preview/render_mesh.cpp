@@ -15,7 +15,8 @@
 namespace deform {
 namespace {
 
-std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(v, 0.0, 1.0))); }
+/// round(255 v) for v clamped to [0, 1] (half up; no libm call per pixel).
+std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(255.0 * std::clamp(v, 0.0, 1.0) + 0.5); }
 
 /// Bilinear sample of a premultiplied image at texture coordinates (u, v), clamped at the border.
 Eigen::Vector4d sample_texture(const Image& tex, double u, double v) {
@@ -48,74 +49,101 @@ std::pair<double, double> finite_range(const Eigen::VectorXd& s) {
   return {lo, hi};
 }
 
-/// Everything the shading of one pixel reads.
-struct ShadeInputs {
-  const TriMesh* mesh = nullptr;
-  const PreviewOptions* opt = nullptr;
-  const Eigen::VectorXd* scalar = nullptr;
-  double lo = std::nan(""), hi = std::nan("");
-  Eigen::Vector3d light, back;
-  Eigen::MatrixXd face_normals;    ///< #F by 3 unit (flat shading)
-  Eigen::MatrixXd vertex_normals;  ///< #V by 3 (Gouraud)
-  std::vector<double> inv_height;  ///< 3 per face: 1 / (the face's projected height over edge k), for edges
+/// What the shading reads of one face, gathered once so that a pixel touches one record.
+struct FaceShade {
+  double n[3];       ///< unit face normal (world), turned towards the viewer (two-sided lighting)
+  double corner[9];  ///< Gouraud: the vertex normals at corners 0, 1, 2, turned alike
+  double s[3];       ///< the scalar at the corners
+  double uv[6];      ///< texture coordinates at the corners
+  double h[3];       ///< projected height over edge k (pixels): distance to edge k = b_k h_k
 };
 
-Eigen::Vector3d base_colour(const ShadeInputs& in, int f, const float* b) {
+/// Everything the shading of one pixel reads.
+struct ShadeInputs {
+  const PreviewOptions* opt = nullptr;
+  bool scalar = false, textured = false;
+  double lo = std::nan(""), hi = std::nan("");
+  Eigen::Vector3d light, surface;
+  std::vector<FaceShade> faces;
+};
+
+Eigen::Vector3d base_colour(const ShadeInputs& in, const FaceShade& fs, const float* b) {
   const PreviewOptions& o = *in.opt;
-  const Eigen::MatrixXi& F = in.mesh->F;
   if (in.scalar) {
-    const double s = b[0] * (*in.scalar)[F(f, 0)] + b[1] * (*in.scalar)[F(f, 1)] + b[2] * (*in.scalar)[F(f, 2)];
+    const double s = b[0] * fs.s[0] + b[1] * fs.s[1] + b[2] * fs.s[2];
     return palette_colour_float(normalise_to_range(s, in.lo, in.hi), o.palette).cast<double>();
   }
-  const Eigen::Vector3d surface(o.surface[0] / 255.0, o.surface[1] / 255.0, o.surface[2] / 255.0);
-  if (o.texture && o.uv) {
-    double u = 0, v = 0;
-    for (int k = 0; k < 3; ++k) {
-      u += b[k] * (*o.uv)(F(f, k), 0);
-      v += b[k] * (*o.uv)(F(f, k), 1);
-    }
+  if (in.textured) {
+    const double u = b[0] * fs.uv[0] + b[1] * fs.uv[2] + b[2] * fs.uv[4];
+    const double v = b[0] * fs.uv[1] + b[1] * fs.uv[3] + b[2] * fs.uv[5];
     const Eigen::Vector4d t = sample_texture(*o.texture, u, v);
-    return t.head<3>() + (1.0 - t[3]) * surface;  // premultiplied texture over the surface colour
+    return t.head<3>() + (1.0 - t[3]) * in.surface;  // premultiplied texture over the surface colour
   }
-  return surface;
+  return in.surface;
 }
 
-double lambert(const ShadeInputs& in, int f, const float* b) {
-  Eigen::Vector3d n;
-  if (in.opt->shading == Shading::kFlat) {
-    n = in.face_normals.row(f).transpose();
-  } else {
-    n = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) n += b[k] * in.vertex_normals.row(in.mesh->F(f, k)).transpose();
-    const double len = n.norm();
-    n = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(in.face_normals.row(f).transpose());
+double lambert(const ShadeInputs& in, const FaceShade& fs, const float* b) {
+  Eigen::Vector3d n(fs.n[0], fs.n[1], fs.n[2]);
+  if (in.opt->shading == Shading::kGouraud) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) g += b[k] * Eigen::Vector3d(fs.corner[3 * k], fs.corner[3 * k + 1], fs.corner[3 * k + 2]);
+    const double len = g.norm();
+    if (len > 0) n = g / len;
   }
-  // Two-sided: the side facing the viewer is lit (the face normal decides which side that is).
-  if (in.face_normals.row(f).dot(in.back) < 0) n = -n;
   return kPreviewAmbient + kPreviewDiffuse * std::max(0.0, n.dot(in.light));
 }
 
 void shade_band(const ShadeInputs& in, const RasterBand& band, Rgba8Image& out, long& covered) {
   const PreviewOptions& o = *in.opt;
-  for (int r = 0; r < band.rows; ++r)
+  for (int r = 0; r < band.rows; ++r) {
+    std::uint8_t* row = out.pixel(0, band.y0 + r);
     for (int x = 0; x < band.width; ++x) {
       const size_t i = static_cast<size_t>(r) * band.width + x;
-      std::uint8_t* px = out.pixel(x, band.y0 + r);
       const int f = band.face[i];
       if (f < 0) continue;  // the background is already there
       ++covered;
+      std::uint8_t* px = row + 4 * static_cast<size_t>(x);
+      const FaceShade& fs = in.faces[f];
       const float* b = &band.bary[3 * i];
       if (o.edges) {
-        double d = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < 3; ++k) d = std::min(d, b[k] / in.inv_height[3 * f + k]);
+        const double d = std::min({b[0] * fs.h[0], b[1] * fs.h[1], b[2] * fs.h[2]});
         if (d < 0.5 * o.edge_width) {
           for (int c = 0; c < 3; ++c) px[c] = o.edge_colour[c];
           continue;
         }
       }
-      const Eigen::Vector3d c = base_colour(in, f, b) * (o.lit ? lambert(in, f, b) : 1.0);
+      const Eigen::Vector3d c = base_colour(in, fs, b) * (o.lit ? lambert(in, fs, b) : 1.0);
       for (int k = 0; k < 3; ++k) px[k] = to_byte(c[k]);
     }
+  }
+}
+
+/// Gather face f's shading record.
+void gather_face(const TriMesh& mesh, const Eigen::MatrixXd& P, const Eigen::MatrixXd* VN, const Eigen::VectorXd* scalar,
+                 const Eigen::MatrixXd* uv, const Eigen::Vector3d& back, long f, FaceShade& out) {
+  int v[3];
+  for (int k = 0; k < 3; ++k) v[k] = mesh.F(f, k);
+  const Eigen::Vector3d a = mesh.V.row(v[0]), p = mesh.V.row(v[1]), q = mesh.V.row(v[2]);
+  const Eigen::Vector3d n = (p - a).cross(q - a);
+  const double len = n.norm();
+  Eigen::Vector3d unit = len > 0 ? Eigen::Vector3d(n / len) : back;
+  // Two-sided: the side facing the viewer is lit (the face normal decides which side that is).
+  const double side = unit.dot(back) < 0 ? -1.0 : 1.0;
+  unit *= side;
+  for (int c = 0; c < 3; ++c) out.n[c] = unit[c];
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) out.corner[3 * k + c] = VN ? side * (*VN)(v[k], c) : unit[c];
+    out.s[k] = scalar ? (*scalar)[v[k]] : 0.0;
+    out.uv[2 * k] = uv ? (*uv)(v[k], 0) : 0.0;
+    out.uv[2 * k + 1] = uv ? (*uv)(v[k], 1) : 0.0;
+  }
+  const double area2 = std::abs((P(v[1], 0) - P(v[0], 0)) * (P(v[2], 1) - P(v[0], 1)) -
+                                (P(v[2], 0) - P(v[0], 0)) * (P(v[1], 1) - P(v[0], 1)));
+  for (int k = 0; k < 3; ++k) {
+    const int s = v[(k + 1) % 3], t = v[(k + 2) % 3];
+    const double edge = std::hypot(P(t, 0) - P(s, 0), P(t, 1) - P(s, 1));
+    out.h[k] = edge > 0 ? area2 / edge : 0.0;
+  }
 }
 
 }  // namespace
@@ -126,12 +154,14 @@ Rgba8Image render_mesh(const TriMesh& mesh, const Camera& camera, const PreviewO
   if (mesh.V.cols() != 3 || mesh.F.cols() != 3 || (vertex_scalar && vertex_scalar->size() != nv) ||
       (options.uv && options.texture && (options.uv->rows() != nv || options.uv->cols() != 2)))
     throw InternalError("render_mesh", "mesh, scalar or texture coordinates of inconsistent sizes");
+  if (nf > 0 && (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nv))
+    throw InternalError("render_mesh", "a face names a vertex out of range");
   ShadeInputs in;
-  in.mesh = &mesh;
   in.opt = &options;
-  in.scalar = vertex_scalar;
+  in.scalar = vertex_scalar != nullptr;
+  in.textured = options.texture && options.uv;
   in.light = preview_light(camera);
-  in.back = -camera.forward;
+  in.surface = Eigen::Vector3d(options.surface[0], options.surface[1], options.surface[2]) / 255.0;
   if (vertex_scalar) {
     const auto [lo, hi] = finite_range(*vertex_scalar);
     in.lo = std::isnan(options.scalar_min) ? lo : options.scalar_min;
@@ -141,30 +171,14 @@ Rgba8Image render_mesh(const TriMesh& mesh, const Camera& camera, const PreviewO
   parallel_for(nv, 8192, [&](long b, long e) {
     for (long v = b; v < e; ++v) P.row(v) = camera.project(mesh.V.row(v).transpose()).transpose();
   });
-  in.face_normals.resize(nf, 3);
-  in.inv_height.assign(static_cast<size_t>(3 * nf), 0.0);
+  Eigen::MatrixXd VN;
+  if (options.shading == Shading::kGouraud && options.lit) VN = vertex_normals(mesh.V, mesh.F);
+  in.faces.resize(static_cast<size_t>(nf));
+  const Eigen::Vector3d back = -camera.forward;
   parallel_for(nf, 4096, [&](long b, long e) {
-    for (long f = b; f < e; ++f) {
-      const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), p = mesh.V.row(mesh.F(f, 1)), q = mesh.V.row(mesh.F(f, 2));
-      const Eigen::Vector3d n = (p - a).cross(q - a);
-      const double len = n.norm();
-      const Eigen::Vector3d unit = len > 0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d(-camera.forward);
-      in.face_normals.row(f) = unit.transpose();
-      // Distance to edge k (opposite vertex k) = b_k * h_k, h_k = 2 area / |edge k| in pixels.
-      double pa[3][2];
-      for (int k = 0; k < 3; ++k) {
-        pa[k][0] = P(mesh.F(f, k), 0);
-        pa[k][1] = P(mesh.F(f, k), 1);
-      }
-      const double area2 = std::abs((pa[1][0] - pa[0][0]) * (pa[2][1] - pa[0][1]) - (pa[2][0] - pa[0][0]) * (pa[1][1] - pa[0][1]));
-      for (int k = 0; k < 3; ++k) {
-        const int s = (k + 1) % 3, t = (k + 2) % 3;
-        const double len_k = std::hypot(pa[t][0] - pa[s][0], pa[t][1] - pa[s][1]);
-        in.inv_height[3 * f + k] = area2 > 0 ? len_k / area2 : 1.0;
-      }
-    }
+    for (long f = b; f < e; ++f)
+      gather_face(mesh, P, VN.rows() ? &VN : nullptr, vertex_scalar, in.textured ? options.uv : nullptr, back, f, in.faces[f]);
   });
-  if (options.shading == Shading::kGouraud) in.vertex_normals = vertex_normals(mesh.V, mesh.F);
   const Rgb8& bg = options.background;
   Rgba8Image out(camera.width, camera.height, bg[0], bg[1], bg[2], 255);
   const int bands = (camera.height + kRasterBandRows - 1) / kRasterBandRows;

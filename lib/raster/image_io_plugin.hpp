@@ -57,9 +57,12 @@ struct ImageIoPlugin {
   /// Write an 8-bit RGBA PNG to `path` (the host's temporary: the format is named, not guessed), with
   /// fixed settings and no metadata that varies (no time, no software name), so equal pixels give
   /// equal bytes.
-  /// @param rgba  width * height * 4 bytes, row-major, top row first, unassociated alpha
+  /// @param channels  3 (RGB) or 4 (RGBA, unassociated alpha)
+  /// @param pixels    width * height * channels bytes, row-major, top row first
+  /// @param level     zlib compression level 0..9
   /// @return "" or the reason of the failure
-  std::string (*write_png)(const std::string& path, int width, int height, const std::uint8_t* rgba);
+  std::string (*write_png)(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels,
+                           int level);
   /// Draw `text` into an 8-bit RGBA buffer in place, with OpenImageIO's render_text (FreeType), on one
   /// thread. The glyphs are blended over the pixels with `colour` (4 floats in [0, 1]).
   /// @param rgba       width * height * 4 bytes, as for write_png

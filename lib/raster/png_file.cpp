@@ -9,6 +9,11 @@
 #include "raster/image_io.hpp"
 
 namespace deform {
+namespace {
+/// zlib level of every PNG: fast (a 2048 x 2048 preview's compression would otherwise cost more than
+/// its rendering, docs/PERFORMANCE.md), fixed so that the bytes depend on the pixels only.
+constexpr int kPngLevel = 1;
+}  // namespace
 
 Rgba8Image::Rgba8Image(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a)
     : width(w), height(h), rgba(static_cast<size_t>(w > 0 ? w : 0) * (h > 0 ? h : 0) * 4) {
@@ -25,8 +30,21 @@ void write_png(const std::string& path, const Rgba8Image& image) {
     throw InternalError("write_png", "an empty or inconsistent picture for " + path);
   check_output_target(path);
   const ImageIoPlugin& plugin = image_io_plugin();
+  // An opaque picture (every preview) is written as RGB: a quarter fewer bytes to compress.
+  bool opaque = true;
+  for (size_t i = 3; i < image.rgba.size() && opaque; i += 4) opaque = image.rgba[i] == 255;
+  std::vector<std::uint8_t> rgb;
+  if (opaque) {
+    rgb.resize(image.rgba.size() / 4 * 3);
+    for (size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
+      rgb[j] = image.rgba[i];
+      rgb[j + 1] = image.rgba[i + 1];
+      rgb[j + 2] = image.rgba[i + 2];
+    }
+  }
   write_file_atomic(path, [&](const std::string& tmp) {
-    const std::string why = plugin.write_png(tmp, image.width, image.height, image.rgba.data());
+    const std::string why = opaque ? plugin.write_png(tmp, image.width, image.height, 3, rgb.data(), kPngLevel)
+                                   : plugin.write_png(tmp, image.width, image.height, 4, image.rgba.data(), kPngLevel);
     if (!why.empty()) throw RuntimeFailure("cannot write " + path + ": " + why);
   });
 }

@@ -20,8 +20,8 @@ struct Rgba8Image {
   const std::uint8_t* pixel(int x, int y) const { return rgba.data() + (static_cast<size_t>(y) * width + x) * 4; }
 };
 
-/// Write `image` as a PNG, atomically (core/atomic_file.hpp). The bytes depend on the pixels only:
-/// zlib level 6, no row filter, no time or software chunk.
+/// Write `image` as a PNG, atomically (core/atomic_file.hpp): 8-bit RGB when every pixel is opaque,
+/// else RGBA. The bytes depend on the pixels only: zlib level 1, no row filter, no time or software chunk.
 ///
 /// @param path   the .png file
 /// @param image  at least 1 x 1

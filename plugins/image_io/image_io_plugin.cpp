@@ -109,12 +109,13 @@ std::string write_exr(const std::string& path, const ExrLayout& layout, int exr_
   return e.what();
 }
 
-std::string write_png(const std::string& path, int width, int height, const std::uint8_t* rgba) try {
-  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
-  spec.alpha_channel = 3;
+std::string write_png(const std::string& path, int width, int height, int channels, const std::uint8_t* rgba,
+                      int level) try {
+  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = channels == 4 ? 3 : -1;
   // Fixed zlib level and filter: the bytes depend on the pixels only (docs/DESIGN.md section 5).
-  spec.attribute("png:compressionLevel", 6);
-  spec.attribute("png:filter", 0);
+  spec.attribute("png:compressionLevel", level);
+  spec.attribute("png:filter", 8);  // PNG_FILTER_NONE (0 would leave libpng its adaptive choice, 5 trials a row)
   spec.erase_attribute("DateTime");
   spec.erase_attribute("Software");
   auto out = OIIO::ImageOutput::create("png");

@@ -20,15 +20,20 @@
 using namespace deform;
 
 namespace {
+/// Median wall and CPU (all threads) milliseconds of `repeats` calls.
+struct Timing {
+  double wall = 0, cpu = 0;
+};
 template <typename F>
-double median_ms(int repeats, F&& f) {
-  std::vector<double> t;
+Timing median_ms(int repeats, F&& f) {
+  std::vector<double> w, c;
   for (int r = 0; r < repeats; ++r) {
-    const double t0 = bench::now();
+    const double t0 = ::bench::now(), c0 = ::bench::cpu_now();
     f();
-    t.push_back(1e3 * (bench::now() - t0));
+    w.push_back(1e3 * (::bench::now() - t0));
+    c.push_back(1e3 * (::bench::cpu_now() - c0));
   }
-  return bench::median(t);
+  return {::bench::median(w), ::bench::median(c)};
 }
 }  // namespace
 
@@ -39,7 +44,7 @@ int main(int argc, char** argv) {
   ro.check = false;
   // out/data's copy (data-gen/debian_data.sh), else extracted from libcgal-dev's data.
   std::string file = DEFORM_DATA "/../out/data/armadillo.off";
-  if (!std::filesystem::exists(file)) file = bench::extract_armadillo();
+  if (!std::filesystem::exists(file)) file = deform::bench::extract_armadillo();
   if (file.empty()) {
     std::fprintf(stderr, "bench_preview: no armadillo.off (run data-gen/debian_data.sh)\n");
     return 1;
@@ -52,20 +57,21 @@ int main(int argc, char** argv) {
   PreviewOptions opt;
   const std::string png = scratch + "/deform_bench_preview.png", obj = scratch + "/deform_bench_preview.obj";
   write_png(png, render_mesh(m, cam, opt));  // loads the plugin once, outside the timings
-  const double render = median_ms(repeats, [&] { render_mesh(m, cam, opt); });
+  const Timing render = median_ms(repeats, [&] { render_mesh(m, cam, opt); });
   PreviewOptions edged = opt;
   edged.edges = true;
-  const double render_edges = median_ms(repeats, [&] { render_mesh(m, cam, edged); });
-  const double preview = median_ms(repeats, [&] { write_png(png, render_mesh(m, cam, opt)); });
-  const double obj_write = median_ms(repeats, [&] { write_obj(obj, m.V, m.F); });
+  const Timing render_edges = median_ms(repeats, [&] { render_mesh(m, cam, edged); });
+  const Timing preview = median_ms(repeats, [&] { write_png(png, render_mesh(m, cam, opt)); });
+  const Timing obj_write = median_ms(repeats, [&] { write_obj(obj, m.V, m.F); });
   std::remove(png.c_str());
   std::remove(obj.c_str());
-  std::printf("| step | data | median | notes |\n|---|---|---|---|\n");
-  std::printf("| render_mesh 2048x2048 Gouraud | armadillo, %ld V, %ld F | %.1f ms | %d threads |\n", static_cast<long>(m.V.rows()),
-              static_cast<long>(m.F.rows()), render, thread_count());
-  std::printf("| render_mesh with edges | same | %.1f ms | |\n", render_edges);
-  std::printf("| render + write_png (preview of a frame) | same | %.1f ms | ratio preview / OBJ write %.2f |\n", preview,
-              preview / obj_write);
-  std::printf("| write_obj of the same frame (baseline) | same | %.1f ms | format + write + rename |\n", obj_write);
+  std::printf("| step | data | median wall | median CPU (all threads) | notes |\n|---|---|---|---|---|\n");
+  std::printf("| render_mesh 2048x2048 Gouraud | armadillo, %ld V, %ld F | %.1f ms | %.1f ms | %d threads |\n",
+              static_cast<long>(m.V.rows()), static_cast<long>(m.F.rows()), render.wall, render.cpu, thread_count());
+  std::printf("| render_mesh with edges | same | %.1f ms | %.1f ms | |\n", render_edges.wall, render_edges.cpu);
+  std::printf("| render + write_png (a frame's preview) | same | %.1f ms | %.1f ms | preview / OBJ write: %.2f wall, %.2f CPU |\n",
+              preview.wall, preview.cpu, preview.wall / obj_write.wall, preview.cpu / obj_write.cpu);
+  std::printf("| write_obj of the same frame (baseline) | same | %.1f ms | %.1f ms | format + write + rename |\n", obj_write.wall,
+              obj_write.cpu);
   return 0;
 }
