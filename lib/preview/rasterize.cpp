@@ -91,7 +91,14 @@ void draw_face(const PlacedFace& t, int f, RasterBand& band) {
     int* face = &band.face[static_cast<size_t>(y - band.y0) * band.width];
     float* depth = &band.depth[static_cast<size_t>(y - band.y0) * band.width];
     float* bary = &band.bary[3 * static_cast<size_t>(y - band.y0) * band.width];
-    for (int x = t.x_lo; x <= t.x_hi; ++x) {
+    // Skip to just before the row's run: centres with x + 0.5 > -r_k / a_k for the edges with a_k > 0.
+    // Only where the scan starts: every pixel from there is still tested exactly.
+    double start = t.x_lo;
+    const double r[3] = {r0, r1, r2};
+    for (int k = 0; k < 3; ++k)
+      if (t.a[k] > 0) start = std::max(start, std::floor(-r[k] / t.a[k] - 0.5) - 1.0);
+    const int x0 = static_cast<int>(std::min(start, static_cast<double>(t.x_hi) + 1.0));
+    for (int x = x0; x <= t.x_hi; ++x) {
       const double px = x + 0.5;
       // Each w_k is evaluated the same way at every pixel (never accumulated): exact ties stay exact.
       const double w0 = t.a[0] * px + r0, w1 = t.a[1] * px + r1, w2 = t.a[2] * px + r2;

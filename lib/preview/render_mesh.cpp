@@ -141,7 +141,7 @@ void gather_face(const TriMesh& mesh, const Eigen::MatrixXd& P, const Eigen::Mat
                                 (P(v[2], 0) - P(v[0], 0)) * (P(v[1], 1) - P(v[0], 1)));
   for (int k = 0; k < 3; ++k) {
     const int s = v[(k + 1) % 3], t = v[(k + 2) % 3];
-    const double edge = std::hypot(P(t, 0) - P(s, 0), P(t, 1) - P(s, 1));
+    const double ex = P(t, 0) - P(s, 0), ey = P(t, 1) - P(s, 1), edge = std::sqrt(ex * ex + ey * ey);
     out.h[k] = edge > 0 ? area2 / edge : 0.0;
   }
 }

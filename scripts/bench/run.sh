@@ -32,6 +32,9 @@ bench=build/scripts/bench
   echo "### OBJ writer (bench_obj_writer)"
   "$bench/bench_obj_writer"
   echo
+  echo "### Previews: 2048 x 2048 armadillo beside its OBJ write (bench_preview)"
+  "$bench/bench_preview"
+  echo
   echo "### Pin modes on the human (bench_pin_modes)"
   "$bench/bench_pin_modes"
   if [ -x "$bench/baseline_cgal_arap" ]; then
