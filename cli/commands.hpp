@@ -57,7 +57,7 @@ struct PreviewCliOptions {
   std::string frames, output, contact_sheet, cache_dir;
   std::string size = "1024x1024", tile = "256x256";  ///< WxH
   std::string shading = "gouraud";                    ///< flat | gouraud
-  bool edges = false, no_texture = false;
+  bool edges = false, no_texture = false, side_by_side = false;
   std::string colour_by = "none";
   std::string camera;                                 ///< AZ,EL[,ZOOM]; "" = 0,0,1
   std::string range;                                  ///< LO,HI; "" = each frame's own

@@ -168,6 +168,8 @@ void add_preview_command(CommandLine& c) {
   p->add_option("--shading", o.shading, "flat | gouraud")->capture_default_str()->check(CLI::IsMember({"flat", "gouraud"}));
   p->add_flag("--edges", o.edges, "draw the visible triangle edges");
   p->add_flag("--no-texture", o.no_texture, "planar jobs: do not texture the frames with the source image");
+  p->add_flag("--side-by-side", o.side_by_side,
+              "-o pictures of a job with a source image: the source and rest cage | the warped frame, its wireframe and mapped cage");
   p->add_option("--colour-by", o.colour_by,
                 "none | distance:OTHER (another run's frame meshes, a pattern) | edge-ratio | influence:BONE (skeletal)")
       ->capture_default_str();

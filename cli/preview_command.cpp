@@ -38,6 +38,7 @@ int preview_command(const std::string& job_file, const PreviewCliOptions& option
   r.shading = options.shading == "flat" ? Shading::kFlat : Shading::kGouraud;
   r.edges = options.edges;
   r.texture = !options.no_texture;
+  r.side_by_side = options.side_by_side;
   r.colour_by = options.colour_by;
   if (!options.camera.empty()) {
     std::string why;

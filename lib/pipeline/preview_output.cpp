@@ -16,6 +16,7 @@
 #include "pipeline/job_kinds.hpp"
 #include "pipeline/run_job.hpp"
 #include "preview/contact_sheet.hpp"
+#include "preview/planar_preview.hpp"
 #include "preview/vertex_scalars.hpp"
 #include "raster/image.hpp"
 
@@ -158,13 +159,24 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
   const PreviewScene scene = kind.preview_scene(job);
   Eigen::Vector3d lo, hi;
   scene_box(job, scene, lo, hi);
+  if (request.side_by_side && request.output.empty())
+    throw InputError("", "--side-by-side draws the -o pictures: give -o PATTERN");
+  if (request.side_by_side && scene.texture.empty())
+    throw JobError(job.file, "/image", "--side-by-side shows the source image beside each frame: a " + job.kind +
+                                           " job without an image has none (draw its frames without --side-by-side)");
   const Colouring colouring = resolve_colouring(job, cache, scene, request.colour_by);
   CameraView view = request.view;
   view.y_down = scene.y_down;
   const Camera camera = frame_box(lo, hi, request.width, request.height, view);
   const Camera tile_camera = frame_box(lo, hi, request.tile_width, request.tile_height, view);
-  std::optional<Image> texture;
-  if (request.texture && !scene.texture.empty()) texture = read_image(scene.texture);
+  std::optional<Image> source;
+  if ((request.texture || request.side_by_side) && !scene.texture.empty()) source = read_image(scene.texture);
+  const Image* texture = request.texture && source ? &*source : nullptr;
+  Camera side_camera;
+  if (request.side_by_side) {  // both panels frame the source rectangle and the rest cage
+    const Eigen::Vector3d image_hi(source->width, source->height, 0);
+    side_camera = frame_box(lo.cwiseMin(Eigen::Vector3d::Zero()), hi.cwiseMax(image_hi), request.width, request.height, view);
+  }
   PreviewOptions opt;
   opt.shading = request.shading;
   opt.edges = request.edges;
@@ -181,15 +193,17 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
     Eigen::MatrixXd uv;
     PreviewOptions o = opt;
     const std::string file = expand_frame_pattern(job.output.mesh, f);
-    if (texture && fs::path(file).extension() == ".obj") {
+    if (source && fs::path(file).extension() == ".obj") {
       uv = read_obj_texcoords(file);
       if (uv.rows() == m.V.rows() && uv.cols() == 2) {
         o.uv = &uv;
-        o.texture = &*texture;
+        o.texture = texture;
       }
     }
     const Eigen::VectorXd* sp = s.size() > 0 ? &s : nullptr;
-    if (!request.output.empty()) {
+    if (!request.output.empty() && request.side_by_side) {
+      write_png(expand_frame_pattern(request.output, f), planar_side_by_side(*source, scene.V, m, o.uv, side_camera, o));
+    } else if (!request.output.empty()) {
       PreviewStats stats;
       const Rgba8Image pic = render_mesh(m, camera, o, sp, &stats);
       if (stats.covered_pixels == 0)

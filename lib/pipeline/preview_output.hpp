@@ -29,6 +29,9 @@ struct PreviewRequest {
   double range_lo = std::numeric_limits<double>::quiet_NaN();  ///< scalar range; NaN = per frame
   double range_hi = std::numeric_limits<double>::quiet_NaN();
   bool texture = true;         ///< texture a planar job's frames with its source image (when they have coordinates)
+  /// -o pictures of a job with a source image: the source with the rest cage | the warped frame with its
+  /// wireframe and mapped cage boundary (preview/planar_preview.hpp), 2 x width by height
+  bool side_by_side = false;
 };
 
 /// Render every requested frame from the job's written frame meshes (output.mesh), camera framing the
@@ -37,7 +40,7 @@ struct PreviewRequest {
 /// Refused before anything is rendered (InputError / JobError, exit 2): no output asked for; a
 /// pattern without a frame token for several frames; an output that is a job input, a folder or
 /// not writable; a size beyond kMaxPreviewSide; a sheet of more than kMaxContactSheetFrames frames;
-/// an unknown --colour-by. While rendering (exit 2): a missing frame mesh; a mesh of another vertex
+/// an unknown --colour-by; --side-by-side for a job without a source image (JobError at /image). While rendering (exit 2): a missing frame mesh; a mesh of another vertex
 /// count than the colouring needs; a camera that sees no face of a frame.
 void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest& request);
 

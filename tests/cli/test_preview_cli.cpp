@@ -101,3 +101,32 @@ TEST_CASE("preview: a contact sheet of 100,000 frames is refused before any work
   CHECK(q.code == 2);
   CHECK(has(q.out, "/output: preview draws the written frame meshes"));
 }
+
+TEST_CASE("preview: a planar frame beside its source; a planar job without an image draws untextured, refuses --side-by-side") {
+  const fs::path dir = fresh_dir("cli-preview-planar");
+  const std::string cache = " --cache '" + (dir / "cache").string() + "'";
+  json with = relocated_config(kConfigsDir / "horse-cauchy-green.json");
+  json without = with;
+  without.erase("image");
+  const std::string job = write_config_copy(with, {{"mesh", "x.obj"}}, dir, "with");
+  const std::string bare = write_config_copy(without, {{"mesh", "x.obj"}}, dir, "without");
+  for (const std::string& j : {job, bare}) {
+    const CliResult r = run_deform("-q run '" + j + "' --frames 12" + cache);
+    INFO(r.out);
+    REQUIRE(r.code == 0);
+  }
+  for (const char* threads : {"1", "2"}) {
+    const CliResult r = run_deform(std::string("-q --threads ") + threads + " preview '" + job + "' --frames 12 --size 120x100 --side-by-side -o '" +
+                                   (dir / (std::string("sbs") + threads + ".png")).string() + "'" + cache);
+    INFO(r.out);
+    REQUIRE(r.code == 0);
+  }
+  CHECK(bytes(dir / "sbs1.png") == bytes(dir / "sbs2.png"));
+  const CliResult plain = run_deform("-q preview '" + bare + "' --frames 12 --size 80x80 -o '" + (dir / "bare.png").string() + "'" + cache);
+  CHECK(plain.code == 0);
+  CHECK(fs::exists(dir / "bare.png"));
+  const CliResult refused = run_deform("-q preview '" + bare + "' --frames 12 --side-by-side -o '" + (dir / "no.png").string() + "'" + cache);
+  CHECK(refused.code == 2);
+  CHECK(has(refused.out, "/image: --side-by-side shows the source image"));
+  CHECK(!fs::exists(dir / "no.png"));
+}
