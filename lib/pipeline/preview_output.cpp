@@ -122,9 +122,8 @@ void scene_box(const Job& job, const PreviewScene& scene, Eigen::Vector3d& lo, E
   hi = scene.V.colwise().maxCoeff().transpose();
 }
 
-}  // namespace
-
-void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest& request) {
+/// The frames to draw, after every refusal that needs no rendering (preview_output.hpp).
+std::vector<int> checked_preview_frames(const Job& job, const PreviewRequest& request) {
   if (request.output.empty() && request.contact_sheet.empty())
     throw InputError("", "preview: nothing to write: give -o PATTERN and/or --contact-sheet FILE");
   if (job.output.mesh.empty()) throw JobError(job.file, "/output", "preview draws the written frame meshes: the job writes none");
@@ -155,6 +154,13 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
                                                   " sheet, beyond 32 Mpixel: use a smaller --tile or fewer frames");
     check_preview_target(job, request.contact_sheet, "--contact-sheet");
   }
+  return frames;
+}
+
+}  // namespace
+
+void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest& request) {
+  const std::vector<int> frames = checked_preview_frames(job, request);
   const JobKind& kind = job_kind(job);
   const PreviewScene scene = kind.preview_scene(job);
   Eigen::Vector3d lo, hi;

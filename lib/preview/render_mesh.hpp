@@ -1,12 +1,13 @@
 #pragma once
 // A picture of a triangle mesh: `deform preview`'s frames, and the coloured mesh pictures of other
 // commands. Headless and deterministic: the software rasterizer of rasterize.hpp (no GPU, no
-// display), the same bytes for any thread count. docs/DESIGN.md section 5, "Previews".
+// display), the same bytes for any thread count. docs/DESIGN.md section 5.8.
 //
-// Shading is Lambert's with one fixed light in camera space (kPreviewLight): a face or pixel of base
+// Shading is Lambert's with one fixed light in camera space (preview_light): a face or pixel of base
 // colour c gets  c * (kPreviewAmbient + kPreviewDiffuse * max(0, n . L)),  n the unit normal turned
 // towards the viewer (both sides of a surface are lit alike). Flat: n is the face's normal; Gouraud:
-// the barycentric blend of the vertex normals (mesh/vertex_normals.hpp), normalised per pixel.
+// the barycentric blend of the vertex normals (mesh/vertex_normals.hpp), normalised per pixel. Colours
+// are rounded half up to bytes.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>

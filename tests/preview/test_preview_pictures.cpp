@@ -231,3 +231,35 @@ TEST_CASE("contact sheet: the grid follows the frame count, labels mark their st
     }
   CHECK(outside == 0);
 }
+
+TEST_CASE("preview: a texture lands the right way up (v up), texel centres exactly") {
+  // A 2 x 2 texture: red, green on the top row; blue, white below (premultiplied, opaque).
+  Image tex(2, 2);
+  const float colours[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    float* p = tex.pixel(i % 2, i / 2);
+    for (int c = 0; c < 3; ++c) p[c] = colours[i][c];
+    p[3] = 1;
+  }
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;  // y up in the world: (0, 1) is the picture's top left
+  m.F.resize(2, 3);
+  m.F << 0, 1, 2, 0, 2, 3;
+  Eigen::MatrixXd uv = m.V.leftCols(2);
+  CameraView v;
+  v.margin = 0;
+  const Camera cam = frame_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0), 40, 40, v);
+  PreviewOptions opt;
+  opt.lit = false;
+  opt.uv = &uv;
+  opt.texture = &tex;
+  const Rgba8Image pic = render_mesh(m, cam, opt);
+  // A corner pixel's centre is within half a texel of the picture's corner, where the bilinear sample
+  // clamps to the corner texel: exactly its colour. Top left is texel (0, 0) only if v points up.
+  const int corners[4][2] = {{0, 0}, {39, 0}, {0, 39}, {39, 39}};
+  for (int i = 0; i < 4; ++i) {
+    const std::uint8_t* p = pic.pixel(corners[i][0], corners[i][1]);
+    for (int c = 0; c < 3; ++c) CHECK(p[c] == 255 * colours[i][c]);
+  }
+}
