@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "preview/contact_sheet.hpp"
+#include "preview/planar_preview.hpp"
 #include "preview/render_mesh.hpp"
 #include "preview/vertex_scalars.hpp"
 #include "raster/image.hpp"
@@ -262,4 +263,21 @@ TEST_CASE("preview: a texture lands the right way up (v up), texel centres exact
     const std::uint8_t* p = pic.pixel(corners[i][0], corners[i][1]);
     for (int c = 0; c < 3; ++c) CHECK(p[c] == 255 * colours[i][c]);
   }
+}
+
+TEST_CASE("planar preview: a polyline covers the two pixel rows about its line and nothing else") {
+  CameraView v;
+  v.margin = 0;
+  const Camera cam = frame_box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0), 40, 40, v);
+  Rgba8Image pic(40, 40, 255, 255, 255, 255);
+  Eigen::MatrixXd line(2, 3);
+  line << 0, 0.5, 0, 1, 0.5, 0;  // world y = 0.5: picture y = 20, between rows 19 and 20
+  draw_polyline(pic, cam, line, false, Rgb8{{200, 0, 0}});
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) CHECK((pic.pixel(x, y)[1] == 0) == (y == 19 || y == 20));
+  // Far outside the picture: nothing drawn, no walk of 1e12 pixels.
+  Rgba8Image blank(40, 40, 255, 255, 255, 255);
+  line << 1e10, 1e10, 0, -1e10, 1e10, 0;
+  draw_polyline(blank, cam, line, true, Rgb8{{200, 0, 0}});
+  for (size_t i = 0; i < blank.rgba.size(); ++i) CHECK(blank.rgba[i] == 255);
 }
