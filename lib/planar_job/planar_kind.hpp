@@ -41,4 +41,8 @@ bool planar_coords_writes_folder(const ExportRequest& request);
 /// @param warnings  receives warnings (strings)
 nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings);
 
+/// `deform preview`: the cage's vertices (z = 0, picture coordinates: +y down), whose box the camera
+/// frames, and the source image the frames' texture coordinates index.
+PreviewScene planar_preview_scene(const Job& job);
+
 }  // namespace deform
