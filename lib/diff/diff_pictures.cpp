@@ -11,6 +11,9 @@
 #include "diff/triangle_tree.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/ply_writer.hpp"
+#include "preview/camera.hpp"
+#include "preview/render_mesh.hpp"
+#include "raster/png_file.hpp"
 #include "raster/exr_file.hpp"
 
 namespace fs = std::filesystem;
@@ -128,6 +131,24 @@ void write_mesh_difference_ply(const std::string& path, const ColouredMesh& m) {
   write_coloured_ply(path, m.mesh.V, m.mesh.F, m.rgb, scalars, comments);
 }
 
+/// Preview of the coloured mesh: B from the default camera (docs/DESIGN.md section 5.8), Gouraud
+/// shaded, coloured by the distance with the PLY's range (a colour bar with its end values), and the
+/// verdict's figure as a caption at the bottom.
+void write_mesh_difference_png(const std::string& path, const ColouredMesh& m) {
+  constexpr int kSize = 1024;
+  const Eigen::Vector3d lo = m.mesh.V.colwise().minCoeff(), hi = m.mesh.V.colwise().maxCoeff();
+  const Camera camera = frame_box(lo, hi, kSize, kSize, CameraView{});
+  PreviewOptions options;
+  options.palette = m.palette;
+  options.scalar_min = m.lo;
+  // hi = lo (nothing moved): every vertex takes the palette's first colour, as in the PLY.
+  options.scalar_max = m.hi > m.lo ? m.hi : m.lo + 1;
+  Rgba8Image picture = render_mesh(m.mesh, camera, options, &m.value);
+  const std::uint8_t ink[3] = {0, 0, 0};
+  draw_text(picture, 12, kSize - 14, m.caption, 16, ink);
+  write_png(path, picture);
+}
+
 DiffPicture mesh_picture(const FileDiff& f, const std::string& path) {
   DiffPicture p{f.name, "", ""};
   MeshReadOptions opt;
@@ -141,8 +162,7 @@ DiffPicture mesh_picture(const FileDiff& f, const std::string& path) {
   const ColouredMesh m = mesh_distance_colours(a, b, f.mesh, f.verdict);
   fs::create_directories(fs::path(path).parent_path());
   write_mesh_difference_ply(path, m);
-  // Preview PNG of `m` (render_mesh with m.rgb, a colour bar m.lo..m.hi and m.caption): not yet
-  // written; it goes here, beside the PLY, as path with .diff.png.
+  if (m.mesh.V.rows() > 0) write_mesh_difference_png(path.substr(0, path.size() - 4) + ".png", m);
   p.path = path;
   return p;
 }

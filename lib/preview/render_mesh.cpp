@@ -55,13 +55,14 @@ struct FaceShade {
   double corner[9];  ///< Gouraud: the vertex normals at corners 0, 1, 2, turned alike
   double s[3];       ///< the scalar at the corners
   double uv[6];      ///< texture coordinates at the corners
+  double rgb[9];     ///< per-vertex colours at the corners (PreviewOptions::vertex_colours)
   double h[3];       ///< projected height over edge k (pixels): distance to edge k = b_k h_k
 };
 
 /// Everything the shading of one pixel reads.
 struct ShadeInputs {
   const PreviewOptions* opt = nullptr;
-  bool scalar = false, textured = false;
+  bool scalar = false, textured = false, coloured = false;
   double lo = std::nan(""), hi = std::nan("");
   Eigen::Vector3d light, surface;
   std::vector<FaceShade> faces;
@@ -73,6 +74,10 @@ Eigen::Vector3d base_colour(const ShadeInputs& in, const FaceShade& fs, const fl
     const double s = b[0] * fs.s[0] + b[1] * fs.s[1] + b[2] * fs.s[2];
     return palette_colour_float(normalise_to_range(s, in.lo, in.hi), o.palette).cast<double>();
   }
+  if (in.coloured)
+    return Eigen::Vector3d(b[0] * fs.rgb[0] + b[1] * fs.rgb[3] + b[2] * fs.rgb[6],
+                           b[0] * fs.rgb[1] + b[1] * fs.rgb[4] + b[2] * fs.rgb[7],
+                           b[0] * fs.rgb[2] + b[1] * fs.rgb[5] + b[2] * fs.rgb[8]);
   if (in.textured) {
     const double u = b[0] * fs.uv[0] + b[1] * fs.uv[2] + b[2] * fs.uv[4];
     const double v = b[0] * fs.uv[1] + b[1] * fs.uv[3] + b[2] * fs.uv[5];
@@ -120,7 +125,8 @@ void shade_band(const ShadeInputs& in, const RasterBand& band, Rgba8Image& out, 
 
 /// Gather face f's shading record.
 void gather_face(const TriMesh& mesh, const Eigen::MatrixXd& P, const Eigen::MatrixXd* VN, const Eigen::VectorXd* scalar,
-                 const Eigen::MatrixXd* uv, const Eigen::Vector3d& back, long f, FaceShade& out) {
+                 const Eigen::MatrixXd* uv, const Eigen::MatrixXf* rgb, const Eigen::Vector3d& back, long f,
+                 FaceShade& out) {
   int v[3];
   for (int k = 0; k < 3; ++k) v[k] = mesh.F(f, k);
   const Eigen::Vector3d a = mesh.V.row(v[0]), p = mesh.V.row(v[1]), q = mesh.V.row(v[2]);
@@ -136,6 +142,7 @@ void gather_face(const TriMesh& mesh, const Eigen::MatrixXd& P, const Eigen::Mat
     out.s[k] = scalar ? (*scalar)[v[k]] : 0.0;
     out.uv[2 * k] = uv ? (*uv)(v[k], 0) : 0.0;
     out.uv[2 * k + 1] = uv ? (*uv)(v[k], 1) : 0.0;
+    for (int c = 0; c < 3; ++c) out.rgb[3 * k + c] = rgb ? static_cast<double>((*rgb)(v[k], c)) : 0.0;
   }
   const double area2 = std::abs((P(v[1], 0) - P(v[0], 0)) * (P(v[2], 1) - P(v[0], 1)) -
                                 (P(v[2], 0) - P(v[0], 0)) * (P(v[1], 1) - P(v[0], 1)));
@@ -152,7 +159,8 @@ Rgba8Image render_mesh(const TriMesh& mesh, const Camera& camera, const PreviewO
                        const Eigen::VectorXd* vertex_scalar, PreviewStats* stats) {
   const Eigen::Index nv = mesh.V.rows(), nf = mesh.F.rows();
   if (mesh.V.cols() != 3 || mesh.F.cols() != 3 || (vertex_scalar && vertex_scalar->size() != nv) ||
-      (options.uv && options.texture && (options.uv->rows() != nv || options.uv->cols() != 2)))
+      (options.uv && options.texture && (options.uv->rows() != nv || options.uv->cols() != 2)) ||
+      (options.vertex_colours && (options.vertex_colours->rows() != nv || options.vertex_colours->cols() != 3)))
     throw InternalError("render_mesh", "mesh, scalar or texture coordinates of inconsistent sizes");
   if (nf > 0 && (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= nv))
     throw InternalError("render_mesh", "a face names a vertex out of range");
@@ -160,6 +168,7 @@ Rgba8Image render_mesh(const TriMesh& mesh, const Camera& camera, const PreviewO
   in.opt = &options;
   in.scalar = vertex_scalar != nullptr;
   in.textured = options.texture && options.uv;
+  in.coloured = !in.scalar && options.vertex_colours;
   in.light = preview_light(camera);
   in.surface = Eigen::Vector3d(options.surface[0], options.surface[1], options.surface[2]) / 255.0;
   if (vertex_scalar) {
@@ -177,7 +186,8 @@ Rgba8Image render_mesh(const TriMesh& mesh, const Camera& camera, const PreviewO
   const Eigen::Vector3d back = -camera.forward;
   parallel_for(nf, 4096, [&](long b, long e) {
     for (long f = b; f < e; ++f)
-      gather_face(mesh, P, VN.rows() ? &VN : nullptr, vertex_scalar, in.textured ? options.uv : nullptr, back, f, in.faces[f]);
+      gather_face(mesh, P, VN.rows() ? &VN : nullptr, vertex_scalar, in.textured ? options.uv : nullptr,
+                  in.coloured ? options.vertex_colours : nullptr, back, f, in.faces[f]);
   });
   const Rgb8& bg = options.background;
   Rgba8Image out(camera.width, camera.height, bg[0], bg[1], bg[2], 255);

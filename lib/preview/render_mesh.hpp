@@ -47,6 +47,9 @@ struct PreviewOptions {
   // Texture: the mesh's texture coordinates into `texture` (u right, v up: v = 1 is the image's top row).
   const Eigen::MatrixXd* uv = nullptr;      ///< #V by 2, or nullptr
   const Image* texture = nullptr;           ///< premultiplied RGBA (raster/image.hpp), bilinear, clamped at the border
+  // Per-vertex colours (pictures of several fields at once, thesis Fig. 2.1's influence fields):
+  // interpolated per pixel and lit like the surface. Used when no vertex_scalar is given; before a texture.
+  const Eigen::MatrixXf* vertex_colours = nullptr;  ///< #V by 3 in [0, 1], or nullptr
 };
 
 /// What a picture shows, for the caller's checks (a camera that sees nothing) and labels.

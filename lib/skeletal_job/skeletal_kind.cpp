@@ -2,11 +2,15 @@
 #include "skeletal_job/skeletal_kind.hpp"
 
 #include <cctype>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/ply_writer.hpp"
 #include "mesh/write_mesh.hpp"
+#include "preview/camera.hpp"
+#include "preview/render_mesh.hpp"
+#include "raster/png_file.hpp"
 #include "skeletal_job/skeletal_inputs.hpp"
 #include "skeletal_job/skeletal_methods.hpp"
 #include "skeletal_job/skeletal_precompute.hpp"
@@ -65,10 +69,36 @@ bool skeletal_has_anchors_stage(const Job& job) { return make_skeletal_method(jo
 
 namespace {
 
-bool ends_with_ply(const std::string& path) {
-  std::string e = path.size() >= 4 ? path.substr(path.size() - 4) : path;
+bool ends_with(const std::string& path, const char* extension) {
+  const size_t n = std::strlen(extension);
+  std::string e = path.size() >= n ? path.substr(path.size() - n) : path;
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e == ".ply";
+  return e == extension;
+}
+
+bool ends_with_ply(const std::string& path) { return ends_with(path, ".ply"); }
+bool ends_with_png(const std::string& path) { return ends_with(path, ".png"); }
+
+/// The rest mesh's influence fields as a picture (docs/DESIGN.md section 5.8's default camera, 1024
+/// pixels square, Gouraud shaded): every bone at once coloured as thesis Fig. 2.1 (the PLY's colours),
+/// or one bone's weight in viridis over [0, 1] with its colour bar.
+void write_weights_png(const Job& job, const SkeletalPrecompute& pre, int bone, const std::string& path) {
+  const Eigen::MatrixXd& W = pre.fields->W;
+  if (bone >= W.cols())
+    throw JobError(job.file, "", "--bone " + std::to_string(bone) + ": the skeleton has " + std::to_string(W.cols()) +
+                                     " bones (0.." + std::to_string(W.cols() - 1) + ")");
+  const TriMesh& rest = pre.in.rest;
+  const Camera camera = frame_box(rest.V.colwise().minCoeff(), rest.V.colwise().maxCoeff(), 1024, 1024, CameraView{});
+  PreviewOptions options;
+  if (bone >= 0) {
+    options.scalar_min = 0;
+    options.scalar_max = 1;
+    const Eigen::VectorXd w = W.col(bone);
+    return write_png(path, render_mesh(rest, camera, options, &w));
+  }
+  const Eigen::MatrixXf colours = weight_colours(W, -1).cast<float>() / 255.0f;
+  options.vertex_colours = &colours;
+  write_png(path, render_mesh(rest, camera, options));
 }
 
 /// The rest mesh coloured by its weights (weight_colours), the weights as float properties
@@ -86,7 +116,6 @@ void write_weights_ply(const Job& job, const SkeletalPrecompute& pre, int bone, 
   }
   const std::string what = bone >= 0 ? "viridis of the weight of bone " + std::to_string(bone)
                                      : "sum over bones b of w_b * index colour of b (thesis Fig. 2.1)";
-  // Preview hook: a rendered PNG of the same coloured rest mesh belongs beside this file.
   write_coloured_ply(path, pre.in.rest.V, pre.in.rest.F, weight_colours(W, bone), scalars,
                      {"deform export weights: vertex colours = " + what});
 }
@@ -94,15 +123,17 @@ void write_weights_ply(const Job& job, const SkeletalPrecompute& pre, int bone, 
 }  // namespace
 
 void export_skeletal_weights(const Job& job, StageCache& cache, const ExportRequest& request) {
-  if (!ends_with_ply(request.path)) {
+  if (!ends_with_ply(request.path) && !ends_with_png(request.path)) {
     if (request.bone >= 0)
-      throw JobError(job.file, "", "--bone colours a PLY: give -o a .ply file (" + request.path + " is written as DMAT)");
+      throw JobError(job.file, "", "--bone colours a PLY or PNG: give -o a .ply or .png file (" + request.path +
+                                       " is written as DMAT)");
     return write_dmat(request.path, skeletal_precompute(job, cache).fields->W);
   }
   const SkeletalPrecompute pre = skeletal_precompute(job, cache);
   if (pre.fields->W.rows() != pre.in.rest.V.rows())
     throw InternalError("export_skeletal_weights", "weights of " + std::to_string(pre.fields->W.rows()) +
                                                        " vertices for a mesh of " + std::to_string(pre.in.rest.V.rows()));
+  if (ends_with_png(request.path)) return write_weights_png(job, pre, request.bone, request.path);
   write_weights_ply(job, pre, request.bone, request.path);
 }
 
