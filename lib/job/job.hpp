@@ -63,7 +63,7 @@ struct SkeletalJob {
   std::string handles;                  ///< DMAT per-vertex bone index; empty if selectors are used
   std::vector<SelectorSpec> selectors;
   std::string method = "poisson";       ///< a name of the skeletal method registry (skeletal_methods.cpp)
-  std::string pin = "translation";      ///< translation | root-handle
+  std::string pin = "translation";      ///< translation | root-handle | all-handles
   int root = -1;                        ///< root bone; -1 = the bone leaving the root joint with a handle
   double cutoff = 0.95;                 ///< per-face truncation of influences (section 2.5); 1 = off
   bool repair = false;                  ///< let the mesh loader remove zero-area faces

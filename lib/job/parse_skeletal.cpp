@@ -220,7 +220,7 @@ void parse_skeletal(const JsonObject& top, Job& job) {
   }
   // The name is checked against the registry of methods by make_skeletal_method.
   s.method = top.get_string("method", "poisson");
-  s.pin = top.get_choice("pin", {"translation", "root-handle"}, "translation");
+  s.pin = top.get_choice("pin", {"translation", "root-handle", "all-handles"}, "translation");
   s.root = top.get_int("root", -1);
   if (s.root < -1) top.get("root").fail("expected a bone index >= 0");
   s.cutoff = top.get_number("cutoff", 0.95);

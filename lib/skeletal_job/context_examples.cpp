@@ -116,13 +116,18 @@ LoadedExample load_example(const ContextSpec& context, size_t index, const Skele
 
 }  // namespace
 
-ContextSpec read_context_spec(const JsonObject& top, const Job& job) {
+ContextSpec read_example_spec(const JsonObject& top, const Job& job, const std::string& method) {
   ContextSpec spec;
   spec.file = job.file;
   const auto ex = top.find("examples");
-  if (!ex) top.get("method").fail("the context method needs \"examples\"");
+  if (!ex) top.get("method").fail("the " + method + " method needs \"examples\"");
   for (const JsonValue& e : ex->elements()) spec.examples.push_back(read_example(e, job));
   if (spec.examples.empty()) ex->fail("expected at least one example");
+  return spec;
+}
+
+ContextSpec read_context_spec(const JsonObject& top, const Job& job) {
+  ContextSpec spec = read_example_spec(top, job, "context");
   if (auto an = top.find("anchors")) read_anchors(*an, spec);
   return spec;
 }

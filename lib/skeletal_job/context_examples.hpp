@@ -28,6 +28,14 @@ struct ContextSpec {
                                      ///< given alone, the fraction becomes 1 (no budget but every face)
 };
 
+/// Read "examples" (required) alone: what the psd method takes (its `anchors` stays unread, so
+/// refused).
+/// @param top     the job object
+/// @param job     the job (its folder resolves the example paths)
+/// @param method  the method's name, for the message when "examples" is missing
+/// @throws JobError naming the field
+ContextSpec read_example_spec(const JsonObject& top, const Job& job, const std::string& method);
+
 /// Read "examples" (required) and "anchors" (optional) from the job object.
 /// @param top  the job object (the method's fields are taken from it)
 /// @param job  the job (its folder resolves the example paths)

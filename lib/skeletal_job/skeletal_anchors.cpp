@@ -95,7 +95,13 @@ ContentHash anchors_key(const ContextSpec& spec, const SkeletalPrecompute& pre, 
     key.add(std::string_view("rig-fields"));
     key.add(pre.fields->W.data(), sizeof(double) * pre.fields->W.size());
   }
-  if (pre.options.part_pins) {
+  if (pre.options.all_handles) {
+    // All-handle pins (thesis 2.7): every handle vertex is pinned by its own bone.
+    const StitchPins pins = all_handle_pins(pre.in.handles);
+    key.add(std::string_view("all-handle-pins"));
+    key.add(pins.vertices.data(), sizeof(int) * pins.vertices.size());
+    key.add(pins.bones.data(), sizeof(int) * pins.bones.size());
+  } else if (pre.options.part_pins) {
     // Part pins: the stitched examples follow each part's own pinned bone (stitch_pins).
     const StitchPins pins = stitch_pins(pre.in.rest.F, pre.in.handles, pre.root_bone, true);
     key.add(std::string_view("part-pins"));
@@ -110,7 +116,8 @@ std::string anchors_inputs(const SkeletalPrecompute& pre, size_t examples, int b
   char line[200];
   std::snprintf(line, sizeof line, "%d faces, %zu examples, budget %d anchors, cut-off %g, pin %s, root bone %d",
                 static_cast<int>(pre.in.rest.F.rows()), examples, budget, pre.options.cutoff,
-                pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation", pre.root_bone);
+                pre.options.all_handles ? "all-handles" : pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation",
+                pre.root_bone);
   return line;
 }
 

@@ -12,6 +12,7 @@ std::unique_ptr<SkeletalMethod> make_poisson_method(SkeletalMethodFields& fields
 std::unique_ptr<SkeletalMethod> make_lbs_method(SkeletalMethodFields& fields);
 std::unique_ptr<SkeletalMethod> make_dqs_method(SkeletalMethodFields& fields);
 std::unique_ptr<SkeletalMethod> make_context_method(SkeletalMethodFields& fields);
+std::unique_ptr<SkeletalMethod> make_psd_method(SkeletalMethodFields& fields);
 
 namespace {
 
@@ -21,6 +22,7 @@ MethodRegistry<SkeletalMethodMaker>& registry() {
       {"lbs", make_lbs_method},          // baseline: linear blend skinning with the harmonic weights
       {"dqs", make_dqs_method},          // baseline: dual quaternion skinning with the harmonic weights
       {"context", make_context_method},  // 2.3.3-2.5: examples blended by WPSD at anchor faces
+      {"psd", make_psd_method},          // baseline (Fig. 2.5c, [LCF00]): rest-frame displacements, WPSD, LBS
   });
   return r;
 }

@@ -80,22 +80,29 @@ PoissonFactorView view_factor(const Blob& b) {
 std::shared_ptr<const SkeletalDeformer> skeletal_poisson_rig(const SkeletalPrecompute& pre, StageCache& cache) {
   // The factor depends on the rest mesh, the pinned vertices and the pin mode only (eq. 2.3's
   // constrained Laplacian): not on the fields, the cut-off or the poses.
-  const StitchPins stitch = stitch_pins(pre.in.rest.F, pre.in.handles, pre.root_bone, pre.options.part_pins);
+  const StitchPins stitch = rig_stitch_pins(pre.in.rest.F, pre.in.handles, pre.root_bone, pre.options);
   const std::vector<int>& pins = stitch.vertices;
   ContentHash key;
   key.add(pre.in.rest.V.data(), sizeof(double) * pre.in.rest.V.size());
   key.add(pre.in.rest.F.data(), sizeof(int) * pre.in.rest.F.size());
   key.add(pins.data(), sizeof(int) * pins.size());
   key.add(static_cast<int64_t>(pre.options.pin == PinMode::kRootHandle ? 0 : 1));
-  if (pre.options.part_pins) {
+  if (pre.options.all_handles) {
+    // All-handle pins (thesis 2.7): the pin rule and each pin's bone, beside the pinned vertices above.
+    key.add(std::string_view("all-handle-pins"));
+    key.add(stitch.bones.data(), sizeof(int) * stitch.bones.size());
+  } else if (pre.options.part_pins) {
     // Part pins (rig jobs): the pin rule and each pin's bone, beside the pinned vertices above.
     key.add(std::string_view("part-pins"));
     key.add(stitch.bones.data(), sizeof(int) * stitch.bones.size());
   }
   std::shared_ptr<const SkeletalDeformer> rig;
-  const std::string inputs = "rest mesh of " + std::to_string(pre.in.rest.V.rows()) + " vertices, " +
-                             std::to_string(pins.size()) + (pre.options.part_pins ? " pin vertices (root handle and parts' own bones), pin " : " root-handle vertices, pin ") +
-                             (pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation");
+  const std::string inputs =
+      "rest mesh of " + std::to_string(pre.in.rest.V.rows()) + " vertices, " + std::to_string(pins.size()) +
+      (pre.options.all_handles
+           ? " pin vertices (every handle vertex by its bone), pin all-handles"
+           : (pre.options.part_pins ? " pin vertices (root handle and parts' own bones), pin " : " root-handle vertices, pin ") +
+                 std::string(pre.options.pin == PinMode::kRootHandle ? "root-handle" : "translation"));
   cache.get_or_compute(
       kSkeletalPoissonStage, key, inputs,
       [&] {

@@ -62,7 +62,9 @@ SkeletalPrecompute skeletal_precompute(const Job& job, StageCache& cache) {
   // Progress lines while the rig is built (fields on a cache miss, the factorization always).
   const Heartbeat alive("skeletal precompute, " + std::to_string(pre.in.rest.V.rows()) + " vertices");
   pre.options.cutoff = s.cutoff;
-  pre.options.pin = s.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
+  pre.options.pin = s.pin == "translation" ? PinMode::kTranslation : PinMode::kRootHandle;
+  // Every handle vertex a positional constraint moved by its bone (thesis 2.7): Dirichlet pins.
+  pre.options.all_handles = s.pin == "all-handles";
   pre.options.root_bone = s.root;
   if (pre.in.rig) {
     // Rig jobs: the rig pins the root the checks chose (a rig's root joints often carry no handle),

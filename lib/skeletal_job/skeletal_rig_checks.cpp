@@ -41,6 +41,8 @@ int check_skeletal_rig(const Job& job, const SkeletalInputs& in) {
   // pinned by its own dominant bone's handle (stitch_pins, poisson_pins.hpp), never refused. Every
   // part holds a handle vertex (checked above), so every part gets pins.
   if (rig) return root;
+  // pin all-handles pins every handle vertex by its own bone: every part holds one (checked above).
+  if (job.skeletal.pin == "all-handles") return root;
   std::vector<char> pinned(parts.count(), 0);
   for (int v = 0; v < nv; ++v)
     if (in.handles(v) == root) pinned[parts.id(v)] = 1;

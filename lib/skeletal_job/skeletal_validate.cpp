@@ -22,6 +22,7 @@ namespace {
 /// the pin mode decides (the whole root handle, or one of its vertices per component).
 std::vector<int> system_dirichlet(SkeletalSystem system, const Job& job, const SkeletalInputs& in, int root) {
   if (system == SkeletalSystem::kInfluenceFields) return all_handle_vertices(in.handles);
+  if (job.skeletal.pin == "all-handles") return all_handle_vertices(in.handles);  // every pin Dirichlet (2.7)
   const PinMode mode = job.skeletal.pin == "root-handle" ? PinMode::kRootHandle : PinMode::kTranslation;
   return poisson_fixed_vertices(vertex_components(in.rest.F, static_cast<int>(in.rest.V.rows())),
                                 stitch_pins(in.rest.F, in.handles, root, !job.skeletal.rig.empty()).vertices, mode);
@@ -29,7 +30,9 @@ std::vector<int> system_dirichlet(SkeletalSystem system, const Job& job, const S
 
 nlohmann::json conditioning_figures(SkeletalSystem system, const Job& job, const SkeletalInputs& in, int root,
                                     nlohmann::json& warnings) {
-  const char* name = system == SkeletalSystem::kInfluenceFields ? "influence fields (eq. 2.1)" : "Poisson stitch (eq. 2.3)";
+  const char* name = system == SkeletalSystem::kInfluenceFields ? "influence fields (eq. 2.1)"
+                     : job.skeletal.pin == "all-handles" ? "Poisson stitch (eq. 2.3), every handle vertex pinned (2.7)"
+                                                         : "Poisson stitch (eq. 2.3)";
   if (in.rest.V.rows() > kConditioningMaxVertices) {
     log_info("note: conditioning estimate skipped above " + std::to_string(kConditioningMaxVertices) + " vertices");
     return {{"system", name},

@@ -51,6 +51,16 @@ StitchPins stitch_pins(const Eigen::MatrixXi& F, const Eigen::VectorXi& handles,
   return p;
 }
 
+StitchPins all_handle_pins(const Eigen::VectorXi& handles) {
+  StitchPins p;
+  for (int v = 0; v < handles.size(); ++v)
+    if (handles(v) >= 0) {
+      p.vertices.push_back(v);
+      p.bones.push_back(handles(v));
+    }
+  return p;
+}
+
 std::vector<int> poisson_fixed_vertices(const Eigen::VectorXi& component, const std::vector<int>& pins, PinMode mode) {
   if (mode == PinMode::kRootHandle) return pins;
   const int ncomp = component.size() ? component.maxCoeff() + 1 : 0;

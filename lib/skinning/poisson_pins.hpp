@@ -33,6 +33,17 @@ struct StitchPins {
 /// @throws InternalError for a component with no handle vertex at all under per_part (the caller checks)
 StitchPins stitch_pins(const Eigen::MatrixXi& F, const Eigen::VectorXi& handles, int root, bool per_part);
 
+/// The pins of `pin: all-handles` (thesis 2.7): every handle vertex, each following its own bone.
+/// The thesis names positional constraints on the handle vertices as the fix for the translational
+/// gap between a limb and its joint (Fig. 2.7, "no examples"): gradients alone fix each limb only up
+/// to a translation. Every component holding a handle vertex is pinned, so multi-part characters
+/// need no part rule. The set is fixed at construction, so the system is factored once as before.
+///
+/// @param handles  #V bone index or -1
+/// @return         the pins: every v with handles(v) >= 0 ascending, bones(k) = handles(v);
+///                 part_pinned 0
+StitchPins all_handle_pins(const Eigen::VectorXi& handles);
+
 /// The fixed vertices of the stitch: every pin with PinMode::kRootHandle; with kTranslation the first
 /// pin (in `pins` order) of each connected component, which fixes the component's constant while the
 /// translation is set afterwards from the centroid of its pins.

@@ -38,6 +38,17 @@ std::shared_ptr<const InfluenceFields> checked(std::shared_ptr<const InfluenceFi
 }
 }  // namespace
 
+StitchPins rig_stitch_pins(const Eigen::MatrixXi& F, const Eigen::VectorXi& handles, int root,
+                           const SkinningOptions& options) {
+  if (options.all_handles) return all_handle_pins(handles);
+  return stitch_pins(F, handles, root, options.part_pins);
+}
+
+PinMode rig_pin_mode(const SkinningOptions& options) {
+  // Positional constraints (thesis 2.7) are Dirichlet vertices: a translation fit would move them.
+  return options.all_handles ? PinMode::kRootHandle : options.pin;
+}
+
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    const Eigen::MatrixXd& W, const SkinningOptions& options, const std::string& source)
     : SkeletalDeformer(rest, skeleton, handles, std::make_shared<const InfluenceFields>(cached_fields(skeleton, handles, W)),
@@ -51,9 +62,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(checked(std::move(fields), rest, skeleton, source)),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      part_pins_(options.part_pins),
-      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
-      stitcher_(rest, cotangent_laplacian(rest, source), pins_.vertices, options.pin, source,
+      per_pin_bones_(options.part_pins || options.all_handles),
+      pins_(rig_stitch_pins(rest.F, handles, root_bone_, options)),
+      stitcher_(rest, cotangent_laplacian(rest, source), pins_.vertices, rig_pin_mode(options), source,
                 options.backend) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
@@ -64,9 +75,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(checked(std::move(fields), rest, skeleton, source)),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      part_pins_(options.part_pins),
-      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
-      stitcher_(rest, std::move(factor), pins_.vertices, options.pin, source) {}
+      per_pin_bones_(options.part_pins || options.all_handles),
+      pins_(rig_stitch_pins(rest.F, handles, root_bone_, options)),
+      stitcher_(rest, std::move(factor), pins_.vertices, rig_pin_mode(options), source) {}
 
 SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton, const Eigen::VectorXi& handles,
                                    const SkinningOptions& options, const std::string& source)
@@ -80,9 +91,9 @@ SkeletalDeformer::SkeletalDeformer(const TriMesh& rest, const Skeleton& skeleton
       fields_(std::make_shared<const InfluenceFields>(influence_fields(rest, L, handles, skeleton.bone_count(), source))),
       face_weights_(face_fields(rest.F, fields_->W, options.cutoff)),
       root_bone_(pick_root(skeleton, handles, options.root_bone, source)),
-      part_pins_(options.part_pins),
-      pins_(stitch_pins(rest.F, handles, root_bone_, options.part_pins)),
-      stitcher_(rest, L, pins_.vertices, options.pin, source, options.backend) {}
+      per_pin_bones_(options.part_pins || options.all_handles),
+      pins_(rig_stitch_pins(rest.F, handles, root_bone_, options)),
+      stitcher_(rest, L, pins_.vertices, rig_pin_mode(options), source, options.backend) {}
 
 std::vector<Eigen::Matrix3d> SkeletalDeformer::face_rotations(const BoneTransforms& transforms,
                                                               const std::vector<Eigen::Vector3d>* unwrapped) const {
@@ -105,7 +116,7 @@ std::vector<Eigen::Matrix3d> SkeletalDeformer::face_transforms(const BoneTransfo
 
 Eigen::MatrixXd SkeletalDeformer::pin_targets(const BoneTransforms& transforms) const {
   // Without part pins every pin follows the root: the thesis's targets, in their operation order.
-  if (!part_pins_) return stitcher_.rigid_pin_targets(transforms.at(root_bone_));
+  if (!per_pin_bones_) return stitcher_.rigid_pin_targets(transforms.at(root_bone_));
   Eigen::MatrixXd T(pins_.vertices.size(), 3);
   for (size_t k = 0; k < pins_.vertices.size(); ++k)
     T.row(static_cast<Eigen::Index>(k)) =

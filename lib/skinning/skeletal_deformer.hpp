@@ -27,9 +27,27 @@ struct SkinningOptions {
   /// (stitch_pins, poisson_pins.hpp): rig jobs, whose characters are several meshes and parts.
   /// Off: every component must hold a root-handle vertex (the thesis's rule).
   bool part_pins = false;
+  /// Pin every handle vertex by its own bone as a Dirichlet vertex (`pin: all-handles`, thesis 2.7;
+  /// all_handle_pins): the stitcher then holds all pins fixed whatever `pin` says, and part_pins
+  /// has nothing left to do.
+  bool all_handles = false;
   /// Who factors the Poisson system: by size (no job field; tests force a backend).
   PoissonBackend backend = PoissonBackend::kBySize;
 };
+
+/// The pins a rig with these options stitches with: all_handle_pins with options.all_handles, else
+/// stitch_pins (the root handle, and with part_pins each part's dominant bone).
+///
+/// @param F        #F by 3 faces
+/// @param handles  #V bone index or -1
+/// @param root     the root bone
+/// @param options  SkinningOptions (all_handles, part_pins)
+/// @return         the pins and their bones
+StitchPins rig_stitch_pins(const Eigen::MatrixXi& F, const Eigen::VectorXi& handles, int root,
+                           const SkinningOptions& options);
+
+/// The stitcher's pin mode under these options: kRootHandle (every pin Dirichlet) with all_handles.
+PinMode rig_pin_mode(const SkinningOptions& options);
 
 /// Precomputed rig: build once, pose many frames (const, thread-safe to call concurrently).
 class SkeletalDeformer {
@@ -146,7 +164,7 @@ class SkeletalDeformer {
   std::shared_ptr<const InfluenceFields> fields_;  // shared with the pipeline's precompute
   SparseWeights face_weights_;
   int root_bone_;
-  bool part_pins_;
+  bool per_pin_bones_;  // part or all-handle pins: each pin follows its own bone
   StitchPins pins_;  // before stitcher_, which is built from pins_.vertices
   PoissonStitcher stitcher_;
 
