@@ -3,7 +3,8 @@
 what a user gets. Prints markdown rows for docs/PERFORMANCE.md ("Context method" section):
   - reproduction at the examples' poses with 100% anchors, pins "translation" and "root-handle"
   - leave-one-out: 3 examples encoded, posed to the 4th's pose, error to the true 4th example, for
-    context (100% and 2% anchors) vs poisson vs lbs vs dqs
+    context (100% and 2% anchors) vs poisson vs lbs vs dqs vs psd (displacement pose-space deformation
+    on the same 3 examples, [LCF00])
   - compactness: RMS distance to the 100% result over 20 animation frames and the 4 example poses for
     anchor fractions 0.5%, 1%, 2%, 5%; stored scalars 9 x examples x anchors; anchor-stage time per example
     (selection, and the anchor values' vertex-space fit with the examples' stitched error before and after it)
@@ -11,6 +12,8 @@ what a user gets. Prints markdown rows for docs/PERFORMANCE.md ("Context method"
 Errors are RMS vertex distances after removing the mean translation, over the bounding-box diagonal.
 
   python3 scripts/bench/bench_context.py [build/deform] [workdir] [cost [BASELINE]]   (cost: only the per-frame rows)
+  python3 scripts/bench/bench_context.py [build/deform] [workdir] loo [METHOD ...]   (only the leave-one-out
+                                                                                     table, these columns)
 With BASELINE (another build of deform, e.g. of an earlier commit), the per-frame rows are measured for
 both binaries in the same run, their runs interleaved (a row each, and the ratio of their context
 frames), so that both see the same load.
@@ -70,9 +73,10 @@ def run(name, poses, method, examples=(), anchors=None, pin="translation", frame
     job = {"kind": "skeletal", "rest": H + "/rest.obj", "skeleton": H + "/skeleton.tgf",
            "handles": H + "/handles.dmat", "poses": {"dmat": poses}, "method": method, "pin": pin,
            "output": {"mesh": d + "/f.####.obj", "report": d + "/report.json"}}
-    if method == "context":
+    if method in ("context", "psd"):
         job["examples"] = [{"mesh": "%s/eg%d.obj" % (H, e), "pose": "%s/eg%d.dmat" % (H, e)} for e in examples]
-        job["anchors"] = anchors
+        if method == "context":
+            job["anchors"] = anchors
     with open(d + "/job.json", "w") as f:
         json.dump(job, f)
     cmd = [deform or DEFORM, "-q", "--threads", "1", "--cache", d + "/cache", "run", d + "/job.json"]
@@ -87,12 +91,35 @@ def frame(d, i):
     return vertices("%s/f.%04d.obj" % (d, i))
 
 
+LOO_COLUMNS = (("c100", "context 100%", "context", {"fraction": 1.0}), ("c2", "context 2%", "context", {"fraction": 0.02}),
+               ("poisson", "poisson", "poisson", None), ("lbs", "lbs", "lbs", None), ("dqs", "dqs", "dqs", None),
+               ("psd", "psd", "psd", None))
+
+
+def leave_one_out(eg, only=()):
+    """The leave-one-out table; `only`: column names (c100 c2 poisson lbs dqs psd), default all."""
+    cols = [c for c in LOO_COLUMNS if not only or c[0] in only]
+    print("\n### Leave-one-out (3 examples encoded, posed to the 4th example's pose)\n")
+    print("| held out | %s |\n|---|%s" % (" | ".join(c[1] for c in cols), "---|" * len(cols)))
+    for k in range(4):
+        others = [e for e in range(4) if e != k]
+        pose = "%s/eg%d.dmat" % (H, k)
+        cells = []
+        for name, _, method, anchors in cols:
+            d, _ = run("loo%d-%s" % (k, name), pose, method, others, anchors)
+            cells.append("%.3g" % rms_over_diagonal(frame(d, 1), eg[k]))
+        print("| eg%d | %s |" % (k, " | ".join(cells)))
+
+
 def main():
     os.makedirs(WORK, exist_ok=True)
     if len(sys.argv) > 3 and sys.argv[3] == "cost":
         cost(H + "/pose.dmat", baseline=os.path.abspath(sys.argv[4]) if len(sys.argv) > 4 else None)
         return
     eg = [vertices("%s/eg%d.obj" % (H, e)) for e in range(4)]
+    if len(sys.argv) > 3 and sys.argv[3] == "loo":
+        leave_one_out(eg, sys.argv[4:])
+        return
     stacked = os.path.join(WORK, "examples.dmat")
     rows = []
     for e in range(4):
@@ -103,17 +130,7 @@ def main():
     for pin in ("translation", "root-handle"):
         d, _ = run("repro-" + pin, stacked, "context", range(4), {"fraction": 1.0}, pin)
         print("| %s | %s |" % (pin, " | ".join("%.2g" % rms_over_diagonal(frame(d, e + 1), eg[e]) for e in range(4))))
-    print("\n### Leave-one-out (3 examples encoded, posed to the 4th example's pose)\n")
-    print("| held out | context 100% | context 2% | poisson | lbs | dqs |\n|---|---|---|---|---|---|")
-    for k in range(4):
-        others = [e for e in range(4) if e != k]
-        pose = "%s/eg%d.dmat" % (H, k)
-        cells = []
-        for name, method, anchors in (("c100", "context", {"fraction": 1.0}), ("c2", "context", {"fraction": 0.02}),
-                                      ("poisson", "poisson", None), ("lbs", "lbs", None), ("dqs", "dqs", None)):
-            d, _ = run("loo%d-%s" % (k, name), pose, method, others, anchors)
-            cells.append("%.3g" % rms_over_diagonal(frame(d, 1), eg[k]))
-        print("| eg%d | %s |" % (k, " | ".join(cells)))
+    leave_one_out(eg)
     print("\n### Compactness (4 examples; 20 animation frames 1-381x20)\n")
     anim = H + "/pose.dmat"
     frames = "1-381x20"

@@ -1,7 +1,8 @@
-// The two ways of fixing the stitching's free translation (job field "pin"), measured on the human
-// (issue 4): how well each reproduces the examples from their own exact gradients (the context
-// method's defining property), how far apart the two modes put the skinned 394-frame sequence, and
-// what each costs per frame. Prints markdown rows.
+// The ways of fixing the stitching's free translation (job field "pin"), measured on the human
+// (issue 4; `all-handles`, thesis 2.7, issue 19): how well each reproduces the examples from their
+// own exact gradients (the context method's defining property), how far apart the modes put the
+// skinned 394-frame sequence, and what each costs per frame, the modes run one after the other in
+// the same process on the same frames. Prints markdown rows.
 //
 //   bench_pin_modes [--frames N]
 #include <Eigen/Core>
@@ -42,11 +43,13 @@ int main(int argc, char** argv) {
   frames = std::min(frames, pose_frame_count(poses, skel.bone_count()));
 
   std::printf("| pin | measurement | value | notes |\n|---|---|---|---|\n");
-  std::vector<Eigen::MatrixXd> sequence[2];
-  for (int m = 0; m < 2; ++m) {
+  std::vector<Eigen::MatrixXd> sequence[3];
+  double per_frame[3] = {0, 0, 0};
+  for (int m = 0; m < 3; ++m) {
     SkinningOptions opt;
-    opt.pin = m == 0 ? PinMode::kRootHandle : PinMode::kTranslation;
-    const char* name = m == 0 ? "root-handle" : "translation";
+    opt.pin = m == 1 ? PinMode::kTranslation : PinMode::kRootHandle;
+    opt.all_handles = m == 2;
+    const char* name = m == 0 ? "root-handle" : m == 1 ? "translation" : "all-handles";
     const SkeletalDeformer rig(rest, skel, handles, opt);
     double worst = 0, worst_detrended = 0;
     for (int e = 0; e < 4; ++e) {
@@ -68,13 +71,21 @@ int main(int argc, char** argv) {
       sequence[m].push_back(rig.pose(T));
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::printf("| %s | per frame (blend + RHS + back-substitution), 1 thread | %.2f ms | median of %d frames; factor %ld nonzeros |\n",
-                name, median(ms), frames, rig.stitcher().factor_nonzeros());
+    per_frame[m] = median(ms);
+    std::printf("| %s | per frame (blend + RHS + back-substitution), 1 thread | %.2f ms | median of %d frames; factor %ld nonzeros, %zu pins |\n",
+                name, per_frame[m], frames, rig.stitcher().factor_nonzeros(), rig.pins().vertices.size());
   }
   double apart = 0;
   for (int f = 0; f < frames; ++f)
     apart = std::max(apart, (sequence[0][f] - sequence[1][f]).rowwise().norm().maxCoeff() / diag);
   std::printf("| both | skinned sequence, root-handle vs translation: max distance / bbox diagonal | %.3g | over %d frames |\n",
               apart, frames);
+  apart = 0;
+  for (int f = 0; f < frames; ++f)
+    apart = std::max(apart, (sequence[2][f] - sequence[1][f]).rowwise().norm().maxCoeff() / diag);
+  std::printf("| both | skinned sequence, all-handles vs translation: max distance / bbox diagonal | %.3g | over %d frames |\n",
+              apart, frames);
+  std::printf("| all-handles | per frame over translation | %.3f | ratio of the medians above, same run |\n",
+              per_frame[2] / per_frame[1]);
   return 0;
 }

@@ -235,6 +235,7 @@ TEST_CASE("context jobs that differ only in pin, root or a joint, sharing a cach
   json a = context_job(data);
   json b = a;
   SECTION("pin") { b["pin"] = "root-handle"; }
+  SECTION("pin all-handles") { b["pin"] = "all-handles"; }
   SECTION("root bone") { b["root"] = 0; }
   SECTION("a joint's position") {
     // The skeleton with its first joint (the pivot of bone 0) moved, bone 0 the root: the fields and
