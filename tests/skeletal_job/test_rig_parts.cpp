@@ -157,3 +157,41 @@ TEST_CASE("rig parts: a part no bone's handle touched moves rigidly with its bon
   }
   CHECK(most > 0.01 * size);
 }
+
+// pin all-handles on a multi-part rig (thesis 2.7): every handle vertex of every part, the root's and
+// the parts' own bones' alike, lands on its bone's rigid image in every frame (the transforms
+// computed here from the rig, independent of the stitch's pins), where part pins hold only each
+// part's dominant bone.
+TEST_CASE("rig parts: with pin all-handles every handle vertex of every part follows its own bone") {
+  if (!fs::is_regular_file(kBcn)) {
+    WARN("SKIPPED: " << kBcn << " missing (Debian package assimp-testmodels)");
+    return;
+  }
+  const deform_test::ScratchDir dir("rig-parts-all-handles");
+  json j = bcn_job(dir, "poisson", "harmonic");
+  j["pin"] = "all-handles";
+  StageCache none("");
+  const SkeletalPrecompute pre = skeletal_precompute(parsed(j, dir), none);
+  REQUIRE(pre.options.all_handles);
+  const std::vector<int> frames = spread_frames(pre.in);
+  const auto X = run_frames(j, dir, frames);
+  const auto P = run_frames(bcn_job(dir, "poisson", "harmonic"), dir, frames);
+  const Eigen::MatrixXd& R = pre.in.rest.V;
+  const double size = (R.colwise().maxCoeff() - R.colwise().minCoeff()).norm();
+  double part_pins_gap = 0;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const BoneTransforms T = rig_frame_transforms(pre.in, frames[i]);
+    double gap = 0;
+    for (int v = 0; v < R.rows(); ++v) {
+      const int b = pre.in.handles(v);
+      if (b < 0) continue;
+      const Eigen::RowVector3d rigid = (T[static_cast<size_t>(b)] * Eigen::Vector3d(R.row(v))).transpose();
+      gap = std::max(gap, (X[i].row(v) - rigid).norm());
+      part_pins_gap = std::max(part_pins_gap, (P[i].row(v) - rigid).norm());
+    }
+    INFO("frame " << frames[i]);
+    CHECK(gap <= 1e-9 * size);
+  }
+  // Part pins leave the other bones' handle vertices to the gradients: they do not all land.
+  CHECK(part_pins_gap > 1e-6 * size);
+}
