@@ -98,8 +98,20 @@ struct PlanarKey {
 /// vertices, ...) and the contents of its keys are read by the method's unit from `json` when the job
 /// is prepared, validated or listed (make_planar_method), so that a method is one unit: its fields,
 /// keys, checks, precompute and per-frame map together.
+/// A procedurally generated source image (`"checkerboard": {"size": [w, h], "squares": n}`): n
+/// squares across the width, each (w / n) px on a side, alternating dark and light from a dark one
+/// at the top left (planar_job/checkerboard_image.hpp). width == 0: the job has none.
+struct CheckerboardSource {
+  int width = 0, height = 0;  ///< image size in pixels, 1..kMaxCheckerboardSide each
+  int squares = 0;            ///< squares across the width, 1..width
+};
+
+/// The largest side of a generated checkerboard (a 4096^2 RGBA float image is 256 MB).
+constexpr int kMaxCheckerboardSide = 4096;
+
 struct PlanarJob {
   std::string image;                 ///< source image; empty if only a mesh is deformed
+  CheckerboardSource checkerboard;   ///< generated source image in place of `image` (width 0: none)
   std::string mesh;                  ///< optional 2D OBJ (z = 0) mapped vertex by vertex
   Eigen::VectorXcd cage;             ///< cage vertices in pixel coordinates (as given; oriented later)
   std::string cage_obj;              ///< cage from an OBJ polyline instead

@@ -16,14 +16,38 @@ KeyInterpolation read_interpolation(const JsonValue& v) {
   return mode;
 }
 
+/// `"checkerboard": {"size": [w, h], "squares": n}`, the generated source image.
+CheckerboardSource read_checkerboard(const JsonValue& v) {
+  JsonObject o(v);
+  CheckerboardSource c;
+  const JsonValue size = o.get("size");
+  const auto e = size.elements();
+  if (e.size() != 2) size.fail("expected [width, height] in pixels");
+  c.width = e[0].as_int();
+  c.height = e[1].as_int();
+  const std::string range = "1.." + std::to_string(kMaxCheckerboardSide);
+  if (c.width < 1 || c.width > kMaxCheckerboardSide) e[0].fail("expected a width of " + range + " pixels");
+  if (c.height < 1 || c.height > kMaxCheckerboardSide) e[1].fail("expected a height of " + range + " pixels");
+  const JsonValue squares = o.get("squares");
+  c.squares = squares.as_int();
+  if (c.squares < 1 || c.squares > c.width)
+    squares.fail("expected 1.." + std::to_string(c.width) + " squares across the width (a square at least 1 pixel wide)");
+  o.finish();
+  return c;
+}
+
 }  // namespace
 
 void parse_planar(const JsonObject& top, Job& job) {
   PlanarJob& p = job.planar;
   if (auto im = top.find("image")) p.image = input_path(*im, job);
+  if (auto cb = top.find("checkerboard")) {
+    if (!p.image.empty()) cb->fail("give one source image: \"image\" or \"checkerboard\", not both");
+    p.checkerboard = read_checkerboard(*cb);
+  }
   if (auto m = top.find("mesh")) p.mesh = input_path(*m, job);
-  if (p.image.empty() && p.mesh.empty() && !job.output.image.empty())
-    top.get("image").fail("an image output needs a source \"image\"");
+  if (p.image.empty() && p.checkerboard.width == 0 && p.mesh.empty() && !job.output.image.empty())
+    top.get("image").fail("an image output needs a source \"image\" (or a \"checkerboard\")");
   // The name is checked against the registry of methods by make_planar_method.
   p.method = top.get_string("method", "cauchy-green");
   {

@@ -13,6 +13,7 @@
 #include "core/memory_budget.hpp"
 #include "planar/derivative_sample.hpp"
 #include "planar_job/planar_methods.hpp"
+#include "raster/checkerboard.hpp"
 
 namespace deform {
 namespace {
@@ -111,13 +112,17 @@ PlanarInputs load_planar_inputs(const Job& job) {
                                           " coordinate functions) needs about " + gigabytes(held) +
                                           " of boundary systems, derivative samples and method matrices, more than half of --max-memory (" +
                                           gigabytes(memory_budget()) + ")");
-  if (!p.image.empty()) {
-    in.image = read_image(p.image);
+  // The source image: a file, or a generated checkerboard (no file; like a file's pixels it enters no
+  // stage's cache key, since no cached stage depends on the image: frames warp it afresh).
+  const CheckerboardSource& cb = p.checkerboard;
+  if (!p.image.empty() || cb.width > 0) {
+    in.image = p.image.empty() ? checkerboard_image(cb.width, cb.height, cb.squares) : read_image(p.image);
+    const std::string source = p.image.empty() ? std::string("the checkerboard") : p.image;
     const double w = in.image->width, h = in.image->height;
     const auto& z = in.cage.z;
     const double x0 = z.real().minCoeff(), x1 = z.real().maxCoeff(), y0 = z.imag().minCoeff(), y1 = z.imag().maxCoeff();
     if (x1 <= 0 || y1 <= 0 || x0 >= w || y0 >= h)
-      throw JobError(job.file, "/cage", "the cage lies outside the image " + p.image + " (" +
+      throw JobError(job.file, "/cage", "the cage lies outside the image " + source + " (" +
                                             std::to_string(in.image->width) + " x " + std::to_string(in.image->height) + ")");
     if (x0 < 0 || y0 < 0 || x1 > w || y1 > h) log_warning(job.file + ": /cage extends beyond the image; outside is transparent");
   }

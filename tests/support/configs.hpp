@@ -23,6 +23,17 @@ inline std::vector<std::filesystem::path> config_jobs() {
   return jobs;
 }
 
+/// The reference jobs of configs/figures/ (the thesis's figures with committed baselines under
+/// data/baselines/, docs/FIGURES.md), sorted by name. Not in config_jobs(): the per-method
+/// conformance and mutation tests keep to the example jobs; tests/figures validates and runs these.
+inline std::vector<std::filesystem::path> figure_jobs() {
+  std::vector<std::filesystem::path> jobs;
+  for (const auto& e : std::filesystem::directory_iterator(kConfigsDir / "figures"))
+    if (e.path().extension() == ".json") jobs.push_back(e.path());
+  std::sort(jobs.begin(), jobs.end());
+  return jobs;
+}
+
 /// The job file `path`, parsed; throws if it cannot be read.
 inline nlohmann::json read_json(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
