@@ -40,14 +40,15 @@ CheckerboardSource read_checkerboard(const JsonValue& v) {
 
 void parse_planar(const JsonObject& top, Job& job) {
   PlanarJob& p = job.planar;
-  if (auto im = top.find("image")) p.image = input_path(*im, job);
+  const auto image = top.find("image");
   if (auto cb = top.find("checkerboard")) {
-    if (!p.image.empty()) cb->fail("give one source image: \"image\" or \"checkerboard\", not both");
+    if (image) cb->fail("give one source image: \"image\" or \"checkerboard\", not both");
     p.checkerboard = read_checkerboard(*cb);
   }
+  if (image) p.image = input_path(*image, job);
   if (auto m = top.find("mesh")) p.mesh = input_path(*m, job);
   if (p.image.empty() && p.checkerboard.width == 0 && p.mesh.empty() && !job.output.image.empty())
-    top.get("image").fail("an image output needs a source \"image\" (or a \"checkerboard\")");
+    throw JobError(job.file, "/image", "an image output needs a source \"image\" (or a \"checkerboard\")");
   // The name is checked against the registry of methods by make_planar_method.
   p.method = top.get_string("method", "cauchy-green");
   {
