@@ -71,7 +71,7 @@ struct FigureRun {
   fs::path dir;           ///< outputs (STEM.####.EXT, STEM.json), the job copy, the cache
   nlohmann::json report;  ///< the run's report.json
   CliResult diff;         ///< `deform diff BASELINE DIR` with the job's tolerance
-  bool keep = false;      ///< a check failed: the folder stays for a look
+  bool keep = false;      ///< its diff failed: the folder stays for a look
 };
 
 /// Run `job` (a reference job's JSON, from relocated_config, perhaps changed) as STEM into a fresh
