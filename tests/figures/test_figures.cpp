@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unistd.h>  // getpid
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
@@ -75,11 +76,12 @@ struct FigureRun {
 };
 
 /// Run `job` (a reference job's JSON, from relocated_config, perhaps changed) as STEM into a fresh
-/// folder TMPDIR/deform-test-figures-TAG and diff it against data/baselines/STEM.
+/// folder TMPDIR/deform-test-figures-TAG-PID (the process id: two checkouts' suites may run at once)
+/// and diff it against data/baselines/STEM.
 FigureRun run_figure(const std::string& stem, const nlohmann::json& job, const nlohmann::json& output, const std::string& tag) {
   FigureRun r;
   r.stem = stem;
-  r.dir = deform_test::fresh_dir("figures-" + tag);
+  r.dir = deform_test::fresh_dir("figures-" + tag + "-" + std::to_string(getpid()));
   const std::string path = write_config_copy(job, output, r.dir / "out", stem);
   const CliResult run = run_deform("-q --cache " + (r.dir / "cache").string() + " run " + path);
   INFO(stem << ": " << run.out);
