@@ -58,11 +58,10 @@ std::string diff_options(const Tolerance& t) {
 }
 
 /// Where `deform diff` writes the difference images of a failed comparison.
-fs::path diff_image_dir(const fs::path& out) { return out / "diff-images"; }
+fs::path diff_image_dir(const fs::path& out) { return out.parent_path() / "diff-images"; }
 
 /// The `deform diff` arguments comparing a run's folder with its baseline.
 std::string diff_args(const fs::path& baseline, const fs::path& out, const Tolerance& t, bool json) {
-  // --image (difference images) is added here once deform diff has it: + " --image " + diff_image_dir(out)
   return "diff " + diff_options(t) + (json ? " --json " : " ") + baseline.string() + " " + out.string();
 }
 
@@ -88,6 +87,11 @@ FigureRun run_figure(const std::string& stem, const nlohmann::json& job, const n
   REQUIRE(run.code == 0);
   r.report = read_json(r.dir / "out" / (stem + ".json"));
   r.diff = run_deform(diff_args(kBaselines / stem, r.dir / "out", tolerance_of(job), false));
+  // A drift gets its pictures (difference EXRs, coloured PLY and PNG per mesh), beside the outputs so
+  // that the diff itself never sees them; a passing run spends nothing on them.
+  if (r.diff.code != 0)
+    run_deform(diff_args(kBaselines / stem, r.dir / "out", tolerance_of(job), false) + " --image " +
+               diff_image_dir(r.dir / "out").string());
   return r;
 }
 
@@ -333,6 +337,11 @@ TEST_CASE("Figure 4.7 with one edge's tension changed fails the diff on that fra
   CHECK(deform_test::has(m, "data/baselines/fig-4-7-tension"));
   CHECK(deform_test::has(m, diff_image_dir(r.dir / "out").string()));
   CHECK(deform_test::has(m, "scripts/update_baselines.sh"));
+  // ... and the pictures are there: the drifted frame's difference image, and its mesh's PLY and PNG.
+  const fs::path images = diff_image_dir(r.dir / "out");
+  CHECK(fs::is_regular_file(images / "fig-4-7-tension.0002.exr.diff.exr"));
+  CHECK(fs::is_regular_file(images / "fig-4-7-tension.0002.ply.diff.ply"));
+  CHECK(fs::is_regular_file(images / "fig-4-7-tension.0002.ply.diff.png"));
   std::error_code ec;
   fs::remove_all(r.dir, ec);
 }
