@@ -14,6 +14,7 @@
 #include "core/atomic_file.hpp"
 #include "core/colour_map.hpp"
 #include "mesh/dmat_io.hpp"
+#include "raster/image.hpp"
 #include "raster/image_io.hpp"
 #include "raster/image_io_plugin.hpp"
 #include "support/coloured_ply.hpp"
@@ -94,6 +95,16 @@ TEST_CASE("diff --image: verdicts, figures and exit codes unchanged; pictures li
   CHECK(run_deform("--threads 1 diff " + ab + " --image " + (dir / "t1").string()).code == 2);
   CHECK(run_deform("--threads 2 diff " + ab + " --image " + (dir / "t2").string()).code == 2);
   CHECK(bytes_of(dir / "t1/a.obj.diff.ply") == bytes_of(dir / "t2/a.obj.diff.ply"));
+  // the preview beside each PLY: a 1024-pixel picture, the same bytes for one and two threads, and
+  // another picture for a pair where nothing moved (all one colour, and no figure in the caption)
+  REQUIRE(fs::exists(dir / "q/a.obj.diff.png"));
+  const deform::Image moved = deform::read_image((dir / "q/a.obj.diff.png").string());
+  CHECK(moved.width == 1024);
+  CHECK(moved.height == 1024);
+  CHECK(bytes_of(dir / "t1/a.obj.diff.png") == bytes_of(dir / "t2/a.obj.diff.png"));
+  CHECK(run_deform("diff " + (dir / "a.obj").string() + " " + (dir / "a.obj").string() + " --image " +
+                   (dir / "same").string()).code == 0);
+  CHECK(bytes_of(dir / "same/a.obj.diff.png") != bytes_of(dir / "q/a.obj.diff.png"));
 }
 
 TEST_CASE("diff --image refuses a file as the folder, an unmakeable folder and a bad --scale") {
@@ -149,9 +160,50 @@ TEST_CASE("export weights -o W.ply: a handle vertex of bone b has bone b's colou
   CHECK(has(r.out, "--bone 7: the skeleton has 2 bones"));
   r = run_deform(cache_of(dir) + "export weights " + job + " --bone 1 -o " + (dir / "w1.dmat").string());
   CHECK(r.code == 2);
-  CHECK(has(r.out, "give -o a .ply file"));
+  CHECK(has(r.out, "give -o a .ply or .png file"));
   CHECK(run_deform(cache_of(dir) + "export rest " + job + " --bone 1 -o " + (dir / "r.obj").string()).code == 2);
   CHECK_FALSE(fs::exists(dir / "w7.ply"));
+}
+
+// The colour of a lit pixel is its base colour times one Lambert factor, so its chromaticity (the
+// colour divided by its sum) is the base colour's.
+Eigen::Vector3d chromaticity(const float* rgba) {
+  const Eigen::Vector3d c(rgba[0], rgba[1], rgba[2]);
+  return c / std::max(c.sum(), 1e-9);
+}
+
+TEST_CASE("export weights -o W.png: the influence fields drawn in their Fig. 2.1 colours, or one bone's weight") {
+  const ScratchDir dir("cli-weights-png");
+  const std::string job = (deform_test::kConfigsDir / "cylinder-twist-lbs.json").string();
+  for (const char* t : {"1", "2"})
+    REQUIRE(run_deform(cache_of(dir) + "--threads " + std::string(t) + " export weights " + job + " -o " +
+                       (dir / ("w" + std::string(t) + ".png")).string()).code == 0);
+  REQUIRE(run_deform(cache_of(dir) + "export weights " + job + " --bone 1 -o " + (dir / "b1.png").string()).code == 0);
+  CHECK(bytes_of(dir / "w1.png") == bytes_of(dir / "w2.png"));
+  const deform::Image all = deform::read_image((dir / "w1.png").string());
+  const deform::Image one = deform::read_image((dir / "b1.png").string());
+  REQUIRE(all.width == 1024);
+  REQUIRE(one.width == 1024);
+  // Where one bone dominates, the pixel has that bone's colour: both bones' colours appear.
+  for (int b = 0; b < 2; ++b) {
+    const Eigen::Vector3f c = deform::index_colour(b);
+    const Eigen::Vector3d want = c.cast<double>() / c.sum();
+    long near = 0;
+    for (size_t i = 0; i < all.rgba.size(); i += 4)
+      if ((chromaticity(&all.rgba[i]) - want).norm() < 0.01) ++near;
+    INFO("bone " << b);
+    CHECK(near > 1000);
+  }
+  // One bone's weight in viridis: its ends (weight 0 and 1) both appear.
+  for (double w : {0.0, 1.0}) {
+    const Eigen::Vector3f c = deform::palette_colour_float(w, deform::Palette::kViridis);
+    const Eigen::Vector3d want = c.cast<double>() / c.sum();
+    long near = 0;
+    for (size_t i = 0; i < one.rgba.size(); i += 4)
+      if ((chromaticity(&one.rgba[i]) - want).norm() < 0.01) ++near;
+    INFO("weight " << w);
+    CHECK(near > 1000);
+  }
 }
 
 TEST_CASE("export coords -o DIR: re, im, |k_j| of several functions reproduce z; on g(Omega) of a similarity") {
