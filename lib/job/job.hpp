@@ -102,7 +102,8 @@ struct PlanarJob {
   std::string image;                 ///< source image; empty if only a mesh is deformed
   std::string mesh;                  ///< optional 2D OBJ (z = 0) mapped vertex by vertex
   Eigen::VectorXcd cage;             ///< cage vertices in pixel coordinates (as given; oriented later)
-  std::string cage_obj;              ///< cage from an OBJ polyline instead
+  std::string cage_obj;              ///< cage from an OBJ polyline instead; both empty: no "cage"
+                                     ///< (the whole image, for a method that needs no cage)
   std::string method = "cauchy-green";  ///< a name of the planar method registry (planar_methods.cpp)
   double density = 8.0;              ///< triangulation: longest edge in pixels
   std::string precision = "double";  ///< coordinate matrix storage: double | float

@@ -26,8 +26,10 @@ void parse_planar(const JsonObject& top, Job& job) {
     top.get("image").fail("an image output needs a source \"image\"");
   // The name is checked against the registry of methods by make_planar_method.
   p.method = top.get_string("method", "cauchy-green");
-  {
-    const JsonValue cv = top.get("cage");
+  // A job without a cage warps its whole image, for a method that maps without one (needs_cage):
+  // load_planar_inputs asks the method and refuses the absence for the others, naming /cage.
+  if (const auto cage = top.find("cage")) {
+    const JsonValue cv = *cage;
     JsonObject co(cv);
     const auto pts = co.find("points");
     const auto obj = co.find("obj");

@@ -11,6 +11,7 @@
 #include "core/parallel.hpp"
 #include "core/row_blocked_product.hpp"
 #include "mesh/mesh_io.hpp"
+#include "planar/grid_mesh.hpp"
 #include "planar/triangulate_cage.hpp"
 
 namespace deform {
@@ -70,6 +71,10 @@ Blob compute_entry(const Job& job, const PlanarInputs& in, const std::optional<T
   Eigen::MatrixXi F;
   if (user_mesh) {
     user_mesh_points(job.planar.mesh, *user_mesh, in.cage, z, F);
+  } else if (in.whole_image) {
+    const PlanarMesh pm = grid_mesh(in.image->width, in.image->height, job.planar.density);
+    z = pm.z;
+    F = pm.F;
   } else {
     const PlanarMesh pm = triangulate_cage(in.cage, job.planar.density);
     z = pm.z;
@@ -104,6 +109,8 @@ std::shared_ptr<PlanarCoordinates> planar_coordinates(const Job& job, const Plan
   key.add(p.density);
   in.method->hash(key);
   if (!p.mesh.empty()) key.add_file(p.mesh);
+  // The same rectangle given as a cage is triangulated by CGAL, not gridded: a different shape.
+  if (in.whole_image) key.add(std::string_view("whole image grid"));
   auto st = std::make_shared<PlanarCoordinates>();
   st->single = p.precision == "float";
   // Held whole or in blocks: decided before the cache (the entry holds K or not) from the points
@@ -115,7 +122,7 @@ std::shared_ptr<PlanarCoordinates> planar_coordinates(const Job& job, const Plan
   st->blocked = st->k_bytes > 0.5 * memory_budget();
   if (st->blocked) key.add(std::string_view("K evaluated in blocks"));
   const std::string inputs = "method " + p.method + ", cage of " + std::to_string(in.cage.z.size()) + " vertices, " +
-                             (p.mesh.empty() ? "density " + std::to_string(p.density) : std::string("the job's mesh")) +
+                             (in.whole_image ? "whole image, " : "") + (p.mesh.empty() ? "density " + std::to_string(p.density) : std::string("the job's mesh")) +
                              ", " + p.precision + (st->blocked ? ", K in blocks" : "");
   st->blob = cache.get_or_compute(
       kPlanarCoordinatesStage, key, inputs, [&] { return compute_entry(job, in, user_mesh, st->single, st->blocked); },

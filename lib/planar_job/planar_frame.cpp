@@ -19,9 +19,11 @@ namespace deform {
 namespace {
 
 /// One product of the precomputed coordinates with the frame's coefficients; blocked, the same
-/// product a block of rows at a time (map_points' rows do not depend on the blocking).
+/// product a block of rows at a time (map_points' rows do not depend on the blocking). A method whose
+/// map is no such product maps the points itself.
 Eigen::VectorXcd map_shape(const PlanarFrameInputs& fi, const Eigen::VectorXcd& c) {
   const PlanarCoordinates& st = *fi.coords;
+  if (fi.in->method->maps_directly()) return fi.in->method->map_directly(st.z, c);  // MLS rigid: no K c
   const Eigen::VectorXcf cf = c.cast<std::complex<float>>();
   if (st.block == 0)
     return st.single ? Eigen::VectorXcd(map_points(st.Kf, cf).cast<std::complex<double>>()) : map_points(st.K, c);

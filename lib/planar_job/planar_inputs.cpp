@@ -12,6 +12,7 @@
 #include "core/log.hpp"
 #include "core/memory_budget.hpp"
 #include "planar/derivative_sample.hpp"
+#include "planar/grid_mesh.hpp"
 #include "planar_job/planar_methods.hpp"
 
 namespace deform {
@@ -24,6 +25,20 @@ std::string gigabytes(double bytes) {
   else std::snprintf(t, sizeof t, "%.1f GB", bytes / 1e9);
   return t;
 }
+/// A job without "cage": its method must map without one, and the domain is the whole image, read
+/// here (its size is the grid's).
+void bind_whole_image(const Job& job, PlanarInputs& in) {
+  if (in.method->needs_cage()) throw JobError(job.file, "/cage", "required field is missing");
+  if (job.planar.image.empty())
+    throw JobError(job.file, "/image", "a job without a \"cage\" warps its whole image: give \"image\" (or a \"cage\")");
+  in.image = read_image(job.planar.image);
+  const double w = in.image->width, h = in.image->height;
+  Eigen::VectorXcd frame(4);
+  frame << std::complex<double>(0, 0), std::complex<double>(w, 0), std::complex<double>(w, h), std::complex<double>(0, h);
+  in.cage = make_cage(frame, job.file + ": the image " + job.planar.image);
+  in.method->bind_image_frame(in.cage);
+}
+
 }  // namespace
 
 Eigen::VectorXcd read_cage_obj(const std::string& path) {
@@ -73,13 +88,26 @@ PlanarInputs load_planar_inputs(const Job& job) {
   const PlanarJob& p = job.planar;
   PlanarInputs in;
   in.method = make_planar_method(job);
-  const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
-  in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
-  in.method->bind(in.cage);
+  in.whole_image = p.cage.size() == 0 && p.cage_obj.empty();
+  if (in.whole_image) {
+    bind_whole_image(job, in);
+  } else {
+    const Eigen::VectorXcd pts = p.cage_obj.empty() ? p.cage : read_cage_obj(p.cage_obj);
+    in.cage = make_cage(pts, p.cage_obj.empty() ? job.file + ": /cage/points" : p.cage_obj);
+    in.method->bind(in.cage);
+  }
   // A triangulation with longest edge h has about area / (0.433 h^2) vertices, each a row of K. Beyond
   // memory, K is evaluated in blocks of points (prepare_planar, --max-memory); the points themselves,
   // their triangles and the derivative samples are held whole, so their count is bounded here.
-  if (p.mesh.empty()) {
+  if (p.mesh.empty() && in.whole_image) {
+    in.point_estimate = grid_mesh_points(in.image->width, in.image->height, p.density);
+    if (!(in.point_estimate <= kMaxShapePoints)) {
+      char m[200];
+      std::snprintf(m, sizeof m, "a %.6g px grid over the %d x %d image has about %.3g points; the limit is 2e7 points: "
+                    "use a larger density", p.density, in.image->width, in.image->height, in.point_estimate);
+      throw JobError(job.file, "/density", m);
+    }
+  } else if (p.mesh.empty()) {
     // The triangulation keeps every cage vertex (a 20,000-vertex cage has 20,000 points at any density).
     // The boundary is refined to the density too: a long thin cage (one vertex at x = 2e9) has few
     // interior points but 1e8 on its boundary, refused by the triangulation with no file named.
@@ -111,7 +139,7 @@ PlanarInputs load_planar_inputs(const Job& job) {
                                           " coordinate functions) needs about " + gigabytes(held) +
                                           " of boundary systems, derivative samples and method matrices, more than half of --max-memory (" +
                                           gigabytes(memory_budget()) + ")");
-  if (!p.image.empty()) {
+  if (!p.image.empty() && !in.whole_image) {
     in.image = read_image(p.image);
     const double w = in.image->width, h = in.image->height;
     const auto& z = in.cage.z;

@@ -12,7 +12,7 @@ CageKeys read_cage_keys(PlanarMethodFields& fields) {
   for (size_t i = 0; i < fields.keys.size(); ++i) {
     const JsonValue v = fields.keys[i].get("cage");
     k.given.push_back(read_points(v, 3));
-    if (p.cage_obj.empty() && k.given.back().size() != p.cage.size())
+    if (p.cage_obj.empty() && p.cage.size() > 0 && k.given.back().size() != p.cage.size())  // no cage: refused at /cage
       v.fail("has " + std::to_string(k.given.back().size()) + " vertices; the cage has " + std::to_string(p.cage.size()));
     k.paths.push_back(fields.keys[i].value().path());
   }

@@ -5,6 +5,14 @@
 
 namespace deform {
 
+void PlanarMethod::bind_image_frame(const Cage&) {
+  throw InternalError("PlanarMethod::bind_image_frame", "the method needs a cage (needs_cage() is true)");
+}
+
+Eigen::VectorXcd PlanarMethod::map_directly(const Eigen::VectorXcd&, const Eigen::VectorXcd&) const {
+  throw InternalError("PlanarMethod::map_directly", "the method is mapped by K c (maps_directly() is false)");
+}
+
 CoordinateField field_on_grid(const Cage& cage, std::complex<double> origin, double step, int width, int height,
                               const std::function<Eigen::VectorXcd(const Eigen::VectorXcd&)>& values) {
   CoordinateField field;

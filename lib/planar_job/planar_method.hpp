@@ -54,6 +54,28 @@ class PlanarMethod {
   /// @throws JobError naming the job file and the field
   virtual void bind(const Cage& cage) = 0;
 
+  /// Whether the method maps without a cage: a job without "cage" then warps its whole image, the
+  /// shape a regular grid over it (MLS, which weighs control points only). false (the default): the
+  /// job's /cage is required.
+  virtual bool needs_cage() const { return true; }
+
+  /// In place of bind for a job without a cage (needs_cage() false): the image's rectangle as the
+  /// domain, for the method's checks and its coordinate fields.
+  /// @param frame  [0, width] x [0, height] as a counter-clockwise cage of 4 vertices
+  /// @throws InternalError for a method that needs a cage (the default)
+  virtual void bind_image_frame(const Cage& frame);
+
+  /// Whether a frame's map is no product K c (MLS rigid: non-linear in its targets). The frame then
+  /// maps the points by map_directly; K is still precomputed, for `deform export coords`.
+  virtual bool maps_directly() const { return false; }
+
+  /// The frame's map of the points when maps_directly(). Thread-safe.
+  /// @param points  m shape points
+  /// @param c       the frame's coefficients (coefficients())
+  /// @return        m mapped points
+  /// @throws InternalError for a method mapped by K c (the default)
+  virtual Eigen::VectorXcd map_directly(const Eigen::VectorXcd& points, const Eigen::VectorXcd& c) const;
+
   /// Columns s of the coordinate matrix K, for its memory estimate before the precompute.
   virtual double coordinate_columns() const = 0;
 

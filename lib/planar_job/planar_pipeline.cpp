@@ -18,6 +18,7 @@ namespace {
 
 void add_planar_summary(const Job& job, const PlanarInputs& in, const PlanarCoordinates& st, nlohmann::json& s) {
   s["method"] = job.planar.method;
+  if (in.whole_image) s["shape"] = "whole image grid";  // no cage: "cage_vertices" counts the image's corners
   s["cage_vertices"] = in.cage.z.size();
   s["cage_was_clockwise"] = in.cage.was_clockwise;
   s["points"] = st.z.size();
