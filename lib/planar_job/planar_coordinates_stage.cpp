@@ -87,13 +87,17 @@ Blob compute_entry(const Job& job, const PlanarInputs& in, const std::optional<T
   // so that a frame is one product with the method's coefficients.
   nlohmann::json unused;
   in.method->load(b, unused);
+  // A method that maps the points itself (maps_directly: MLS rigid) keeps a K of no columns.
+  const bool direct = in.method->maps_directly();
   if (blocked) {
     Eigen::MatrixXi shape(1, 2);
-    shape << static_cast<int>(z.size()), static_cast<int>(in.method->coordinates(z.head(std::min<Eigen::Index>(1, z.size()))).cols());
+    shape << static_cast<int>(z.size()), direct ? 0 : static_cast<int>(in.method->coordinates(z.head(std::min<Eigen::Index>(1, z.size()))).cols());
     b.put("K.shape", shape);
   } else {
     // Moved into the entry, not copied: K is most of the precompute's memory.
-    if (single) b.put("K", Eigen::MatrixXcf(in.method->coordinates(z).cast<std::complex<float>>()));
+    if (direct && single) b.put("K", Eigen::MatrixXcf(z.size(), 0));
+    else if (direct) b.put("K", Eigen::MatrixXcd(z.size(), 0));
+    else if (single) b.put("K", Eigen::MatrixXcf(in.method->coordinates(z).cast<std::complex<float>>()));
     else b.put("K", in.method->coordinates(z));
   }
   return b;

@@ -93,7 +93,7 @@ nlohmann::json solve_planar_frame(const PlanarFrameInputs& fi, int frame) {
   // The method's coefficients of the frame (its key interpolated its own way), and its figures.
   nlohmann::json q;
   const Eigen::VectorXcd c = fi.in->method->coefficients(frame, q);
-  if (c.size() != fi.coords->columns)
+  if (!fi.in->method->maps_directly() && c.size() != fi.coords->columns)
     throw InternalError("solve_planar_frame", job.file + ": frame " + std::to_string(frame) + ": the method gave " +
                                                   std::to_string(c.size()) + " coefficients for a coordinate matrix of " +
                                                   std::to_string(fi.coords->columns) + " columns");

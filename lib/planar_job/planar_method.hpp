@@ -66,7 +66,8 @@ class PlanarMethod {
   virtual void bind_image_frame(const Cage& frame);
 
   /// Whether a frame's map is no product K c (MLS rigid: non-linear in its targets). The frame then
-  /// maps the points by map_directly; K is still precomputed, for `deform export coords`.
+  /// maps the points by map_directly, and the precompute keeps a K of no columns (coordinate_columns()
+  /// 0; `deform export coords` still evaluates coordinates()).
   virtual bool maps_directly() const { return false; }
 
   /// The frame's map of the points when maps_directly(). Thread-safe.

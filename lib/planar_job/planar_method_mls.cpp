@@ -56,7 +56,8 @@ class MlsMethod : public PlanarMethod {
     return mls_rigid_warp(keys_.controls, c, points, alpha_);
   }
 
-  double coordinate_columns() const override { return double(keys_.controls.size()); }
+  // rigid keeps no K (maps_directly)
+  double coordinate_columns() const override { return double(columns_of_k()); }
   void hash(ContentHash& key) const override {
     key.add(std::string_view("mls"));
     key.add(alpha_);
@@ -68,15 +69,15 @@ class MlsMethod : public PlanarMethod {
   void precompute(const Eigen::VectorXcd&, Blob& cached) const override {
     cached.put("Kc", Eigen::MatrixXcd(coordinates(keys_.controls)));
   }
-  // Rigid has no coordinates (its map is non-linear in the targets): K holds those of its similarity,
-  // the fit whose direction it keeps, for `deform export coords`; its frames use map_directly.
+  // Rigid has no coordinates (its map is non-linear in the targets): `deform export coords` shows
+  // those of its similarity, the fit whose direction it keeps; its frames use map_directly, no K.
   Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
     if (variant_ == MlsVariant::kAffine) return mls_affine_coordinates(keys_.controls, points, alpha_);
     return mls_coordinates(keys_.controls, points, alpha_);
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     (void)points;
-    if (k_columns != static_cast<int64_t>(keys_.controls.size())) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(keys_.controls.size())) + " control points";
+    if (k_columns != columns_of_k()) return "K has " + std::to_string(k_columns) + " columns for " + std::to_string(static_cast<int64_t>(keys_.controls.size())) + " control points";
     return cached.mismatch<Eigen::MatrixXcd>("Kc", static_cast<int64_t>(keys_.controls.size()), static_cast<int64_t>(keys_.controls.size()));
   }
   void load(const Blob& cached, nlohmann::json&) override { Kc_ = cached.get_cd("Kc"); }
@@ -103,6 +104,8 @@ class MlsMethod : public PlanarMethod {
   }
 
  private:
+  int64_t columns_of_k() const { return variant_ == MlsVariant::kRigid ? 0 : static_cast<int64_t>(keys_.controls.size()); }
+
   std::string file_;
   ControlKeys keys_;
   double alpha_ = 1.0;

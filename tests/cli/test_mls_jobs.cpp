@@ -117,6 +117,16 @@ TEST_CASE("the MLS variant enters the cache key: an affine job after a similarit
   INFO(r.out);
   REQUIRE(r.code == 0);
   check_against_oracle(dir, "affine");
+  // rigid keeps a K of no columns (it maps the points itself): its entry is reused, not refused
+  j["variant"] = "rigid";
+  for (int pass = 0; pass < 2; ++pass) {
+    const CliResult v = run_deform("-v run '" + write_job(dir, j) + "'");
+    INFO(v.out);
+    REQUIRE(v.code == 0);
+    CHECK(has(v.out, "cache hit") == (pass == 1));
+    CHECK_FALSE(has(v.out, "does not fit"));
+    check_against_oracle(dir, "rigid");
+  }
 }
 
 TEST_CASE("a whole-image MLS warp writes the same bytes for 1 and 2 threads, image included") {
