@@ -33,6 +33,15 @@ void check_inputs(const Eigen::VectorXcd& controls, double alpha) {
 /// @return  the index of a control within eps of z (the limit there is that control's), else -1
 long relative_weights(const Eigen::VectorXcd& controls, cd z, double alpha, double eps, Eigen::VectorXd& w) {
   const long p = controls.size();
+  if (alpha == 1.0) {  // w = |d_min|^2 / |d|^2: no log and exp per weight (the clamp would need ratios of 1e260)
+    for (long i = 0; i < p; ++i) {
+      w[i] = std::norm(controls[i] - z);
+      if (w[i] <= eps * eps) return i;
+    }
+    const double dmin = w.minCoeff();
+    for (long i = 0; i < p; ++i) w[i] = dmin / w[i];
+    return -1;
+  }
   for (long i = 0; i < p; ++i) {
     const double d = std::abs(controls[i] - z);
     if (d <= eps) return i;
