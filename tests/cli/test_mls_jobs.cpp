@@ -4,6 +4,7 @@
 // (tests/support/mls_oracle.hpp) at the grid points; bad input is refused with exit 2 naming the field.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -143,7 +144,7 @@ TEST_CASE("a whole-image MLS warp writes the same bytes for 1 and 2 threads, ima
   CHECK(bytes[0] == bytes[1]);
 }
 
-TEST_CASE("MLS refuses an unknown variant, collinear affine controls, and a cageless job without an image") {
+TEST_CASE("MLS refuses an unknown variant, collinear affine controls, a cageless job without an image, a grid too fine") {
   const fs::path dir = fresh_dir("mls-refusals");
   for (const char* command : {"validate", "run"}) {
     INFO(command);
@@ -169,6 +170,11 @@ TEST_CASE("MLS refuses an unknown variant, collinear affine controls, and a cage
     j = whole_image_job("");
     j["variant"] = 3;
     CHECK(run(dir, j, command).code == 2);
+    j = whole_image_job("rigid");
+    j["density"] = 0.05;  // (512 / 0.05 + 1)^2 = 1.05e8 grid points
+    r = run(dir, j, command);
+    CHECK(r.code == 2);
+    CHECK(has(r.out, "/density: a 0.05 px grid over the 512 x 512 image has about 1.05e+08 points"));
   }
 }
 
@@ -208,4 +214,17 @@ TEST_CASE("an MLS job with a cage keeps the cage's triangulation and checks its 
   r = run(dir, j, "validate");
   CHECK(r.code == 2);
   CHECK(has(r.out, "/controls/0: control point lies outside the cage"));
+}
+
+TEST_CASE("the schema takes an MLS job without a cage and refuses what the C++ validator refuses") {
+  const std::string configs = std::string(DEFORM_SOURCE_DIR) + "/configs/";
+  const std::string py = "/usr/bin/python3 -c \"import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+                         "j=json.load(open(sys.argv[2])); j.update(json.loads(sys.argv[3])); "
+                         "[j.pop(k) for k in json.loads(sys.argv[4])]; jsonschema.validate(j, s)\" " +
+                         configs + "schema.json " + configs + "astronaut-mls-rigid.json ";
+  CHECK(std::system((py + "'{}' '[]'").c_str()) == 0);
+  CHECK(std::system((py + "'{\"variant\": \"affine\"}' '[]'").c_str()) == 0);
+  CHECK(std::system((py + "'{\"variant\": \"projective\"}' '[]' 2>/dev/null").c_str()) != 0);
+  CHECK(std::system((py + "'{\"method\": \"p2p\"}' '[\"variant\"]' 2>/dev/null").c_str()) != 0);  // p2p needs a cage
+  CHECK(std::system((py + "'{\"output\": {\"mesh\": \"m.obj\"}}' '[\"image\"]' 2>/dev/null").c_str()) != 0);
 }
