@@ -25,7 +25,8 @@ struct PlanarFrameInputs {
 
 /// The shape points mapped by coefficients c: one product w = K c with the precomputed coordinates,
 /// or blocked, the same product a block of rows at a time (map_points' rows do not depend on the
-/// blocking). @param st  the precompute; @param method  loaded from it; @param c  s coefficients
+/// blocking); a method whose map is no such product (MLS rigid) maps the points itself.
+/// @param st  the precompute; @param method  loaded from it; @param c  s coefficients
 /// @return  m mapped points
 Eigen::VectorXcd map_planar_shape(const PlanarCoordinates& st, const PlanarMethod& method, const Eigen::VectorXcd& c);
 
