@@ -374,9 +374,12 @@ Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorX
   for (long i = 0; i < points.size(); ++i)
     if (!inside[i] || !std::isfinite(points[i].real()) || !std::isfinite(points[i].imag()))
       refuse_cage_point(i, points[i], "lies outside the cage");
+  if (sol.formula == RiemannFormula::log_derivative) return riemann_points_log_derivative(sol, points);
   Eigen::VectorXcd f;
   Eigen::VectorXd w;
   direct_and_weight(sol, points, f, w);
+  // eq. 4.9 alone (the thesis's formula): f_direct = (z - z0) exp(g) at every point
+  if (sol.formula == RiemannFormula::direct) return f;
   std::vector<long> need;
   for (long i = 0; i < f.size(); ++i)
     if (w[i] < 1) need.push_back(i);
@@ -389,6 +392,36 @@ Eigen::VectorXcd riemann_points(const RiemannSolution& sol, const Eigen::VectorX
     f[i] = w[i] * f[i] + (1 - w[i]) * fl[static_cast<long>(q)];
   }
   return f;
+}
+
+Eigen::VectorXcd riemann_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
+  // d m(raw)/dz = rot (1 - |w0|^2) / (1 - conj(w0) raw)^2 exp(h)
+  const Eigen::VectorXcd raw = raw_points(sol, points);
+  const Eigen::VectorXcd h =
+      row_blocked_product(generalized_cauchy(sol.refined, points), Eigen::MatrixXcd(sol.coefficients)).col(0);
+  const cd w0 = sol.mobius_centre;
+  Eigen::VectorXcd out(points.size());
+  for (long i = 0; i < points.size(); ++i) {
+    const cd den = 1.0 - std::conj(w0) * raw[i];
+    out[i] = sol.mobius_rotation * (1 - std::norm(w0)) / (den * den) * std::exp(h[i]);
+  }
+  return out;
+}
+
+void normalise_riemann(RiemannSolution& sol, std::complex<double> b) {
+  Eigen::VectorXcd pb(1);
+  pb[0] = b;
+  // on the boundary riemann_points is the log derivative's value, on the circle (w = 0 there): f(b)
+  // becomes 1 in what every caller evaluates; its angle is off the exact map's by the anchors' error
+  // (the square at 200 pieces: 3e-8, ~10 boundary_modulus_error; eq. 4.9 evaluated on the boundary
+  // is no better, its |f| is off by 2.5e-7)
+  const cd fb = riemann_points_log_derivative(sol, pb)[0];
+  if (!(std::abs(fb) > 0.5) || !std::isfinite(std::abs(fb)))
+    throw InternalError("normalise_riemann", "the boundary point's image is not on the circle");
+  const double turn = -std::arg(fb);
+  sol.mobius_rotation *= std::polar(1.0, turn);
+  // f_direct = (z - z0) exp(g): adding i turn to every coefficient adds it to g (sum_c C_c = 1)
+  sol.direct_coefficients.array() += cd(0, turn);
 }
 
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points) {

@@ -38,8 +38,15 @@
 
 namespace deform {
 
+/// Which evaluation riemann_points uses (job field "riemann_formula"): the blend of the header
+/// comment (default), eq. 4.9 evaluated directly everywhere (the thesis's formula, for reproduction:
+/// one product per point, folds where the map crowds), or the log derivative alone (fold-free, its
+/// interior error that of the boundary anchors).
+enum class RiemannFormula { blend, direct, log_derivative };
+
 /// The solved map: evaluate with riemann_points.
 struct RiemannSolution {
+  RiemannFormula formula = RiemannFormula::blend;  ///< what riemann_points evaluates
   Cage cage;                        ///< the original cage (the anchors' visibility)
   RefinedCage refined;              ///< h's refinement: every cage vertex singular
   std::complex<double> centre;
@@ -89,6 +96,22 @@ Eigen::VectorXd riemann_blend_weight(const RiemannSolution& sol, const Eigen::Ve
 
 /// The map from its log derivative alone (f_log, w = 0 everywhere): the fold-free reference.
 Eigen::VectorXcd riemann_points_log_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points);
+
+/// f'(z) of the log-derivative map at m points inside the cage or on it: exp(h) times the
+/// automorphism's derivative at the raw image (the Newton step of riemann_inverse). Where the blend
+/// uses eq. 4.9 it is f' of that map to the blend's derivative error (5%, riemann_map.hpp).
+Eigen::VectorXcd riemann_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points);
+
+/// Rotate the disk so that a boundary point maps to 1: f <- conj(f(b)) f / |f(b)| (job field
+/// "normalise": {"boundary_point": [x, y]}): f(b) = 1 to rounding as riemann_points evaluates it
+/// (the boundary's log-derivative value), the exact map's f(b) within the anchors' angle error
+/// (~10 boundary_modulus_error). f(z0) = 0 and |f| on the boundary are unchanged; f'(z0)
+/// is no longer real positive (it turns by the same angle).
+///
+/// @param sol  solve_riemann's solution, changed in place (its automorphism's rotation and eq. 4.9's
+///             coefficients, whose constant term turns f_direct by the same angle)
+/// @param b    a point on the cage boundary (callers project the job's point onto it first)
+void normalise_riemann(RiemannSolution& sol, std::complex<double> b);
 
 /// |f'| = |exp(h)| at m points inside the cage or on it (the crowding: how small the map gets).
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points);
