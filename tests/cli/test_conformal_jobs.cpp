@@ -235,4 +235,40 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
     refused(j, "/centre: (5, 5) is not inside the cage");
   }
+  // issue 19: "a job without a disk" is an inverse whose cage is not the disk (vertices on one circle
+  // about /centre), or one without the shape the disk maps back onto
+  SECTION("an inverse Riemann map of a cage that is no disk") {
+    json j = config("disk-to-l-riemann");
+    j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 300}, {150, 300}};  // not on one circle about (200, 200)
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/inverse: the job has no disk: with /inverse the cage must be the disk");
+  }
+  SECTION("an inverse Riemann map without a target shape") {
+    json j = config("disk-to-l-riemann");
+    j.erase("target_shape");
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/inverse: an inverse Riemann map needs the shape the disk maps back onto");
+  }
+  SECTION("a normalisation point off the boundary") {
+    json j = config("square-to-l-riemann");
+    j["normalise"]["boundary_point"] = {300.5, 200};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/normalise/boundary_point: (300.5, 200) is 0.5 px from the cage's boundary");
+  }
+  SECTION("a target shape's normalisation point off its boundary, and its centre outside it") {
+    json j = config("square-to-l-riemann");
+    j["target_shape"]["boundary_point"] = {250, 250};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/target_shape/boundary_point: (250, 250) is");
+    j = config("square-to-l-riemann");
+    j["target_shape"]["centre"] = {250, 250};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/target_shape/centre: (250, 250) is not strictly inside");
+  }
+  SECTION("an unknown Riemann formula") {
+    json j = config("horse-riemann");
+    j["riemann_formula"] = "eq4.8";
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/riemann_formula");
+  }
 }
