@@ -45,6 +45,10 @@ class ConformalMethod : public PlanarMethod {
       mode_paths_.push_back(ko.has("interpolation") ? ko.value().path() + "/interpolation" : "/interpolation");
     read_singular(f.top);
     if (auto a = f.top.find("anchor")) read_anchor(*a);
+    // issue 19: the thesis's eq. 4.7 (fit D d to f') for reproduction; off by default
+    antiderivative_ = f.top.get_choice("antiderivative", {"boundary-integral", "eq4.7"}, "boundary-integral") == "eq4.7"
+                          ? AntiderivativeMethod::derivative_fit
+                          : AntiderivativeMethod::boundary_integral;
     require_keys(f, "a list of {\"frame\": F, \"cage\": [[x, y], ...]} or {\"frame\": F, \"handles\": [...]}");
     // All keys of one kind: target cages, or rotational handles.
     by_cage_ = !f.keys.empty() && f.keys.front().has("cage");
@@ -105,11 +109,13 @@ class ConformalMethod : public PlanarMethod {
       key.add(anchor_point_->imag());
     }
     hash_refine_options(opt_, key);
+    // only when given: an existing job's key is unchanged
+    if (antiderivative_ != AntiderivativeMethod::boundary_integral) key.add(std::string_view("antiderivative eq4.7"));
   }
 
   void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     // The coordinates at the points come from coordinates() (pre.coords stays empty).
-    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_);
+    const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_point_, antiderivative_);
     // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
     // angle changes), at most kDerivativeSamples points spread evenly.
     cached.put("D1", generalized_cauchy_d1(pre.refined, derivative_sample_points(cage_, points)));
@@ -437,6 +443,7 @@ class ConformalMethod : public PlanarMethod {
 
   std::string file_;
   RefineOptions opt_;
+  AntiderivativeMethod antiderivative_ = AntiderivativeMethod::boundary_integral;  ///< "antiderivative"
   PlanarKeyTimes times_;
   std::vector<std::string> mode_paths_;  ///< per key, the field its mode comes from
   std::vector<int> singular_given_;

@@ -272,3 +272,87 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
     refused(j, "/riemann_formula");
   }
 }
+
+namespace {
+// A job (a config changed by the test) run into `dir` as f.####.obj and f.json; its report.
+json run_changed(const std::string& name, const json& j, const fs::path& dir) {
+  const std::string job = deform_test::write_config_copy(j, deform_test::read_json(config_file(name))["output"], dir, "f", false);
+  const CliResult r = run_deform("-q run " + job);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  return deform_test::read_json(dir / "f.json");
+}
+double max_distance(const std::vector<std::complex<double>>& a, const std::vector<std::complex<double>>& b) {
+  REQUIRE(a.size() == b.size());
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+}  // namespace
+
+// Issue 19, through the job: the disk's boundary point 1 (the 48-gon's vertex 0, (300, 200)) lands on
+// the L's normalisation point (300, 150); every point of the square mapped onto the L lies in the L
+// (none in its notch (200, 300]^2), and the square's own normalisation point lands on the L's.
+TEST_CASE("riemann target_shape and inverse: the disk and the square land on the L, normalisation points on each other") {
+  const ScratchDir dir("conformal-jobs-riemann-target");
+  run_config("disk-to-l-riemann", dir / "disk");
+  const auto d = obj_points((dir / "disk" / "f.0001.obj").string());
+  REQUIRE(d.size() > 100);
+  CHECK(std::abs(d[0] - std::complex<double>(300, 150)) < 1e-9);
+  run_config("square-to-l-riemann", dir / "square");
+  const auto s = obj_points((dir / "square" / "f.0001.obj").string());
+  REQUIRE(s.size() > 100);
+  int notch = 0, outside = 0;
+  for (const auto& p : s) {
+    notch += p.real() > 200 + 1e-9 && p.imag() > 200 + 1e-9;
+    outside += p.real() < 100 - 1e-9 || p.real() > 300 + 1e-9 || p.imag() < 100 - 1e-9 || p.imag() > 300 + 1e-9;
+  }
+  CHECK(notch == 0);
+  CHECK(outside == 0);
+  // (300, 200) as a cage vertex of the square (its edge split there) lands on (300, 150)
+  json j = config("square-to-l-riemann");
+  j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {300, 300}, {100, 300}};
+  run_changed("square-to-l-riemann", j, dir / "split");
+  const auto p = obj_points((dir / "split" / "f.0001.obj").string());
+  CHECK(std::abs(p[2] - std::complex<double>(300, 150)) < 1e-9);
+}
+
+// The selectable thesis variants (issue 19) against the defaults: eq. 4.7's antiderivative agrees
+// with the boundary integral to the accuracy 4.7 allows at corners (~50-100x the default's error,
+// conformal_map.hpp) and is not the same map; eq. 4.9 evaluated directly is the blend on a square
+// (uncrowded: the blend is eq. 4.9 there), and on the horse it folds triangles where the blend folds none.
+TEST_CASE("the eq. 4.7 antiderivative and the direct eq. 4.9 Riemann map: agree where they should, differ where they should") {
+  const ScratchDir dir("conformal-jobs-variants");
+  run_config("square-handles-conformal", dir / "default");
+  json j = config("square-handles-conformal");
+  j["antiderivative"] = "eq4.7";
+  run_changed("square-handles-conformal", j, dir / "eq47");
+  const double conformal = max_distance(obj_points((dir / "default" / "f.0006.obj").string()),
+                                        obj_points((dir / "eq47" / "f.0006.obj").string()));
+  std::printf("square handles, frame 6: eq. 4.7 against the boundary integral, max %.3g px\n", conformal);
+  CHECK(conformal > 1e-9);
+  CHECK(conformal < 2.0);
+
+  json sq = config("square-to-l-riemann");
+  sq.erase("target_shape");
+  sq.erase("normalise");
+  sq["refine"]["pieces"] = 200;
+  sq["samples"] = 16;
+  run_changed("square-to-l-riemann", sq, dir / "blend");
+  sq["riemann_formula"] = "direct-eq4.9";
+  const json direct = run_changed("square-to-l-riemann", sq, dir / "direct");
+  const auto pb = obj_points((dir / "blend" / "f.0001.obj").string());
+  const auto pd = obj_points((dir / "direct" / "f.0001.obj").string());
+  // away from the boundary the blend is eq. 4.9 itself; on the boundary the blend is the log derivative
+  double inside = 0;
+  for (size_t i = 0; i < pb.size(); ++i)
+    if (std::abs(pb[i] - std::complex<double>(200, 200)) < 0.8 * 112.8) inside = std::max(inside, std::abs(pb[i] - pd[i]));
+  CHECK(inside < 1e-9);
+  CHECK(direct["frames"][0]["quality"]["folds"].get<int>() == 0);
+
+  json horse = config("horse-riemann");
+  horse["riemann_formula"] = "direct-eq4.9";
+  const json hd = run_changed("horse-riemann", horse, dir / "horse");
+  std::printf("horse, direct eq. 4.9: %d folds\n", hd["frames"][0]["quality"]["folds"].get<int>());
+  CHECK(hd["frames"][0]["quality"]["folds"].get<int>() > 0);
+}
