@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "conformal/generalized_cauchy.hpp"
 #include "core/constants.hpp"
+#include "core/row_blocked_product.hpp"
 #include "core/error.hpp"
 #include "planar/triangulate_cage.hpp"
 
@@ -75,20 +77,62 @@ void invert_on_boundary(const RiemannSolution& sol, const Eigen::VectorXcd& w, c
     hi[q] = sol.anchor_points[(i + 1) % a];
     target[q] = std::polar(1.0, t);
   }
-  // the image angle grows from lo to hi: compare with the target relative to lo's image
+  // the image angle F(t) - arg target, relative to lo's image, grows along the piece from lo (t = 0,
+  // F = -dt <= 0) to hi (t = 1): regula falsi with the Illinois halving (superlinear, and safe at a
+  // convex corner where F ~ t^2), ~10 evaluations against bisection's 50
   RiemannSolution log_only = sol;
   log_only.formula = RiemannFormula::log_derivative;
   Eigen::VectorXcd rlo = riemann_points(log_only, lo);
-  for (long q = 0; q < m; ++q) rlo[q] = raw_of(sol, rlo[q]);
-  for (int it = 0; it < 60; ++it) {
-    const Eigen::VectorXcd mid = 0.5 * (lo + hi);
-    const Eigen::VectorXcd fm = riemann_points(log_only, mid);
-    for (long q = 0; q < m; ++q) {
-      const double dm = std::arg(raw_of(sol, fm[q]) / rlo[q]), dt = std::arg(target[q] / rlo[q]);
-      if (dm < dt) lo[q] = mid[q]; else hi[q] = mid[q];
-    }
+  const Eigen::VectorXcd fhi = riemann_points(log_only, hi);
+  Eigen::VectorXd ta = Eigen::VectorXd::Zero(m), tb = Eigen::VectorXd::Ones(m), Fa(m), Fb(m), dt(m);
+  for (long q = 0; q < m; ++q) {
+    rlo[q] = raw_of(sol, rlo[q]);
+    dt[q] = std::arg(target[q] / rlo[q]);
+    Fa[q] = -dt[q];
+    Fb[q] = std::arg(raw_of(sol, fhi[q]) / rlo[q]) - dt[q];
   }
-  for (long q = 0; q < m; ++q) out[idx[static_cast<size_t>(q)]] = 0.5 * (lo[q] + hi[q]);
+  std::vector<long> active;
+  for (long q = 0; q < m; ++q)
+    if (Fa[q] < 0 && Fb[q] > 0) active.push_back(q);
+  std::vector<int> side(static_cast<size_t>(m), 0);
+  for (int it = 0; it < 100 && !active.empty(); ++it) {
+    const long na = static_cast<long>(active.size());
+    Eigen::VectorXd t(na);
+    Eigen::VectorXcd p(na);
+    for (long i = 0; i < na; ++i) {
+      const long q = active[static_cast<size_t>(i)];
+      t[i] = (ta[q] * Fb[q] - tb[q] * Fa[q]) / (Fb[q] - Fa[q]);
+      if (!(t[i] > ta[q] && t[i] < tb[q])) t[i] = 0.5 * (ta[q] + tb[q]);
+      p[i] = lo[q] + t[i] * (hi[q] - lo[q]);
+    }
+    const Eigen::VectorXcd fp = riemann_points(log_only, p);
+    std::vector<long> still;
+    for (long i = 0; i < na; ++i) {
+      const long q = active[static_cast<size_t>(i)];
+      const double F = std::arg(raw_of(sol, fp[i]) / rlo[q]) - dt[q];
+      if (F == 0) {
+        ta[q] = tb[q] = t[i];
+        continue;
+      }
+      // Illinois: the end kept twice in a row has its value halved
+      if (F < 0) {
+        ta[q] = t[i], Fa[q] = F;
+        if (side[static_cast<size_t>(q)] < 0) Fb[q] *= 0.5;
+        side[static_cast<size_t>(q)] = -1;
+      } else {
+        tb[q] = t[i], Fb[q] = F;
+        if (side[static_cast<size_t>(q)] > 0) Fa[q] *= 0.5;
+        side[static_cast<size_t>(q)] = 1;
+      }
+      if ((tb[q] - ta[q]) * std::abs(hi[q] - lo[q]) > 1e-15 * sol.refined.scale) still.push_back(q);
+    }
+    active.swap(still);
+  }
+  for (long q = 0; q < m; ++q) {
+    // an exact anchor (F = 0 at an end) or the bracket's end nearer the root
+    const double t = Fa[q] >= 0 ? ta[q] : Fb[q] <= 0 ? tb[q] : (-Fa[q] < Fb[q] ? ta[q] : tb[q]);
+    out[idx[static_cast<size_t>(q)]] = lo[q] + t * (hi[q] - lo[q]);
+  }
 }
 
 }  // namespace
@@ -132,15 +176,25 @@ Eigen::VectorXcd riemann_inverse(const RiemannSolution& sol, const RiemannInvers
     zi[q] = start_point(table, wi[q]);
   }
   // Newton, every point on its own (a point's iterates depend on its w alone); steps below 1e-15 of
-  // the cage's scale stop it
+  // the cage's scale stop it (the L at 96 pieces: 454 points, all but 13 within 8 steps, the last
+  // few stalled at rounding)
   const double tiny = 1e-15 * sol.refined.scale;
   std::vector<long> active(static_cast<size_t>(k));
   for (long q = 0; q < k; ++q) active[static_cast<size_t>(q)] = q;
-  for (int it = 0; it < 60 && !active.empty(); ++it) {
+  for (int it = 0; it < 40 && !active.empty(); ++it) {
     const long a = static_cast<long>(active.size());
     Eigen::VectorXcd za(a);
     for (long q = 0; q < a; ++q) za[q] = zi[active[static_cast<size_t>(q)]];
-    const Eigen::VectorXcd fa = riemann_points(sol, za), da = riemann_derivative(sol, za);
+    const Eigen::VectorXcd fa = riemann_points(sol, za);
+    // f' = exp(h) times the automorphism's derivative at the raw image, here m^-1(f) (riemann_derivative
+    // without a second anchored integral: the raw image only scales the step)
+    const Eigen::VectorXcd h =
+        row_blocked_product(generalized_cauchy(sol.refined, za), Eigen::MatrixXcd(sol.coefficients)).col(0);
+    Eigen::VectorXcd da(a);
+    for (long q = 0; q < a; ++q) {
+      const cd den = 1.0 - std::conj(sol.mobius_centre) * raw_of(sol, fa[q]);
+      da[q] = sol.mobius_rotation * (1 - std::norm(sol.mobius_centre)) / (den * den) * std::exp(h[q]);
+    }
     Eigen::VectorXcd step(a);
     for (long q = 0; q < a; ++q) step[q] = (fa[q] - wi[active[static_cast<size_t>(q)]]) / da[q];
     // halve a step that leaves the cage

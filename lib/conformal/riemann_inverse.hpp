@@ -9,8 +9,8 @@
 // is the blend's to 5% (riemann_map.hpp): the iteration contracts by that factor at least, and its
 // fixed point is the exact root of the f riemann_points evaluates. A step that would leave the cage
 // is halved. On the circle (|w| = 1) the boundary is searched instead: its image runs round the
-// circle monotonically (the anchors' angles), so bisection along the boundary piece between the two
-// anchors whose angles bracket arg w finds the point.
+// circle monotonically (the anchors' angles), so regula falsi (Illinois) along the boundary piece
+// between the two anchors whose angles bracket arg w finds the point.
 #include <Eigen/Core>
 #include <complex>
 #include <vector>

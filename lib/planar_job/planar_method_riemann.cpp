@@ -170,8 +170,9 @@ class RiemannMethod : public PlanarMethod {
       target_->sol = get_solution(cached, "target.", target_->cage, target_->centre, ts);
       target_->sol.formula = formula_;
       if (target_->boundary_point) normalise_riemann(target_->sol, *target_->boundary_point);
-      // the inverse's starting table: about 40 triangle edges across B
-      target_->table = riemann_inverse_table(target_->sol, cage_scale(target_->cage) / 40);
+      // the inverse's starting table: about 20 triangle edges across B (Newton converges from its
+      // interpolation in a few steps; the table's forward evaluations are the larger cost)
+      target_->table = riemann_inverse_table(target_->sol, cage_scale(target_->cage) / 20);
       summary["target_shape"] = ts;
     }
     if (inverse_) {

@@ -250,20 +250,20 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
     refused(j, "/inverse: an inverse Riemann map needs the shape the disk maps back onto");
   }
   SECTION("a normalisation point off the boundary") {
-    json j = config("square-to-l-riemann");
-    j["normalise"]["boundary_point"] = {300.5, 200};
+    json j = config("l-to-l-riemann");
+    j["normalise"]["boundary_point"] = {300.5, 150};
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
-    refused(j, "/normalise/boundary_point: (300.5, 200) is 0.5 px from the cage's boundary");
+    refused(j, "/normalise/boundary_point: (300.5, 150) is 0.5 px from the cage's boundary");
   }
   SECTION("a target shape's normalisation point off its boundary, and its centre outside it") {
-    json j = config("square-to-l-riemann");
+    json j = config("l-to-l-riemann");
     j["target_shape"]["boundary_point"] = {250, 250};
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
     refused(j, "/target_shape/boundary_point: (250, 250) is");
-    j = config("square-to-l-riemann");
-    j["target_shape"]["centre"] = {250, 250};
+    j = config("l-to-l-riemann");
+    j["target_shape"]["centre"] = {700, 700};
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
-    refused(j, "/target_shape/centre: (250, 250) is not strictly inside");
+    refused(j, "/target_shape/centre: (700, 700) is not strictly inside");
   }
   SECTION("an unknown Riemann formula") {
     json j = config("horse-riemann");
@@ -282,6 +282,18 @@ json run_changed(const std::string& name, const json& j, const fs::path& dir) {
   REQUIRE(r.code == 0);
   return deform_test::read_json(dir / "f.json");
 }
+// The `vt` lines of an OBJ written by deform: the source (rest) position of every vertex, in pixels.
+std::vector<std::complex<double>> obj_texture_points(const std::string& path) {
+  std::vector<std::complex<double>> v;
+  std::istringstream in(deform::read_file_bytes(path));
+  std::string tag;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    double x, y;
+    if ((ls >> tag >> x >> y) && tag == "vt") v.emplace_back(x, y);
+  }
+  return v;
+}
 double max_distance(const std::vector<std::complex<double>>& a, const std::vector<std::complex<double>>& b) {
   REQUIRE(a.size() == b.size());
   double d = 0;
@@ -290,16 +302,38 @@ double max_distance(const std::vector<std::complex<double>>& a, const std::vecto
 }
 }  // namespace
 
-// Issue 19, through the job: the disk's boundary point 1 (the 48-gon's vertex 0, (300, 200)) lands on
-// the L's normalisation point (300, 150); every point of the square mapped onto the L lies in the L
-// (none in its notch (200, 300]^2), and the square's own normalisation point lands on the L's.
-TEST_CASE("riemann target_shape and inverse: the disk and the square land on the L, normalisation points on each other") {
+// Issue 19, through the job. The disk's boundary point 1 (the 48-gon's vertex 0, (300, 200)) lands on
+// the L's normalisation point (300, 150). An L onto a 1.5x larger L, centres and normalisation points
+// corresponding: the composition of one Riemann map and the other's inverse is the similarity
+// w = 1.5 (z - (150, 150)) + (400, 400) (the Riemann map is unique given f(c) = 0 and f(b) = 1). A square
+// onto the L: every point lies in the L, none in its notch (200, 300]^2, and the square's normalisation
+// point (a cage vertex where its edge is split) lands on the L's.
+TEST_CASE("riemann target_shape and inverse: the disk and the square land on the L, an L onto a larger L is a similarity") {
   const ScratchDir dir("conformal-jobs-riemann-target");
   run_config("disk-to-l-riemann", dir / "disk");
   const auto d = obj_points((dir / "disk" / "f.0001.obj").string());
   REQUIRE(d.size() > 100);
   CHECK(std::abs(d[0] - std::complex<double>(300, 150)) < 1e-9);
-  run_config("square-to-l-riemann", dir / "square");
+
+  run_config("l-to-l-riemann", dir / "l");
+  const auto l = obj_points((dir / "l" / "f.0001.obj").string());
+  const auto rest = obj_texture_points((dir / "l" / "f.0001.obj").string());  // the source points
+  REQUIRE(l.size() > 100);
+  REQUIRE(rest.size() == l.size());
+  double worst = 0;
+  for (size_t i = 0; i < l.size(); ++i)
+    worst = std::max(worst, std::abs(l[i] - (1.5 * (rest[i] - std::complex<double>(150, 150)) + std::complex<double>(400, 400))));
+  std::printf("L onto the 1.5x L: max distance from the similarity %.3g px\n", worst);
+  CHECK(worst < 1e-3);
+
+  json j = config("l-to-l-riemann");
+  j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {300, 300}, {100, 300}};  // the square, split at (300, 200)
+  j["centre"] = {200, 200};
+  j["normalise"]["boundary_point"] = {300, 200};
+  j["target_shape"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {200, 200}, {200, 300}, {100, 300}};
+  j["target_shape"]["centre"] = {150, 150};
+  j["target_shape"]["boundary_point"] = {300, 150};
+  run_changed("l-to-l-riemann", j, dir / "square");
   const auto s = obj_points((dir / "square" / "f.0001.obj").string());
   REQUIRE(s.size() > 100);
   int notch = 0, outside = 0;
@@ -309,12 +343,7 @@ TEST_CASE("riemann target_shape and inverse: the disk and the square land on the
   }
   CHECK(notch == 0);
   CHECK(outside == 0);
-  // (300, 200) as a cage vertex of the square (its edge split there) lands on (300, 150)
-  json j = config("square-to-l-riemann");
-  j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {300, 300}, {100, 300}};
-  run_changed("square-to-l-riemann", j, dir / "split");
-  const auto p = obj_points((dir / "split" / "f.0001.obj").string());
-  CHECK(std::abs(p[2] - std::complex<double>(300, 150)) < 1e-9);
+  CHECK(std::abs(s[2] - std::complex<double>(300, 150)) < 1e-9);
 }
 
 // The selectable thesis variants (issue 19) against the defaults: eq. 4.7's antiderivative agrees
@@ -333,14 +362,16 @@ TEST_CASE("the eq. 4.7 antiderivative and the direct eq. 4.9 Riemann map: agree 
   CHECK(conformal > 1e-9);
   CHECK(conformal < 2.0);
 
-  json sq = config("square-to-l-riemann");
+  json sq = config("l-to-l-riemann");
   sq.erase("target_shape");
   sq.erase("normalise");
+  sq["cage"]["points"] = {{100, 100}, {300, 100}, {300, 300}, {100, 300}};
+  sq["centre"] = {200, 200};
   sq["refine"]["pieces"] = 200;
   sq["samples"] = 16;
-  run_changed("square-to-l-riemann", sq, dir / "blend");
+  run_changed("l-to-l-riemann", sq, dir / "blend");
   sq["riemann_formula"] = "direct-eq4.9";
-  const json direct = run_changed("square-to-l-riemann", sq, dir / "direct");
+  const json direct = run_changed("l-to-l-riemann", sq, dir / "direct");
   const auto pb = obj_points((dir / "blend" / "f.0001.obj").string());
   const auto pd = obj_points((dir / "direct" / "f.0001.obj").string());
   // away from the boundary the blend is eq. 4.9 itself; on the boundary the blend is the log derivative
