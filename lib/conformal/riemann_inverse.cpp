@@ -137,6 +137,22 @@ void invert_on_boundary(const RiemannSolution& sol, const Eigen::VectorXcd& w, c
 
 }  // namespace
 
+void normalise_riemann(RiemannSolution& sol, std::complex<double> b) {
+  Eigen::VectorXcd pb(1);
+  pb[0] = b;
+  // on the boundary riemann_points is the log derivative's value, on the circle (w = 0 there): f(b)
+  // becomes 1 in what every caller evaluates; its angle is off the exact map's by the anchors' error
+  // (the square at 200 pieces: 3e-8, ~10 boundary_modulus_error; eq. 4.9 evaluated on the boundary
+  // is no better, its |f| is off by 2.5e-7)
+  const cd fb = riemann_points_log_derivative(sol, pb)[0];
+  if (!(std::abs(fb) > 0.5) || !std::isfinite(std::abs(fb)))
+    throw InternalError("normalise_riemann", "the boundary point's image is not on the circle");
+  const double turn = -std::arg(fb);
+  sol.mobius_rotation *= std::polar(1.0, turn);
+  // f_direct = (z - z0) exp(g): adding i turn to every coefficient adds it to g (sum_c C_c = 1)
+  sol.direct_coefficients.array() += cd(0, turn);
+}
+
 RiemannInverseTable riemann_inverse_table(const RiemannSolution& sol, double max_edge_length) {
   const PlanarMesh pm = triangulate_cage(sol.cage, max_edge_length);
   RiemannInverseTable tb;

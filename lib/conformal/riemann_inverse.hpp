@@ -19,6 +19,17 @@
 
 namespace deform {
 
+/// Rotate the disk so that a boundary point maps to 1: f <- conj(f(b)) f / |f(b)| (job field
+/// "normalise": {"boundary_point": [x, y]}): f(b) = 1 to rounding as riemann_points evaluates it
+/// (the boundary's log-derivative value), the exact map's f(b) within the anchors' angle error
+/// (~10 boundary_modulus_error). f(z0) = 0 and |f| on the boundary are unchanged; f'(z0)
+/// is no longer real positive (it turns by the same angle).
+///
+/// @param sol  solve_riemann's solution, changed in place (its automorphism's rotation and eq. 4.9's
+///             coefficients, whose constant term turns f_direct by the same angle)
+/// @param b    a point on the cage boundary (callers project the job's point onto it first)
+void normalise_riemann(RiemannSolution& sol, std::complex<double> b);
+
 /// The starting table: a triangulation of the shape and its images, bucketed on a grid over the disk.
 struct RiemannInverseTable {
   Eigen::VectorXcd z;       ///< v mesh vertices in the shape

@@ -408,22 +408,6 @@ Eigen::VectorXcd riemann_derivative(const RiemannSolution& sol, const Eigen::Vec
   return out;
 }
 
-void normalise_riemann(RiemannSolution& sol, std::complex<double> b) {
-  Eigen::VectorXcd pb(1);
-  pb[0] = b;
-  // on the boundary riemann_points is the log derivative's value, on the circle (w = 0 there): f(b)
-  // becomes 1 in what every caller evaluates; its angle is off the exact map's by the anchors' error
-  // (the square at 200 pieces: 3e-8, ~10 boundary_modulus_error; eq. 4.9 evaluated on the boundary
-  // is no better, its |f| is off by 2.5e-7)
-  const cd fb = riemann_points_log_derivative(sol, pb)[0];
-  if (!(std::abs(fb) > 0.5) || !std::isfinite(std::abs(fb)))
-    throw InternalError("normalise_riemann", "the boundary point's image is not on the circle");
-  const double turn = -std::arg(fb);
-  sol.mobius_rotation *= std::polar(1.0, turn);
-  // f_direct = (z - z0) exp(g): adding i turn to every coefficient adds it to g (sum_c C_c = 1)
-  sol.direct_coefficients.array() += cd(0, turn);
-}
-
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points) {
   // |d m(raw)/dz| = |exp(h)| (1 - |w0|^2) / |1 - conj(w0) raw|^2
   const Eigen::VectorXcd raw = raw_points(sol, points);

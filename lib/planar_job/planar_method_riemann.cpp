@@ -129,7 +129,11 @@ class RiemannMethod : public PlanarMethod {
       K.col(0) = riemann_points(sol_, points);
     } else {
       // the shape (or the disk) onto the disk, then B's inverse: K c = K.col(0), c = (1, 0)
-      const Eigen::VectorXcd w = inverse_ ? Eigen::VectorXcd((points.array() - centre_) / radius_) : riemann_points(sol_, points);
+      Eigen::VectorXcd w = inverse_ ? Eigen::VectorXcd((points.array() - centre_) / radius_) : riemann_points(sol_, points);
+      // A's map may land past the circle by its boundary error (an inside point 1e-4 px from the
+      // horse's boundary, boundary_modulus_error 1e-3): such a point is on the circle to that accuracy
+      for (Eigen::Index i = 0; i < w.size(); ++i)
+        if (std::abs(w[i]) > 1) w[i] /= std::abs(w[i]);
       K.col(0) = riemann_inverse(target_->sol, target_->table, w);
     }
     K.col(1).setOnes();
@@ -354,7 +358,7 @@ class RiemannMethod : public PlanarMethod {
   RiemannFormula formula_ = RiemannFormula::blend;
   std::optional<std::complex<double>> boundary_point_;
   bool inverse_ = false;
-  std::shared_ptr<Target> target_;  // shared: the method is copied into a shared_ptr, the table is large
+  std::shared_ptr<Target> target_;  ///< set only with target_shape
 };
 
 }  // namespace

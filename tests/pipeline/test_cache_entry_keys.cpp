@@ -226,6 +226,33 @@ TEST_CASE("planar-coordinates: an entry of another key or a stale revision is re
   }
 }
 
+// Issue 19: every new field that changes the map enters the riemann unit's key share (and the
+// conformal unit's antiderivative), so a job with it never reads the entry of one without it.
+TEST_CASE("planar-coordinates: issue 19's Riemann and antiderivative variants have their own keys") {
+  const json a = planar_job("riemann");
+  SECTION("riemann_formula") {
+    json b = a;
+    b["riemann_formula"] = "direct-eq4.9";
+    check_stage(a, b, kPlanarCoordinatesStage.name, kPlanarCoordinatesStage.revision);
+  }
+  SECTION("normalise") {
+    json b = a;
+    b["normalise"] = {{"boundary_point", {10, 50}}};
+    check_stage(a, b, kPlanarCoordinatesStage.name, kPlanarCoordinatesStage.revision);
+  }
+  SECTION("target_shape") {
+    json b = a;
+    b["target_shape"] = {{"points", {{0, 0}, {60, 0}, {60, 60}, {0, 60}}}, {"centre", {30, 30}}};
+    check_stage(a, b, kPlanarCoordinatesStage.name, kPlanarCoordinatesStage.revision);
+  }
+  SECTION("antiderivative") {
+    const json c = planar_job("conformal");
+    json b = c;
+    b["antiderivative"] = "eq4.7";
+    check_stage(c, b, kPlanarCoordinatesStage.name, kPlanarCoordinatesStage.revision);
+  }
+}
+
 // Issue 17: the anchors key left out the pin mode, the root bone and the skeleton's joints, although
 // the vertex fit runs through the Poisson rig they define (and the example rotations through the
 // joints): a cache filled by one job served the other, with other frames than its cold run.
