@@ -38,8 +38,15 @@
 
 namespace deform {
 
+/// Which evaluation riemann_points uses (job field "riemann_formula"): the blend of the header
+/// comment (default), eq. 4.9 evaluated directly everywhere (the thesis's formula, for reproduction:
+/// one product per point, folds where the map crowds), or the log derivative alone (fold-free, its
+/// interior error that of the boundary anchors).
+enum class RiemannFormula { blend, direct, log_derivative };
+
 /// The solved map: evaluate with riemann_points.
 struct RiemannSolution {
+  RiemannFormula formula = RiemannFormula::blend;  ///< what riemann_points evaluates
   Cage cage;                        ///< the original cage (the anchors' visibility)
   RefinedCage refined;              ///< h's refinement: every cage vertex singular
   std::complex<double> centre;
@@ -89,6 +96,11 @@ Eigen::VectorXd riemann_blend_weight(const RiemannSolution& sol, const Eigen::Ve
 
 /// The map from its log derivative alone (f_log, w = 0 everywhere): the fold-free reference.
 Eigen::VectorXcd riemann_points_log_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points);
+
+/// f'(z) of the log-derivative map at m points inside the cage or on it: exp(h) times the
+/// automorphism's derivative at the raw image (the Newton step of riemann_inverse). Where the blend
+/// uses eq. 4.9 it is f' of that map to the blend's derivative error (5%, riemann_map.hpp).
+Eigen::VectorXcd riemann_derivative(const RiemannSolution& sol, const Eigen::VectorXcd& points);
 
 /// |f'| = |exp(h)| at m points inside the cage or on it (the crowding: how small the map gets).
 Eigen::VectorXd riemann_derivative_modulus(const RiemannSolution& sol, const Eigen::VectorXcd& points);

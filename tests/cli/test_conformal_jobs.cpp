@@ -235,4 +235,155 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
     j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
     refused(j, "/centre: (5, 5) is not inside the cage");
   }
+  // issue 19: "a job without a disk" is an inverse whose cage is not the disk (vertices on one circle
+  // about /centre), or one without the shape the disk maps back onto
+  SECTION("an inverse Riemann map of a cage that is no disk") {
+    json j = config("disk-to-l-riemann");
+    j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 300}, {150, 300}};  // not on one circle about (200, 200)
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/inverse: the job has no disk: with /inverse the cage must be the disk");
+  }
+  SECTION("an inverse Riemann map without a target shape") {
+    json j = config("disk-to-l-riemann");
+    j.erase("target_shape");
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/inverse: an inverse Riemann map needs the shape the disk maps back onto");
+  }
+  SECTION("a normalisation point off the boundary") {
+    json j = config("l-to-l-riemann");
+    j["normalise"]["boundary_point"] = {300.5, 150};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/normalise/boundary_point: (300.5, 150) is 0.5 px from the cage's boundary");
+  }
+  SECTION("a target shape's normalisation point off its boundary, and its centre outside it") {
+    json j = config("l-to-l-riemann");
+    j["target_shape"]["boundary_point"] = {250, 250};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/target_shape/boundary_point: (250, 250) is");
+    j = config("l-to-l-riemann");
+    j["target_shape"]["centre"] = {700, 700};
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/target_shape/centre: (700, 700) is not strictly inside");
+  }
+  SECTION("an unknown Riemann formula") {
+    json j = config("horse-riemann");
+    j["riemann_formula"] = "eq4.8";
+    j["output"] = {{"mesh", (dir / "r.####.obj").string()}};
+    refused(j, "/riemann_formula");
+  }
+}
+
+namespace {
+// A job (a config changed by the test) run into `dir` as f.####.obj and f.json; its report.
+json run_changed(const std::string& name, const json& j, const fs::path& dir) {
+  const std::string job = deform_test::write_config_copy(j, deform_test::read_json(config_file(name))["output"], dir, "f", false);
+  const CliResult r = run_deform("-q run " + job);
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  return deform_test::read_json(dir / "f.json");
+}
+// The `vt` lines of an OBJ written by deform: the source (rest) position of every vertex, in pixels.
+std::vector<std::complex<double>> obj_texture_points(const std::string& path) {
+  std::vector<std::complex<double>> v;
+  std::istringstream in(deform::read_file_bytes(path));
+  std::string tag;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    double x, y;
+    if ((ls >> tag >> x >> y) && tag == "vt") v.emplace_back(x, y);
+  }
+  return v;
+}
+double max_distance(const std::vector<std::complex<double>>& a, const std::vector<std::complex<double>>& b) {
+  REQUIRE(a.size() == b.size());
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+}  // namespace
+
+// Issue 19, through the job. The disk's boundary point 1 (the 48-gon's vertex 0, (300, 200)) lands on
+// the L's normalisation point (300, 150). An L onto a 1.5x larger L, centres and normalisation points
+// corresponding: the composition of one Riemann map and the other's inverse is the similarity
+// w = 1.5 (z - (150, 150)) + (400, 400) (the Riemann map is unique given f(c) = 0 and f(b) = 1). A square
+// onto the L: every point lies in the L, none in its notch (200, 300]^2, and the square's normalisation
+// point (a cage vertex where its edge is split) lands on the L's.
+TEST_CASE("riemann target_shape and inverse: the disk and the square land on the L, an L onto a larger L is a similarity") {
+  const ScratchDir dir("conformal-jobs-riemann-target");
+  run_config("disk-to-l-riemann", dir / "disk");
+  const auto d = obj_points((dir / "disk" / "f.0001.obj").string());
+  REQUIRE(d.size() > 100);
+  CHECK(std::abs(d[0] - std::complex<double>(300, 150)) < 1e-9);
+
+  run_config("l-to-l-riemann", dir / "l");
+  const auto l = obj_points((dir / "l" / "f.0001.obj").string());
+  const auto rest = obj_texture_points((dir / "l" / "f.0001.obj").string());  // the source points
+  REQUIRE(l.size() > 100);
+  REQUIRE(rest.size() == l.size());
+  double worst = 0;
+  for (size_t i = 0; i < l.size(); ++i)
+    worst = std::max(worst, std::abs(l[i] - (1.5 * (rest[i] - std::complex<double>(150, 150)) + std::complex<double>(400, 400))));
+  std::printf("L onto the 1.5x L: max distance from the similarity %.3g px\n", worst);
+  CHECK(worst < 1e-3);
+
+  json j = config("l-to-l-riemann");
+  j["cage"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {300, 300}, {100, 300}};  // the square, split at (300, 200)
+  j["centre"] = {200, 200};
+  j["normalise"]["boundary_point"] = {300, 200};
+  j["target_shape"]["points"] = {{100, 100}, {300, 100}, {300, 200}, {200, 200}, {200, 300}, {100, 300}};
+  j["target_shape"]["centre"] = {150, 150};
+  j["target_shape"]["boundary_point"] = {300, 150};
+  run_changed("l-to-l-riemann", j, dir / "square");
+  const auto s = obj_points((dir / "square" / "f.0001.obj").string());
+  REQUIRE(s.size() > 100);
+  int notch = 0, outside = 0;
+  for (const auto& p : s) {
+    notch += p.real() > 200 + 1e-9 && p.imag() > 200 + 1e-9;
+    outside += p.real() < 100 - 1e-9 || p.real() > 300 + 1e-9 || p.imag() < 100 - 1e-9 || p.imag() > 300 + 1e-9;
+  }
+  CHECK(notch == 0);
+  CHECK(outside == 0);
+  CHECK(std::abs(s[2] - std::complex<double>(300, 150)) < 1e-9);
+}
+
+// The selectable thesis variants (issue 19) against the defaults: eq. 4.7's antiderivative agrees
+// with the boundary integral to the accuracy 4.7 allows at corners (~50-100x the default's error,
+// conformal_map.hpp) and is not the same map; eq. 4.9 evaluated directly is the blend on a square
+// (uncrowded: the blend is eq. 4.9 there), and on the horse it folds triangles where the blend folds none.
+TEST_CASE("the eq. 4.7 antiderivative and the direct eq. 4.9 Riemann map: agree where they should, differ where they should") {
+  const ScratchDir dir("conformal-jobs-variants");
+  run_config("square-handles-conformal", dir / "default");
+  json j = config("square-handles-conformal");
+  j["antiderivative"] = "eq4.7";
+  run_changed("square-handles-conformal", j, dir / "eq47");
+  const double conformal = max_distance(obj_points((dir / "default" / "f.0006.obj").string()),
+                                        obj_points((dir / "eq47" / "f.0006.obj").string()));
+  std::printf("square handles, frame 6: eq. 4.7 against the boundary integral, max %.3g px\n", conformal);
+  CHECK(conformal > 1e-9);
+  CHECK(conformal < 2.0);
+
+  json sq = config("l-to-l-riemann");
+  sq.erase("target_shape");
+  sq.erase("normalise");
+  sq["cage"]["points"] = {{100, 100}, {300, 100}, {300, 300}, {100, 300}};
+  sq["centre"] = {200, 200};
+  sq["refine"]["pieces"] = 200;
+  sq["samples"] = 16;
+  run_changed("l-to-l-riemann", sq, dir / "blend");
+  sq["riemann_formula"] = "direct-eq4.9";
+  const json direct = run_changed("l-to-l-riemann", sq, dir / "direct");
+  const auto pb = obj_points((dir / "blend" / "f.0001.obj").string());
+  const auto pd = obj_points((dir / "direct" / "f.0001.obj").string());
+  // away from the boundary the blend is eq. 4.9 itself; on the boundary the blend is the log derivative
+  double inside = 0;
+  for (size_t i = 0; i < pb.size(); ++i)
+    if (std::abs(pb[i] - std::complex<double>(200, 200)) < 0.8 * 112.8) inside = std::max(inside, std::abs(pb[i] - pd[i]));
+  CHECK(inside < 1e-9);
+  CHECK(direct["frames"][0]["quality"]["folds"].get<int>() == 0);
+
+  json horse = config("horse-riemann");
+  horse["riemann_formula"] = "direct-eq4.9";
+  const json hd = run_changed("horse-riemann", horse, dir / "horse");
+  std::printf("horse, direct eq. 4.9: %d folds\n", hd["frames"][0]["quality"]["folds"].get<int>());
+  CHECK(hd["frames"][0]["quality"]["folds"].get<int>() > 0);
 }
