@@ -1,5 +1,5 @@
 #pragma once
-// Moving least squares, similarity version (Schaefer, McCann, Warren 2006), written as complex
+// Moving least squares, similarity version (Schaefer, McPhail, Warren 2006), written as complex
 // barycentric coordinates M_i(z) over the control points (thesis Appendix A): g(z) = sum_i M_i(z) q_i.
 // The baseline the thesis compares P2P against (section 3.4.2); it ignores the cage.
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The affine and rigid variants of moving least squares (Schaefer, McCann, Warren 2006, sections 2.1
+// The affine and rigid variants of moving least squares (Schaefer, McPhail, Warren 2006, sections 2.1
 // and 2.3) beside the similarity of mls.hpp (section 2.2): at each point v the best map of the
 // variant's class taking the control points p_i to their targets q_i in the weighted least-squares
 // sense, weights w_i = |p_i - v|^(-2 alpha). With p* = sum w_i p_i / sum w_i, p^_i = p_i - p* (q*, q^

@@ -12,7 +12,7 @@ using namespace deform;
 using deform::test::cd;
 
 namespace {
-/// Schaefer, McCann, Warren 2006, section 2.2 (similarity deformations), written from the paper with
+/// Schaefer, McPhail, Warren 2006, section 2.2 (similarity deformations), written from the paper with
 /// real 2-vectors and 2x2 matrices, independently of the complex form:
 ///   f_s(v) = sum_i q^_i (A_i / mu_s) + q*,  A_i = w_i [p^_i; -p^_i⊥] [v - p*; -(v - p*)⊥]^T,
 ///   mu_s = sum_i w_i p^_i p^_i^T,  (x, y)⊥ = (-y, x),  q^_i a row vector.

@@ -1,4 +1,4 @@
-// The three MLS variants (Schaefer, McCann, Warren 2006) against the weighted least-squares problem
+// The three MLS variants (Schaefer, McPhail, Warren 2006) against the weighted least-squares problem
 // each solves, set up and solved generically in tests/support/mls_oracle.hpp (QR for affine and
 // similarity, a search over the angle for rigid), on random points for several seeds, plus the
 // reproduction properties of each class and interpolation of the controls.

@@ -1,5 +1,5 @@
 #pragma once
-// Moving least squares at one point v solved as what it is defined to be (Schaefer, McCann, Warren
+// Moving least squares at one point v solved as what it is defined to be (Schaefer, McPhail, Warren
 // 2006, eq. 1): the map l_v of the variant's class minimising sum_i w_i |l_v(p_i) - q_i|^2, weights
 // w_i = 1 / |p_i - v|^(2 alpha), then f(v) = l_v(v). Independent of the closed forms in
 // lib/planar: affine and similarity are generic weighted linear least squares (Eigen's column-pivoted
