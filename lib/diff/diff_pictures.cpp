@@ -131,13 +131,13 @@ void write_mesh_difference_ply(const std::string& path, const ColouredMesh& m) {
   write_coloured_ply(path, m.mesh.V, m.mesh.F, m.rgb, scalars, comments);
 }
 
-/// Preview of the coloured mesh: B from the default camera (docs/DESIGN.md section 5.8), Gouraud
+/// Preview of the coloured mesh: B seen broadside (broadside_view, docs/DESIGN.md section 5.8), Gouraud
 /// shaded, coloured by the distance with the PLY's range (a colour bar with its end values), and the
 /// verdict's figure as a caption at the bottom.
 void write_mesh_difference_png(const std::string& path, const ColouredMesh& m) {
   constexpr int kSize = 1024;
   const Eigen::Vector3d lo = m.mesh.V.colwise().minCoeff(), hi = m.mesh.V.colwise().maxCoeff();
-  const Camera camera = frame_box(lo, hi, kSize, kSize, CameraView{});
+  const Camera camera = frame_box(lo, hi, kSize, kSize, broadside_view(lo, hi));
   PreviewOptions options;
   options.palette = m.palette;
   options.scalar_min = m.lo;

@@ -167,7 +167,8 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
   scene_box(job, scene, lo, hi);
   if (request.side_by_side && request.output.empty())
     throw InputError("", "--side-by-side draws the -o pictures: give -o PATTERN");
-  if (request.side_by_side && scene.texture.empty())
+  const bool has_source = !scene.texture.empty() || scene.generated_texture;
+  if (request.side_by_side && !has_source)
     throw JobError(job.file, "/image", "--side-by-side shows the source image beside each frame: a " + job.kind +
                                            " job without an image has none (draw its frames without --side-by-side)");
   const Colouring colouring = resolve_colouring(job, cache, scene, request.colour_by);
@@ -176,7 +177,8 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
   const Camera camera = frame_box(lo, hi, request.width, request.height, view);
   const Camera tile_camera = frame_box(lo, hi, request.tile_width, request.tile_height, view);
   std::optional<Image> source;
-  if ((request.texture || request.side_by_side) && !scene.texture.empty()) source = read_image(scene.texture);
+  if ((request.texture || request.side_by_side) && has_source)
+    source = scene.generated_texture ? *scene.generated_texture : read_image(scene.texture);
   const Image* texture = request.texture && source ? &*source : nullptr;
   Camera side_camera;
   if (request.side_by_side) {  // both panels frame the source rectangle and the rest cage

@@ -10,7 +10,9 @@
 #include "planar_job/planar_inputs.hpp"
 #include "planar_job/planar_methods.hpp"
 #include "planar_job/planar_pictures.hpp"
+#include "raster/checkerboard.hpp"
 #include "raster/complex_field_exr.hpp"
+#include "raster/image.hpp"
 
 namespace deform {
 
@@ -86,13 +88,23 @@ SequenceLayout planar_sequence_layout(const Job& job) {
 }
 
 PreviewScene planar_preview_scene(const Job& job) {
-  const Eigen::VectorXcd cage = job.planar.cage_obj.empty() ? job.planar.cage : read_cage_obj(job.planar.cage_obj);
+  Eigen::VectorXcd cage = job.planar.cage_obj.empty() ? job.planar.cage : read_cage_obj(job.planar.cage_obj);
   PreviewScene scene;
+  scene.y_down = true;
+  scene.texture = job.planar.image;
+  const CheckerboardSource& cb = job.planar.checkerboard;
+  if (job.planar.image.empty() && cb.width > 0)
+    scene.generated_texture = std::make_shared<const Image>(checkerboard_image(cb.width, cb.height, cb.squares));
+  if (cage.size() == 0 && (scene.generated_texture || !scene.texture.empty())) {
+    // A job without a cage (MLS over the whole image) is framed by its image's rectangle.
+    const Image source = scene.generated_texture ? *scene.generated_texture : read_image(scene.texture);
+    cage.resize(4);
+    cage << std::complex<double>(0, 0), std::complex<double>(source.width, 0),
+        std::complex<double>(source.width, source.height), std::complex<double>(0, source.height);
+  }
   scene.V = Eigen::MatrixXd::Zero(cage.size(), 3);
   scene.V.col(0) = cage.real();
   scene.V.col(1) = cage.imag();
-  scene.y_down = true;
-  scene.texture = job.planar.image;
   return scene;
 }
 

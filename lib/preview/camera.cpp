@@ -80,4 +80,13 @@ bool parse_camera_view(const std::string& text, CameraView& view, std::string& w
   return true;
 }
 
+CameraView broadside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const Eigen::Vector3d e = hi - lo;
+  CameraView view;
+  if (e.z() <= e.x() && e.z() <= e.y()) return view;
+  if (e.x() <= e.y()) view.azimuth = 90;
+  else view.elevation = 90;
+  return view;
+}
+
 }  // namespace deform

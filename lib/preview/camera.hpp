@@ -51,6 +51,14 @@ struct Camera {
 ///         user input first: parse_camera_view)
 Camera frame_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int width, int height, const CameraView& view);
 
+/// The view of a picture drawn without a camera of the user's (export weights, diff --image): it
+/// looks along the box's thinnest axis, so that the widest side of the mesh faces the viewer: along
+/// -z (the preview's default) unless x or y is strictly thinner than z; then along -x (azimuth 90)
+/// when x is not thicker than y, else straight down (elevation 90).
+///
+/// @param lo, hi  box corners, lo <= hi
+CameraView broadside_view(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
 /// `AZ,EL`, `AZ,EL,ZOOM` or `AZ,EL,ZOOM,X,Y,Z` (degrees, degrees, factor, the target point in world
 /// units). @return false (with `why`) for anything else, a non-finite number, or a zoom <= 0.
 bool parse_camera_view(const std::string& text, CameraView& view, std::string& why);

@@ -79,7 +79,7 @@ bool ends_with(const std::string& path, const char* extension) {
 bool ends_with_ply(const std::string& path) { return ends_with(path, ".ply"); }
 bool ends_with_png(const std::string& path) { return ends_with(path, ".png"); }
 
-/// The rest mesh's influence fields as a picture (docs/DESIGN.md section 5.8's default camera, 1024
+/// The rest mesh's influence fields as a picture (seen broadside: broadside_view, docs/DESIGN.md 5.8; 1024
 /// pixels square, Gouraud shaded): every bone at once coloured as thesis Fig. 2.1 (the PLY's colours),
 /// or one bone's weight in viridis over [0, 1] with its colour bar.
 void write_weights_png(const Job& job, const SkeletalPrecompute& pre, int bone, const std::string& path) {
@@ -88,7 +88,8 @@ void write_weights_png(const Job& job, const SkeletalPrecompute& pre, int bone, 
     throw JobError(job.file, "", "--bone " + std::to_string(bone) + ": the skeleton has " + std::to_string(W.cols()) +
                                      " bones (0.." + std::to_string(W.cols() - 1) + ")");
   const TriMesh& rest = pre.in.rest;
-  const Camera camera = frame_box(rest.V.colwise().minCoeff(), rest.V.colwise().maxCoeff(), 1024, 1024, CameraView{});
+  const Eigen::Vector3d lo = rest.V.colwise().minCoeff(), hi = rest.V.colwise().maxCoeff();
+  const Camera camera = frame_box(lo, hi, 1024, 1024, broadside_view(lo, hi));
   PreviewOptions options;
   if (bone >= 0) {
     options.scalar_min = 0;

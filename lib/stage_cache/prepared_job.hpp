@@ -27,11 +27,14 @@ struct PreparedJob {
 };
 
 /// What `deform preview` shows of a job beside its written frames (pipeline/preview_output.hpp).
+struct Image;  // raster/image.hpp: a generated source image travels as a pointer (stage_cache does not read images)
+
 struct PreviewScene {
   Eigen::MatrixXd V;      ///< #V by 3 rest positions: the camera frames their bounding box (every frame alike)
   Eigen::MatrixXi F;      ///< #F by 3 rest faces (the rest mesh, for --colour-by edge-ratio); empty = V is only a box
   bool y_down = false;    ///< the frames are in picture coordinates, +y down (planar jobs)
   std::string texture;    ///< the image the frames' texture coordinates index (a planar job's source), or ""
+  std::shared_ptr<const Image> generated_texture;  ///< a source made by the job (a checkerboard), in place of `texture`
 };
 
 /// What `deform export` asks of a job kind: the data named `what` written to `path`.

@@ -199,3 +199,20 @@ TEST_CASE("camera: parse_camera_view accepts 2, 3 or 6 numbers and refuses the r
     CHECK(!why.empty());
   }
 }
+
+TEST_CASE("camera: broadside_view looks along the box's thinnest axis, so its widest side faces the viewer") {
+  // For each thin axis, the camera's forward direction is that axis (either sign), and the two wide
+  // axes span the picture.
+  const Eigen::Vector3d lo(0, 0, 0);
+  for (int thin = 0; thin < 3; ++thin) {
+    Eigen::Vector3d hi(2, 3, 4);
+    hi[thin] = 0.25;
+    const Camera c = frame_box(lo, hi, 64, 64, broadside_view(lo, hi));
+    INFO("thin axis " << thin);
+    CHECK(std::abs(std::abs(c.forward[thin]) - 1.0) < 1e-12);
+  }
+  // Ties keep the preview's default (-z) when z is among the thinnest, and x before y otherwise.
+  CHECK(broadside_view(lo, Eigen::Vector3d(1, 1, 1)).azimuth == 0);
+  CHECK(broadside_view(lo, Eigen::Vector3d(1, 1, 1)).elevation == 0);
+  CHECK(broadside_view(lo, Eigen::Vector3d(0.25, 0.25, 2)).azimuth == 90);
+}
