@@ -174,15 +174,14 @@ RiemannInverseTable riemann_inverse_table(const RiemannSolution& sol, double max
   return tb;
 }
 
-Eigen::VectorXcd riemann_inverse(const RiemannSolution& sol, const RiemannInverseTable& table, const Eigen::VectorXcd& w) {
+namespace {
+
+/// The inverse at points already checked to lie in the closed disk, solved together.
+Eigen::VectorXcd invert_batch(const RiemannSolution& sol, const RiemannInverseTable& table, const Eigen::VectorXcd& w) {
   const long m = w.size();
   Eigen::VectorXcd z(m);
   std::vector<long> boundary, inner;
-  for (long i = 0; i < m; ++i) {
-    if (!std::isfinite(w[i].real()) || !std::isfinite(w[i].imag()) || std::abs(w[i]) > 1 + 1e-9)
-      refuse_cage_point(i, w[i], "lies outside the unit disk (the Riemann map's image)");
-    (std::abs(w[i]) >= 1 - 1e-13 ? boundary : inner).push_back(i);
-  }
+  for (long i = 0; i < m; ++i) (std::abs(w[i]) >= 1 - 1e-13 ? boundary : inner).push_back(i);
   invert_on_boundary(sol, w, boundary, z);
   if (inner.empty()) return z;
   const long k = static_cast<long>(inner.size());
@@ -235,6 +234,27 @@ Eigen::VectorXcd riemann_inverse(const RiemannSolution& sol, const RiemannInvers
     active.swap(still);
   }
   for (long q = 0; q < k; ++q) z[inner[static_cast<size_t>(q)]] = zi[q];
+  return z;
+}
+
+}  // namespace
+
+Eigen::VectorXcd riemann_inverse(const RiemannSolution& sol, const RiemannInverseTable& table, const Eigen::VectorXcd& w) {
+  const long m = w.size();
+  for (long i = 0; i < m; ++i)
+    if (!std::isfinite(w[i].real()) || !std::isfinite(w[i].imag()) || std::abs(w[i]) > 1 + 1e-9)
+      refuse_cage_point(i, w[i], "lies outside the unit disk (the Riemann map's image)");
+  // One point at a time: the products inside (generalized Cauchy coordinates times coefficients,
+  // row_blocked_product) give a row the same bytes only at the same position in its block, and a
+  // batch of Newton iterates shifts its rows as points converge. Alone, a point's result depends on
+  // its w alone, so a job's frames are the same bytes whole or blocked (--max-memory) and under any
+  // compiler's kernels.
+  Eigen::VectorXcd z(m);
+  Eigen::VectorXcd one(1);
+  for (long i = 0; i < m; ++i) {
+    one[0] = w[i];
+    z[i] = invert_batch(sol, table, one)[0];
+  }
   return z;
 }
 

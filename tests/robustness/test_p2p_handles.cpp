@@ -81,7 +81,7 @@ TEST_CASE("p2p: bad derivative handles and sampling are refused naming the field
   const auto with = [&](const json& handle) {
     json j = p2p_job();
     j["derivatives"] = {{"controls", {0}}};
-    j["keys"][1]["derivatives"] = {handle};
+    j["keys"][1]["derivatives"] = json::array({handle});  // not {handle}: a one-element brace list of a json is a copy under clang, an array under gcc
     return j;
   };
   check_refused(dir, with({{"rotate", 10}, {"scale", 0}}), "/keys/1/derivatives/0/scale");
