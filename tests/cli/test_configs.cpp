@@ -189,7 +189,13 @@ TEST_CASE("every riemann config maps its triangulation without a fold") {
       CHECK(f["quality"]["folds"].get<int>() == 0);
       CHECK(f["quality"]["triangle_scale_min"].get<double>() > 0);
     }
-    WARN(stem << ": boundary_modulus_error " << report["precompute"]["boundary_modulus_error"]);
+    // .at(): operator[] of a const json on a missing key is undefined (an inverse job maps no cage and
+    // has no boundary_modulus_error; ASan caught the read)
+    const nlohmann::json& pre = report.at("precompute");
+    if (pre.contains("boundary_modulus_error"))
+      WARN(stem << ": boundary_modulus_error " << pre.at("boundary_modulus_error"));
+    else
+      WARN(stem << ": no boundary_modulus_error (the job maps no cage onto the disk)");
     ++checked;
   }
   CHECK(checked >= 1);
