@@ -148,4 +148,12 @@ std::string example_path(const ContextSpec& spec, size_t index, const char* fiel
   return " (" + spec.file + ": /examples/" + std::to_string(index) + "/" + field + ")";
 }
 
+std::vector<std::string> example_input_files(const ContextSpec& spec) {
+  std::vector<std::string> files;
+  for (const ExampleSpec& e : spec.examples)
+    for (const std::string& f : {e.mesh, e.pose})
+      if (!f.empty()) files.push_back(f);
+  return files;
+}
+
 }  // namespace deform

@@ -42,6 +42,10 @@ ContextSpec read_example_spec(const JsonObject& top, const Job& job, const std::
 /// @throws JobError naming the field
 ContextSpec read_context_spec(const JsonObject& top, const Job& job);
 
+/// The files the examples read (each example's mesh and, if given, its pose file), in example order:
+/// a method's input_files for validate, plan and the output-path checks.
+std::vector<std::string> example_input_files(const ContextSpec& spec);
+
 /// The anchor budget: "count", or "fraction" of the faces (at least 1, at most #F).
 int anchor_budget(const ContextSpec& spec, int faces);
 

@@ -63,13 +63,7 @@ class ContextMethod : public SkeletalMethod {
   SkeletalSystem system() const override { return SkeletalSystem::kPoissonStitch; }
   bool has_anchors_stage() const override { return true; }
 
-  std::vector<std::string> input_files() const override {
-    std::vector<std::string> files;
-    for (const ExampleSpec& e : spec_.examples)
-      for (const std::string& f : {e.mesh, e.pose})
-        if (!f.empty()) files.push_back(f);
-    return files;
-  }
+  std::vector<std::string> input_files() const override { return example_input_files(spec_); }
 
   /// The examples as the anchors stage reads them, so that a bad example fails here and not in run.
   void validate(const SkeletalInputs& in, nlohmann::json& figures) const override {

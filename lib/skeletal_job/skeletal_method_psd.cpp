@@ -28,13 +28,7 @@ class PsdMethod : public SkeletalMethod {
 
   SkeletalSystem system() const override { return SkeletalSystem::kInfluenceFields; }
 
-  std::vector<std::string> input_files() const override {
-    std::vector<std::string> files;
-    for (const ExampleSpec& e : spec_.examples)
-      for (const std::string& f : {e.mesh, e.pose})
-        if (!f.empty()) files.push_back(f);
-    return files;
-  }
+  std::vector<std::string> input_files() const override { return example_input_files(spec_); }
 
   /// The examples as prepare reads them (vertex count, faces, poses), so a bad one fails here.
   void validate(const SkeletalInputs& in, nlohmann::json& figures) const override {
