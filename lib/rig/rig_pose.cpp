@@ -8,12 +8,23 @@
 
 namespace deform {
 
+bool orthonormal_to_single_precision(const Eigen::Matrix3d& L) {
+  return (L.transpose() * L - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-5 && L.determinant() > 0;
+}
+
 std::vector<Eigen::Affine3d> rig_bone_transforms(const RigAsset& asset, const std::vector<Eigen::Affine3d>& global) {
   const int nb = asset.bone_count();
   std::vector<Eigen::Affine3d> T(static_cast<size_t>(nb), Eigen::Affine3d::Identity());
   for (int b = 0; b < nb; ++b) {
     const int n = asset.bone_node[static_cast<size_t>(b)];
-    if (n >= 0) T[static_cast<size_t>(b)] = global[static_cast<size_t>(n)] * asset.inverse_bind[static_cast<size_t>(b)];
+    if (n < 0) continue;
+    Eigen::Affine3d& t = T[static_cast<size_t>(b)];
+    t = global[static_cast<size_t>(n)] * asset.inverse_bind[static_cast<size_t>(b)];
+    // Files store single-precision matrices, so a product of them is orthonormal only to ~1e-7: every
+    // rigid bone would be a stretch to the methods (bone_stretch.hpp's rigid test is 1e-12), blended
+    // per face in log space for nothing. A linear part orthonormal to single precision is read as the
+    // rotation it encodes (as rotation_of below does): the matrix of its normalised quaternion.
+    if (orthonormal_to_single_precision(t.linear())) t.linear() = Eigen::Quaterniond(t.linear()).normalized().toRotationMatrix();
   }
   return T;
 }
@@ -33,8 +44,7 @@ namespace {
 /// first order, without an SVD; any other through the rotation of its polar decomposition.
 Eigen::Quaterniond rotation_of(const Eigen::Affine3d& T) {
   const Eigen::Matrix3d& L = T.linear();
-  if ((L.transpose() * L - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-5 && L.determinant() > 0)
-    return Eigen::Quaterniond(L).normalized();
+  if (orthonormal_to_single_precision(L)) return Eigen::Quaterniond(L).normalized();
   Eigen::Matrix3d R, S;
   T.computeRotationScaling(&R, &S);
   return Eigen::Quaterniond(R).normalized();

@@ -10,7 +10,16 @@
 
 namespace deform {
 
-/// Bone transforms from the nodes' global transforms.
+/// Whether a linear part is a rotation to the precision of single-precision file data:
+/// |L^T L - I| < 1e-5 entrywise (a scale within 1 +- 5e-6) and det L > 0.
+///
+/// @param L  3x3 linear part of a bone transform
+bool orthonormal_to_single_precision(const Eigen::Matrix3d& L);
+
+/// Bone transforms from the nodes' global transforms. A linear part orthonormal to single precision
+/// (orthonormal_to_single_precision) is replaced by the rotation it encodes (its normalised
+/// quaternion's matrix): the file's float rounding is not a stretch of the bone. Any other linear
+/// part (a scale key, a unit conversion left in the bind) is kept as it is.
 ///
 /// @param asset   the rig (#B bones)
 /// @param global  #N global node transforms (node_globals)

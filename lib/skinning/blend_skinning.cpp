@@ -1,5 +1,7 @@
 #include "skinning/blend_skinning.hpp"
 
+#include <vector>
+
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "skinning/bone_stretch.hpp"
@@ -20,12 +22,16 @@ void check(const Eigen::MatrixXd& V, const SparseWeights& w, const BoneTransform
 Eigen::MatrixXd linear_blend_skinning(const Eigen::MatrixXd& V, const SparseWeights& weights,
                                       const BoneTransforms& transforms) {
   check(V, weights, transforms, "linear_blend_skinning");
+  // The bones' top 3 x 4 rows copied contiguous: a 4 x 4 matrix's top rows are a strided block that
+  // the compiler sums entry by entry; a 3 x 4 matrix is summed in vector registers (same products and
+  // sums in the same order, so the same bits). Assets weight 4-5 bones per vertex: this is the loop.
+  std::vector<Eigen::Matrix<double, 3, 4>, Eigen::aligned_allocator<Eigen::Matrix<double, 3, 4>>> T(transforms.size());
+  for (size_t b = 0; b < transforms.size(); ++b) T[b] = transforms[b].matrix().topRows<3>();
   Eigen::MatrixXd out(V.rows(), 3);
   parallel_for(V.rows(), 4096, [&](long begin, long end) {
     for (long i = begin; i < end; ++i) {
       Eigen::Matrix<double, 3, 4> M = Eigen::Matrix<double, 3, 4>::Zero();
-      for (int e = weights.offset[i]; e < weights.offset[i + 1]; ++e)
-        M += weights.weight[e] * transforms[weights.bone[e]].matrix().topRows<3>();
+      for (int e = weights.offset[i]; e < weights.offset[i + 1]; ++e) M += weights.weight[e] * T[weights.bone[e]];
       out.row(i) = (M.leftCols<3>() * V.row(i).transpose() + M.col(3)).transpose();
     }
   });

@@ -27,10 +27,39 @@ Eigen::Matrix3d log_spd(const Eigen::Matrix3d& S) {
   return es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose();
 }
 
-Eigen::Matrix3d exp_symmetric(const Eigen::Matrix3d& L) {
+Eigen::Matrix3d exp_symmetric_eigen(const Eigen::Matrix3d& L) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(L);
   const Eigen::Vector3d e = es.eigenvalues().array().exp();
   return es.eigenvectors() * e.asDiagonal() * es.eigenvectors().transpose();
+}
+
+Eigen::Matrix3d exp_symmetric(const Eigen::Matrix3d& L) {
+  // Scaling and squaring of the Taylor series (Moler & Van Loan's "method 3"): exp L = (exp L/2^s)^(2^s)
+  // with a = |L/2^s| <= 1/2 in the max-row-sum norm, the series cut at the degree m whose remainder
+  // bound a^(m+1)/(m+1)! is below 2^-60 (the sum's norm is >= e^-1/2), summed by Horner's rule.
+  // Why not the eigen-decomposition: a face's blended log-stretch is tiny for most real rigs (float
+  // bone matrices: |L| ~ 1e-7, degree 2, one 3x3 product), and the iterative 3x3 eigensolver was a
+  // third of a Poisson frame of a skinned asset. Beyond |L| = 64 (a stretch of e^64) the squarings
+  // would amplify rounding: the eigen route is used there.
+  const double n = L.cwiseAbs().rowwise().sum().maxCoeff();
+  if (n == 0) return Eigen::Matrix3d::Identity();
+  if (!(n <= 64)) {
+    const Eigen::Matrix3d E = exp_symmetric_eigen(L);
+    return 0.5 * (E + E.transpose());
+  }
+  const int s = n > 0.5 ? std::ilogb(n) + 2 : 0;  // n / 2^s < 1/2
+  const double a = std::ldexp(n, -s);
+  const Eigen::Matrix3d A = std::ldexp(1.0, -s) * L;
+  int m = 1;
+  for (double bound = a * a / 2; bound > 0x1p-60 && m < 30; bound *= a / (m + 2)) ++m;
+  // E = I + A (I + A/2 (I + ... (I + A/m))), from the inside out.
+  Eigen::Matrix3d E = Eigen::Matrix3d::Identity() + A * (1.0 / m);
+  for (int k = m - 1; k >= 1; --k) {
+    Eigen::Matrix3d P = (A * E).eval();
+    E = Eigen::Matrix3d::Identity() + P * (1.0 / k);
+  }
+  for (int i = 0; i < s; ++i) E = (E * E).eval();
+  return 0.5 * (E + E.transpose());  // symmetric to the bit, as the exact exponential is
 }
 
 BoneStretches bone_stretches(const BoneTransforms& transforms) {

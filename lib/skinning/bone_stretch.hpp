@@ -35,11 +35,20 @@ void bone_polar(const Eigen::Matrix3d& A, Eigen::Matrix3d& R, Eigen::Matrix3d& S
 /// @return   3x3 symmetric
 Eigen::Matrix3d log_spd(const Eigen::Matrix3d& S);
 
-/// Matrix exponential of a symmetric matrix: V diag(exp lambda) V^T (symmetric positive definite).
+/// Matrix exponential of a symmetric matrix (symmetric positive definite), by scaling and squaring
+/// of its Taylor series: a few terms for the tiny log-stretches of float bone matrices; for |L| > 64
+/// (max row sum), by exp_symmetric_eigen.
 ///
 /// @param L  3x3 symmetric
 /// @return   3x3 symmetric positive definite
 Eigen::Matrix3d exp_symmetric(const Eigen::Matrix3d& L);
+
+/// The same exponential through the eigen-decomposition L = V diag(lambda) V^T: V diag(exp lambda) V^T
+/// (the independent route the tests compare exp_symmetric with).
+///
+/// @param L  3x3 symmetric
+/// @return   3x3 symmetric positive definite
+Eigen::Matrix3d exp_symmetric_eigen(const Eigen::Matrix3d& L);
 
 /// The stretch of every bone, in the rest frame, or nothing when every bone is rigid.
 struct BoneStretches {

@@ -14,6 +14,7 @@
 #include "rig/rig_asset.hpp"
 #include "rig/rig_pose.hpp"
 #include "rig_assets.hpp"
+#include "skinning/bone_stretch.hpp"
 
 using namespace deform;
 
@@ -212,4 +213,27 @@ TEST_CASE("rig: relative rotation vectors compose back into the absolute rotatio
     if (i > 0)  // unwrapped: consecutive frames of a smooth animation stay close
       CHECK((f.relative_rotvecs[i] - f.relative_rotvecs[i - 1]).rowwise().norm().maxCoeff() < 1.0);
   }
+}
+
+TEST_CASE("rig: bone transforms orthonormal to single precision are the rotations they encode; a scale stays") {
+  // The files' float matrices make a product orthonormal only to ~1e-7; rig_bone_transforms reads such
+  // a linear part as its rotation, so the methods see rigid bones (bone_stretch.hpp's 1e-12) and blend
+  // no stretch. animation_with_skeleton.fbx and BCN_Epileptic.X have no scale keys.
+  for (const char* rel : {"FBX/animation_with_skeleton.fbx", "X/BCN_Epileptic.X"}) {
+    RIG_MODEL_OR_SKIP(path, rel);
+    const RigAsset a = read_rig(path);
+    const double d = a.animations.at(0).duration_seconds();
+    for (double f : {0.0, 0.33, 0.9}) {
+      INFO(rel << " at " << f * d << " s");
+      const auto T = rig_pose_at(a, a.animations.at(0), f * d);
+      for (const Eigen::Affine3d& t : T) CHECK(is_rotation(t.linear()));
+      CHECK(bone_stretches(T).rigid());
+    }
+  }
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+  CHECK(orthonormal_to_single_precision(R));
+  CHECK(orthonormal_to_single_precision(R * Eigen::Vector3d(1 + 3e-7, 1 - 2e-7, 1).asDiagonal()));
+  CHECK_FALSE(orthonormal_to_single_precision(R * Eigen::Vector3d(1 + 1e-4, 1, 1).asDiagonal()));
+  CHECK_FALSE(orthonormal_to_single_precision(R * 2.0));
+  CHECK_FALSE(orthonormal_to_single_precision(-R));  // a mirror is no rotation
 }

@@ -91,6 +91,27 @@ TEST_CASE("log-space stretch blend: closed forms") {
   CHECK(one[1] == Eigen::Matrix3d::Identity());
 }
 
+TEST_CASE("exp_symmetric: the series with scaling and squaring against closed forms and the eigen route") {
+  // A diagonal matrix in a rotated frame: exp is the same frame with exp of each entry, for every
+  // scale of norm the series meets (no squaring, a few squarings, the eigen fallback beyond 64).
+  const Eigen::Quaterniond frame = about(Eigen::Vector3d(0.4, -1, 0.7), 37);
+  for (double scale : {1e-9, 1e-6, 1e-3, 0.1, 0.45, 0.6, 1.0, 3.0, 10.0, 30.0, 63.0, 100.0}) {
+    const Eigen::Vector3d l = scale * Eigen::Vector3d(1.0, -0.35, 0.6);
+    const Eigen::Matrix3d L = spd(l(0), l(1), l(2), frame);
+    const Eigen::Matrix3d expect = spd(std::exp(l(0)), std::exp(l(1)), std::exp(l(2)), frame);
+    const Eigen::Matrix3d E = exp_symmetric(L);
+    INFO("scale " << scale);
+    // Relative to the largest eigenvalue: the frame's own rounding (1e-16 of L) grows with |L|.
+    CHECK(max_diff(E, expect) <= 1e-14 * std::max(1.0, scale) * std::exp(scale));
+    CHECK(max_diff(E, exp_symmetric_eigen(L)) <= 1e-14 * std::max(1.0, scale) * std::exp(scale));
+    CHECK(E == E.transpose());
+  }
+  CHECK(exp_symmetric(Eigen::Matrix3d::Zero()) == Eigen::Matrix3d::Identity());
+  // A float-noise stretch (single-precision bone matrices): I + L + L^2/2 to the last bit's order.
+  const Eigen::Matrix3d L = spd(3e-8, -1e-7, 5e-8, frame);
+  CHECK(max_diff(exp_symmetric(L), Eigen::Matrix3d(Eigen::Matrix3d::Identity() + L + 0.5 * L * L)) <= 4.5e-16);
+}
+
 TEST_CASE("bone_stretches: a rigid pose has none, and its rotations keep their bits") {
   TubeRig r;
   const std::vector<Eigen::Quaterniond> q = {about(Eigen::Vector3d(0.2, 1, 0), 50), about(Eigen::Vector3d(1, 0, 0), 80),
