@@ -18,11 +18,12 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "planar_job/conformal_cage_winding.hpp"
+#include "planar_job/conformal_key_fields.hpp"
 #include "planar_job/conformal_keyed_anchor.hpp"
 #include "planar_job/planar_conformal_cache.hpp"
+#include "planar_job/planar_conformal_derivative.hpp"
 #include "planar_job/planar_conformal_options.hpp"
 #include "planar_job/planar_keys.hpp"
-#include "planar/derivative_sample.hpp"
 #include "planar_job/planar_method.hpp"
 #include "planar_job/smooth_opening_extremes.hpp"
 #include "planar/quality.hpp"
@@ -31,13 +32,6 @@ namespace deform {
 namespace {
 
 constexpr double kDegree = kPi / 180;
-
-/// A key's handles as given: input vertex indices, angles in degrees.
-struct HandleKey {
-  std::vector<int> vertex;
-  std::vector<double> rotate, open;
-  std::vector<std::string> paths;  ///< per handle, "/keys/k/handles/j"
-};
 
 class ConformalMethod : public PlanarMethod {
  public:
@@ -63,13 +57,14 @@ class ConformalMethod : public PlanarMethod {
     if (by_cage_) {
       cage_keys_ = read_cage_keys(f);
       for (JsonObject& ko : f.keys) {
-        read_tensions(ko);
+        tension_given_.push_back(read_tensions(ko));
+        tension_paths_.push_back(ko.value().path() + "/tension");
         edge_angles_.push_back(read_edge_angles(ko));
       }
     } else {
       if (singular_given_.empty())
         f.top.get("singular").fail("rotational handles need the singular vertices they turn");
-      for (JsonObject& ko : f.keys) read_handle_key(ko);
+      for (JsonObject& ko : f.keys) handle_keys_.push_back(read_handle_key(ko, singular_given_.size()));
     }
   }
 
@@ -121,38 +116,7 @@ class ConformalMethod : public PlanarMethod {
   void precompute(const Eigen::VectorXcd& points, Blob& cached) const override {
     // The coordinates at the points come from coordinates() (pre.coords stays empty).
     const ConformalPrecompute pre = build_conformal(cage_, singular_, opt_, Eigen::VectorXcd(), anchor_.point, antiderivative_);
-    // |f'| over the shape (off the cage vertices, where f' may vanish or blow up at a corner whose
-    // angle changes), at most kDerivativeSamples points spread evenly.
-    cached.put("D1", generalized_cauchy_d1(pre.refined, derivative_sample_points(cage_, points)));
-    // Edge directions: f' at 4 samples per piece (not the fit's own), theta prescribed there, and the
-    // original edge each sample lies on; only samples in the middle 90% of their edge. Within the end
-    // 5%, at a corner the map flattens, f' vanishes like a power of the distance and its direction is
-    // that of the discretisation's error, not of theta (bar to triangle: f' ~ r^1.43 at the bar's
-    // top-left corner); tests/conformal/test_bar_triangle.cpp checks the positions there.
-    const BoundaryQuadrature all = sample_pieces(pre.refined, 4);
-    std::vector<Eigen::Index> keep;
-    const long n = cage_.z.size();
-    for (Eigen::Index i = 0; i < all.w.size(); ++i) {
-      const int e = pre.refined.edge[all.piece[i]];
-      const double t = std::real((all.w[i] - cage_.z[e]) / (cage_.z[(e + 1) % n] - cage_.z[e]));
-      if (t >= 0.05 && t <= 0.95) keep.push_back(i);
-    }
-    BoundaryQuadrature q;
-    q.w.resize(keep.size());
-    q.weight.resize(keep.size());
-    q.piece.resize(keep.size());
-    q.t.resize(keep.size());
-    for (size_t i = 0; i < keep.size(); ++i) {
-      q.w[i] = all.w[keep[i]];
-      q.weight[i] = all.weight[keep[i]];
-      q.piece[i] = all.piece[keep[i]];
-      q.t[i] = all.t[keep[i]];
-    }
-    cached.put("edge.D1", generalized_cauchy_d1(pre.refined, q.w));
-    cached.put("edge.S", theta_sampling(pre.refined, q));
-    Eigen::MatrixXi edge(q.w.size(), 1);
-    for (Eigen::Index i = 0; i < q.w.size(); ++i) edge(i, 0) = pre.refined.edge[q.piece[i]];
-    cached.put("edge.index", edge);
+    put_conformal_derivative_samples(cage_, pre.refined, points, cached);
     put_conformal_precompute(cached, "conformal.", pre);
   }
   Eigen::MatrixXcd coordinates(const Eigen::VectorXcd& points) const override {
@@ -160,15 +124,9 @@ class ConformalMethod : public PlanarMethod {
   }
   std::string cached_mismatch(const Blob& cached, int64_t points, int64_t k_columns) const override {
     if (k_columns < 1 || double(k_columns) > coordinate_columns()) return "K has " + std::to_string(k_columns) + " columns";
-    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("D1", -1, k_columns); !m.empty()) return m;
-    if (cached.rows("D1") > points) return "entry 'D1' has more rows than there are points";
-    if (std::string m = cached.mismatch<Eigen::MatrixXcd>("edge.D1", -1, k_columns); !m.empty()) return m;
-    // edge.S samples theta (2p: theta^- and theta^+ of each singular vertex) at the edge samples, one
-    // row per row of edge.D1: a frame multiplies it by theta and walks both products together.
-    if (std::string m = cached.mismatch<Eigen::MatrixXd>("edge.S", cached.rows("edge.D1"), 2 * static_cast<int64_t>(singular_.size())); !m.empty()) return m;
-    if (std::string m = cached.mismatch<Eigen::MatrixXi>("edge.index", cached.rows("edge.D1"), -1); !m.empty()) return m;
-    const Eigen::MatrixXi e = cached.get_i("edge.index");
-    if (e.size() > 0 && (e.minCoeff() < 0 || e.maxCoeff() >= static_cast<int64_t>(cage_.z.size()))) return "entry 'edge.index' names an edge the cage does not have";
+    if (std::string m = conformal_derivative_samples_mismatch(cached, points, k_columns, singular_.size(), cage_.z.size());
+        !m.empty())
+      return m;
     if (std::string m = conformal_precompute_mismatch(cached, "conformal.", static_cast<int>(cage_.z.size())); !m.empty()) return m;
     // K's columns are the refined cage's functions
     if (k_columns != 2 * cached.rows("conformal.refined.z") + cached.rows("conformal.refined.singular")) return "K has " + std::to_string(k_columns) + " columns for the refined cage's functions";
@@ -176,10 +134,7 @@ class ConformalMethod : public PlanarMethod {
   }
   void load(const Blob& cached, nlohmann::json& summary) override {
     pre_ = get_conformal_precompute(cached, "conformal.");
-    D1_ = cached.get_cd("D1");
-    edge_D1_ = cached.get_cd("edge.D1");
-    edge_S_ = cached.get_d("edge.S");
-    edge_index_ = cached.get_i("edge.index").col(0);
+    samples_ = get_conformal_derivative_samples(cached);
     summary["refinement"] = refinement_json(pre_.report);
     summary["singular"] = std::vector<int>(singular_.data(), singular_.data() + singular_.size());
     summary["placement"] = anchor_.point ? "anchor" : by_cage_ ? "fit to the target cage" : "fit to the source cage";
@@ -187,35 +142,10 @@ class ConformalMethod : public PlanarMethod {
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
     const Eigen::VectorXd theta = interpolate_keyed(times_.frames, theta_, times_.modes, frame);
-    Placement pl;
-    if (anchor_.point) {
-      pl.mode = Placement::Mode::anchor;
-      conformal_anchor_at(anchor_, times_, frame, pl.target, pl.scale);
-    } else {
-      pl.mode = Placement::Mode::fit_cage;
-      pl.cage = by_cage_ ? interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame) : cage_.z;
-    }
     double residual = 0;
-    const Eigen::VectorXcd c = conformal_coefficients(pre_, theta, pl, &residual);
+    const Eigen::VectorXcd c = frame_coefficients(frame, theta, &residual);
     quality["antiderivative_residual"] = residual;
-    if (D1_.rows() > 0) {
-      const Eigen::ArrayXd d = (D1_ * c).array().abs();
-      quality["min_abs_derivative"] = d.minCoeff();
-      quality["max_abs_derivative"] = d.maxCoeff();
-    }
-    // The mapped boundary's direction against the prescribed one, per original edge, in degrees: where
-    // both ends of an edge are singular and theta is constant along it (a straight target edge), this
-    // is the deviation of the image edge from a straight line with the prescribed direction.
-    const Eigen::VectorXcd fp = edge_D1_ * c;
-    const Eigen::VectorXd prescribed = edge_S_ * theta;
-    std::vector<double> per_edge(static_cast<size_t>(cage_.z.size()), 0.0);
-    for (Eigen::Index i = 0; i < fp.size(); ++i) {
-      const double dev = std::abs(std::remainder(std::arg(fp[i]) - prescribed[i], 2 * kPi)) / kDegree;
-      double& e = per_edge[static_cast<size_t>(edge_index_[i])];
-      e = std::max(e, dev);
-    }
-    quality["edge_direction_error_deg"] = per_edge;
-    quality["edge_direction_error_deg_max"] = *std::max_element(per_edge.begin(), per_edge.end());
+    add_conformal_derivative_figures(samples_, c, theta, cage_.z.size(), quality);
     if (by_cage_) {  // the mapped cage vertices against the target
       const Eigen::VectorXcd target = interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame);
       const Eigen::ArrayXd d = (pre_.vertex_coords * c - target).array().abs();
@@ -238,50 +168,33 @@ class ConformalMethod : public PlanarMethod {
       return Eigen::VectorXcd(generalized_cauchy(pre.refined, pts).col(j));
     });
   }
+  // f' of the map written, D c (planar_conformal_derivative.hpp)
+  bool offers_derivative() const override { return true; }
+  Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int frame) const override {
+    const Eigen::VectorXd theta = interpolate_keyed(times_.frames, theta_, times_.modes, frame);
+    return conformal_frame_derivative(pre_.refined, frame_coefficients(frame, theta, nullptr), points);
+  }
 
  private:
+  /// The frame's coefficients c from its angles theta, placed by the anchor or the cage fit (4.7.2).
+  Eigen::VectorXcd frame_coefficients(int frame, const Eigen::VectorXd& theta, double* residual) const {
+    Placement pl;
+    if (anchor_.point) {
+      pl.mode = Placement::Mode::anchor;
+      conformal_anchor_at(anchor_, times_, frame, pl.target, pl.scale);
+    } else {
+      pl.mode = Placement::Mode::fit_cage;
+      pl.cage = by_cage_ ? interpolate_keyed(cage_keys_.times.frames, cage_keys_.target, cage_keys_.times.modes, frame) : cage_.z;
+    }
+    return conformal_coefficients(pre_, theta, pl, residual);
+  }
+
   void read_singular(const JsonObject& top) {
     if (auto s = top.find("singular")) {
       singular_path_ = s->path();
       for (const JsonValue& e : s->elements()) singular_given_.push_back(e.as_int());
       if (singular_given_.empty()) s->fail("expected at least one singular vertex");
     }
-  }
-
-  /// A target-cage key's per-edge tensions (4.7.2), null for a straight edge; none given = all straight.
-  void read_tensions(JsonObject& ko) {
-    std::vector<double> t;
-    std::string path = ko.value().path() + "/tension";
-    if (auto tv = ko.find("tension")) {
-      for (const JsonValue& e : tv->elements()) {
-        if (e.raw().is_null()) {
-          t.push_back(INFINITY);  // straight
-          continue;
-        }
-        const double x = e.as_number();
-        if (x < 0) e.fail("expected a tension >= 0 (or null: a straight edge)");
-        t.push_back(x);
-      }
-    }
-    tension_given_.push_back(t);
-    tension_paths_.push_back(path);
-  }
-
-  void read_handle_key(JsonObject& ko) {
-    HandleKey hk;
-    const JsonValue hv = ko.get("handles");
-    for (const JsonValue& e : hv.elements()) {
-      JsonObject ho(e);
-      hk.vertex.push_back(ho.get("vertex").as_int());
-      hk.rotate.push_back(ho.get_number("rotate", 0));
-      hk.open.push_back(ho.get_number("open", 0));
-      hk.paths.push_back(e.path());
-      ho.finish();
-    }
-    if (hk.vertex.size() > singular_given_.size())
-      hv.fail("has " + std::to_string(hk.vertex.size()) + " handles (two angles each); there are " +
-              std::to_string(singular_given_.size()) + " singular vertices");
-    handle_keys_.push_back(std::move(hk));
   }
 
   /// Singular vertices: given in input order, used in cage order; a target cage makes every vertex
@@ -456,9 +369,7 @@ class ConformalMethod : public PlanarMethod {
   std::vector<Eigen::VectorXd> theta_;  ///< per key, 2p unwrapped radians
   // loaded
   ConformalPrecompute pre_;
-  Eigen::MatrixXcd D1_, edge_D1_;
-  Eigen::MatrixXd edge_S_;
-  Eigen::VectorXi edge_index_;
+  ConformalDerivativeSamples samples_;
 };
 
 }  // namespace

@@ -82,18 +82,12 @@ class P2PMethod : public PlanarMethod {
   }
 
   Eigen::VectorXcd coefficients(int frame, nlohmann::json& quality) const override {
-    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
-    if (handle_points_.size() == 0) {
-      const Eigen::VectorXcd c = P_ * target;  // Cauchy-Green coefficients of the frame
-      add_control_error(Kc_, c, target, quality);
-      add_derivative_range(D1_, c, quality);
-      return target;
-    }
-    Eigen::VectorXcd qd(columns());
-    qd << target, p2p_derivatives_at(handles_, keys_.times, frame);
-    const Eigen::VectorXcd c = P_ * qd;
+    const Eigen::VectorXcd qd = frame_vector(frame);
+    const Eigen::VectorXcd c = P_ * qd;  // Cauchy-Green coefficients of the frame
+    const Eigen::VectorXcd target = qd.head(static_cast<Eigen::Index>(keys_.controls.size()));
     add_control_error(Kc_, c, target, quality);
     add_derivative_range(D1_, c, quality);
+    if (handle_points_.size() == 0) return qd;
     // |g'(h_j) - d_j| / |d_j|: how far the soft derivative rows are met
     quality["derivative_error_max"] = ((Kd_ * c - qd.tail(handle_points_.size())).array().abs() /
                                        qd.tail(handle_points_.size()).array().abs()).maxCoeff();
@@ -105,8 +99,22 @@ class P2PMethod : public PlanarMethod {
   CoordinateField coordinate_field(int j, std::complex<double> origin, double step, int w, int h) const override {
     return deform::coordinate_field(cage_, matrix(), j, origin, step, w, h);
   }
+  // g = C (P [q; d]), a Cauchy-Green map of the least-squares coefficients (3.3.2): g' = C' (P [q; d])
+  // (first-derivative coordinates, Appendix C), the derivative the |g'| figures sample
+  bool offers_derivative() const override { return true; }
+  Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int frame) const override {
+    return cauchy_green_d1(cage_, points) * (P_ * frame_vector(frame));
+  }
 
  private:
+  /// The frame's vector [q; d]: the p control targets, then the m handles' derivatives.
+  Eigen::VectorXcd frame_vector(int frame) const {
+    const Eigen::VectorXcd target = interpolate_keyed(keys_.times.frames, keys_.target, keys_.times.modes, frame);
+    if (handle_points_.size() == 0) return target;
+    Eigen::VectorXcd qd(columns());
+    qd << target, p2p_derivatives_at(handles_, keys_.times, frame);
+    return qd;
+  }
   int64_t columns() const { return static_cast<int64_t>(keys_.controls.size() + handles_.controls.size()); }
   Eigen::MatrixXcd matrix() const {
     if (handle_points_.size() == 0 && per_edge_ == 16) return p2p_matrix(cage_, keys_.controls, lambda_);

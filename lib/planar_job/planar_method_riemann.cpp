@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "conformal/riemann_inverse.hpp"
+#include "conformal/riemann_map_derivative.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "planar_job/planar_conformal_options.hpp"
@@ -229,6 +230,20 @@ class RiemannMethod : public PlanarMethod {
       if (boundary_point_) normalise_riemann(sol, *boundary_point_);
       return riemann_points(sol, pts);
     });
+  }
+  // The frame's map is holomorphic (the riemann_points blend up to its switch band:
+  // riemann_map_derivative) and so is its inverse, so g' follows from f' (riemann_map_derivative) by
+  // the chain rule: w = centre + R f(z) gives R f'(z); target_shape's w = B^-1(f(z)) gives
+  // f'(z) / B'(w), and inverse's w = B^-1((z - centre) / R) gives 1 / (R B'(w)), with w the frame's
+  // own image of z (riemann_inverse: Newton's root of the B riemann_points evaluates, so 1 / B' there
+  // is the derivative of the inverse the job writes, to Newton's convergence).
+  bool offers_derivative() const override { return true; }
+  Eigen::VectorXcd derivative(const Eigen::VectorXcd& points, int) const override {
+    if (!target_) return radius_ * riemann_map_derivative(sol_, points);
+    const Eigen::VectorXcd w = coordinates(points).col(0);
+    const Eigen::VectorXcd db = riemann_map_derivative(target_->sol, w);
+    if (inverse_) return (1.0 / (radius_ * db.array())).matrix();
+    return (riemann_map_derivative(sol_, points).array() / db.array()).matrix();
   }
 
  private:

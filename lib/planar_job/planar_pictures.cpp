@@ -157,8 +157,10 @@ void export_planar_derivative(const Job& job, StageCache& cache, const ExportReq
   PlanarInputs in = load_planar_inputs(job);
   const int frame = picked_frame(job, request);
   if (!in.method->offers_derivative())
-    throw JobError(job.file, "/method", "export derivative: method '" + job.planar.method +
-                                            "' offers no derivative g' of its map (cauchy-green and szego do)");
+    throw JobError(job.file, "/method",
+                   "export derivative: method '" + job.planar.method +
+                       "' offers no derivative g' of its map (no holomorphic function of z); the methods "
+                       "cauchy-green, szego, p2p, conformal and riemann offer it");
   const std::shared_ptr<PlanarCoordinates> st = planar_coordinates(job, in, cache);
   nlohmann::json summary;
   in.method->load(st->blob, summary);
