@@ -1,7 +1,8 @@
 // The picture outputs of the command line (docs/DESIGN.md section 5): `diff --image` (verdicts and
 // exit codes unchanged, bad folders and scales refused), `export weights -o W.ply` (Fig. 2.1
 // colours at the handles), `export coords -o DIR` (Cauchy-Green reproduction, |k| = |re + i im|, the
-// pictures on g(Omega) of a similarity) and `export derivative` (g' of a similarity is its factor).
+// pictures on g(Omega) of a similarity) and `export derivative` (g' of a similarity is its factor, for
+// every method that offers it; the pictures hold PlanarMethod::derivative at the pixel centres).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,6 +15,8 @@
 #include "core/atomic_file.hpp"
 #include "core/colour_map.hpp"
 #include "mesh/dmat_io.hpp"
+#include "planar_job/planar_inputs.hpp"
+#include "planar_job/planar_pictures.hpp"
 #include "raster/image.hpp"
 #include "raster/image_io.hpp"
 #include "raster/image_io_plugin.hpp"
@@ -341,11 +344,170 @@ TEST_CASE("export derivative: |g'| and arg g' of a similarity key are its factor
     const deform::StoredImage rest = read_exr(out / "abs_derivative_frame1.exr");
     CHECK(at(rest, 16, 16, 0) == Approx(1.0).margin(1e-4));
   }
-  const std::string mls = (deform_test::kConfigsDir / "horse-mls.json").string();
-  CliResult r = run_deform(cache_of(dir) + "export derivative " + mls + " --resolution 16 -o " + (dir / "m").string());
-  CHECK(r.code == 2);
-  CHECK(has(r.out, "offers no derivative"));
-  r = run_deform(cache_of(dir) + "export derivative " + square_job(dir, a, {0, 0}) + " --frame 0 -o " + (dir / "n").string());
+  CliResult r = run_deform(cache_of(dir) + "export derivative " + square_job(dir, a, {0, 0}) + " --frame 0 -o " + (dir / "n").string());
   CHECK(r.code == 2);
   CHECK(has(r.out, "--frame 0"));
+}
+
+namespace {
+
+json points_json(const std::vector<std::complex<double>>& z) {
+  json a = json::array();
+  for (const auto& p : z) a.push_back({p.real(), p.imag()});
+  return a;
+}
+
+/// A p2p job on the 100 x 100 square: frame 1 at rest, frame 2 the controls moved by z -> a z + b.
+std::string p2p_square_job(const ScratchDir& dir, std::complex<double> a, std::complex<double> b) {
+  const std::vector<std::complex<double>> controls{{20, 20}, {80, 30}, {50, 70}, {25, 75}};
+  std::vector<std::complex<double>> moved;
+  for (const auto& c : controls) moved.push_back(a * c + b);
+  json j = {{"kind", "planar"},
+            {"method", "p2p"},
+            {"cage", {{"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}}},
+            {"controls", points_json(controls)},
+            {"density", 10},
+            {"keys", {{{"frame", 1}, {"controls", points_json(controls)}}, {{"frame", 2}, {"controls", points_json(moved)}}}},
+            {"output", {{"mesh", (dir / "p2p.####.obj").string()}}}};
+  const fs::path p = dir / "p2p-job.json";
+  deform::write_text_atomic(p.string(), j.dump(1));
+  return p.string();
+}
+
+/// PlanarMethod::derivative of a job's frame at points, through the library (the export's own source).
+Eigen::VectorXcd method_derivative(const std::string& job_file, int frame, const Eigen::VectorXcd& points) {
+  const json j = deform_test::read_json(job_file);
+  const deform::Job job = deform::parse_job(j.dump(), job_file, fs::path(job_file).parent_path().string());
+  deform::PlanarInputs in = deform::load_planar_inputs(job);
+  deform::Blob cached;
+  // one point inside (the centroid of the first three vertices: inside every cage used here)
+  in.method->precompute(Eigen::VectorXcd::Constant(1, (in.cage.z[0] + in.cage.z[1] + in.cage.z[2]) / 3.0), cached);
+  json summary;
+  in.method->load(cached, summary);
+  return in.method->derivative(points, frame);
+}
+
+struct DerivativePictures {
+  deform::StoredImage ab, arg;
+  deform::PictureGrid grid;
+  long inside = 0;      ///< pixels of mask 1
+  bool finite = true;   ///< every value inside the mask finite
+};
+
+DerivativePictures export_derivative(const ScratchDir& dir, const std::string& job, int frame, int resolution,
+                                     const std::vector<std::complex<double>>& cage) {
+  const fs::path out = dir / ("d-" + fs::path(job).stem().string());
+  const CliResult r = run_deform(cache_of(dir) + "export derivative " + job + " --frame " + std::to_string(frame) +
+                                 " --resolution " + std::to_string(resolution) + " -o " + out.string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  DerivativePictures d;
+  const std::string suffix = "_frame" + std::to_string(frame) + ".exr";
+  d.ab = read_exr(out / ("abs_derivative" + suffix));
+  d.arg = read_exr(out / ("arg_derivative" + suffix));
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& z : cage) x0 = std::min(x0, z.real()), x1 = std::max(x1, z.real()), y0 = std::min(y0, z.imag()), y1 = std::max(y1, z.imag());
+  d.grid = deform::picture_grid(x0, x1, y0, y1, resolution);
+  REQUIRE(d.ab.width == d.grid.width);
+  REQUIRE(d.ab.height == d.grid.height);
+  for (int y = 0; y < d.ab.height; ++y)
+    for (int x = 0; x < d.ab.width; ++x)
+      if (at(d.ab, x, y, 1) == 1.0f) {
+        ++d.inside;
+        d.finite = d.finite && std::isfinite(at(d.ab, x, y, 0)) && std::isfinite(at(d.arg, x, y, 0));
+      }
+  return d;
+}
+
+/// The pictures at some pixels inside against derivative() at their centres (float pictures: 1e-6).
+void check_against_method(const DerivativePictures& d, const std::string& job, int frame,
+                          const std::vector<std::pair<int, int>>& pixels) {
+  Eigen::VectorXcd z(static_cast<Eigen::Index>(pixels.size()));
+  for (size_t i = 0; i < pixels.size(); ++i)
+    z[static_cast<Eigen::Index>(i)] = d.grid.origin + d.grid.step * std::complex<double>(pixels[i].first, pixels[i].second);
+  const Eigen::VectorXcd g = method_derivative(job, frame, z);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const auto [x, y] = pixels[i];
+    INFO("pixel " << x << ", " << y);
+    REQUIRE(at(d.ab, x, y, 1) == 1.0f);
+    CHECK(at(d.ab, x, y, 0) == Approx(std::abs(g[static_cast<Eigen::Index>(i)])).epsilon(1e-6));
+    CHECK(at(d.arg, x, y, 0) == Approx(std::arg(g[static_cast<Eigen::Index>(i)])).margin(1e-6));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("export derivative of p2p, conformal and riemann jobs: the pictures hold derivative(), a similarity's factor") {
+  const ScratchDir dir("cli-derivative-methods");
+  const std::vector<std::complex<double>> square{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  const std::complex<double> a = std::polar(1.5, 0.4);
+  const std::vector<std::pair<int, int>> pixels{{5, 7}, {16, 16}, {25, 11}, {9, 27}};
+  SECTION("p2p and conformal: controls or the target cage moved by z -> a z + b, g' = a") {
+    json conformal = deform_test::read_json(square_job(dir, a, {30, -20}, "conformal"));
+    conformal["refine"] = {{"mode", "uniform"}, {"pieces", 16}};
+    const std::string conformal_job = (dir / "conformal-job.json").string();
+    deform::write_text_atomic(conformal_job, conformal.dump(1));
+    for (const std::string& job : {p2p_square_job(dir, a, {30, -20}), conformal_job}) {
+      INFO(job);
+      const DerivativePictures d = export_derivative(dir, job, 2, 32, square);
+      CHECK(d.inside > 900);
+      CHECK(d.finite);
+      for (int y = 2; y < 30; ++y)
+        for (int x = 2; x < 30; ++x) {
+          if (at(d.ab, x, y, 1) != 1.0f) continue;
+          CHECK(at(d.ab, x, y, 0) == Approx(1.5).margin(1e-6));
+          CHECK(at(d.arg, x, y, 0) == Approx(0.4).margin(1e-6));
+        }
+      check_against_method(d, job, 2, pixels);
+    }
+  }
+  SECTION("riemann: an L onto an L 1.5 times larger (configs/l-to-l-riemann.json) is the similarity, g' = 1.5") {
+    json l = deform_test::read_json(deform_test::kConfigsDir / "l-to-l-riemann.json");
+    l["output"] = {{"mesh", (dir / "l.####.obj").string()}};
+    const std::string job = (dir / "l-job.json").string();
+    deform::write_text_atomic(job, l.dump(1));
+    const std::vector<std::complex<double>> L{{100, 100}, {300, 100}, {300, 200}, {200, 200}, {200, 300}, {100, 300}};
+    const DerivativePictures d = export_derivative(dir, job, 1, 32, L);
+    CHECK(d.inside > 600);
+    CHECK(d.finite);
+    // the two Riemann maps' corner singularities cancel in the similarity, up to the fits' errors
+    double worst = 0;
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x)
+        if (at(d.ab, x, y, 1) == 1.0f) worst = std::max(worst, std::abs(double(at(d.ab, x, y, 0)) - 1.5));
+    CHECK(worst < 1e-4);  // measured: 1.5 to the float pictures' precision at every pixel
+    check_against_method(d, job, 1, {{3, 3}, {5, 20}, {20, 5}, {14, 14}});
+    // one thread or two: the same bytes
+    for (const char* t : {"1", "2"})
+      REQUIRE(run_deform("--threads " + std::string(t) + " " + cache_of(dir) + "export derivative " + job +
+                         " --resolution 32 -o " + (dir / ("t" + std::string(t))).string()).code == 0);
+    CHECK(bytes_of(dir / "t1/abs_derivative_frame1.exr") == bytes_of(dir / "t2/abs_derivative_frame1.exr"));
+    CHECK(bytes_of(dir / "t1/arg_derivative_frame1.exr") == bytes_of(dir / "t2/arg_derivative_frame1.exr"));
+  }
+  SECTION("riemann inverse: the disk onto the L (configs/disk-to-l-riemann.json)") {
+    json disk = deform_test::read_json(deform_test::kConfigsDir / "disk-to-l-riemann.json");
+    disk["output"] = {{"mesh", (dir / "disk.####.obj").string()}};
+    const std::string job = (dir / "disk-job.json").string();
+    deform::write_text_atomic(job, disk.dump(1));
+    std::vector<std::complex<double>> cage;
+    for (const auto& p : disk["cage"]["points"]) cage.emplace_back(p[0].get<double>(), p[1].get<double>());
+    const DerivativePictures d = export_derivative(dir, job, 1, 24, cage);
+    CHECK(d.inside > 350);
+    CHECK(d.finite);
+    check_against_method(d, job, 1, {{12, 12}, {6, 10}, {17, 15}});
+  }
+}
+
+TEST_CASE("export derivative of a harmonic or mls job: exit 2 at /method, naming the methods that offer it") {
+  const ScratchDir dir("cli-derivative-refused");
+  for (const char* config : {"horse-mls.json", "bar-triangle-harmonic.json"}) {
+    INFO(config);
+    const std::string job = (deform_test::kConfigsDir / config).string();
+    const CliResult r = run_deform(cache_of(dir) + "export derivative " + job + " --resolution 16 -o " + (dir / "m").string());
+    CHECK(r.code == 2);
+    CHECK(has(r.out, config + std::string(": /method: export derivative: method '")));
+    CHECK(has(r.out, "offers no derivative g' of its map"));
+    CHECK(has(r.out, "cauchy-green, szego, p2p, conformal and riemann offer it"));
+    CHECK_FALSE(fs::exists(dir / "m"));
+  }
 }

@@ -33,7 +33,8 @@ struct LoadedMethod {
   PlanarInputs in;
   explicit LoadedMethod(const json& j) : in(load_planar_inputs(parse(j))) {
     Blob cached;
-    in.method->precompute(in.cage.z.array() * 0.0 + in.cage.z.mean(), cached);
+    // one point inside (the centroid of the first three vertices: inside every cage used here)
+    in.method->precompute(Eigen::VectorXcd::Constant(1, (in.cage.z[0] + in.cage.z[1] + in.cage.z[2]) / 3.0), cached);
     json summary;
     in.method->load(cached, summary);
   }
