@@ -194,14 +194,14 @@ TEST_CASE("riemann: g' = R f' of the map each formula evaluates (finite differen
   // [R / 100, R / (100 cos(pi / 96))] = 1 -+ 6e-4 up to the fits' error; arg g' = 0 (f'(c) > 0 and the
   // polygon's symmetry).
   const LoadedMethod disk(riemann_job(polygon(96, 100, {200, 200}), {200, 200}));
-  const Eigen::VectorXcd inner = points_of({{200, 200}, {230, 180}, {150, 260}, {260, 250}, {130, 140}, {200, 120}});
+  const Eigen::VectorXcd inner = points_of({{200, 200}, {230, 180}, {150, 260}, {260, 250}, {140, 150}, {200, 120}});  // |z - c| <= 80
   const Eigen::VectorXcd d = disk.in.method->derivative(inner, 1);
   const double R = 100 * std::sqrt(std::sin(2 * M_PI / 96) * 96 / (2 * M_PI));
   for (Eigen::Index i = 0; i < d.size(); ++i) {
     CHECK(std::abs(d[i]) >= R / 100 - 1e-5);
     CHECK(std::abs(d[i]) <= R / (100 * std::cos(M_PI / 96)) + 1e-5);
     CHECK(std::abs(std::arg(d[i])) < 1e-3);
-    // and the map is (z - c) / rho up to O(|z - c| / 100)^96 (the polygon's 96-fold symmetry), < 1e-9 here
+    // and the map is (z - c) / rho up to O((|z - c| / 100)^96) (the polygon's 96-fold symmetry): 5e-10 at 80
     CHECK(std::abs(d[i] - d[0]) < 1e-6);
   }
 }
