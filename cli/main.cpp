@@ -219,7 +219,9 @@ void add_preview_command(CommandLine& c) {
   p->add_flag("--side-by-side", o.side_by_side,
               "-o pictures of a job with a source image: the source and rest cage | the warped frame, its wireframe and mapped cage");
   p->add_option("--colour-by", o.colour_by,
-                "none | distance:OTHER (another run's frame meshes, a pattern) | edge-ratio | influence:BONE (skeletal)")
+                "none | distance:OTHER (another run's frame meshes, a pattern) | edge-ratio | influence:BONE (skeletal) | "
+                "abs-derivative (planar: |f'| = |f_z| of the frame's piecewise-linear map) | distortion (planar: "
+                "sigma_max / sigma_min, 1 = conformal; grey where a face flips)")
       ->capture_default_str();
   p->add_option("--camera", o.camera, "AZ,EL[,ZOOM[,X,Y,Z]]: azimuth about +y, elevation (degrees), zoom, target point (default 0,0,1, the rest box centre: along -z)");
   p->add_option("--range", o.range, "LO,HI: the scalar range of the palette (default: each frame's own)");

@@ -15,12 +15,12 @@ const JobKind& job_kind(const Job& job) {
   static const std::vector<JobKind> kinds = {
       {"skeletal", skeletal_job_frames, skeletal_frame_span, skeletal_sequence_layout, skeletal_input_files, skeletal_has_anchors_stage,
        prepare_skeletal, validate_skeletal, {{"weights", export_skeletal_weights}, {"anchors", export_skeletal_anchors}, {"rest", export_skeletal_rest}},
-       skeletal_preview_scene, {{"influence", skeletal_influence_values}}},
+       skeletal_preview_scene, {{"influence", skeletal_influence_values}}, nullptr},
       {"planar", planar_job_frames, planar_frame_span, planar_sequence_layout, planar_input_files, planar_has_anchors_stage, prepare_planar,
        validate_planar,
        {{"coords", export_planar_coords, planar_coords_writes_folder},
         {"derivative", export_planar_derivative, [](const ExportRequest&) { return true; }}},
-       planar_preview_scene, {}},
+       planar_preview_scene, {}, planar_preview_rest},
   };
   for (const JobKind& k : kinds)
     if (job.kind == k.name) return k;

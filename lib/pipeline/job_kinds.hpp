@@ -50,6 +50,9 @@ struct JobKind {
   PreviewScene (*preview_scene)(const Job& job);
   /// `deform preview --colour-by`: the kind's own per-vertex fields (the mesh-only ones are the driver's).
   std::vector<JobPreviewField> preview_fields;
+  /// `deform preview` of a kind whose frames are planar maps of a rest triangulation (planar): that
+  /// triangulation, from the precompute stage (cached); null for a kind whose frames are none.
+  PlanarPreviewRest (*preview_planar_rest)(const Job& job, StageCache& cache);
 };
 
 /// The kind of a parsed job. @throws InternalError for a kind the parser would not have accepted

@@ -17,6 +17,7 @@
 #include "pipeline/run_job.hpp"
 #include "preview/contact_sheet.hpp"
 #include "preview/planar_preview.hpp"
+#include "preview/planar_vertex_scalars.hpp"
 #include "preview/vertex_scalars.hpp"
 #include "raster/image.hpp"
 
@@ -47,9 +48,11 @@ TriMesh read_written_frame(const std::string& pattern, int frame, const std::str
 
 /// How the frames are coloured, resolved once before rendering.
 struct Colouring {
-  enum Kind { kNone, kDistance, kEdgeRatio, kField } kind = kNone;
+  enum Kind { kNone, kDistance, kEdgeRatio, kField, kAbsDerivative, kDistortion } kind = kNone;
   std::string other;           ///< distance: the other run's pattern (or one file)
   Eigen::VectorXd field;       ///< a kind's field (per rest vertex)
+  /// |f'| and the conformal distortion are of a planar map of the rest triangulation
+  bool needs_planar_rest() const { return kind == kAbsDerivative || kind == kDistortion; }
 };
 
 Colouring resolve_colouring(const Job& job, StageCache& cache, const PreviewScene& scene, const std::string& spec) {
@@ -69,32 +72,46 @@ Colouring resolve_colouring(const Job& job, StageCache& cache, const PreviewScen
     c.kind = Colouring::kEdgeRatio;
     return c;
   }
+  const JobKind& kind = job_kind(job);
   std::string offered = "none, distance:FILE, edge-ratio";
-  for (const JobPreviewField& f : job_kind(job).preview_fields) {
+  if (kind.preview_planar_rest) offered += ", abs-derivative, distortion";
+  for (const JobPreviewField& f : kind.preview_fields) offered += std::string(", ") + f.name + ":ARG";
+  if (spec == "abs-derivative" || spec == "distortion") {
+    if (!kind.preview_planar_rest)
+      throw InputError("", "--colour-by " + spec + ": " + (spec == "distortion" ? "the conformal distortion" : "|f'|") +
+                               " is of a planar frame's map (planar jobs only); a " + job.kind + " job offers " + offered);
+    c.kind = spec == "distortion" ? Colouring::kDistortion : Colouring::kAbsDerivative;
+    return c;
+  }
+  for (const JobPreviewField& f : kind.preview_fields) {
     if (name == f.name) {
       c.kind = Colouring::kField;
       c.field = f.values(job, cache, arg);
       return c;
     }
-    offered += std::string(", ") + f.name + ":ARG";
   }
   throw InputError("", "--colour-by " + spec + ": a " + job.kind + " job offers " + offered);
 }
 
+/// Whether frame mesh `m` maps the planar rest triangulation (the same vertex count and faces).
+bool maps_planar_rest(const PlanarPreviewRest& rest, const TriMesh& m) { return m.V.rows() == rest.V.rows() && m.F == rest.F; }
+
 /// The scalar of one frame, or an empty vector for none.
-Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, const TriMesh& m, int frame) {
-  const auto need = [&](Eigen::Index rows, const std::string& what, const std::string& file) {
+/// @param rest  the planar rest triangulation, or nullptr (needed for kAbsDerivative and kDistortion)
+Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, const PlanarPreviewRest* rest, const TriMesh& m,
+                             int frame, const std::string& file) {
+  const auto need = [&](Eigen::Index rows, const std::string& what, const std::string& in) {
     if (m.V.rows() != rows)
-      throw InputError(file, "frame " + std::to_string(frame) + " has " + std::to_string(m.V.rows()) + " vertices, " + what +
-                                 " " + std::to_string(rows) + ": --colour-by needs the same vertices");
+      throw InputError(in, "frame " + std::to_string(frame) + " has " + std::to_string(m.V.rows()) + " vertices, " + what +
+                               " " + std::to_string(rows) + ": --colour-by needs the same vertices");
   };
   switch (c.kind) {
     case Colouring::kNone:
       return {};
     case Colouring::kDistance: {
-      const std::string file = has_frame_token(c.other) ? expand_frame_pattern(c.other, frame) : c.other;
+      const std::string other = has_frame_token(c.other) ? expand_frame_pattern(c.other, frame) : c.other;
       const TriMesh o = read_written_frame(c.other, frame, "--colour-by distance names it");
-      need(o.V.rows(), "the other run's", file);
+      need(o.V.rows(), "the other run's", other);
       return vertex_distance(m.V, o.V);
     }
     case Colouring::kEdgeRatio:
@@ -104,6 +121,14 @@ Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, cons
     case Colouring::kField:
       need(c.field.size(), "the field", "");
       return c.field;
+    case Colouring::kAbsDerivative:
+    case Colouring::kDistortion:
+      if (!rest) throw InternalError("frame_scalar", "a planar colouring without the rest triangulation");
+      need(rest->V.rows(), "the rest triangulation", file);
+      if (!maps_planar_rest(*rest, m))
+        throw InputError(file, "frame " + std::to_string(frame) + " has other faces than the rest triangulation");
+      return c.kind == Colouring::kAbsDerivative ? vertex_abs_derivative(rest->V, m.V, m.F)
+                                                 : vertex_conformal_distortion(rest->V, m.V, m.F);
   }
   return {};
 }
@@ -180,6 +205,19 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
   if ((request.texture || request.side_by_side) && has_source)
     source = scene.generated_texture ? *scene.generated_texture : read_image(scene.texture);
   const Image* texture = request.texture && source ? &*source : nullptr;
+  // The planar rest triangulation: for |f'| and the distortion, and for the texture coordinates of
+  // frame meshes that carry none (PLY): the rest positions normalised to the source image, v up,
+  // exactly as a planar frame's OBJ writes them as its vt (planar_job/planar_frame.cpp).
+  const bool obj_frames = fs::path(expand_frame_pattern(job.output.mesh, frames.front())).extension() == ".obj";
+  std::optional<PlanarPreviewRest> rest;
+  if (kind.preview_planar_rest && (colouring.needs_planar_rest() || (source && !obj_frames)))
+    rest = kind.preview_planar_rest(job, cache);
+  Eigen::MatrixXd rest_uv;
+  if (rest && source && !obj_frames) {
+    rest_uv.resize(rest->V.rows(), 2);
+    rest_uv.col(0) = rest->V.col(0) / static_cast<double>(source->width);
+    rest_uv.col(1) = 1.0 - rest->V.col(1).array() / static_cast<double>(source->height);
+  }
   Camera side_camera;
   if (request.side_by_side) {  // both panels frame the source rectangle and the rest cage
     const Eigen::Vector3d image_hi(source->width, source->height, 0);
@@ -197,16 +235,19 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
   int index = 0;
   for (int f : frames) {
     TriMesh m = read_written_frame(job.output.mesh, f, "run the frame first (" + job.file + ": /output/mesh)");
-    const Eigen::VectorXd s = frame_scalar(colouring, scene, m, f);
+    const std::string file = expand_frame_pattern(job.output.mesh, f);
+    const Eigen::VectorXd s = frame_scalar(colouring, scene, rest ? &*rest : nullptr, m, f, file);
     Eigen::MatrixXd uv;
     PreviewOptions o = opt;
-    const std::string file = expand_frame_pattern(job.output.mesh, f);
     if (source && fs::path(file).extension() == ".obj") {
       uv = read_obj_texcoords(file);
       if (uv.rows() == m.V.rows() && uv.cols() == 2) {
         o.uv = &uv;
         o.texture = texture;
       }
+    } else if (rest_uv.rows() > 0 && maps_planar_rest(*rest, m)) {  // a frame of other faces stays untextured
+      o.uv = &rest_uv;
+      o.texture = texture;
     }
     const Eigen::VectorXd* sp = s.size() > 0 ? &s : nullptr;
     if (!request.output.empty() && request.side_by_side) {

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "planar/coordinate_field.hpp"
+#include "planar_job/planar_coordinates_stage.hpp"
 #include "planar_job/planar_inputs.hpp"
 #include "planar_job/planar_methods.hpp"
 #include "planar_job/planar_pictures.hpp"
@@ -106,6 +107,17 @@ PreviewScene planar_preview_scene(const Job& job) {
   scene.V.col(0) = cage.real();
   scene.V.col(1) = cage.imag();
   return scene;
+}
+
+PlanarPreviewRest planar_preview_rest(const Job& job, StageCache& cache) {
+  const PlanarInputs in = load_planar_inputs(job);
+  const std::shared_ptr<PlanarCoordinates> st = planar_coordinates(job, in, cache);
+  PlanarPreviewRest rest;
+  rest.V = Eigen::MatrixXd::Zero(st->z.size(), 3);
+  rest.V.col(0) = st->z.real();
+  rest.V.col(1) = st->z.imag();
+  rest.F = st->F;
+  return rest;
 }
 
 }  // namespace deform

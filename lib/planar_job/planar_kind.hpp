@@ -45,4 +45,10 @@ nlohmann::json validate_planar(const Job& job, nlohmann::json& warnings);
 /// frames, and the source image the frames' texture coordinates index.
 PreviewScene planar_preview_scene(const Job& job);
 
+/// `deform preview`: the rest triangulation the frame meshes map, the shape points and faces of the
+/// precompute stage (planar_coordinates_stage.hpp; a cache hit after `deform run`, else computed and
+/// cached as `run` would).
+/// @throws JobError / InputError as loading the job's inputs does
+PlanarPreviewRest planar_preview_rest(const Job& job, StageCache& cache);
+
 }  // namespace deform

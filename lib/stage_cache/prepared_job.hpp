@@ -37,6 +37,14 @@ struct PreviewScene {
   std::shared_ptr<const Image> generated_texture;  ///< a source made by the job (a checkerboard), in place of `texture`
 };
 
+/// A planar job's rest triangulation for `deform preview` (JobKind::preview_planar_rest): every frame
+/// mesh is the piecewise-linear map of it onto the frame (the same faces; --colour-by abs-derivative
+/// and distortion, and the texture coordinates of a frame mesh that has none, such as a PLY).
+struct PlanarPreviewRest {
+  Eigen::MatrixXd V;  ///< #V by 3 rest positions of the shape points (z = 0, picture coordinates)
+  Eigen::MatrixXi F;  ///< #F by 3 faces, those every frame mesh has
+};
+
 /// What `deform export` asks of a job kind: the data named `what` written to `path`.
 struct ExportRequest {
   std::string what;       ///< weights | anchors | coords | rest (each kind lists what it has) | gltf (every kind)
