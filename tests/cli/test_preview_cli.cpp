@@ -130,3 +130,61 @@ TEST_CASE("preview: a planar frame beside its source; a planar job without an im
   CHECK(has(refused.out, "/image: --side-by-side shows the source image"));
   CHECK(!fs::exists(dir / "no.png"));
 }
+
+TEST_CASE("preview: a planar frame coloured by |f'| and by its conformal distortion, the same bytes for 1 and 2 threads; a PLY frame textured as its OBJ") {
+  const fs::path dir = fresh_dir("cli-preview-planar-colours");
+  const std::string cache = " --cache '" + (dir / "cache").string() + "'";
+  const json horse = relocated_config(kConfigsDir / "horse-cauchy-green.json");
+  const std::string job = write_config_copy(horse, {{"mesh", "x.obj"}}, dir, "obj");
+  const std::string pjob = write_config_copy(horse, {{"mesh", "x.ply"}}, dir, "ply");
+  for (const std::string& j : {job, pjob}) {
+    const CliResult r = run_deform("-q run '" + j + "' --frames 12" + cache);
+    INFO(r.out);
+    REQUIRE(r.code == 0);
+  }
+  /// `deform [global] preview J [options]` of frame 12 into DIR/name; @return its bytes
+  const auto picture = [&](const std::string& j, const std::string& global, const std::string& options, const std::string& name) {
+    const CliResult r = run_deform("-q " + global + " preview '" + j + "' --frames 12 --size 120x100 " + options + " -o '" +
+                                   (dir / name).string() + "'" + cache);
+    INFO(global << " " << options << "\n" << r.out);
+    REQUIRE(r.code == 0);
+    return bytes(dir / name);
+  };
+  std::string coloured[2];
+  for (int c = 0; c < 2; ++c) {
+    const std::string colour = c == 0 ? "abs-derivative" : "distortion";
+    INFO(colour);
+    coloured[c] = picture(job, "--threads 1", "--colour-by " + colour, colour + "1.png");
+    CHECK(coloured[c] == picture(job, "--threads 2", "--colour-by " + colour, colour + "2.png"));
+    // The PLY frame has the OBJ's vertices (to the files' precision) and faces: the same colours.
+    CHECK(coloured[c] == picture(pjob, "--threads 2", "--colour-by " + colour, colour + "ply.png"));
+  }
+  const std::string textured = picture(job, "", "", "tex.png");
+  CHECK(textured != coloured[0]);
+  CHECK(coloured[0] != coloured[1]);
+  // A PLY frame carries no texture coordinates: textured through the rest positions, as the OBJ's vt.
+  CHECK(picture(pjob, "", "", "tex-ply.png") == textured);
+  CHECK(picture(pjob, "", "--side-by-side", "tex-ply-sbs.png") == picture(job, "", "--side-by-side", "tex-sbs.png"));
+  CHECK(picture(pjob, "", "--no-texture", "plain-ply.png") != textured);
+  // Refusals: a skeletal job has no planar map; an unknown name lists the planar ones; a frame mesh
+  // of other vertices than the rest triangulation.
+  const std::string skeletal = run_cylinder(dir / "skeletal");
+  for (const char* colour : {"abs-derivative", "distortion"}) {
+    const CliResult r = run_deform("-q preview '" + skeletal + "' --frames 1 -o '" + (dir / "no.png").string() + "' --colour-by " + colour +
+                                   " --cache '" + (dir / "skeletal" / "cache").string() + "'");
+    INFO(r.out);
+    CHECK(r.code == 2);
+    CHECK(has(r.out, std::string("--colour-by ") + colour));
+    CHECK(has(r.out, "(planar jobs only); a skeletal job offers none, distance:FILE, edge-ratio, influence:ARG"));
+  }
+  const CliResult unknown = run_deform("-q preview '" + job + "' --frames 12 -o '" + (dir / "no.png").string() + "' --colour-by curl" + cache);
+  CHECK(unknown.code == 2);
+  CHECK(has(unknown.out, "a planar job offers none, distance:FILE, edge-ratio, abs-derivative, distortion"));
+  deform::write_text_atomic((dir / "obj.0012.obj").string(), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const CliResult other = run_deform("-q preview '" + job + "' --frames 12 -o '" + (dir / "no.png").string() + "' --colour-by distortion" + cache);
+  INFO(other.out);
+  CHECK(other.code == 2);
+  CHECK(has(other.out, "obj.0012.obj"));
+  CHECK(has(other.out, "has 3 vertices, the rest triangulation"));
+  CHECK(!fs::exists(dir / "no.png"));
+}
