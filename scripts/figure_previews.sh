@@ -25,15 +25,28 @@ for job in configs/figures/*.json; do
   "$deform" -q --cache "$cache" run "$job"
 done
 # Fig. 4.2: the square onto one concave target; harmonic spills (folds), Cauchy-Green and Szego fold
-# little, the conformal map not at all. One tile per method, drawn with its triangulation.
+# little, the conformal map not at all. One tile per method, drawn with its triangulation over the
+# checkerboard (the PLY frames are textured through the rest triangulation).
 tiles=()
 for m in harmonic cauchy-green szego conformal; do
   "$deform" -q --cache "$cache" preview "configs/figures/fig-4-2-$m.json" --size $size --edges -o "$work/fig-4-2-$m.png"
   tiles+=("$work/fig-4-2-$m.png")
 done
 oiiotool "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-methods.png
-# Fig. 4.10: the Riemann map of the horse with a checkerboard; Fig. 3.12: the giraffe by P2P.
+# The same four frames coloured by their conformal distortion sigma_max / sigma_min, one range for
+# all (1 to 2, saturating above; grey where a triangle folds).
+tiles=()
+for m in harmonic cauchy-green szego conformal; do
+  "$deform" -q --cache "$cache" preview "configs/figures/fig-4-2-$m.json" --size $size --colour-by distortion --range 1,2 \
+    -o "$work/fig-4-2-$m-distortion.png"
+  tiles+=("$work/fig-4-2-$m-distortion.png")
+done
+oiiotool "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-distortion.png
+# Fig. 4.10: the Riemann map of the horse with a checkerboard, and coloured by |f'| (0 to 3, saturating
+# above); Fig. 3.12: the giraffe by P2P.
 "$deform" -q --cache "$cache" preview configs/figures/fig-4-10-riemann.json --size 512x512 -o docs/figures/fig-4-10-riemann.png
+"$deform" -q --cache "$cache" preview configs/figures/fig-4-10-riemann.json --size $size --colour-by abs-derivative --range 0,3 \
+  -o docs/figures/fig-4-10-riemann-abs-derivative.png
 "$deform" -q --cache "$cache" preview configs/figures/fig-3-12-giraffe-p2p.json --frames 1 --side-by-side --size 512x512 \
   -o docs/figures/fig-3-12-giraffe-p2p.png
 # Fig. 4.7 (tension) as a contact sheet of its four variants.
