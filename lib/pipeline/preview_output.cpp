@@ -96,6 +96,16 @@ Colouring resolve_colouring(const Job& job, StageCache& cache, const PreviewScen
 /// Whether frame mesh `m` maps the planar rest triangulation (the same vertex count and faces).
 bool maps_planar_rest(const PlanarPreviewRest& rest, const TriMesh& m) { return m.V.rows() == rest.V.rows() && m.F == rest.F; }
 
+/// Texture coordinates of a planar frame mesh without its own: the rest positions normalised to the
+/// source image, v up, exactly as a planar frame's OBJ writes them as its vt (planar_job/planar_frame.cpp).
+/// @return  #V by 2
+Eigen::MatrixXd rest_texcoords(const PlanarPreviewRest& rest, const Image& source) {
+  Eigen::MatrixXd uv(rest.V.rows(), 2);
+  uv.col(0) = rest.V.col(0) / static_cast<double>(source.width);
+  uv.col(1) = 1.0 - rest.V.col(1).array() / static_cast<double>(source.height);
+  return uv;
+}
+
 /// The scalar of one frame, or an empty vector for none.
 /// @param rest  the planar rest triangulation, or nullptr (needed for kAbsDerivative and kDistortion)
 Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, const PlanarPreviewRest* rest, const TriMesh& m,
@@ -206,18 +216,12 @@ void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest&
     source = scene.generated_texture ? *scene.generated_texture : read_image(scene.texture);
   const Image* texture = request.texture && source ? &*source : nullptr;
   // The planar rest triangulation: for |f'| and the distortion, and for the texture coordinates of
-  // frame meshes that carry none (PLY): the rest positions normalised to the source image, v up,
-  // exactly as a planar frame's OBJ writes them as its vt (planar_job/planar_frame.cpp).
+  // frame meshes that carry none (PLY).
   const bool obj_frames = fs::path(expand_frame_pattern(job.output.mesh, frames.front())).extension() == ".obj";
   std::optional<PlanarPreviewRest> rest;
   if (kind.preview_planar_rest && (colouring.needs_planar_rest() || (source && !obj_frames)))
     rest = kind.preview_planar_rest(job, cache);
-  Eigen::MatrixXd rest_uv;
-  if (rest && source && !obj_frames) {
-    rest_uv.resize(rest->V.rows(), 2);
-    rest_uv.col(0) = rest->V.col(0) / static_cast<double>(source->width);
-    rest_uv.col(1) = 1.0 - rest->V.col(1).array() / static_cast<double>(source->height);
-  }
+  const Eigen::MatrixXd rest_uv = rest && source && !obj_frames ? rest_texcoords(*rest, *source) : Eigen::MatrixXd();
   Camera side_camera;
   if (request.side_by_side) {  // both panels frame the source rectangle and the rest cage
     const Eigen::Vector3d image_hi(source->width, source->height, 0);
