@@ -3,7 +3,8 @@
 # configs/figures/ as previews (`deform preview`), Fig. 4.2's four methods side by side (oiiotool
 # --mosaic of their previews, from Debian's openimageio-tools), the human's influence fields
 # (`deform export weights -o W.png`) and the human's Poisson frame against its LBS frame
-# (`deform diff --image`). Deterministic: the same commit draws the same bytes.
+# (`deform diff --image`). Deterministic: the same commit draws the same bytes (oiiotool writes no
+# command line or software name into the mosaics: --nosoftwareattrib).
 #
 #   bash scripts/figure_previews.sh        (DEFORM names the executable, default build/deform)
 #
@@ -32,7 +33,7 @@ for m in harmonic cauchy-green szego conformal; do
   "$deform" -q --cache "$cache" preview "configs/figures/fig-4-2-$m.json" --size $size --edges -o "$work/fig-4-2-$m.png"
   tiles+=("$work/fig-4-2-$m.png")
 done
-oiiotool "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-methods.png
+oiiotool --nosoftwareattrib "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-methods.png
 # The same four frames coloured by their conformal distortion sigma_max / sigma_min, one range for
 # all (1 to 2, saturating above; grey where a triangle folds).
 tiles=()
@@ -41,7 +42,7 @@ for m in harmonic cauchy-green szego conformal; do
     -o "$work/fig-4-2-$m-distortion.png"
   tiles+=("$work/fig-4-2-$m-distortion.png")
 done
-oiiotool "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-distortion.png
+oiiotool --nosoftwareattrib "${tiles[@]}" --mosaic:pad=4 4x1 -d uint8 -o docs/figures/fig-4-2-distortion.png
 # Fig. 4.10: the Riemann map of the horse with a checkerboard, and coloured by |f'| (0 to 3, saturating
 # above); Fig. 3.12: the giraffe by P2P.
 "$deform" -q --cache "$cache" preview configs/figures/fig-4-10-riemann.json --size 512x512 -o docs/figures/fig-4-10-riemann.png
