@@ -23,7 +23,8 @@ struct PreviewRequest {
   Shading shading = Shading::kGouraud;
   bool edges = false;
   /// none | distance:FILE (a pattern with a frame token: another run's frame meshes; or one mesh) |
-  /// edge-ratio | a field of the job's kind (NAME[:ARG], e.g. influence:3)
+  /// edge-ratio | a field of the job's kind (NAME[:ARG], e.g. influence:3) | abs-derivative |
+  /// distortion (planar: |f'| and the conformal distortion, preview/planar_vertex_scalars.hpp)
   std::string colour_by = "none";
   CameraView view;             ///< direction and zoom; y_down comes from the kind
   double range_lo = std::numeric_limits<double>::quiet_NaN();  ///< scalar range; NaN = per frame
@@ -40,8 +41,13 @@ struct PreviewRequest {
 /// Refused before anything is rendered (InputError / JobError, exit 2): no output asked for; a
 /// pattern without a frame token for several frames; an output that is a job input, a folder or
 /// not writable; a size beyond kMaxPreviewSide; a sheet of more than kMaxContactSheetFrames frames;
-/// an unknown --colour-by; --side-by-side for a job without a source image (JobError at /image). While rendering (exit 2): a missing frame mesh; a mesh of another vertex
-/// count than the colouring needs; a camera that sees no face of a frame.
+/// an unknown --colour-by (abs-derivative or distortion of a kind without planar frames);
+/// --side-by-side for a job without a source image (JobError at /image). While rendering (exit 2): a
+/// missing frame mesh; a mesh of another vertex count or other faces than the colouring needs; a
+/// camera that sees no face of a frame.
+///
+/// A planar job's rest triangulation (JobKind::preview_planar_rest, through the cache) is loaded for
+/// abs-derivative and distortion, and to texture frame meshes without texture coordinates (PLY).
 void write_job_previews(const Job& job, StageCache& cache, const PreviewRequest& request);
 
 }  // namespace deform

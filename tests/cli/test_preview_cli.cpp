@@ -1,5 +1,6 @@
 // `deform preview` end to end: PNG frames and a contact sheet of a skeletal run, the same bytes for
-// --threads 1 and 2; colouring by distance to another run and by an influence field; and each bad
+// --threads 1 and 2; colouring by distance to another run and by an influence field; a planar frame
+// by |f'| and by its conformal distortion, and a PLY planar frame textured as its OBJ; and each bad
 // input's exit code and message (nothing written on a refusal).
 #include <catch2/catch.hpp>
 
