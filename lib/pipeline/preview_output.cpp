@@ -51,8 +51,10 @@ struct Colouring {
   enum Kind { kNone, kDistance, kEdgeRatio, kField, kAbsDerivative, kDistortion } kind = kNone;
   std::string other;           ///< distance: the other run's pattern (or one file)
   Eigen::VectorXd field;       ///< a kind's field (per rest vertex)
-  /// |f'| and the conformal distortion are of a planar map of the rest triangulation
-  bool needs_planar_rest() const { return kind == kAbsDerivative || kind == kDistortion; }
+  bool planar_rest = false;    ///< edge-ratio: against the planar rest triangulation (no rest mesh)
+  /// |f'| and the conformal distortion are of a planar map of the rest triangulation; so is a planar
+  /// job's edge-length ratio
+  bool needs_planar_rest() const { return kind == kAbsDerivative || kind == kDistortion || planar_rest; }
 };
 
 Colouring resolve_colouring(const Job& job, StageCache& cache, const PreviewScene& scene, const std::string& spec) {
@@ -66,13 +68,15 @@ Colouring resolve_colouring(const Job& job, StageCache& cache, const PreviewScen
     c.other = arg;
     return c;
   }
+  const JobKind& kind = job_kind(job);
   if (spec == "edge-ratio") {
-    if (scene.F.rows() == 0)
+    // A planar job's frames map its rest triangulation (not the scene's cage): compared with that.
+    if (scene.F.rows() == 0 && !kind.preview_planar_rest)
       throw InputError("", "--colour-by edge-ratio: a " + job.kind + " job has no rest mesh to compare the frames' edges with");
     c.kind = Colouring::kEdgeRatio;
+    c.planar_rest = scene.F.rows() == 0;
     return c;
   }
-  const JobKind& kind = job_kind(job);
   std::string offered = "none, distance:FILE, edge-ratio";
   if (kind.preview_planar_rest) offered += ", abs-derivative, distortion";
   for (const JobPreviewField& f : kind.preview_fields) offered += std::string(", ") + f.name + ":ARG";
@@ -125,6 +129,13 @@ Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, cons
       return vertex_distance(m.V, o.V);
     }
     case Colouring::kEdgeRatio:
+      if (c.planar_rest) {
+        if (!rest) throw InternalError("frame_scalar", "a planar edge ratio without the rest triangulation");
+        need(rest->V.rows(), "the rest triangulation", file);
+        if (!maps_planar_rest(*rest, m))
+          throw InputError(file, "frame " + std::to_string(frame) + " has other faces than the rest triangulation");
+        return vertex_edge_length_ratio(rest->V, m.V, m.F);
+      }
       need(scene.V.rows(), "the rest mesh", "");
       if (m.F != scene.F) throw InputError("", "frame " + std::to_string(frame) + " has other faces than the rest mesh");
       return vertex_edge_length_ratio(scene.V, m.V, m.F);

@@ -160,6 +160,12 @@ TEST_CASE("preview: a planar frame coloured by |f'| and by its conformal distort
     // The PLY frame has the OBJ's vertices (to the files' precision) and faces: the same colours.
     CHECK(coloured[c] == picture(pjob, "--threads 2", "--colour-by " + colour, colour + "ply.png"));
   }
+  // A planar job's edge-length ratio is against its rest triangulation (it has no rest mesh).
+  const std::string ratio = picture(job, "--threads 1", "--colour-by edge-ratio", "ratio1.png");
+  CHECK(ratio == picture(job, "--threads 2", "--colour-by edge-ratio", "ratio2.png"));
+  CHECK(ratio == picture(pjob, "--threads 2", "--colour-by edge-ratio", "ratio-ply.png"));
+  CHECK(ratio != coloured[0]);
+  CHECK(ratio != coloured[1]);
   const std::string textured = picture(job, "", "", "tex.png");
   CHECK(textured != coloured[0]);
   CHECK(coloured[0] != coloured[1]);

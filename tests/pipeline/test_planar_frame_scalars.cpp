@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <complex>
 #include <nlohmann/json.hpp>
 
 #include "mesh/mesh_io.hpp"
@@ -18,6 +19,7 @@
 #include "planar_job/planar_coordinates_stage.hpp"
 #include "planar_job/planar_inputs.hpp"
 #include "preview/planar_vertex_scalars.hpp"
+#include "preview/vertex_scalars.hpp"
 #include "stage_cache/stage_cache.hpp"
 
 using namespace deform;
@@ -91,4 +93,39 @@ TEST_CASE("planar frame scalars: |f'| of a holomorphic frame converges to the me
     CHECK(coarse.distortion < 5e-2);
     CHECK(fine.distortion < 0.7 * coarse.distortion);
   }
+}
+
+TEST_CASE("planar frame scalars: a similarity key gives |f'| = s, distortion 1 and edge ratio s over the rest triangulation") {
+  // Cauchy-Green coordinates reproduce a similarity of the cage exactly (thesis 3.2): every rest
+  // triangle is scaled by s = 1.5 and turned, so all three per-vertex figures are closed forms (to the
+  // OBJ's printed digits).
+  const deform_test::ScratchDir dir("planar_frame_scalars_similarity");
+  const json square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  const std::complex<double> a = std::polar(1.5, 0.4), b(20, -10);
+  json moved = json::array();
+  for (const auto& p : square) {
+    const std::complex<double> w = a * std::complex<double>(p[0].get<double>(), p[1].get<double>()) + b;
+    moved.push_back(json::array({w.real(), w.imag()}));
+  }
+  const json j = {{"kind", "planar"}, {"cage", {{"points", square}}}, {"method", "cauchy-green"}, {"density", 5},
+                  {"keys", {{{"frame", 1}, {"cage", square}}, {{"frame", 2}, {"cage", moved}}}},
+                  {"output", {{"mesh", "out/p.####.obj"}}}};
+  const Job job = deform_test::write_and_load(dir, j);
+  RunOptions o;
+  o.cache_dir = (dir / "cache").string();
+  o.frames = "2";
+  REQUIRE(run_job(job, o).frames_failed == 0);
+  StageCache cache(o.cache_dir);
+  const PlanarPreviewRest rest = job_kind(job).preview_planar_rest(job, cache);
+  MeshReadOptions ro;
+  ro.check = false;
+  const TriMesh frame = read_mesh((dir / "out" / "p.0002.obj").string(), ro);
+  REQUIRE(frame.F == rest.F);
+  const Eigen::VectorXd d = vertex_abs_derivative(rest.V, frame.V, frame.F);
+  const Eigen::VectorXd k = vertex_conformal_distortion(rest.V, frame.V, frame.F);
+  const Eigen::VectorXd e = vertex_edge_length_ratio(rest.V, frame.V, frame.F);
+  REQUIRE(d.size() == rest.V.rows());
+  CHECK((d.array() - 1.5).abs().maxCoeff() < 1e-4);
+  CHECK((k.array() - 1.0).abs().maxCoeff() < 1e-4);
+  CHECK((e.array() - 1.5).abs().maxCoeff() < 1e-4);
 }
