@@ -24,6 +24,7 @@
 
 using namespace deform;
 using nlohmann::json;
+using namespace std::complex_literals;
 
 namespace {
 
@@ -33,27 +34,42 @@ struct Errors {
   long interior = 0;          ///< vertices compared
 };
 
+/// A planar job of `method` on the 100 x 100 square keyed to `moved` at frame 2, at `density`, run
+/// for frame 2 in `dir`; its rest triangulation (as the preview gets it) and frame 2's mesh.
+struct SquareFrame {
+  Job job;
+  PlanarPreviewRest rest;
+  TriMesh frame;
+};
+SquareFrame run_square_frame(const deform_test::ScratchDir& dir, const std::string& method, double density, const json& moved) {
+  const json square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  const json j = {{"kind", "planar"}, {"cage", {{"points", square}}}, {"method", method}, {"density", density},
+                  {"keys", {{{"frame", 1}, {"cage", square}}, {{"frame", 2}, {"cage", moved}}}},
+                  {"output", {{"mesh", "out/p.####.obj"}}}};
+  SquareFrame r{deform_test::write_and_load(dir, j), {}, {}};
+  RunOptions o;
+  o.cache_dir = (dir / "cache").string();
+  o.frames = "2";
+  REQUIRE(run_job(r.job, o).frames_failed == 0);
+  StageCache cache(o.cache_dir);
+  r.rest = job_kind(r.job).preview_planar_rest(r.job, cache);
+  MeshReadOptions ro;
+  ro.check = false;
+  r.frame = read_mesh((dir / "out" / "p.0002.obj").string(), ro);
+  REQUIRE(r.frame.F == r.rest.F);
+  return r;
+}
+
 /// Run `method` on a 100 x 100 square whose corner (100, 100) moves to (125, 112) at frame 2, at
 /// `density`, and compare frame 2's per-vertex scalars with the method's g' at the vertices at
 /// least 15 px inside the square.
 Errors frame_errors(const std::string& method, double density) {
   const deform_test::ScratchDir dir("planar_frame_scalars_" + method + std::to_string(static_cast<int>(10 * density)));
-  const json square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
-  const json moved = {{0, 0}, {100, 0}, {125, 112}, {0, 100}};
-  const json j = {{"kind", "planar"}, {"cage", {{"points", square}}}, {"method", method}, {"density", density},
-                  {"keys", {{{"frame", 1}, {"cage", square}}, {{"frame", 2}, {"cage", moved}}}},
-                  {"output", {{"mesh", "out/p.####.obj"}}}};
-  const Job job = deform_test::write_and_load(dir, j);
-  RunOptions o;
-  o.cache_dir = (dir / "cache").string();
-  o.frames = "2";
-  REQUIRE(run_job(job, o).frames_failed == 0);
-  StageCache cache(o.cache_dir);
-  const PlanarPreviewRest rest = job_kind(job).preview_planar_rest(job, cache);
-  MeshReadOptions ro;
-  ro.check = false;
-  const TriMesh frame = read_mesh((dir / "out" / "p.0002.obj").string(), ro);
-  REQUIRE(frame.F == rest.F);
+  const SquareFrame sq = run_square_frame(dir, method, density, json{{0, 0}, {100, 0}, {125, 112}, {0, 100}});
+  const Job& job = sq.job;
+  const PlanarPreviewRest& rest = sq.rest;
+  const TriMesh& frame = sq.frame;
+  StageCache cache((dir / "cache").string());
   const Eigen::VectorXd d = vertex_abs_derivative(rest.V, frame.V, frame.F);
   const Eigen::VectorXd k = vertex_conformal_distortion(rest.V, frame.V, frame.F);
   // The second computation: the method's own derivative at the rest points.
@@ -100,27 +116,15 @@ TEST_CASE("planar frame scalars: a similarity key gives |f'| = s, distortion 1 a
   // triangle is scaled by s = 1.5 and turned, so all three per-vertex figures are closed forms (to the
   // OBJ's printed digits).
   const deform_test::ScratchDir dir("planar_frame_scalars_similarity");
-  const json square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
   const std::complex<double> a = std::polar(1.5, 0.4), b(20, -10);
   json moved = json::array();
-  for (const auto& p : square) {
-    const std::complex<double> w = a * std::complex<double>(p[0].get<double>(), p[1].get<double>()) + b;
+  for (const std::complex<double> p : std::initializer_list<std::complex<double>>{0.0, 100.0, 100.0 + 100i, 100i}) {
+    const std::complex<double> w = a * p + b;
     moved.push_back(json::array({w.real(), w.imag()}));
   }
-  const json j = {{"kind", "planar"}, {"cage", {{"points", square}}}, {"method", "cauchy-green"}, {"density", 5},
-                  {"keys", {{{"frame", 1}, {"cage", square}}, {{"frame", 2}, {"cage", moved}}}},
-                  {"output", {{"mesh", "out/p.####.obj"}}}};
-  const Job job = deform_test::write_and_load(dir, j);
-  RunOptions o;
-  o.cache_dir = (dir / "cache").string();
-  o.frames = "2";
-  REQUIRE(run_job(job, o).frames_failed == 0);
-  StageCache cache(o.cache_dir);
-  const PlanarPreviewRest rest = job_kind(job).preview_planar_rest(job, cache);
-  MeshReadOptions ro;
-  ro.check = false;
-  const TriMesh frame = read_mesh((dir / "out" / "p.0002.obj").string(), ro);
-  REQUIRE(frame.F == rest.F);
+  const SquareFrame sq = run_square_frame(dir, "cauchy-green", 5, moved);
+  const PlanarPreviewRest& rest = sq.rest;
+  const TriMesh& frame = sq.frame;
   const Eigen::VectorXd d = vertex_abs_derivative(rest.V, frame.V, frame.F);
   const Eigen::VectorXd k = vertex_conformal_distortion(rest.V, frame.V, frame.F);
   const Eigen::VectorXd e = vertex_edge_length_ratio(rest.V, frame.V, frame.F);
