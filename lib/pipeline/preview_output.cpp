@@ -111,13 +111,22 @@ Eigen::MatrixXd rest_texcoords(const PlanarPreviewRest& rest, const Image& sourc
 }
 
 /// The scalar of one frame, or an empty vector for none.
-/// @param rest  the planar rest triangulation, or nullptr (needed for kAbsDerivative and kDistortion)
+/// @param rest  the planar rest triangulation, or nullptr (needed for kAbsDerivative, kDistortion and a planar
+///              edge ratio)
 Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, const PlanarPreviewRest* rest, const TriMesh& m,
                              int frame, const std::string& file) {
   const auto need = [&](Eigen::Index rows, const std::string& what, const std::string& in) {
     if (m.V.rows() != rows)
       throw InputError(in, "frame " + std::to_string(frame) + " has " + std::to_string(m.V.rows()) + " vertices, " + what +
                                " " + std::to_string(rows) + ": --colour-by needs the same vertices");
+  };
+  // The planar rest triangulation, once this frame is known to map it (|f'|, distortion, edge ratio).
+  const auto planar_rest = [&]() -> const PlanarPreviewRest& {
+    if (!rest) throw InternalError("frame_scalar", "a planar colouring without the rest triangulation");
+    need(rest->V.rows(), "the rest triangulation", file);
+    if (!maps_planar_rest(*rest, m))
+      throw InputError(file, "frame " + std::to_string(frame) + " has other faces than the rest triangulation");
+    return *rest;
   };
   switch (c.kind) {
     case Colouring::kNone:
@@ -129,13 +138,7 @@ Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, cons
       return vertex_distance(m.V, o.V);
     }
     case Colouring::kEdgeRatio:
-      if (c.planar_rest) {
-        if (!rest) throw InternalError("frame_scalar", "a planar edge ratio without the rest triangulation");
-        need(rest->V.rows(), "the rest triangulation", file);
-        if (!maps_planar_rest(*rest, m))
-          throw InputError(file, "frame " + std::to_string(frame) + " has other faces than the rest triangulation");
-        return vertex_edge_length_ratio(rest->V, m.V, m.F);
-      }
+      if (c.planar_rest) return vertex_edge_length_ratio(planar_rest().V, m.V, m.F);
       need(scene.V.rows(), "the rest mesh", "");
       if (m.F != scene.F) throw InputError("", "frame " + std::to_string(frame) + " has other faces than the rest mesh");
       return vertex_edge_length_ratio(scene.V, m.V, m.F);
@@ -143,13 +146,10 @@ Eigen::VectorXd frame_scalar(const Colouring& c, const PreviewScene& scene, cons
       need(c.field.size(), "the field", "");
       return c.field;
     case Colouring::kAbsDerivative:
-    case Colouring::kDistortion:
-      if (!rest) throw InternalError("frame_scalar", "a planar colouring without the rest triangulation");
-      need(rest->V.rows(), "the rest triangulation", file);
-      if (!maps_planar_rest(*rest, m))
-        throw InputError(file, "frame " + std::to_string(frame) + " has other faces than the rest triangulation");
-      return c.kind == Colouring::kAbsDerivative ? vertex_abs_derivative(rest->V, m.V, m.F)
-                                                 : vertex_conformal_distortion(rest->V, m.V, m.F);
+    case Colouring::kDistortion: {
+      const Eigen::MatrixXd& V = planar_rest().V;
+      return c.kind == Colouring::kAbsDerivative ? vertex_abs_derivative(V, m.V, m.F) : vertex_conformal_distortion(V, m.V, m.F);
+    }
   }
   return {};
 }

@@ -34,13 +34,8 @@ fs::path config_file(const std::string& name) { return deform_test::kConfigsDir 
 // The config `name`, movable into a test's folder (its inputs absolute, no outputs).
 json config(const std::string& name) { return deform_test::relocated_config(config_file(name)); }
 
-// The config `name` run into `dir` (meshes f.####.obj and report f.json); its report.
-json run_config(const std::string& name, const fs::path& dir, const std::string& method = "") {
-  json j = config(name);
-  if (!method.empty()) {  // the same job by another method (its own fields dropped)
-    j["method"] = method;
-    j.erase("refine");
-  }
+// A job (config `name` as changed by the test) run into `dir` as f.####.obj and f.json; its report.
+json run_changed(const std::string& name, const json& j, const fs::path& dir) {
   const std::string job = deform_test::write_config_copy(j, deform_test::read_json(config_file(name))["output"], dir, "f", false);
   const CliResult r = run_deform("-q run " + job);
   INFO(r.out);
@@ -48,17 +43,31 @@ json run_config(const std::string& name, const fs::path& dir, const std::string&
   return deform_test::read_json(dir / "f.json");
 }
 
-std::vector<std::complex<double>> obj_points(const std::string& path) {
+// The config `name` run into `dir` (meshes f.####.obj and report f.json); its report.
+json run_config(const std::string& name, const fs::path& dir, const std::string& method = "") {
+  json j = config(name);
+  if (!method.empty()) {  // the same job by another method (its own fields dropped)
+    j["method"] = method;
+    j.erase("refine");
+  }
+  return run_changed(name, j, dir);
+}
+
+// The first two numbers of every `tag` line of an OBJ deform wrote, as x + i y.
+std::vector<std::complex<double>> obj_pairs(const std::string& path, const std::string& want) {
   std::vector<std::complex<double>> v;
   std::istringstream in(deform::read_file_bytes(path));
   std::string tag;
   for (std::string line; std::getline(in, line);) {
     std::istringstream ls(line);
     double x, y;
-    if ((ls >> tag >> x >> y) && tag == "v") v.emplace_back(x, y);
+    if ((ls >> tag >> x >> y) && tag == want) v.emplace_back(x, y);
   }
   return v;
 }
+
+// The vertices of an OBJ, in pixels (planar frames lie at z = 0).
+std::vector<std::complex<double>> obj_points(const std::string& path) { return obj_pairs(path, "v"); }
 
 json square_handles_job(const fs::path& dir) {
   return {{"kind", "planar"},
@@ -274,26 +283,8 @@ TEST_CASE("bad conformal and riemann input is refused with the JSON path and exi
 }
 
 namespace {
-// A job (a config changed by the test) run into `dir` as f.####.obj and f.json; its report.
-json run_changed(const std::string& name, const json& j, const fs::path& dir) {
-  const std::string job = deform_test::write_config_copy(j, deform_test::read_json(config_file(name))["output"], dir, "f", false);
-  const CliResult r = run_deform("-q run " + job);
-  INFO(r.out);
-  REQUIRE(r.code == 0);
-  return deform_test::read_json(dir / "f.json");
-}
 // The `vt` lines of an OBJ written by deform: the source (rest) position of every vertex, in pixels.
-std::vector<std::complex<double>> obj_texture_points(const std::string& path) {
-  std::vector<std::complex<double>> v;
-  std::istringstream in(deform::read_file_bytes(path));
-  std::string tag;
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ls(line);
-    double x, y;
-    if ((ls >> tag >> x >> y) && tag == "vt") v.emplace_back(x, y);
-  }
-  return v;
-}
+std::vector<std::complex<double>> obj_texture_points(const std::string& path) { return obj_pairs(path, "vt"); }
 double max_distance(const std::vector<std::complex<double>>& a, const std::vector<std::complex<double>>& b) {
   REQUIRE(a.size() == b.size());
   double d = 0;

@@ -1,6 +1,7 @@
 #pragma once
 // Shared cages, points and oracles for the conformal tests.
 #include <Eigen/Core>
+#include <cmath>
 #include <complex>
 
 #include "conformal/refined_cage.hpp"
@@ -47,6 +48,22 @@ Eigen::VectorXcd nodal_values(const RefinedCage& rc, F&& f) {
     c[rc.ce[j]] = f(0.5 * (rc.z[j] + rc.z[(j + 1) % r]));
   }
   return c;
+}
+
+/// Exact inverse of the Riemann map G of [-1,1]^2 with G(0) = 0, G'(0) > 0 (docs/DESIGN.md section 8):
+/// G^{-1}(w) = e^{i pi/4} F(e^{-i pi/4} w) 2 sqrt(2) / varpi, F(w) = w 2F1(1/4, 1/2; 5/4; w^4), by its
+/// power series (|w| <= 0.95, so w^4 <= 0.82 and 400 terms reach rounding); G(1) = 1 by the square's
+/// symmetry.
+inline cd square_inverse(cd w) {
+  const cd rot = std::polar(1.0, kPi / 4);
+  const cd x = w / rot, x4 = x * x * x * x;
+  cd term = 1, sum = 1;
+  for (int n = 0; n < 400; ++n) {
+    term *= (0.25 + n) * (0.5 + n) / ((1.25 + n) * (n + 1.0)) * x4;
+    sum += term;
+  }
+  const double varpi = 2.6220575542921198;
+  return rot * x * sum * (2 * std::sqrt(2.0) / varpi);
 }
 
 }  // namespace deform::test

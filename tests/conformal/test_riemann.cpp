@@ -9,25 +9,6 @@
 using namespace deform;
 using namespace deform::test;
 
-namespace {
-
-/// Exact inverse of the Riemann map of [-1,1]^2 (docs/DESIGN.md section 8):
-/// G^{-1}(w) = e^{i pi/4} F(e^{-i pi/4} w) 2 sqrt(2) / varpi, F(w) = w 2F1(1/4, 1/2; 5/4; w^4), by its
-/// power series (|w| <= 0.95 here, so w^4 <= 0.82 and 400 terms reach rounding).
-cd square_inverse(cd w) {
-  const cd rot = std::polar(1.0, kPi / 4);
-  const cd x = w / rot, x4 = x * x * x * x;
-  cd term = 1, sum = 1;
-  for (int n = 0; n < 400; ++n) {
-    term *= (0.25 + n) * (0.5 + n) / ((1.25 + n) * (n + 1.0)) * x4;
-    sum += term;
-  }
-  const double varpi = 2.6220575542921198;
-  return rot * x * sum * (2 * std::sqrt(2.0) / varpi);
-}
-
-}  // namespace
-
 TEST_CASE("Riemann map of the square matches the exact map to 1e-10 inside (convergence printed)") {
   const Cage cage = square();
   const Eigen::VectorXcd pts = points_inside(cage, 40, 0.05, 3);

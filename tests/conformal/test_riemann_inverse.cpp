@@ -13,20 +13,6 @@ using namespace deform::test;
 
 namespace {
 
-/// Exact inverse of the Riemann map G of [-1,1]^2 with G(0) = 0, G'(0) > 0 (docs/DESIGN.md section 8),
-/// by its power series (as tests/conformal/test_riemann.cpp); G(1) = 1 by the square's symmetry.
-cd square_inverse(cd w) {
-  const cd rot = std::polar(1.0, kPi / 4);
-  const cd x = w / rot, x4 = x * x * x * x;
-  cd term = 1, sum = 1;
-  for (int n = 0; n < 400; ++n) {
-    term *= (0.25 + n) * (0.5 + n) / ((1.25 + n) * (n + 1.0)) * x4;
-    sum += term;
-  }
-  const double varpi = 2.6220575542921198;
-  return rot * x * sum * (2 * std::sqrt(2.0) / varpi);
-}
-
 RiemannSolution uniform_riemann(const Cage& cage, cd centre, int pieces, int samples = 16) {
   RefineOptions opt;
   opt.mode = RefineOptions::Mode::uniform;

@@ -6,9 +6,11 @@
 
 #include "core/error.hpp"
 #include "job/job.hpp"
+#include "job_parse_errors.hpp"
 
 using namespace deform;
 using nlohmann::json;
+using deform_test::contains;
 
 namespace {
 json checkerboard_job(const json& checkerboard) {
@@ -19,17 +21,8 @@ json checkerboard_job(const json& checkerboard) {
               {"output", {{"image", "out/p.####.exr"}}}};
 }
 
-// The message of parsing `j` (its exit code checked: a bad job, 2); empty if it parsed.
-std::string error_of(const json& j) {
-  try {
-    parse_job(j.dump(), "job.json", "/tmp");
-  } catch (const JobError& e) {
-    CHECK(e.exit_code() == kExitBadJob);
-    return e.what();
-  }
-  return "";
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+// The message of parsing `j` (exit 2 checked); empty if it parsed.
+std::string error_of(const json& j) { return deform_test::parse_error_of(j, "/tmp"); }
 }  // namespace
 
 TEST_CASE("a checkerboard source parses into its size and square count, and serves an image output") {

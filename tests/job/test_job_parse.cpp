@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "job/job.hpp"
+#include "job_parse_errors.hpp"
 
 using namespace deform;
 using nlohmann::json;
+using deform_test::contains;
 
 namespace {
 const std::string kData = DEFORM_DATA "/skinning/context-aware";
@@ -30,17 +32,8 @@ json planar_job() {
               {"output", {{"mesh", "out/p.####.obj"}}}};
 }
 
-// Parses `j` and returns the error message (empty if it parsed).
-std::string error_of(const json& j) {
-  try {
-    parse_job(j.dump(), "job.json", kData);
-  } catch (const JobError& e) {
-    CHECK(e.exit_code() == kExitBadJob);
-    return e.what();
-  }
-  return "";
-}
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+// The message of parsing `j` (exit 2 checked); empty if it parsed.
+std::string error_of(const json& j) { return deform_test::parse_error_of(j, kData); }
 }  // namespace
 
 TEST_CASE("a valid skeletal job parses into typed fields with resolved paths") {

@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "support/run_deform.hpp"
 #include "support/scratch.hpp"
 #include "support/test_data.hpp"
@@ -155,6 +157,24 @@ inline void check_run(const Run& r, Command command, const std::vector<std::stri
     if (r.code == 2 && command == Command::kJob)
       CHECK_FALSE((ext == ".obj" || ext == ".exr" || ext == ".ply"));
   }
+}
+
+/// Write `j` as dir/job.json (dir/out removed first) and run `deform COMMAND dir/job.json`, checked by
+/// the product rule (check_run: errors name job.json, nothing half-written in dir/out).
+inline Run run_job_json(const fs::path& dir, const nlohmann::json& j, const std::string& command) {
+  fs::remove_all(dir / "out");
+  write_bytes(dir / "job.json", j.dump(1));
+  const Run r = run(command + " " + (dir / "job.json").string());
+  check_run(r, Command::kJob, {"job.json"}, dir / "out");
+  return r;
+}
+
+/// `deform validate` of `j` exits 2 with an error at the JSON pointer `path` of job.json.
+inline void check_refused(const fs::path& dir, const nlohmann::json& j, const std::string& path) {
+  const Run r = run_job_json(dir, j, "validate");
+  INFO(r.out);
+  CHECK(r.code == 2);
+  CHECK(deform_test::has(error_line(r.out), "job.json: " + path + ":"));
 }
 
 /// One run of a batch: what it tries, the command line, the names its error may give, its output

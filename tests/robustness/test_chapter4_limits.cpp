@@ -11,10 +11,9 @@
 using namespace robust;
 using nlohmann::json;
 using deform_test::fresh_dir;
+using deform_test::has;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 /// A regular n-gon of radius 400 about (500, 500).
 json polygon(int n) {
@@ -40,15 +39,6 @@ json chapter4_job(const std::string& method, const json& cage) {
   return j;
 }
 
-/// Write `j` as dir/job.json and run `deform ARGS dir/job.json`, checked by the product rule.
-Run run_job(const fs::path& dir, const json& j, const std::string& args) {
-  fs::remove_all(dir / "out");
-  write_bytes(dir / "job.json", j.dump(1));
-  const Run r = run(args + " " + (dir / "job.json").string());
-  check_run(r, Command::kJob, {"job.json"}, dir / "out");
-  return r;
-}
-
 }  // namespace
 
 TEST_CASE("a refinement past max_functions is refused at /refine/max_functions, in validate and run") {
@@ -58,7 +48,7 @@ TEST_CASE("a refinement past max_functions is refused at /refine/max_functions, 
   // anyway (240 s, 3.6 GB).
   for (const char* method : {"conformal", "harmonic", "riemann"})
     for (const char* command : {"validate", "run"}) {
-      const Run r = run_job(dir, chapter4_job(method, polygon(1000)), command);
+      const Run r = run_job_json(dir, chapter4_job(method, polygon(1000)), command);
       INFO(method << " " << command << ": " << r.out);
       CHECK(r.code == 2);
       CHECK(has(error_line(r.out), "/refine/max_functions"));
@@ -73,19 +63,19 @@ TEST_CASE("a chapter-4 precompute past --max-memory is refused at /cage before i
     json j = chapter4_job(method, polygon(400));
     j["refine"] = {{"mode", "uniform"}, {"pieces", 400}};
     for (const char* command : {"validate", "run"}) {
-      const Run r = run_job(dir, j, std::string("--max-memory 400M ") + command);
+      const Run r = run_job_json(dir, j, std::string("--max-memory 400M ") + command);
       INFO(method << " " << command << ": " << r.out);
       CHECK(r.code == 2);
       CHECK(has(error_line(r.out), "/cage"));
       CHECK(has(error_line(r.out), "boundary systems"));
     }
     // the same job fits a larger budget: the refusal is the memory's
-    CHECK(run_job(dir, j, "--max-memory 4G validate").code == 0);
+    CHECK(run_job_json(dir, j, "--max-memory 4G validate").code == 0);
   }
   // The finding's own case: 1,000 vertices at max_functions 3,000 ran at 3.6 GB past --max-memory 6G.
   json j = chapter4_job("conformal", polygon(1000));
   j["refine"] = {{"max_functions", 3000}};
-  const Run r = run_job(dir, j, "--max-memory 6G validate");
+  const Run r = run_job_json(dir, j, "--max-memory 6G validate");
   INFO(r.out);
   CHECK(r.code == 2);
   CHECK(has(error_line(r.out), "/cage"));
@@ -101,7 +91,7 @@ TEST_CASE("a riemann job without keys is one frame; a method whose map needs key
   json riemann = {{"kind", "planar"}, {"method", "riemann"}, {"cage", {{"points", cage}}}, {"centre", {100, 100}},
                   {"refine", {{"mode", "uniform"}, {"pieces", 48}}}, {"density", 10},
                   {"output", {{"mesh", "out/m.####.obj"}}}};
-  const Run bare = run_job(dir, riemann, "run");
+  const Run bare = run_job_json(dir, riemann, "run");
   INFO(bare.out);
   REQUIRE(bare.code == 0);
   const std::string frame = read_bytes(dir / "out" / "m.0001.obj");
@@ -110,7 +100,7 @@ TEST_CASE("a riemann job without keys is one frame; a method whose map needs key
   // the same bytes as with the dummy key it once needed
   riemann["keys"] = {{{"frame", 1}}};
   fs::remove_all(dir / "cache");
-  REQUIRE(run_job(dir, riemann, "run").code == 0);
+  REQUIRE(run_job_json(dir, riemann, "run").code == 0);
   CHECK(read_bytes(dir / "out" / "m.0001.obj") == frame);
   for (const char* method : {"cauchy-green", "szego", "p2p", "mls", "conformal", "harmonic"}) {
     json j = {{"kind", "planar"}, {"method", method}, {"cage", {{"points", cage}}}, {"density", 10},
@@ -118,7 +108,7 @@ TEST_CASE("a riemann job without keys is one frame; a method whose map needs key
     if (std::string(method) == "p2p" || std::string(method) == "mls") j["controls"] = {{100, 100}, {120, 100}};
     if (std::string(method) == "conformal") j["singular"] = {0, 3};
     for (const char* command : {"validate", "run"}) {
-      const Run r = run_job(dir, j, command);
+      const Run r = run_job_json(dir, j, command);
       INFO(method << " " << command << ": " << r.out);
       CHECK(r.code == 2);
       CHECK(has(error_line(r.out), "job.json: /keys: required field is missing"));
@@ -147,7 +137,7 @@ TEST_CASE("impossible chapter-4 prescriptions are refused naming the key: corner
   const fs::path dir = fresh_dir("chapter4-impossible");
   auto refused_at = [&](const json& j, const std::string& path) {
     for (const char* command : {"validate", "run"}) {
-      const Run r = run_job(dir, j, command);
+      const Run r = run_job_json(dir, j, command);
       INFO(command << ": " << r.out);
       CHECK(r.code == 2);
       CHECK(has(error_line(r.out), "job.json: " + path + ":"));
@@ -157,7 +147,7 @@ TEST_CASE("impossible chapter-4 prescriptions are refused naming the key: corner
   refused_at(square_handles({{{"vertex", 3}, {"open", -100}}}), "/keys/1/handles/0/open");
   refused_at(square_handles({{{"vertex", 1}, {"rotate", 10}}, {{"vertex", 2}, {"open", 280}}}), "/keys/1/handles/1/open");
   // within (0, 360]: a map
-  CHECK(run_job(dir, square_handles({{{"vertex", 3}, {"open", -80}}, {{"vertex", 2}, {"open", 260}}}), "validate").code == 0);
+  CHECK(run_job_json(dir, square_handles({{{"vertex", 3}, {"open", -80}}, {{"vertex", 2}, {"open", 260}}}), "validate").code == 0);
 
   // A target cage that is the cage mirrored (x -> 400 - x, the same vertex order): clockwise.
   json mirrored = square_handles(json::array());
@@ -172,7 +162,7 @@ TEST_CASE("impossible chapter-4 prescriptions are refused naming the key: corner
                   {"centre", {50, 1e-6}}, {"density", 10}, {"keys", {{{"frame", 1}}}}, {"output", {{"mesh", "out/m.####.obj"}}}};
   refused_at(riemann, "/centre");
   riemann["centre"] = {50, 50};
-  CHECK(run_job(dir, riemann, "validate").code == 0);
+  CHECK(run_job_json(dir, riemann, "validate").code == 0);
 }
 
 TEST_CASE("a written frame that folds is warned on stderr with the frame and the count") {
@@ -181,7 +171,7 @@ TEST_CASE("a written frame that folds is warned on stderr with the frame and the
   // the map still folds a few dozen triangles there.
   json riemann = {{"kind", "planar"}, {"method", "riemann"}, {"cage", {{"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}}}},
                   {"centre", {50, 1.5}}, {"density", 4}, {"keys", {{{"frame", 1}}}}, {"output", {{"mesh", "out/m.####.obj"}, {"report", "out/report.json"}}}};
-  const Run r = run_job(dir, riemann, "run");
+  const Run r = run_job_json(dir, riemann, "run");
   INFO(r.out);
   REQUIRE(r.code == 0);
   const json report = json::parse(read_bytes(dir / "out" / "report.json"));
@@ -193,7 +183,7 @@ TEST_CASE("a written frame that folds is warned on stderr with the frame and the
   // and a frame without folds says nothing of folds
   riemann["centre"] = {50, 50};
   riemann["refine"] = {{"mode", "uniform"}, {"pieces", 64}};
-  const Run clean = run_job(dir, riemann, "run");
+  const Run clean = run_job_json(dir, riemann, "run");
   REQUIRE(clean.code == 0);
   CHECK(json::parse(read_bytes(dir / "out" / "report.json"))["frames"][0]["quality"]["folds"] == 0);
   CHECK_FALSE(has(clean.out, "fold"));
@@ -208,7 +198,7 @@ TEST_CASE("a handle turned by 1080 degrees: the mapped boundary crosses itself, 
             {"refine", {{"mode", "uniform"}, {"pieces", 64}}}, {"density", 10},
             {"keys", {{{"frame", 1}, {"handles", json::array()}}, {{"frame", 2}, {"handles", {{{"vertex", 1}, {"rotate", 1080}}}}}}},
             {"output", {{"mesh", "out/m.####.obj"}, {"report", "out/report.json"}}}};
-  const Run r = run_job(dir, j, "run");
+  const Run r = run_job_json(dir, j, "run");
   INFO(r.out);
   REQUIRE(r.code == 0);
   const json report = json::parse(read_bytes(dir / "out" / "report.json"));
@@ -238,7 +228,7 @@ TEST_CASE("absurd finite values: a cage at 1e150 px, a density of 1e-300, a conf
       for (auto& p : k["cage"]["points"]) p = {p[0].get<double>() * s, p[1].get<double>() * s};
       k["anchor"] = {{"point", {2e152, 2e152}}};
     }
-    const Run r = run_job(dir, k, "validate");
+    const Run r = run_job_json(dir, k, "validate");
     INFO(r.out);
     CHECK(r.code == 2);
     CHECK(has(error_line(r.out), "job.json: /density:"));
@@ -250,7 +240,7 @@ TEST_CASE("absurd finite values: a cage at 1e150 px, a density of 1e-300, a conf
   far.erase("anchor");
   far["keys"] = {{{"frame", 1}, {"cage", {{100, 100}, {300, 100}, {300, 300}, {100, 300}}}},
                  {{"frame", 3}, {"cage", {{1e200, 1e200}, {3e200, 1e200}, {3e200, 3e200}, {1e200, 3e200}}}}};
-  const Run r = run_job(dir, far, "validate");
+  const Run r = run_job_json(dir, far, "validate");
   INFO(r.out);
   CHECK(r.code == 0);
 }

@@ -14,19 +14,10 @@
 using namespace robust;
 using nlohmann::json;
 using deform_test::fresh_dir;
+using deform_test::has;
 using cd = std::complex<double>;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-Run run_job(const fs::path& dir, const json& j, const std::string& command) {
-  fs::remove_all(dir / "out");
-  write_bytes(dir / "job.json", j.dump(1));
-  const Run r = run(command + " " + (dir / "job.json").string());
-  check_run(r, Command::kJob, {"job.json"}, dir / "out");
-  return r;
-}
 
 /// The vertices of an OBJ the planar pipeline wrote, as points x + i y.
 std::vector<cd> obj_points(const fs::path& p) {
@@ -63,13 +54,6 @@ double miss(const fs::path& dir, int k, cd T, double s, double phi) {
   return worst;
 }
 
-void check_refused(const fs::path& dir, const json& j, const std::string& path) {
-  const Run r = run_job(dir, j, "validate");
-  INFO(r.out);
-  CHECK(r.code == 2);
-  CHECK(has(error_line(r.out), "job.json: " + path + ":"));
-}
-
 }  // namespace
 
 TEST_CASE("a target-cage key turning the cage by 2 pi or 4 pi passes through the intermediate angles", "[conformal][winding]") {
@@ -79,7 +63,7 @@ TEST_CASE("a target-cage key turning the cage by 2 pi or 4 pi passes through the
     json j = square_job();
     j["keys"] = {{{"frame", 1}, {"cage", kSquare}},
                  {{"frame", 5}, {"cage", kSquare}, {"edge_angles", {360 * turns, 360 * turns, 360 * turns, 360 * turns}}}};
-    const Run r = run_job(dir, j, "run");
+    const Run r = run_job_json(dir, j, "run");
     INFO(r.out);
     REQUIRE(r.code == 0);
     const json report = json::parse(read_bytes(dir / "out" / "report.json"));
@@ -98,7 +82,7 @@ TEST_CASE("a target-cage key turning the cage by 2 pi or 4 pi passes through the
   // the same keys without edge_angles: the short way, no turn at all
   json j = square_job();
   j["keys"] = {{{"frame", 1}, {"cage", kSquare}}, {{"frame", 5}, {"cage", kSquare}}};
-  REQUIRE(run_job(dir, j, "run").code == 0);
+  REQUIRE(run_job_json(dir, j, "run").code == 0);
   CHECK(miss(dir, 3, kCentre, 1, 0) < 1e-6 * 200);
 }
 
@@ -108,7 +92,7 @@ TEST_CASE("a keyed anchor moves and scales a handle-driven shape over time", "[c
   j["singular"] = {0, 1, 2, 3};
   j["keys"] = {{{"frame", 1}, {"handles", json::array()}},
                {{"frame", 3}, {"handles", json::array()}, {"anchor", {{"target", {260, 180}}, {"scale", 4}}}}};
-  const Run r = run_job(dir, j, "run");
+  const Run r = run_job_json(dir, j, "run");
   INFO(r.out);
   REQUIRE(r.code == 0);
   // linear keys: the target halfway, the scale halfway in its logarithm (sqrt(1 * 4) = 2)
@@ -116,7 +100,7 @@ TEST_CASE("a keyed anchor moves and scales a handle-driven shape over time", "[c
   CHECK(miss(dir, 3, cd(260, 180), 4, 0) < 1e-6 * 800);
   // step keys: frame 2 holds key 1
   j["interpolation"] = "step";
-  REQUIRE(run_job(dir, j, "run").code == 0);
+  REQUIRE(run_job_json(dir, j, "run").code == 0);
   CHECK(miss(dir, 2, kCentre, 1, 0) < 1e-6 * 200);
 }
 
@@ -136,8 +120,8 @@ TEST_CASE("conformal keys: a winding that disagrees with its cage and bad keyed 
   check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"edge_angles", {1e300, 0, 0, 0}}}), "/keys/1/edge_angles/0");
   // a square turned by 90 degrees: 90 + 360 agrees; -270 too
   const json turned = {{300, 100}, {300, 300}, {100, 300}, {100, 100}};
-  CHECK(run_job(dir, keyed({{"frame", 3}, {"cage", turned}, {"edge_angles", {450, 450, 450, 450}}}), "validate").code == 0);
-  CHECK(run_job(dir, keyed({{"frame", 3}, {"cage", turned}, {"edge_angles", {-270, -270, -270, -270}}}), "validate").code == 0);
+  CHECK(run_job_json(dir, keyed({{"frame", 3}, {"cage", turned}, {"edge_angles", {450, 450, 450, 450}}}), "validate").code == 0);
+  CHECK(run_job_json(dir, keyed({{"frame", 3}, {"cage", turned}, {"edge_angles", {-270, -270, -270, -270}}}), "validate").code == 0);
   // keyed anchors
   check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"anchor", {{"point", {150, 150}}}}}), "/keys/1/anchor/point");
   check_refused(dir, keyed({{"frame", 3}, {"cage", kSquare}, {"anchor", {{"scale", 0}}}}), "/keys/1/anchor/scale");

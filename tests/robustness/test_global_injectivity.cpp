@@ -12,10 +12,9 @@
 using namespace robust;
 using nlohmann::json;
 using deform_test::fresh_dir;
+using deform_test::has;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 /// Whether frame `frame`'s written mesh covers some point twice, by the brute-force pair test.
 bool covered_twice(const fs::path& dir, int frame) {

@@ -10,18 +10,9 @@
 using namespace robust;
 using nlohmann::json;
 using deform_test::fresh_dir;
+using deform_test::has;
 
 namespace {
-
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
-Run run_job(const fs::path& dir, const json& j, const std::string& command) {
-  fs::remove_all(dir / "out");
-  write_bytes(dir / "job.json", j.dump(1));
-  const Run r = run(command + " " + (dir / "job.json").string());
-  check_run(r, Command::kJob, {"job.json"}, dir / "out");
-  return r;
-}
 
 const json kControls = {{150, 150}, {250, 150}, {200, 260}};
 
@@ -32,13 +23,6 @@ json p2p_job() {
           {"output", {{"mesh", "out/m.####.obj"}, {"report", "out/report.json"}}}};
 }
 
-void check_refused(const fs::path& dir, const json& j, const std::string& path) {
-  const Run r = run_job(dir, j, "validate");
-  INFO(r.out);
-  CHECK(r.code == 2);
-  CHECK(has(error_line(r.out), "job.json: " + path + ":"));
-}
-
 }  // namespace
 
 TEST_CASE("p2p derivative handles are met closely at a small lambda, and turn the shape there", "[p2p]") {
@@ -47,7 +31,7 @@ TEST_CASE("p2p derivative handles are met closely at a small lambda, and turn th
   j["lambda"] = 1e-7;
   j["derivatives"] = {{"controls", {2}}};
   j["keys"][1]["derivatives"] = {{{"rotate", 90}, {"scale", 2}}};
-  const Run r = run_job(dir, j, "run");
+  const Run r = run_job_json(dir, j, "run");
   INFO(r.out);
   REQUIRE(r.code == 0);
   const json report = json::parse(read_bytes(dir / "out" / "report.json"));
@@ -58,21 +42,21 @@ TEST_CASE("p2p derivative handles are met closely at a small lambda, and turn th
   // without the handle the same frame keeps g' far from 2i at the control (no figure either)
   json plain = p2p_job();
   plain["lambda"] = 1e-7;
-  REQUIRE(run_job(dir, plain, "run").code == 0);
+  REQUIRE(run_job_json(dir, plain, "run").code == 0);
   CHECK_FALSE(json::parse(read_bytes(dir / "out" / "report.json"))["frames"][1]["quality"].contains("derivative_error_max"));
 }
 
 TEST_CASE("p2p: the new fields at their defaults write the same bytes as a job without them", "[p2p]") {
   const fs::path dir = fresh_dir("p2p-defaults");
-  REQUIRE(run_job(dir, p2p_job(), "run").code == 0);
+  REQUIRE(run_job_json(dir, p2p_job(), "run").code == 0);
   const std::string before = read_bytes(dir / "out" / "m.0002.obj");
   json j = p2p_job();
   j["p2p"] = {{"samples_per_edge", 16}};
-  REQUIRE(run_job(dir, j, "run").code == 0);
+  REQUIRE(run_job_json(dir, j, "run").code == 0);
   CHECK(read_bytes(dir / "out" / "m.0002.obj") == before);
   // other sampling: another smoothness quadrature, another map
   j["p2p"] = {{"samples_per_edge", 40}};
-  REQUIRE(run_job(dir, j, "run").code == 0);
+  REQUIRE(run_job_json(dir, j, "run").code == 0);
   CHECK(read_bytes(dir / "out" / "m.0002.obj") != before);
 }
 
