@@ -12,3 +12,5 @@ target_link_libraries(deform_skinning PUBLIC ${CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS}
 # bits (context_blend.hpp): no fused multiply-add, whatever the compiler's default. -Wno-psabi: the
 # 4-double vectors only cross always-inline helpers, never a real call, so no ABI is involved.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/skinning/context_blend.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+# The blend's two-face exponential must give the one-face route's bits (blended_face_rotation.hpp).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/skinning/blended_face_rotation.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -5,6 +5,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "skinning/blended_face_rotation.hpp"
 #include "skinning/bone_stretch.hpp"
 #include "skinning/rotation_keys.hpp"
 
@@ -84,6 +85,12 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
   for (int b = 0; b < nb; ++b) M[b] = rotations[b].toRotationMatrix();
   std::vector<Eigen::Matrix3d> R(nf);
   parallel_for(nf, 2048, [&](long begin, long end) {
+    // Blended faces go through the exponential two at a time (blended_face_rotation_pair, the same
+    // bits as one at a time): `held` waits for the next one.
+    long held = -1;
+    int held_bone = 0;
+    Eigen::Vector3d held_sum;
+    double held_total = 0;
     for (long f = begin; f < end; ++f) {
       const int e0 = weights.offset[f], e1 = weights.offset[f + 1];
       if (e0 == e1) {
@@ -103,11 +110,17 @@ std::vector<Eigen::Matrix3d> blend_rotations(const SparseWeights& weights,
         const Eigen::Vector3d r = table ? rel[static_cast<size_t>(d) * nb + b] : relative(d, b);
         sum += weights.weight[e] * r;
       }
-      // Weights sum to 1 after truncation; dividing by the total keeps untruncated fields (whose
-      // sums carry rounding) a true weighted mean of the relative rotations.
-      if (total != 0) sum /= total;
-      R[f] = (rotations[d] * quaternion_from_rotation_vector(sum)).toRotationMatrix();
+      if (held < 0) {
+        held = f;
+        held_bone = d;
+        held_sum = sum;
+        held_total = total;
+        continue;
+      }
+      blended_face_rotation_pair(rotations[held_bone], held_sum, held_total, rotations[d], sum, total, R[held], R[f]);
+      held = -1;
     }
+    if (held >= 0) R[held] = blended_face_rotation(rotations[held_bone], held_sum, held_total);
   });
   return R;
 }
