@@ -1,6 +1,8 @@
 // A skeletal job's inputs from a rig file (skeletal_rig_inputs.hpp).
 #include "skeletal_job/skeletal_rig_inputs.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "mesh/dmat_io.hpp"
 #include "rig/rig_pose.hpp"
@@ -9,11 +11,19 @@
 
 namespace deform {
 
-Eigen::VectorXi handles_from_weights(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, double threshold) {
-  Eigen::VectorXi h = Eigen::VectorXi::Constant(weights.rows(), -1);
+Eigen::VectorXi handles_from_weights(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, double fraction) {
+  using Row = Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator;
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(weights.cols());
   for (Eigen::Index v = 0; v < weights.outerSize(); ++v)
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(weights, v); it; ++it)
-      if (it.value() >= threshold) h(v) = static_cast<int>(it.col());
+    for (Row it(weights, v); it; ++it) peak(it.col()) = std::max(peak(it.col()), it.value());
+  Eigen::VectorXi h = Eigen::VectorXi::Constant(weights.rows(), -1);
+  for (Eigen::Index v = 0; v < weights.outerSize(); ++v) {
+    int top = -1;
+    double most = 0;
+    for (Row it(weights, v); it; ++it)
+      if (it.value() > most) top = static_cast<int>(it.col()), most = it.value();  // ties: the lowest bone
+    if (top >= 0 && most >= fraction * peak(top)) h(v) = top;
+  }
   return h;
 }
 

@@ -10,13 +10,17 @@
 
 namespace deform {
 
-/// Handle rule of rig jobs: vertex v is a handle vertex of bone b when b's weight on v is at least
-/// `threshold` (0.9: the vertices a bone dominates almost alone); other vertices are free (-1).
+/// Handle rule of rig jobs: vertex v is a handle vertex of bone b when b has the largest weight on v
+/// (ties: the lowest bone) and that weight is at least `fraction` of b's largest weight on any vertex
+/// (0.9: the vertices where the bone acts almost as much as anywhere). A rigidly skinned bone (peak
+/// weight 1) so gets its vertices of weight >= 0.9, and a smoothly skinned one (animation_with_skeleton.fbx:
+/// no bone above 0.73) the core of its region instead of nothing; a bone that is nowhere the largest
+/// gets none. Other vertices are free (-1).
 ///
-/// @param weights    #V by #B rows summing to 1
-/// @param threshold  in (0.5, 1]: at most one bone per vertex
-/// @return           #V bone index or -1
-Eigen::VectorXi handles_from_weights(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, double threshold);
+/// @param weights   #V by #B rows summing to 1
+/// @param fraction  in (0, 1]
+/// @return          #V bone index or -1
+Eigen::VectorXi handles_from_weights(const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, double fraction);
 
 /// A connected component without any handle vertex (an eye, a tooth, a button) becomes a handle of
 /// its dominant bone (the largest sum of weights over its vertices): it then moves rigidly with that
@@ -31,7 +35,7 @@ int attach_unhandled_components(const Eigen::MatrixXi& F, const Eigen::SparseMat
                                 Eigen::VectorXi& handles);
 
 /// Fill `in` from the job's rig file: rest, skeleton, handles (the job's selectors or DMAT, else
-/// handles_from_weights at 0.9), the rig, its animation and frame rate.
+/// handles_from_weights at 0.9 of each bone's peak), the rig, its animation and frame rate.
 ///
 /// @throws InputError / JobError naming the rig file: unreadable, no skinned mesh, unknown mesh or
 ///         animation (the message lists those that exist), non-finite keys, more than 1e6 frames

@@ -22,8 +22,9 @@ struct StitchPins {
 /// several meshes and parts), every connected component that holds no vertex of the root handle is
 /// pinned instead by the handle vertices of its dominant bone there: the bone with the most handle
 /// vertices in that component (ties: the lowest bone index). Those pins move rigidly with their bone,
-/// as the root handle does with the root; a handle vertex is one its bone dominates (harmonic weight 1,
-/// asset weight >= 0.9), so that is where LBS puts it, up to the other bones' small share.
+/// as the root handle does with the root; a handle vertex is one its bone dominates (harmonic weight 1;
+/// the largest asset weight, within 0.9 of the bone's peak), so that is near where LBS puts it, up to
+/// the other bones' share.
 ///
 /// @param F         #F by 3 faces
 /// @param handles   #V bone index or -1; every component holds a handle vertex when per_part

@@ -28,14 +28,9 @@ import tempfile
 MODELS = "/usr/share/assimp/models/"
 DEFORM_ASSETS = ["FBX/animation_with_skeleton.fbx", "FBX/huesitos.fbx", "glTF2/simple_skin/simple_skin.gltf", "X/BCN_Epileptic.X"]
 BLENDER_ASSETS = ["FBX/animation_with_skeleton.fbx", "FBX/huesitos.fbx", "glTF2/simple_skin/simple_skin.gltf"]
-# Poisson needs its root bone to have handle vertices (asset weight >= 0.9); the default root of
-# animation_with_skeleton.fbx (the first bone leaving a root joint that has a handle) is refused, so
-# the poisson jobs name bone 5, the first that has one. lbs ignores `root`.
-ROOT = {"FBX/animation_with_skeleton.fbx": 5}
-# harmonic: the rig job's own handles (vertices with an asset weight >= 0.9, configs/README.md "Rig
-# jobs"); harmonic-argmax: handles at every vertex whose largest asset weight is >= 0.5 (that bone),
-# so that every bone dominating somewhere has a handle (the 0.9 rule leaves 13 of the 14 bones of
-# animation_with_skeleton.fbx without one: its harmonic frames then blend a single rotation).
+# harmonic: the rig job's own handles (configs/README.md "Rig jobs": each vertex's largest asset
+# weight, where it is within 0.9 of that bone's peak); harmonic-argmax: handles at every vertex whose
+# largest asset weight is >= 0.5 (that bone), a second, denser handle set beside it.
 WEIGHTS = ("asset", "harmonic", "harmonic-argmax")
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -49,8 +44,6 @@ def job_file(work, asset, method, weights, handles=None):
         job["handles"] = handles
     if not asset.lower().endswith(".fbx"):
         job["fps"] = 24
-    if method == "poisson" and asset in ROOT:
-        job["root"] = ROOT[asset]
     path = os.path.join(work, name + ".json")
     with open(path, "w") as fh:
         json.dump(job, fh)
@@ -145,7 +138,7 @@ def main():
             base = os.path.basename(asset).split(".")[0]
             for hw in WEIGHTS[1:]:
                 ra, rh = runs.get(f"{base}-{m}-asset", []), runs.get(f"{base}-{m}-{hw}", [])
-                label = "asset weight >= 0.9 (default)" if hw == "harmonic" else "largest asset weight >= 0.5"
+                label = "largest, >= 0.9 of its peak (default)" if hw == "harmonic" else "largest asset weight >= 0.5"
                 if not ra or not rh:
                     err = errors.get(f"{base}-{m}-asset") or errors.get(f"{base}-{m}-{hw}", "not run")
                     print(f"| {base} | {m} | {label} | - | - | failed: {err} | | | |")
