@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <set>
 
+#include "bending_arm_job.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/write_mesh.hpp"
@@ -274,34 +275,15 @@ TEST_CASE("bad examples are refused alike by validate and anchors: exit 2, namin
 
 TEST_CASE("bending arm (data-gen): beyond the examples context follows the ground truth, poisson does not") {
   const ScratchDir dir("context-arm");
-  REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string()).c_str()) == 0);
-  const std::string W = (dir / "data").string() + "/";
-  auto job = [&](const std::string& method) {
-    nlohmann::json j;
-    j["kind"] = "skeletal";
-    j["rest"] = W + "rest.obj";
-    j["skeleton"] = W + "skeleton.tgf";
-    j["handles"] = W + "handles.dmat";
-    j["root"] = 0;
-    j["method"] = method;
-    if (method == "context") {
-      j["examples"] = {{{"mesh", W + "example045.obj"}, {"pose", {{0, 0, 0}, {0, -45, 0}}}},
-                       {{"mesh", W + "example090.obj"}, {"pose", {{0, 0, 0}, {0, -90, 0}}}}};
-      j["anchors"]["fraction"] = 0.05;
-    }
-    j["poses"]["keys"] = {{{"frame", 1}, {"bones", {{"1", {0, -120, 0}}}}}, {{"frame", 2}, {"bones", {{"1", {0, -135, 0}}}}}};
-    j["output"]["mesh"] = (dir / method / "arm.####.obj").string();
-    j["cache"] = (dir / "cache").string();
-    return write_job(dir, j, method + ".json");
-  };
-  REQUIRE(run_deform("-q run " + job("context")).code == 0);
-  REQUIRE(run_deform("-q run " + job("poisson")).code == 0);
+  const std::string W = deform_test::bending_arm_data(dir);
+  const std::string context_job = deform_test::bending_arm_job(dir, W, "context", {45, 90}, {120, 135}, "context", 0.05);
+  const std::string poisson_job = deform_test::bending_arm_job(dir, W, "poisson", {}, {120, 135}, "poisson");
+  REQUIRE(run_deform("-q run " + context_job).code == 0);
+  REQUIRE(run_deform("-q run " + poisson_job).code == 0);
   for (int f = 1; f <= 2; ++f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "arm.%04d.obj", f);
     const Eigen::MatrixXd T = deform::read_mesh(W + (f == 1 ? "truth120.obj" : "truth135.obj")).V;
-    const double context = rms_over_diagonal(deform::read_mesh((dir / "context" / name).string()).V, T);
-    const double poisson = rms_over_diagonal(deform::read_mesh((dir / "poisson" / name).string()).V, T);
+    const double context = rms_over_diagonal(deform_test::bending_arm_frame(dir, "context", f), T);
+    const double poisson = rms_over_diagonal(deform_test::bending_arm_frame(dir, "poisson", f), T);
     WARN("arm at " << (f == 1 ? 120 : 135) << " degrees: RMS / diagonal context " << context << ", poisson " << poisson);
     CHECK(context < 2e-3);
     CHECK(poisson > 10 * context);

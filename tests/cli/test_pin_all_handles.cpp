@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "bending_arm_job.hpp"
 #include "mesh/dmat_io.hpp"
 #include "mesh/mesh_io.hpp"
 #include "support/run_deform.hpp"
@@ -22,21 +23,7 @@ namespace {
 constexpr int kAngles[] = {45, 90, 120, 135};
 
 std::string arm_job(const fs::path& dir, const std::string& W, const std::string& pin) {
-  nlohmann::json j;
-  j["kind"] = "skeletal";
-  j["rest"] = W + "rest.obj";
-  j["skeleton"] = W + "skeleton.tgf";
-  j["handles"] = W + "handles.dmat";
-  j["root"] = 0;
-  j["method"] = "poisson";
-  j["pin"] = pin;
-  j["poses"]["keys"] = nlohmann::json::array();
-  for (int f = 0; f < 4; ++f) j["poses"]["keys"].push_back({{"frame", f + 1}, {"bones", {{"1", {0, -kAngles[f], 0}}}}});
-  j["output"]["mesh"] = (dir / pin / "arm.####.obj").string();
-  j["cache"] = (dir / "cache").string();
-  const std::string p = (dir / (pin + ".json")).string();
-  std::ofstream(p) << j.dump(2);
-  return p;
+  return deform_test::bending_arm_job(dir, W, "poisson", {}, {std::begin(kAngles), std::end(kAngles)}, pin, 1.0, {{"pin", pin}});
 }
 
 /// The joint gap over the bbox diagonal: max over handle vertices of |x_v - T_bone(v) rest_v|; bone 0
@@ -57,20 +44,17 @@ double joint_gap(const Eigen::MatrixXd& X, const Eigen::MatrixXd& rest, const Ei
 
 TEST_CASE("bending arm without examples: all-handles closes the limb-to-joint gap of Fig. 2.7") {
   const ScratchDir dir("pin-all-handles-arm");
-  REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string() + " > /dev/null").c_str()) == 0);
-  const std::string W = (dir / "data").string() + "/";
+  const std::string W = deform_test::bending_arm_data(dir);
   const Eigen::MatrixXd rest = deform::read_mesh(W + "rest.obj").V;
   const Eigen::VectorXi handles = deform::read_dmat(W + "handles.dmat").col(0).cast<int>();
   REQUIRE(handles.maxCoeff() == 1);
   for (const char* pin : {"translation", "root-handle", "all-handles"})
     REQUIRE(run_deform("-q run " + arm_job(dir, W, pin)).code == 0);
   for (int f = 0; f < 4; ++f) {
-    char name[32];
-    std::snprintf(name, sizeof name, "arm.%04d.obj", f + 1);
     double gap[3], truth[3];
     int m = 0;
     for (const char* pin : {"translation", "root-handle", "all-handles"}) {
-      const Eigen::MatrixXd X = deform::read_mesh((dir / pin / name).string()).V;
+      const Eigen::MatrixXd X = deform_test::bending_arm_frame(dir, pin, f + 1);
       gap[m] = joint_gap(X, rest, handles, kAngles[f]);
       char t[32];
       std::snprintf(t, sizeof t, "truth%03d.obj", kAngles[f]);
@@ -91,8 +75,7 @@ TEST_CASE("bending arm without examples: all-handles closes the limb-to-joint ga
 
 TEST_CASE("validate names the all-handles system; a bad pin is refused with exit 2") {
   const ScratchDir dir("pin-all-handles-validate");
-  REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string() + " > /dev/null").c_str()) == 0);
-  const std::string W = (dir / "data").string() + "/";
+  const std::string W = deform_test::bending_arm_data(dir);
   const deform_test::CliResult r = run_deform("validate " + arm_job(dir, W, "all-handles"));
   CHECK(r.code == 0);
   CHECK(deform_test::has(r.out, "every handle vertex pinned"));

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "bending_arm_job.hpp"
 #include "mesh/mesh_io.hpp"
 #include "support/run_deform.hpp"
 #include "support/scratch.hpp"
@@ -18,74 +19,43 @@ namespace fs = std::filesystem;
 using deform_test::has;
 using deform_test::run_deform;
 using deform_test::ScratchDir;
+using deform_test::bending_arm_data;
+using deform_test::bending_arm_frame;
+using deform_test::bending_arm_job;
 
 namespace {
-/// A job on the arm with examples at the given angles, posed at `angles` (frames 1..).
-std::string arm_job(const fs::path& dir, const std::string& W, const std::string& method, const std::vector<int>& examples,
-                    const std::vector<int>& angles, const std::string& name) {
-  nlohmann::json j;
-  j["kind"] = "skeletal";
-  j["rest"] = W + "rest.obj";
-  j["skeleton"] = W + "skeleton.tgf";
-  j["handles"] = W + "handles.dmat";
-  j["root"] = 0;
-  j["method"] = method;
-  j["examples"] = nlohmann::json::array();
-  for (int a : examples) {
-    char mesh[32];
-    std::snprintf(mesh, sizeof mesh, "example%03d.obj", a);
-    j["examples"].push_back({{"mesh", W + mesh}, {"pose", {{0, 0, 0}, {0, -a, 0}}}});
-  }
-  if (method == "context") j["anchors"]["fraction"] = 1.0;
-  j["poses"]["keys"] = nlohmann::json::array();
-  for (size_t f = 0; f < angles.size(); ++f) j["poses"]["keys"].push_back({{"frame", f + 1}, {"bones", {{"1", {0, -angles[f], 0}}}}});
-  j["output"]["mesh"] = (dir / name / "arm.####.obj").string();
-  j["cache"] = (dir / "cache").string();
-  const std::string p = (dir / (name + ".json")).string();
-  std::ofstream(p) << j.dump(2);
-  return p;
-}
-Eigen::MatrixXd frame(const fs::path& dir, const std::string& name, int f) {
-  char file[32];
-  std::snprintf(file, sizeof file, "arm.%04d.obj", f);
-  return deform::read_mesh((dir / name / file).string()).V;
-}
 double diagonal(const Eigen::MatrixXd& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
 double rms_over_diagonal(const Eigen::MatrixXd& X, const Eigen::MatrixXd& T) {
   return std::sqrt((X - T).rowwise().squaredNorm().mean()) / diagonal(T);
-}
-std::string arm_data(const ScratchDir& dir) {
-  REQUIRE(std::system(("python3 " DEFORM_SOURCE_DIR "/data-gen/bending_arm.py " + (dir / "data").string() + " > /dev/null").c_str()) == 0);
-  return (dir / "data").string() + "/";
 }
 }  // namespace
 
 TEST_CASE("psd on the arm returns each example at its own pose, and lbs where the pose is the rest pose") {
   const ScratchDir dir("psd-arm-examples");
-  const std::string W = arm_data(dir);
-  REQUIRE(run_deform("-q run " + arm_job(dir, W, "psd", {45, 90}, {45, 90, 0}, "psd")).code == 0);
+  const std::string W = bending_arm_data(dir);
+  REQUIRE(run_deform("-q run " + bending_arm_job(dir, W, "psd", {45, 90}, {45, 90, 0}, "psd")).code == 0);
   const Eigen::MatrixXd e45 = deform::read_mesh(W + "example045.obj").V, e90 = deform::read_mesh(W + "example090.obj").V;
   const double d = diagonal(e45);
-  CHECK((frame(dir, "psd", 1) - e45).cwiseAbs().maxCoeff() < 1e-7 * d);
-  CHECK((frame(dir, "psd", 2) - e90).cwiseAbs().maxCoeff() < 1e-7 * d);
-  CHECK((frame(dir, "psd", 3) - deform::read_mesh(W + "rest.obj").V).cwiseAbs().maxCoeff() < 1e-7 * d);
+  CHECK((bending_arm_frame(dir, "psd", 1) - e45).cwiseAbs().maxCoeff() < 1e-7 * d);
+  CHECK((bending_arm_frame(dir, "psd", 2) - e90).cwiseAbs().maxCoeff() < 1e-7 * d);
+  CHECK((bending_arm_frame(dir, "psd", 3) - deform::read_mesh(W + "rest.obj").V).cwiseAbs().maxCoeff() < 1e-7 * d);
 }
 
 TEST_CASE("leave-one-out on the arm: psd beside context, one example encoded, posed at the other's angle") {
   const ScratchDir dir("psd-arm-leave-one-out");
-  const std::string W = arm_data(dir);
+  const std::string W = bending_arm_data(dir);
   struct Case {
     int kept, posed;
   };
   for (const Case c : {Case{45, 90}, Case{90, 45}}) {
     const std::string tag = std::to_string(c.kept) + "-" + std::to_string(c.posed);
     for (const char* m : {"psd", "context"})
-      REQUIRE(run_deform("-q run " + arm_job(dir, W, m, {c.kept}, {c.posed}, std::string(m) + tag)).code == 0);
+      REQUIRE(run_deform("-q run " + bending_arm_job(dir, W, m, {c.kept}, {c.posed}, std::string(m) + tag)).code == 0);
     char t[32];
     std::snprintf(t, sizeof t, "truth%03d.obj", c.posed);
     const Eigen::MatrixXd T = deform::read_mesh(W + t).V;
-    const double psd = rms_over_diagonal(frame(dir, "psd" + tag, 1), T);
-    const double context = rms_over_diagonal(frame(dir, "context" + tag, 1), T);
+    const double psd = rms_over_diagonal(bending_arm_frame(dir, "psd" + tag, 1), T);
+    const double context = rms_over_diagonal(bending_arm_frame(dir, "context" + tag, 1), T);
     WARN("arm leave-one-out, example " << c.kept << " kept, posed at " << c.posed << " deg: RMS / diagonal psd " << psd
                                        << ", context (100% anchors) " << context);
     CHECK(std::isfinite(psd));
@@ -95,10 +65,10 @@ TEST_CASE("leave-one-out on the arm: psd beside context, one example encoded, po
 
 TEST_CASE("psd refuses an example with the wrong vertex count (exit 2, the file and /examples/i/mesh)") {
   const ScratchDir dir("psd-arm-bad");
-  const std::string W = arm_data(dir);
+  const std::string W = bending_arm_data(dir);
   const std::string tri = (dir / "triangle.obj").string();
   std::ofstream(tri) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  nlohmann::json j = nlohmann::json::parse(std::ifstream(arm_job(dir, W, "psd", {45, 90}, {45}, "bad")));
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(bending_arm_job(dir, W, "psd", {45, 90}, {45}, "bad")));
   j["examples"][1]["mesh"] = tri;
   const std::string bad = (dir / "bad-count.json").string();
   std::ofstream(bad) << j.dump(2);
@@ -111,7 +81,7 @@ TEST_CASE("psd refuses an example with the wrong vertex count (exit 2, the file 
     CHECK(has(r.out, "/examples/1/mesh"));
   }
   CHECK_FALSE(fs::exists(dir / "bad"));
-  j = nlohmann::json::parse(std::ifstream(arm_job(dir, W, "psd", {45}, {45}, "bad")));
+  j = nlohmann::json::parse(std::ifstream(bending_arm_job(dir, W, "psd", {45}, {45}, "bad")));
   j["anchors"]["fraction"] = 0.5;  // the context method's field: unknown to psd
   std::ofstream(bad) << j.dump(2);
   const deform_test::CliResult r = run_deform("validate " + bad);
