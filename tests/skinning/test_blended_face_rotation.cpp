@@ -21,7 +21,8 @@ Eigen::Quaterniond random_rotation(std::mt19937_64& g) {
 
 // A face's (sum, total) of every kind the blend meets and the pair's fallbacks: ordinary logs up to
 // a few turns (unwrapped branches), float-noise logs, zero, below quaternion_from_rotation_vector's
-// 1e-300 identity, subnormal, near overflow, a zero total and untruncated totals off 1 by rounding.
+// 1e-300 identity, subnormal, near overflow, infinite and NaN sums (the one-face route's output, whatever
+// it is, must come out of the pair too), a zero total and untruncated totals off 1 by rounding.
 struct FaceSum {
   Eigen::Vector3d sum;
   double total;
@@ -29,10 +30,12 @@ struct FaceSum {
 FaceSum random_face_sum(std::mt19937_64& g) {
   std::uniform_real_distribution<double> u(-1, 1);
   const Eigen::Vector3d dir(u(g), u(g), u(g));
-  const int kind = static_cast<int>(g() % 12);
-  const double scales[] = {1.0, 3.0, 12.0, 1e-7, 1e-13, 0.0, 1e-301, 1e-310, 1e300, 1.0, 0.3, 5.0};
+  const int kind = static_cast<int>(g() % 14);
+  const double scales[] = {1.0, 3.0, 12.0, 1e-7, 1e-13, 0.0, 1e-301, 1e-310, 1e300, 1.0, 0.3, 5.0, 1.0, 1.0};
   FaceSum s{dir * scales[kind], 1.0};
   if (kind == 9) s.sum.z() = 0;  // an exact zero component
+  if (kind == 12) s.sum.y() = std::numeric_limits<double>::infinity();
+  if (kind == 13) s.sum.x() = std::numeric_limits<double>::quiet_NaN();
   const int t = static_cast<int>(g() % 4);
   if (t == 1) s.total = 0;
   if (t == 2) s.total = 1 - 1e-16 * (1 + u(g));
@@ -44,7 +47,7 @@ FaceSum random_face_sum(std::mt19937_64& g) {
 TEST_CASE("the two-face blend exponential gives blended_face_rotation's bits in both lanes") {
   std::mt19937_64 g(7);
   long compared = 0;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 28000; ++i) {
     const Eigen::Quaterniond a = random_rotation(g), b = random_rotation(g);
     const FaceSum s0 = random_face_sum(g), s1 = random_face_sum(g);
     Eigen::Matrix3d R0, R1;
@@ -56,7 +59,7 @@ TEST_CASE("the two-face blend exponential gives blended_face_rotation's bits in 
     REQUIRE(same_bits(R1, E1));
     compared += 2;
   }
-  CHECK(compared == 40000);
+  CHECK(compared == 56000);
 }
 
 TEST_CASE("blended_face_rotation is R_1 exp(s / total): closed forms") {
